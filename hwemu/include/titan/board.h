@@ -1,0 +1,181 @@
+/*
+ * The Stardent 3000 rendering engine (SIGGRAPH'90) as a library: the public
+ * API of hwemu. It knows nothing of X. A board is created from a
+ * configuration, is fed command buffers of packets (titan/isa.h) with their
+ * data buffers, and reports its statistics and its monitor image.
+ *
+ * Several boards may live in one process (the paper allows two per system);
+ * there is no hidden global state.
+ */
+#ifndef TITAN_BOARD_H
+#define TITAN_BOARD_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "titan/isa.h"
+
+typedef struct tb_board tb_board;
+
+enum tb_vram {
+	TB_VRAM_256K = 0, /* 4 draw + 1 display quadrant: 180 bits/pixel */
+	TB_VRAM_1M = 1    /* 4 draw + 4 display quadrants: 288 bits/pixel */
+};
+
+enum tb_path {
+	TB_PATH_FAST = 0,      /* renders rows and spans */
+	TB_PATH_REFERENCE = 1  /* visits each IPE's own pixels */
+};
+
+typedef struct tb_config {
+	enum tb_vram vram;
+	int width, height;  /* display resolution, at most 1280x1024 */
+	double refresh_hz;  /* video timing generator, e.g. 60.0 */
+	enum tb_path path;
+} tb_config;
+
+/* Fills cfg with 256K VRAM, 1280x1024, 60 Hz, fast path. The environment
+ * variable TITAN_PATH=reference switches a board to the reference path. */
+void tb_config_defaults(tb_config *cfg);
+
+/* NULL on failure, with the reason in err (e.g. "display 1600x1200 exceeds
+ * the board's 1280x1024 quadrant"). */
+tb_board *tb_board_create(const tb_config *cfg, char *err, size_t errlen);
+void tb_board_destroy(tb_board *board); /* accepts NULL */
+const tb_config *tb_board_config(const tb_board *board);
+
+/* ---- quadrant allocation (§3.2) ---- */
+
+enum tb_quad_use {
+	TB_QUAD_RGBA = 0, TB_QUAD_Z, TB_QUAD_BUILDUP, TB_QUAD_TABLE,
+	TB_QUAD_TEXTURE, TB_QUAD_PIXMAP, TB_QUAD_USE_COUNT
+};
+
+/* Allocates a logical quadrant; returns its id (>= 0) or -1 with err set.
+ * A TB_QUAD_Z quadrant is placed horizontally aligned with the rgba
+ * quadrant named by 'partner' (ignored for other uses, pass -1).
+ * More logical quadrants than physical ones may be allocated: the
+ * excess are paged to system memory and paged in when a packet uses
+ * them; tb_stats counts each page-in and page-out. */
+int tb_quadrant_alloc(tb_board *board, enum tb_quad_use use, int partner,
+		      char *err, size_t errlen);
+void tb_quadrant_free(tb_board *board, int quad);
+/* A pinned quadrant stays resident (never paged out), so the pointers
+ * tb_quadrant_data/tb_quadrant_tags return for it stay valid until it is
+ * unpinned or freed. The DDX pins the screen's rgba quadrant and hands its
+ * data plane to fb as the screen pixmap. Fails if every physical quadrant
+ * is already pinned. */
+bool tb_quadrant_pin(tb_board *board, int quad, bool pin);
+int tb_quadrant_count_physical(const tb_board *board);
+
+/* ---- command submission (§3, §3.1) ---- */
+
+enum tb_error {
+	TB_OK = 0,
+	TB_ERR_OPCODE,       /* unknown or unassigned opcode */
+	TB_ERR_LENGTH,       /* length field wrong for the opcode, or past end */
+	TB_ERR_COORD,        /* coordinates outside the quadrant */
+	TB_ERR_DATA_REF,     /* data reference outside the data buffer */
+	TB_ERR_REGISTER,     /* unknown register or value out of range */
+	TB_ERR_QUADRANT,     /* quadrant not allocated */
+	TB_ERR_PARAM,        /* other parameter out of range */
+	TB_ERR_COUNT
+};
+
+typedef struct tb_status {
+	enum tb_error error;
+	uint32_t packet_index;  /* failing packet's index in the buffer */
+	uint32_t offset;        /* its offset in words */
+	uint32_t opcode;
+	char message[192];      /* "packet 17 (TRIANGLE) at offset 0x3c: ..." */
+} tb_status;
+
+/* Runs the packets of cmd (ncmd words) against data (ndata bytes; DMA
+ * reads write into it). Stops at the first malformed packet: packets
+ * before it have taken effect, none after it runs, and the board stays
+ * usable. Returns true when every packet ran. Execution completes before
+ * return (a later version may queue; tb_wait is the fence either way). */
+bool tb_submit(tb_board *board, const uint32_t *cmd, size_t ncmd,
+	       void *data, size_t ndata, tb_status *status);
+
+/* The last sequence number a TB_OP_FENCE packet passed. */
+uint32_t tb_fence_value(const tb_board *board);
+/* Blocks until every submitted packet has run. */
+void tb_wait(tb_board *board);
+
+const char *tb_opcode_name(uint32_t opcode);
+const char *tb_error_name(enum tb_error error);
+
+/* ---- direct access by the host (fallbacks) ---- */
+
+/* Waits for the engine, counts a fallback, and returns the data plane of a
+ * logical quadrant (1280x1024 uint32_t, stride TB_QUAD_W) paging it in. */
+uint32_t *tb_prepare_access(tb_board *board, int quad);
+void tb_finish_access(tb_board *board, int quad);
+/* Read-only views that do not count as fallbacks (tests, snapshots). */
+const uint32_t *tb_quadrant_data(tb_board *board, int quad);
+const uint8_t *tb_quadrant_tags(tb_board *board, int quad);
+
+/* ---- video (§3, §3.3) ---- */
+
+/* Advances the video timing generator to host time now_ns. Each elapsed
+ * refresh period raises a refresh event, serviced at the next PCE boundary
+ * (immediately when the board is idle); when auto post-copy is enabled the
+ * event copies the rgba quadrant to the display buffer. Returns the number
+ * of refresh events raised. */
+unsigned tb_video_advance(tb_board *board, uint64_t now_ns);
+void tb_video_set_auto_post(tb_board *board, int src_quad, bool enable);
+/* The monitor image: display quadrant 0 scanned through the three RAMDACs,
+ * width x height 24-bit RGB, packed as 0x00RRGGBB words into out (stride in
+ * words). */
+void tb_video_scanout(tb_board *board, uint32_t *out, size_t stride);
+uint64_t tb_video_frame_count(const tb_board *board);
+
+/* ---- statistics ---- */
+
+enum tb_pce {
+	/* the six-stage control pipeline (§3.3, Figure 7), one entry per PCE */
+	TB_PCE_ADJUST_ID = 0,      /* adjustment: Id alignment to bbox corner */
+	TB_PCE_SCAN_STAIRCASE,     /* scan: lines */
+	TB_PCE_SCAN_BIDIRECT,      /* scan: polygons, rectangles */
+	TB_PCE_SCAN_LINE,          /* scan: copies, bitmaps, DMA */
+	TB_PCE_ATTR_SCAN,          /* attribute scan: pattern/bitmap index */
+	TB_PCE_DRAW_FLAT,          /* draw_compute: flat colour */
+	TB_PCE_DRAW_SHADED,        /* draw_compute: r, g, b interpolation */
+	TB_PCE_DRAW_COPY,          /* draw_compute: source pixel read */
+	TB_PCE_DRAW_DMA,           /* draw_compute: pixel from the IOP */
+	TB_PCE_COMPOSITE,          /* compositing */
+	TB_PCE_PATTERN_STIPPLE,    /* patterning: stipple / bitmap */
+	TB_PCE_MEMOP_WRITE,        /* memory_op: write */
+	TB_PCE_MEMOP_RMW,          /* memory_op: read-modify-write (rop) */
+	TB_PCE_MEMOP_ZTEST,        /* memory_op: visibility test */
+	TB_PCE_MEMOP_READ,         /* memory_op: read back to the IOP */
+	TB_PCE_MEMOP_FLASH,        /* memory_op: flash (block) write for clear */
+	TB_PCE_VIDEO_REFRESH,      /* video refresh service */
+	TB_PCE_REGISTER,           /* register load */
+	TB_PCE_COUNT
+};
+
+typedef struct tb_stats {
+	uint64_t packets;
+	uint64_t errors;
+	uint64_t instructions[TB_OP_COUNT];
+	uint64_t pce_runs[TB_PCE_COUNT];
+	uint64_t ipe_pixels[TB_NUM_IPES];  /* pixels written, IPE (i,j) at j*5+i */
+	uint64_t ipe_cycles[TB_NUM_IPES];
+	uint64_t iop_cycles[TB_NUM_IOPS];
+	uint64_t dma_bytes_in;   /* system memory -> pixel memory */
+	uint64_t dma_bytes_out;  /* pixel memory -> system memory */
+	uint64_t page_ins, page_outs;
+	uint64_t refresh_events;
+	uint64_t fallbacks;      /* tb_prepare_access calls */
+} tb_stats;
+
+void tb_stats_get(const tb_board *board, tb_stats *out);
+void tb_stats_reset(tb_board *board);
+const char *tb_pce_name(enum tb_pce pce);
+/* Cycle clock of the IPEs, for turning cycles into rates. */
+#define TB_IPE_CLOCK_HZ 40000000.0
+
+#endif

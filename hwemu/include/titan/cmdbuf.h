@@ -1,0 +1,71 @@
+/*
+ * Packet builders: a growable command buffer and data buffer pair, the
+ * system-memory side of §3 ("a scene is constructed by generating a
+ * sequence of instructions stored in a command buffer"). Used by the DDX,
+ * the TITAN-3D client library and the tests. Builders never fail silently:
+ * allocation failure aborts with a message (the host is out of memory).
+ */
+#ifndef TITAN_CMDBUF_H
+#define TITAN_CMDBUF_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "titan/board.h"
+
+typedef struct tb_linfn {
+	int64_t a, b, c; /* f(x, y) = (a*x + b*y + c) >> frac */
+} tb_linfn;
+
+typedef struct tb_cmdbuf {
+	uint32_t *cmd;
+	size_t ncmd, cmd_cap;     /* words */
+	uint8_t *data;
+	size_t ndata, data_cap;   /* bytes */
+} tb_cmdbuf;
+
+void tb_cmdbuf_init(tb_cmdbuf *cb);
+void tb_cmdbuf_fini(tb_cmdbuf *cb);
+void tb_cmdbuf_reset(tb_cmdbuf *cb);
+/* Submits and resets; returns tb_submit's result. */
+bool tb_cmdbuf_flush(tb_cmdbuf *cb, tb_board *board, tb_status *status);
+
+/* Appends n bytes to the data buffer (4-byte aligned); returns the offset
+ * and, in *ptr, where to write them (valid until the next append). */
+uint32_t tb_data_alloc(tb_cmdbuf *cb, size_t n, void **ptr);
+uint32_t tb_data_append(tb_cmdbuf *cb, const void *src, size_t n);
+
+/* One builder per opcode; each appends exactly one packet. */
+void tb_emit_reg(tb_cmdbuf *cb, enum tb_reg reg, uint32_t value);
+void tb_emit_fill_rect(tb_cmdbuf *cb, int x, int y, int w, int h);
+/* n spans of (x, y, w) triples */
+void tb_emit_spans(tb_cmdbuf *cb, const int32_t *xyw, uint32_t n);
+void tb_emit_line(tb_cmdbuf *cb, uint32_t flags, int x, int y, uint32_t count,
+		  int32_t a, int32_t b, int32_t c);
+void tb_emit_polygon(tb_cmdbuf *cb, uint32_t flags, int x, int y, int w,
+		     int h, const tb_linfn *edges, int nedges,
+		     const tb_linfn *r, const tb_linfn *g, const tb_linfn *b,
+		     const tb_linfn *z);
+void tb_emit_bitmap(tb_cmdbuf *cb, uint32_t flags, int x, int y, int w, int h,
+		    uint32_t offset, uint32_t stride, uint32_t bitx);
+void tb_emit_copy_area(tb_cmdbuf *cb, int sx, int sy, int dx, int dy, int w,
+		       int h);
+void tb_emit_dma(tb_cmdbuf *cb, enum tb_opcode op, enum tb_dma_format fmt,
+		 int x, int y, int w, int h, uint32_t offset, uint32_t stride);
+void tb_emit_clear(tb_cmdbuf *cb, uint32_t flags, int x, int y, int w, int h);
+void tb_emit_fence(tb_cmdbuf *cb, uint32_t seq);
+void tb_emit_ramdac_store(tb_cmdbuf *cb, int channel, int table, int index,
+			  uint32_t value);
+void tb_emit_wid_select(tb_cmdbuf *cb, int wid, int table);
+void tb_emit_post_copy(tb_cmdbuf *cb, int sx, int sy, int dx, int dy, int w,
+		       int h);
+
+/* Host-side setup helpers (the "pipeline code" of §5): the edge function
+ * through two points, positive on the left of p0->p1 in screen space
+ * (y down), and the linear function interpolating v0..v2 (already scaled
+ * by 1<<frac) over a triangle. */
+tb_linfn tb_edge_through(int x0, int y0, int x1, int y1);
+tb_linfn tb_plane_through(const int xy[3][2], const int64_t v[3]);
+
+#endif

@@ -1,0 +1,191 @@
+/*
+ * The board's instruction set (§3: "twenty compact high level graphics
+ * instructions"), shared by the board, the DDX and the TITAN-3D client
+ * library. docs/isa.md is the prose reference for every layout here.
+ *
+ * A packet is a header word followed by parameter words:
+ *   header = opcode (bits 0-7) | flags (bits 8-15) | length (bits 16-31)
+ * where length counts every word of the packet, header included.
+ * Pixel data never sits in a packet: DMA and bitmap packets name a byte
+ * offset and length in the separate data buffer (§3, "decoupling of
+ * command and data buffers").
+ *
+ * Coordinates are quadrant-relative pixel addresses, 0 <= x < 1280,
+ * 0 <= y < 1024; the quadrant is chosen by the DST_QUAD / SRC_QUAD / Z_QUAD
+ * registers. Rectangles are x, y, w, h with w, h >= 0.
+ */
+#ifndef TITAN_ISA_H
+#define TITAN_ISA_H
+
+#include <stdint.h>
+
+#define TB_QUAD_W 1280
+#define TB_QUAD_H 1024
+#define TB_IPE_COLS 5 /* x mod 5 */
+#define TB_IPE_ROWS 4 /* y mod 4 */
+#define TB_NUM_IPES (TB_IPE_COLS * TB_IPE_ROWS)
+#define TB_NUM_IOPS 4 /* one per scan-line interleave (y mod 4) */
+#define TB_NUM_WIDS 16 /* 4-bit tag: window Id */
+#define TB_NUM_CMAPS 5 /* colormap tables per RAMDAC */
+#define TB_TAG_MASK 0xfu
+
+#define TB_HDR(op, flags, len) \
+	((uint32_t)(op) | ((uint32_t)(flags) << 8) | ((uint32_t)(len) << 16))
+#define TB_HDR_OP(h) ((h) & 0xffu)
+#define TB_HDR_FLAGS(h) (((h) >> 8) & 0xffu)
+#define TB_HDR_LEN(h) ((h) >> 16)
+
+/* Opcodes. 0x00-0x13 are the twenty; unassigned ones are rejected. */
+enum tb_opcode {
+	TB_OP_NOP = 0x00,
+	TB_OP_LOAD_REG = 0x01,  /* (reg, value) pairs */
+	TB_OP_FILL_RECT = 0x02, /* x, y, w, h */
+	TB_OP_SPANS = 0x03,     /* n, then n * (x, y, w) */
+	TB_OP_LINE = 0x04,      /* staircase scan of an edge function */
+	TB_OP_TRIANGLE = 0x05,  /* bbox + 3 edges + r, g, b, z */
+	TB_OP_QUAD = 0x06,      /* bbox + 4 edges + r, g, b, z */
+	TB_OP_BITMAP = 0x07,    /* stippled / opaque stippled bitmap */
+	TB_OP_COPY_AREA = 0x08, /* area copy inside pixel memory */
+	TB_OP_DMA_WRITE = 0x09, /* system memory -> pixel memory */
+	TB_OP_DMA_READ = 0x0a,  /* pixel memory -> system memory */
+	TB_OP_CLEAR = 0x0b,     /* colour and/or depth over a rectangle */
+	TB_OP_FENCE = 0x0c,     /* sequence number */
+	TB_OP_VIDEO = 0x0d,     /* RAMDAC / timing generator control */
+	/* reserved for later issues: TABLE_LOAD, SPHERE, COMPUTE, ... */
+	TB_OP_TABLE_LOAD = 0x0e,
+	TB_OP_SPHERE = 0x0f,
+	TB_OP_COMPUTE = 0x10,
+	TB_OP_POLYLINE = 0x11,
+	TB_OP_PATTERN = 0x12,
+	TB_OP_DIAG = 0x13,
+	TB_OP_COUNT = 0x14
+};
+
+/* Registers loaded by TB_OP_LOAD_REG. */
+enum tb_reg {
+	TB_REG_FG = 0,         /* foreground colour (32-bit pixel) */
+	TB_REG_BG = 1,         /* background colour */
+	TB_REG_PLANEMASK = 2,  /* 32-bit plane mask */
+	TB_REG_ROP = 3,        /* 0..15, X11 GXclear..GXset numbering */
+	TB_REG_ZFUNC = 4,      /* enum tb_zfunc */
+	TB_REG_CLIP_MODE = 5,  /* enum tb_clip_mode */
+	TB_REG_WINDOW_ID = 6,  /* registered destination window Id (0..15) */
+	TB_REG_SRC_ID = 7,     /* source window Id for area-copy masking */
+	TB_REG_WRITE_EN = 8,   /* TB_WE_* bits */
+	TB_REG_DST_QUAD = 9,   /* logical quadrant drawn into */
+	TB_REG_SRC_QUAD = 10,  /* logical quadrant copied/read from */
+	TB_REG_Z_QUAD = 11,    /* logical quadrant holding z */
+	TB_REG_TAG = 12,       /* tag value written when TB_WE_TAG is set */
+	TB_REG_CLEAR_Z = 13,   /* depth written by TB_OP_CLEAR */
+	TB_REG_COUNT = 14
+};
+
+/* X11 GC function numbering. */
+enum tb_rop {
+	TB_ROP_CLEAR = 0, TB_ROP_AND, TB_ROP_AND_REVERSE, TB_ROP_COPY,
+	TB_ROP_AND_INVERTED, TB_ROP_NOOP, TB_ROP_XOR, TB_ROP_OR,
+	TB_ROP_NOR, TB_ROP_EQUIV, TB_ROP_INVERT, TB_ROP_OR_REVERSE,
+	TB_ROP_COPY_INVERTED, TB_ROP_OR_INVERTED, TB_ROP_NAND, TB_ROP_SET
+};
+
+/* Visibility test: new z compared with stored z. */
+enum tb_zfunc {
+	TB_Z_ALWAYS = 0, TB_Z_NEVER, TB_Z_LESS, TB_Z_LEQUAL,
+	TB_Z_EQUAL, TB_Z_GEQUAL, TB_Z_GREATER, TB_Z_NOTEQUAL, TB_Z_COUNT
+};
+
+/* Clip mask (§4.4). */
+enum tb_clip_mode {
+	TB_CLIP_NONE = 0,    /* every pixel in the bounding box may be written */
+	TB_CLIP_DST = 1,     /* destination tag must equal WINDOW_ID */
+	TB_CLIP_SRC = 2,     /* (area copy) source tag must equal SRC_ID */
+	TB_CLIP_BOTH = 3     /* both tests */
+};
+
+/* Write enables. */
+#define TB_WE_DATA 0x1u /* 32 data bits */
+#define TB_WE_TAG 0x2u  /* 4-bit tag written from TB_REG_TAG */
+#define TB_WE_Z 0x4u    /* depth written to the Z quadrant */
+
+/* TB_OP_LINE: words after header:
+ *   x, y          first pixel
+ *   count         number of pixels (>= 0)
+ *   A, B, C       edge function f = A*x + B*y + C as int32, int32, int32
+ *                 (C is f at the first pixel; A, B are its increments)
+ * flags: TB_LINE_XNEG, TB_LINE_YNEG step directions, TB_LINE_YMAJOR,
+ *   TB_LINE_STEP_ON_ZERO: minor step when f >= 0 rather than f > 0.
+ * Staircase scan (§2.2): after each pixel, step the major axis and add its
+ * increment; if f then calls for it, step the minor axis and add that one. */
+#define TB_LINE_XNEG 0x01u
+#define TB_LINE_YNEG 0x02u
+#define TB_LINE_YMAJOR 0x04u
+#define TB_LINE_STEP_ON_ZERO 0x08u
+#define TB_LINE_WORDS 7
+
+/* A linear function f(x, y) = (A*x + B*y + C) >> frac as three int64s,
+ * each sent low word first. Edges use frac 0; colours 16 (8.16 value
+ * clamped to 0..255); z uses 16 (32-bit z clamped to 0..0xffffffff). */
+#define TB_LINFN_WORDS 6
+#define TB_COLOR_FRAC 16
+#define TB_Z_FRAC 16
+
+/* TB_OP_TRIANGLE / TB_OP_QUAD: words after header:
+ *   x, y, w, h                  bounding box
+ *   edge[n] (n = 3 or 4)         linear functions, frac 0
+ *   r, g, b, z                  linear functions (flat shading: A = B = 0)
+ * flags: TB_POLY_ON_EDGE_k: pixels 'on' edge k (f == 0) are drawn;
+ *   a pixel is drawn when every edge is 'in' (f > 0) or drawable 'on'. */
+#define TB_POLY_ON_EDGE(k) (1u << (k))
+#define TB_POLY_WORDS(nedges) (4 + ((nedges) + 4) * TB_LINFN_WORDS)
+
+/* TB_OP_BITMAP: words after header:
+ *   x, y, w, h          destination rectangle
+ *   offset              byte offset of the first source row in the data buffer
+ *   stride              bytes per source row
+ *   bitx                bit index of the first source pixel in each row
+ * flags: TB_BITMAP_OPAQUE (0 bits draw BG), TB_BITMAP_MSB_FIRST. */
+#define TB_BITMAP_OPAQUE 0x01u
+#define TB_BITMAP_MSB_FIRST 0x02u
+#define TB_BITMAP_WORDS 8
+
+/* TB_OP_COPY_AREA: words after header: sx, sy, dx, dy, w, h.
+ * Source is SRC_QUAD, destination DST_QUAD; any overlap is correct. */
+#define TB_COPY_WORDS 7
+
+/* TB_OP_DMA_WRITE / TB_OP_DMA_READ: words after header:
+ *   x, y, w, h, offset, stride(bytes)
+ * flags: format, enum tb_dma_format. 3D physical ignores x, y, w, h but
+ * for w = number of points (h must be 1): each point is x|y<<16, z, rgba. */
+enum tb_dma_format {
+	TB_DMA_2D_UNPACKED = 0, /* 32-bit word per pixel, rgba */
+	TB_DMA_2D_PACKED8 = 1,  /* 8-bit per pixel, 4 per word */
+	TB_DMA_2D_PACKED1 = 2,  /* 1 bit per pixel (LSB first), FG/BG */
+	TB_DMA_3D_VIRTUAL = 3,  /* 64 bits per pixel: z, rgba */
+	TB_DMA_3D_PHYSICAL = 4, /* 96 bits per pixel: xy, z, rgba */
+	TB_DMA_FORMAT_COUNT = 5
+};
+#define TB_DMA_WORDS 7
+
+/* TB_OP_CLEAR: x, y, w, h; flags TB_CLEAR_COLOR (writes BG with WRITE_EN
+ * data/tag honoured, no rop) and/or TB_CLEAR_DEPTH (writes CLEAR_Z). */
+#define TB_CLEAR_COLOR 0x01u
+#define TB_CLEAR_DEPTH 0x02u
+#define TB_CLEAR_WORDS 5
+
+/* TB_OP_FENCE: seq. */
+#define TB_FENCE_WORDS 2
+
+/* TB_OP_VIDEO: sub-operation in flags.
+ *   TB_VIDEO_RAMDAC_STORE: channel(0..2), table(0..4), index(0..255), value
+ *   TB_VIDEO_WID_SELECT:   wid(0..15), table(0..4)
+ *   TB_VIDEO_POST_COPY:    sx, sy, dx, dy, w, h   (SRC_QUAD -> display 0)
+ *   TB_VIDEO_REFRESH_RATE: millihertz */
+enum tb_video_op {
+	TB_VIDEO_RAMDAC_STORE = 0,
+	TB_VIDEO_WID_SELECT = 1,
+	TB_VIDEO_POST_COPY = 2,
+	TB_VIDEO_REFRESH_RATE = 3,
+	TB_VIDEO_OP_COUNT = 4
+};
+
+#endif

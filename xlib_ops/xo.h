@@ -1,0 +1,44 @@
+/*
+ * xlib_ops: X drawing semantics turned into engine packets. The interface
+ * between the DDX (ddx/) and this layer. It depends on the X server's
+ * headers and on hwemu's packet builders, never on ddx/ internals.
+ */
+#ifndef XO_H
+#define XO_H
+
+#include "titan/board.h"
+#include "titan/cmdbuf.h"
+
+#include "scrnintstr.h"
+
+/* One per screen: the board, the pending command buffer and where the
+ * screen lives in pixel memory. Created by the DDX. */
+typedef struct xo_engine {
+	tb_board *board;
+	tb_cmdbuf cb;
+	int rgba_quad;      /* pinned logical quadrant holding the screen */
+	uint32_t fence_seq; /* last fence emitted */
+	uint64_t submit_errors;
+} xo_engine;
+
+/* Called by the DDX right after fbScreenInit (and before miDCInitialize /
+ * damage): installs the GC, window and fallback hooks that route every core
+ * drawing request on a window through the engine. */
+Bool xo_screen_init(ScreenPtr screen, xo_engine *eng);
+xo_engine *xo_screen_engine(ScreenPtr screen);
+
+/* Submits pending packets (called from the block handler, before the video
+ * refresh and before any read of pixel memory). Errors are logged with the
+ * board's message and counted; they never abort the server. */
+void xo_flush(xo_engine *eng);
+
+/* Brackets a host access to window pixels (a fallback): flushes, waits and
+ * counts it in the board's statistics. */
+void xo_prepare_access(xo_engine *eng);
+void xo_finish_access(xo_engine *eng);
+
+/* Window Ids (§4.4): the 4-bit tag of a window, or -1 when it has none.
+ * The colormap code asks this to point a window's RAMDAC table select. */
+int xo_window_id(WindowPtr win);
+
+#endif
