@@ -19,6 +19,9 @@ typedef struct xo_engine {
 	int rgba_quad;      /* pinned logical quadrant holding the screen */
 	uint32_t fence_seq; /* last fence emitted */
 	uint64_t submit_errors;
+	/* Set by the DDX: told when a window gets or loses (wid = -1) a window
+	 * Id, so the RAMDAC table select can follow its colormap. May be NULL. */
+	void (*wid_changed)(ScreenPtr screen, WindowPtr win, int wid);
 } xo_engine;
 
 /* Called by the DDX right after fbScreenInit (and before miDCInitialize /
