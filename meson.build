@@ -2,7 +2,11 @@ project('xtitan', 'c',
   version : '0.1.0',
   license : 'MIT',
   meson_version : '>= 1.0',
-  default_options : ['c_std=c11', 'warning_level=2', 'buildtype=debugoptimized',
+  default_options : [
+                     # gnu11: C11 plus the GNU names; the xorg-server subproject's
+                     # configure checks run with this project's c_std, and in strict
+                     # c11 they miss SO_PEERCRED, typeof, strndup and the input thread
+                     'c_std=gnu11', 'warning_level=2', 'buildtype=debugoptimized',
                      'b_ndebug=if-release'])
 
 cc = meson.get_compiler('c')
@@ -16,3 +20,7 @@ m_dep = cc.find_library('m', required : false)
 subdir('hwemu')
 subdir('bench')
 subdir('tests/unit')
+
+# The X server (issue 3): Xtitan, its TITAN-3D extension and its tools, when
+# the xorg-server subproject is there (option 'server', scripts/unpack-xserver).
+subdir('ddx/xserver')
