@@ -1,0 +1,140 @@
+/* xts.h: the shared library of the xts-style conformance suite.
+ *
+ * Models the X Test Suite's shape (not its code): a test script per Xlib
+ * function holds a table of numbered assertions, each restating what the X11
+ * protocol / Xlib specifications require; each assertion runs in its own
+ * forked client with a time limit and ends PASS, FAIL, UNRESOLVED (the
+ * precondition could not be set up) or UNSUPPORTED.  No paper section: this
+ * tests the X server as X, not the board.  Approximates xts's TET journal by
+ * one tab-separated line per assertion (see README.md).
+ */
+#ifndef XTS_LIB_H
+#define XTS_LIB_H
+
+#include <X11/Xlib.h>
+#include <X11/Xutil.h>
+#include <stdbool.h>
+#include <stdint.h>
+
+/* Pixel values used throughout (24-bit TrueColor, 0xRRGGBB). */
+#define XTS_WINBG 0x0a141eUL /* background pixel of the test window */
+#define XTS_FG 0xf0e1d2UL    /* foreground of the test GC */
+#define XTS_BG 0x2d3c4bUL    /* background of the test GC */
+#define XTS_W 200            /* size of the test window */
+#define XTS_H 160
+#define XTS_X 16 /* position of the test window on the root */
+#define XTS_Y 16
+
+typedef struct xts_ctx {
+    Display *dpy;
+    int scr;
+    Window root;
+    Window win;          /* mapped, exposed, override-redirect, XTS_WINBG */
+    GC gc;               /* fg XTS_FG, bg XTS_BG, graphics_exposures False */
+    Visual *vis;
+    int depth;
+    unsigned long allplanes; /* (1 << depth) - 1 */
+    int param;           /* the assertion table's param */
+    const char *func;    /* the script's function name */
+    int number;
+} xts_ctx;
+
+typedef void (*xts_fn)(xts_ctx *t);
+
+typedef struct {
+    int number;       /* must equal its position in the table, from 1 */
+    const char *text; /* the assertion, phrased from the specification */
+    xts_fn fn;
+    int param;        /* a parameter for table-driven assertions */
+} xts_assertion;
+
+int xts_main(const char *func, const char *section, const xts_assertion *tab,
+             int n, int argc, char **argv);
+
+#define XTS_SCRIPT(func, section, table)                                     \
+    int main(int argc, char **argv)                                          \
+    {                                                                        \
+        return xts_main(func, section, table,                                \
+                        (int)(sizeof(table) / sizeof((table)[0])), argc,     \
+                        argv);                                               \
+    }
+
+/* Outcomes other than PASS end the assertion's client at once. */
+_Noreturn void xts_fail(xts_ctx *t, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+_Noreturn void xts_unresolved(xts_ctx *t, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+_Noreturn void xts_unsupported(xts_ctx *t, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+#define xts_check(t, cond, ...)                                              \
+    do {                                                                     \
+        if (!(cond))                                                         \
+            xts_fail(t, __VA_ARGS__);                                        \
+    } while (0)
+
+/* X errors: unexpected ones fail the assertion at the next xts_sync; an
+ * assertion that provokes one on purpose brackets the request. */
+void xts_sync(xts_ctx *t);
+void xts_expect_error_begin(xts_ctx *t);
+int xts_expect_error_end(xts_ctx *t); /* the error_code seen, 0 if none */
+
+/* Windows, pixmaps, GCs. */
+Window xts_window(xts_ctx *t, Window parent, int x, int y, int w, int h,
+                  unsigned long bg); /* mapped and waited for Expose */
+Window xts_window_unmapped(xts_ctx *t, Window parent, int x, int y, int w,
+                           int h, unsigned long bg);
+void xts_map_wait(xts_ctx *t, Window w);
+Pixmap xts_pixmap(xts_ctx *t, int w, int h, int depth, unsigned long fill);
+Pixmap xts_bitmap(xts_ctx *t, int w, int h, const char *rows); /* '#'=1 */
+GC xts_gc(xts_ctx *t, Drawable d); /* like t->gc, for drawable d */
+void xts_fill(xts_ctx *t, Drawable d, int x, int y, int w, int h,
+              unsigned long pixel);
+XFontStruct *xts_font(xts_ctx *t, const char *name); /* unresolved if none */
+
+/* An expected or read-back picture of a drawable region. */
+typedef struct {
+    int w, h;
+    uint32_t *px;
+} xts_img;
+
+xts_img *xts_img_new(int w, int h, uint32_t fill);
+void xts_img_free(xts_img *im);
+static inline uint32_t xts_px(const xts_img *im, int x, int y)
+{
+    return im->px[y * im->w + x];
+}
+void xts_img_set(xts_img *im, int x, int y, uint32_t v);
+void xts_img_rect(xts_img *im, int x, int y, int w, int h, uint32_t v);
+xts_img *xts_read(xts_ctx *t, Drawable d, int x, int y, int w, int h);
+uint32_t xts_pixel(xts_ctx *t, Drawable d, int x, int y);
+/* Fails naming the first differing pixel and the count of differences. */
+void xts_expect_img(xts_ctx *t, const xts_img *exp, const xts_img *got,
+                    const char *what);
+void xts_expect_region(xts_ctx *t, Drawable d, int x, int y,
+                       const xts_img *exp, const char *what);
+void xts_expect_pixel(xts_ctx *t, Drawable d, int x, int y, uint32_t v,
+                      const char *what);
+/* Counts pixels of got equal to v, inside or outside a rectangle. */
+int xts_count(const xts_img *im, uint32_t v);
+
+/* The spec's pixel-inclusion rule for filled shapes (a pixel is drawn when
+ * its centre is inside; on a boundary, when the interior is immediately
+ * right, or for horizontal edges, immediately below). */
+bool xts_poly_contains(const XPoint *p, int n, int rule, int px, int py);
+void xts_img_poly(xts_img *im, const XPoint *p, int n, int rule, uint32_t v);
+
+/* Events. */
+bool xts_wait_event(xts_ctx *t, Window w, int type, XEvent *ev, int ms);
+/* Collects Expose (or GraphicsExpose) rectangles for w until count==0,
+ * into region r; returns the number of events, -1 on NoExpose, 0 on
+ * time-out. */
+int xts_collect_exposures(xts_ctx *t, Drawable w, int type, Region r,
+                          int ms);
+void xts_drain(xts_ctx *t);
+bool xts_region_is_rect(Region r, int x, int y, int w, int h);
+
+/* GC function semantics, as the protocol's table defines them. */
+uint32_t xts_rop(int function, uint32_t src, uint32_t dst);
+const char *xts_rop_name(int function);
+
+#endif
