@@ -1,0 +1,92 @@
+/*
+ * compare: reads the compared area of the root back from a server
+ * (GetImage, ZPixmap, all planes), compares two such images pixel for pixel
+ * and saves a mismatch as PNGs: image a, image b, and a diff image (differing
+ * pixels red, equal ones a dimmed grey of image a).
+ * No paper section: test plumbing. Reading the root, not the windows, makes
+ * every pixel defined (the root is never obscured) and includes borders,
+ * backgrounds and children.
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "xdiff.h"
+
+bool xd_capture(xd_target *t, xd_image *img)
+{
+	XImage *im = XGetImage(t->dpy, t->root, 0, 0, XD_AREA_W, XD_AREA_H, AllPlanes, ZPixmap);
+	if (!im) {
+		fprintf(stderr, "xdiff: GetImage of the root on display %s failed\n", t->display_name);
+		return false;
+	}
+	img->w = XD_AREA_W, img->h = XD_AREA_H;
+	img->px = malloc(sizeof(uint32_t) * XD_AREA_W * XD_AREA_H);
+	if (!img->px) {
+		XDestroyImage(im);
+		return false;
+	}
+	bool direct = im->bits_per_pixel == 32 && im->byte_order == LSBFirst;
+	for (int y = 0; y < XD_AREA_H; y++) {
+		uint32_t *out = img->px + (size_t)y * XD_AREA_W;
+		if (direct) {
+			memcpy(out, im->data + (size_t)y * im->bytes_per_line, sizeof(uint32_t) * XD_AREA_W);
+			for (int x = 0; x < XD_AREA_W; x++)
+				out[x] &= 0xffffff;
+		} else {
+			for (int x = 0; x < XD_AREA_W; x++)
+				out[x] = (uint32_t)XGetPixel(im, x, y) & 0xffffff;
+		}
+	}
+	XDestroyImage(im);
+	return true;
+}
+
+void xd_image_free(xd_image *img)
+{
+	free(img->px);
+	img->px = NULL;
+}
+
+long xd_compare(const xd_image *a, const xd_image *b, xd_diffstat *st)
+{
+	memset(st, 0, sizeof *st);
+	st->fx = st->fy = -1;
+	size_t n = (size_t)a->w * a->h;
+	if (memcmp(a->px, b->px, n * sizeof *a->px) == 0)
+		return 0;
+	for (size_t i = 0; i < n; i++)
+		if (a->px[i] != b->px[i]) {
+			if (st->ndiff++ == 0) {
+				st->fx = (int)(i % a->w), st->fy = (int)(i / a->w);
+				st->va = a->px[i], st->vb = b->px[i];
+			}
+		}
+	return st->ndiff;
+}
+
+bool xd_save_pngs(const char *dir, const char *stem, const xd_image *a, const xd_image *b)
+{
+	char path[4096];
+	size_t n = (size_t)a->w * a->h;
+	uint32_t *d = malloc(n * sizeof *d);
+	if (!d)
+		return false;
+	for (size_t i = 0; i < n; i++) {
+		if (a->px[i] != b->px[i]) {
+			d[i] = 0xff0000;
+		} else {
+			uint32_t p = a->px[i];
+			uint32_t grey = (((p >> 16) & 0xff) + ((p >> 8) & 0xff) + (p & 0xff)) / 9 + 20;
+			d[i] = grey << 16 | grey << 8 | grey;
+		}
+	}
+	bool ok = true;
+	snprintf(path, sizeof path, "%s/%s-a.png", dir, stem);
+	ok = ok && xd_write_png(path, a->w, a->h, a->px);
+	snprintf(path, sizeof path, "%s/%s-b.png", dir, stem);
+	ok = ok && xd_write_png(path, b->w, b->h, b->px);
+	snprintf(path, sizeof path, "%s/%s-diff.png", dir, stem);
+	ok = ok && xd_write_png(path, a->w, a->h, d);
+	free(d);
+	return ok;
+}
