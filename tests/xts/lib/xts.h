@@ -123,6 +123,29 @@ int xts_count(const xts_img *im, uint32_t v);
 bool xts_poly_contains(const XPoint *p, int n, int rule, int px, int py);
 void xts_img_poly(xts_img *im, const XPoint *p, int n, int rule, uint32_t v);
 
+/* Checks got against a classifier: +1 the pixel must be v, -1 it must not
+ * be v, 0 the specification leaves it open.  For shapes whose exact
+ * boundary pixels the protocol does not pin down (arcs). */
+typedef int (*xts_classify)(int x, int y, const void *arg);
+void xts_expect_classified(xts_ctx *t, const xts_img *got, xts_classify f,
+                           const void *arg, uint32_t v, const char *what);
+
+/* An arc as the protocol defines it, for xts_arc_classify: the ellipse in
+ * the bounding box x,y,w,h, angles in degrees counter-clockwise from three
+ * o'clock, lw the line width (0: filled), chord true for ArcChord fills. */
+typedef struct {
+    double x, y, w, h, a1, a2, lw;
+    bool fill, chord;
+    double margin;
+} xts_arc;
+int xts_arc_classify(int px, int py, const void *arg);
+
+static inline xts_img *xts_winimg(void)
+{
+    return xts_img_new(XTS_W, XTS_H, XTS_WINBG);
+}
+#define xts_expect_win(t, e, what) xts_expect_region(t, (t)->win, 0, 0, e, what)
+
 /* Events. */
 bool xts_wait_event(xts_ctx *t, Window w, int type, XEvent *ev, int ms);
 /* Collects Expose (or GraphicsExpose) rectangles for w until count==0,
