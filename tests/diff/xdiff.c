@@ -174,7 +174,8 @@ static void report(const options *o, uint64_t seed, const char *what, const resu
 		       res->st.va, res->st.vb, res->st.ndiff);
 		char stem[128];
 		if (res->op >= 0)
-			snprintf(stem, sizeof stem, "seed%llu-op%d", (unsigned long long)seed, res->op);
+			snprintf(stem, sizeof stem, "seed%llu-op%d%s", (unsigned long long)seed, res->op,
+				 what[0] ? "-min" : "");
 		else
 			snprintf(stem, sizeof stem, "seed%llu-end", (unsigned long long)seed);
 		if (mkdir(o->out, 0777) != 0 && errno != EEXIST)
