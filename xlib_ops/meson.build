@@ -1,3 +1,18 @@
-# xlib_ops: X drawing semantics to engine packets. Compiled into Xtitan by
-# ddx/meson.build, with xserver_dep and hwemu_dep. Filled in by xlib_ops.
-xlib_ops_sources = files()
+# xlib_ops: X drawing semantics -> engine packets. Compiled into Xtitan by
+# the DDX's meson.build (it needs the xserver's include directories).
+xlib_ops_sources = files(
+  'xo_arc.c',
+  'xo_bitmap.c',
+  'xo_copy.c',
+  'xo_engine.c',
+  'xo_fill.c',
+  'xo_gc.c',
+  'xo_glyph.c',
+  'xo_image.c',
+  'xo_line.c',
+  'xo_rect.c',
+  'xo_render.c',
+  'xo_screen.c',
+  'xo_wid.c',
+)
+xlib_ops_inc = include_directories('.')

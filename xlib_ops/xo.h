@@ -22,10 +22,17 @@ typedef struct xo_engine {
 	/* Set by the DDX: told when a window gets or loses (wid = -1) a window
 	 * Id, so the RAMDAC table select can follow its colormap. May be NULL. */
 	void (*wid_changed)(ScreenPtr screen, WindowPtr win, int wid);
+	/* xlib_ops' own state, set up by xo_screen_init: the board registers
+	 * as last loaded through cb (forgotten at each xo_flush, since other
+	 * submitters may change them), and the fallback nesting depth. */
+	uint32_t xo_regs[TB_REG_COUNT];
+	uint32_t xo_regs_valid; /* bit per enum tb_reg */
+	int xo_access_depth;
 } xo_engine;
 
-/* Called by the DDX right after fbScreenInit (and before miDCInitialize /
- * damage): installs the GC, window and fallback hooks that route every core
+/* Called by the DDX right after fbScreenInit and fbPictureInit (and before
+ * miDCInitialize / damage; the RENDER hooks are wrapped only when
+ * fbPictureInit ran first): installs the GC, window and fallback hooks that route every core
  * drawing request on a window through the engine. */
 Bool xo_screen_init(ScreenPtr screen, xo_engine *eng);
 xo_engine *xo_screen_engine(ScreenPtr screen);

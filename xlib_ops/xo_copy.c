@@ -1,0 +1,291 @@
+/*
+ * Area copies (§3 "area copy in pixel memory", §3.1 IOP DMA): CopyArea and
+ * CopyPlane with a window on either side, and CopyWindow on window moves.
+ * miDoCopy does the clipping and the graphics exposures exactly as for fb;
+ * the per-box work is the engine's:
+ *   window -> window   COPY_AREA per box (the board handles overlap; box
+ *                      order is miCopyRegion's)
+ *   pixmap -> window   DMA_WRITE of the pixmap's pixels per box
+ *   window -> pixmap   DMA_READ of the boxes' extents, then fb's copy
+ *   CopyPlane -> window  the selected plane as an opaque BITMAP (fg/bg)
+ * rop and plane mask are the board's pixel logic, loaded from the GC.
+ */
+#include "xo_priv.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+static void copy_win_win(DrawablePtr src, DrawablePtr dst, GCPtr gc,
+			 BoxPtr box, int nbox, int dx, int dy, Bool reverse,
+			 Bool upsidedown, Pixel bitplane, void *closure)
+{
+	xo_engine *eng = xo_screen_engine(dst->pScreen);
+
+	for (; nbox--; box++)
+		tb_emit_copy_area(&eng->cb, box->x1 + dx, box->y1 + dy, box->x1,
+				  box->y1, box->x2 - box->x1,
+				  box->y2 - box->y1);
+}
+
+static void copy_pix_win(DrawablePtr src, DrawablePtr dst, GCPtr gc,
+			 BoxPtr box, int nbox, int dx, int dy, Bool reverse,
+			 Bool upsidedown, Pixel bitplane, void *closure)
+{
+	xo_engine *eng = xo_screen_engine(dst->pScreen);
+	FbBits *bits;
+	FbStride stride;
+	int bpp, xoff, yoff;
+
+	fbGetDrawable(src, bits, stride, bpp, xoff, yoff);
+	for (; nbox--; box++) {
+		int w = box->x2 - box->x1, h = box->y2 - box->y1;
+		const uint8_t *s = (const uint8_t *)(bits +
+			(box->y1 + dy + yoff) * stride) +
+			(box->x1 + dx + xoff) * 4;
+		uint32_t *d;
+		uint32_t off = tb_data_alloc(&eng->cb, (size_t)w * h * 4,
+					     (void **)&d);
+
+		for (int r = 0; r < h; r++)
+			memcpy(d + (size_t)r * w,
+			       s + (size_t)r * stride * sizeof(FbBits),
+			       (size_t)w * 4);
+		tb_emit_dma(&eng->cb, TB_OP_DMA_WRITE, TB_DMA_2D_UNPACKED,
+			    box->x1, box->y1, w, h, off, (uint32_t)w * 4);
+	}
+	(void)bpp;
+}
+
+/* The source rectangles of boxes (dst + dx, dy) read from the engine into
+ * a scratch pixmap; *ox, *oy is its screen origin. */
+static PixmapPtr read_source(DrawablePtr src, BoxPtr box, int nbox, int dx,
+			     int dy, int *ox, int *oy, uint32_t **mem)
+{
+	xo_engine *eng = xo_screen_engine(src->pScreen);
+	int x1 = INT32_MAX, y1 = INT32_MAX, x2 = INT32_MIN, y2 = INT32_MIN;
+	PixmapPtr tmp;
+	int w, h;
+
+	for (int i = 0; i < nbox; i++) {
+		x1 = min(x1, box[i].x1 + dx);
+		y1 = min(y1, box[i].y1 + dy);
+		x2 = max(x2, box[i].x2 + dx);
+		y2 = max(y2, box[i].y2 + dy);
+	}
+	if (nbox <= 0 || x1 >= x2 || y1 >= y2)
+		return NULL;
+	w = x2 - x1;
+	h = y2 - y1;
+	*mem = malloc((size_t)w * h * 4);
+	if (!*mem)
+		return NULL;
+	if (!xo_read_rect(eng, x1, y1, w, h, *mem, (uint32_t)w * 4) ||
+	    !(tmp = GetScratchPixmapHeader(src->pScreen, w, h, src->depth, 32,
+					   w * 4, *mem))) {
+		free(*mem);
+		return NULL;
+	}
+	*ox = x1;
+	*oy = y1;
+	return tmp;
+}
+
+static void copy_win_pix(DrawablePtr src, DrawablePtr dst, GCPtr gc,
+			 BoxPtr box, int nbox, int dx, int dy, Bool reverse,
+			 Bool upsidedown, Pixel bitplane, void *closure)
+{
+	uint32_t *mem;
+	int ox, oy;
+	PixmapPtr tmp = read_source(src, box, nbox, dx, dy, &ox, &oy, &mem);
+	miCopyProc fbproc = (miCopyProc)closure;
+
+	if (!tmp)
+		return;
+	(*fbproc)(&tmp->drawable, dst, gc, box, nbox, dx - ox, dy - oy,
+		  reverse, upsidedown, bitplane, NULL);
+	FreeScratchPixmapHeader(tmp);
+	free(mem);
+}
+
+/* Plane 'bitplane' of a 32 bpp source (stride in bytes) as LSB-first
+ * bits, then one opaque BITMAP for the box. */
+static void plane_bitmap(xo_engine *eng, const uint8_t *s, size_t sstride,
+			 Pixel bitplane, BoxPtr box)
+{
+	int w = box->x2 - box->x1, h = box->y2 - box->y1;
+	uint32_t stride = (uint32_t)((w + 31) / 32) * 4;
+	uint8_t *bits;
+	uint32_t off = tb_data_alloc(&eng->cb, (size_t)stride * h,
+				     (void **)&bits);
+
+	memset(bits, 0, (size_t)stride * h);
+	for (int r = 0; r < h; r++) {
+		const uint32_t *row = (const uint32_t *)(s + r * sstride);
+
+		for (int i = 0; i < w; i++)
+			if (row[i] & bitplane)
+				bits[r * stride + (i >> 3)] |=
+					(uint8_t)(1u << (i & 7));
+	}
+	tb_emit_bitmap(&eng->cb, TB_BITMAP_OPAQUE, box->x1, box->y1, w, h, off,
+		       stride, 0);
+}
+
+/* fbCopyNto1 into a window: the source read from the engine or from
+ * system memory. */
+static void plane_to_win(DrawablePtr src, DrawablePtr dst, GCPtr gc,
+			 BoxPtr box, int nbox, int dx, int dy, Bool reverse,
+			 Bool upsidedown, Pixel bitplane, void *closure)
+{
+	xo_engine *eng = xo_screen_engine(dst->pScreen);
+
+	if (xo_in_engine(src)) {
+		uint32_t *mem;
+		int ox, oy;
+		PixmapPtr tmp = read_source(src, box, nbox, dx, dy, &ox, &oy,
+					    &mem);
+
+		if (!tmp)
+			return;
+		for (; nbox--; box++)
+			plane_bitmap(eng, (const uint8_t *)(mem +
+				     (size_t)(box->y1 + dy - oy) * tmp->drawable.width +
+				     (box->x1 + dx - ox)),
+				     (size_t)tmp->devKind, bitplane, box);
+		FreeScratchPixmapHeader(tmp);
+		free(mem);
+		return;
+	}
+	{
+		FbBits *bits;
+		FbStride stride;
+		int bpp, xoff, yoff;
+
+		fbGetDrawable(src, bits, stride, bpp, xoff, yoff);
+		for (; nbox--; box++)
+			plane_bitmap(eng, (const uint8_t *)(bits +
+				     (box->y1 + dy + yoff) * stride) +
+				     (box->x1 + dx + xoff) * 4,
+				     (size_t)stride * sizeof(FbBits), bitplane,
+				     box);
+		(void)bpp;
+	}
+}
+
+/* fbCopy1toN into a window: a depth-1 pixmap's bits as opaque BITMAPs. */
+static void bitmap_to_win(DrawablePtr src, DrawablePtr dst, GCPtr gc,
+			  BoxPtr box, int nbox, int dx, int dy, Bool reverse,
+			  Bool upsidedown, Pixel bitplane, void *closure)
+{
+	xo_engine *eng = xo_screen_engine(dst->pScreen);
+	FbStip *bits;
+	FbStride stride;
+	int bpp, xoff, yoff;
+
+	fbGetStipDrawable(src, bits, stride, bpp, xoff, yoff);
+	for (; nbox--; box++) {
+		int h = box->y2 - box->y1;
+		uint32_t bstride = (uint32_t)stride * sizeof(FbStip);
+		uint32_t off = tb_data_append(&eng->cb,
+			bits + (box->y1 + dy + yoff) * stride,
+			(size_t)bstride * h);
+
+		tb_emit_bitmap(&eng->cb, TB_BITMAP_OPAQUE, box->x1, box->y1,
+			       box->x2 - box->x1, h, off, bstride,
+			       (uint32_t)(box->x1 + dx + xoff));
+	}
+	(void)bpp;
+}
+
+RegionPtr xo_CopyArea(DrawablePtr src, DrawablePtr dst, GCPtr gc, int sx,
+		      int sy, int w, int h, int dx, int dy)
+{
+	xo_engine *eng = xo_screen_engine(dst->pScreen);
+	RegionPtr r;
+
+	xo_load_gc(eng, gc);
+	r = miDoCopy(src, dst, gc, sx, sy, w, h, dx, dy,
+		     xo_in_engine(src) ? copy_win_win : copy_pix_win, 0, NULL);
+	xo_maybe_flush(eng);
+	return r;
+}
+
+RegionPtr xo_CopyPlane(DrawablePtr src, DrawablePtr dst, GCPtr gc, int sx,
+		       int sy, int w, int h, int dx, int dy,
+		       unsigned long bitplane)
+{
+	xo_engine *eng = xo_screen_engine(dst->pScreen);
+	RegionPtr r;
+
+	xo_load_gc(eng, gc);
+	if (src->bitsPerPixel > 1)
+		r = miDoCopy(src, dst, gc, sx, sy, w, h, dx, dy, plane_to_win,
+			     (Pixel)bitplane, NULL);
+	else if (bitplane & 1)
+		r = miDoCopy(src, dst, gc, sx, sy, w, h, dx, dy, bitmap_to_win,
+			     (Pixel)bitplane, NULL);
+	else
+		r = miHandleExposures(src, dst, gc, sx, sy, w, h, dx, dy);
+	xo_maybe_flush(eng);
+	return r;
+}
+
+/* Pixmap destinations: fb's ops, except that a source in the engine is
+ * read by DMA first. */
+RegionPtr xo_pix_CopyArea(DrawablePtr src, DrawablePtr dst, GCPtr gc, int sx,
+			  int sy, int w, int h, int dx, int dy)
+{
+	if (!xo_in_engine(src))
+		return fbCopyArea(src, dst, gc, sx, sy, w, h, dx, dy);
+	return miDoCopy(src, dst, gc, sx, sy, w, h, dx, dy, copy_win_pix, 0,
+			(void *)fbCopyNtoN);
+}
+
+RegionPtr xo_pix_CopyPlane(DrawablePtr src, DrawablePtr dst, GCPtr gc,
+			   int sx, int sy, int w, int h, int dx, int dy,
+			   unsigned long bitplane)
+{
+	if (!xo_in_engine(src))
+		return fbCopyPlane(src, dst, gc, sx, sy, w, h, dx, dy, bitplane);
+	return miDoCopy(src, dst, gc, sx, sy, w, h, dx, dy, copy_win_pix,
+			(Pixel)bitplane, (void *)fbCopyNto1);
+}
+
+/* fbCopyWindow: the window's old contents moved inside the quadrant. */
+static void copy_window_proc(DrawablePtr src, DrawablePtr dst, GCPtr gc,
+			     BoxPtr box, int nbox, int dx, int dy,
+			     Bool reverse, Bool upsidedown, Pixel bitplane,
+			     void *closure)
+{
+	copy_win_win(src, dst, gc, box, nbox, dx, dy, reverse, upsidedown,
+		     bitplane, closure);
+}
+
+void xo_CopyWindow(WindowPtr win, DDXPointRec old, RegionPtr src_rgn)
+{
+	ScreenPtr screen = win->drawable.pScreen;
+	xo_screen *s = xo_scr(screen);
+	xo_engine *eng = s->eng;
+	PixmapPtr pix = (*screen->GetWindowPixmap)(win);
+	RegionRec dst_rgn;
+	int dx, dy;
+
+	if (pix != s->screen_pixmap) {
+		screen->CopyWindow = s->CopyWindow;
+		(*screen->CopyWindow)(win, old, src_rgn);
+		screen->CopyWindow = xo_CopyWindow;
+		return;
+	}
+	dx = old.x - win->drawable.x;
+	dy = old.y - win->drawable.y;
+	RegionTranslate(src_rgn, -dx, -dy);
+	RegionNull(&dst_rgn);
+	RegionIntersect(&dst_rgn, &win->borderClip, src_rgn);
+	xo_begin(eng);
+	xo_reg(eng, TB_REG_ROP, GXcopy);
+	xo_reg(eng, TB_REG_PLANEMASK, 0xffffffffu);
+	miCopyRegion(&pix->drawable, &pix->drawable, NULL, &dst_rgn, dx, dy,
+		     copy_window_proc, 0, NULL);
+	RegionUninit(&dst_rgn);
+	xo_maybe_flush(eng);
+}

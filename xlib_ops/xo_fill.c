@@ -1,0 +1,131 @@
+/*
+ * Filling a clipped rectangle in the GC's fill style, the engine's side of
+ * fbFill: solid by FILL_RECT / SPANS, tiled by IOP DMA_WRITE of the tile's
+ * pixels (2D unpacked) under the board's rop and plane mask, stippled and
+ * opaque stippled by BITMAP packets built from the stipple (§4.4 "bitmap",
+ * "primitive patterning"). The tile and stipple origin is the GC's ts
+ * origin plus the drawable's, as in fb.
+ * Approximates: the paper's 32x32 pattern tables are not used yet; the
+ * pattern is expanded by the host into the data buffer instead.
+ */
+#include "xo_priv.h"
+
+#include <string.h>
+
+static int pmod(int a, int m)
+{
+	int r = a % m;
+
+	return r < 0 ? r + m : r;
+}
+
+void xo_span_init(xo_spanbuf *sb, xo_engine *eng)
+{
+	sb->eng = eng;
+	sb->n = 0;
+}
+
+void xo_span_flush(xo_spanbuf *sb)
+{
+	if (sb->n)
+		tb_emit_spans(&sb->eng->cb, sb->xyw, sb->n);
+	sb->n = 0;
+}
+
+void xo_span_add(xo_spanbuf *sb, int x, int y, int w)
+{
+	if (sb->n == sizeof(sb->xyw) / sizeof(sb->xyw[0]) / 3)
+		xo_span_flush(sb);
+	sb->xyw[3 * sb->n] = x;
+	sb->xyw[3 * sb->n + 1] = y;
+	sb->xyw[3 * sb->n + 2] = w;
+	sb->n++;
+}
+
+/* Tile rows needed for h destination rows from tile row ty0, expanded to
+ * w pixels from screen x; then one DMA_WRITE per tile period. */
+static void fill_tiled(xo_engine *eng, PixmapPtr tile, int ox, int oy, int x,
+		       int y, int w, int h)
+{
+	int tw = tile->drawable.width, th = tile->drawable.height;
+	int k = h < th ? h : th;
+	int ty0 = pmod(y - oy, th), tx0 = pmod(x - ox, tw);
+	uint32_t stride = (uint32_t)w * 4;
+	uint32_t *px;
+	uint32_t off = tb_data_alloc(&eng->cb, (size_t)stride * k, (void **)&px);
+
+	for (int r = 0; r < k; r++) {
+		const uint32_t *src = (const uint32_t *)
+			((const uint8_t *)tile->devPrivate.ptr +
+			 (size_t)((ty0 + r) % th) * tile->devKind);
+		uint32_t *d = px + (size_t)r * w;
+		int tx = tx0;
+
+		for (int i = 0; i < w; i++) {
+			d[i] = src[tx];
+			if (++tx == tw)
+				tx = 0;
+		}
+	}
+	for (int j = 0; j < h; j += k) {
+		int n = h - j < k ? h - j : k;
+
+		tb_emit_dma(&eng->cb, TB_OP_DMA_WRITE, TB_DMA_2D_UNPACKED, x,
+			    y + j, w, n, off, stride);
+	}
+}
+
+static void fill_stippled(xo_engine *eng, PixmapPtr stip, int ox, int oy,
+			  int x, int y, int w, int h, Bool opaque)
+{
+	int sw = stip->drawable.width, sh = stip->drawable.height;
+	int k = h < sh ? h : sh;
+	int sy0 = pmod(y - oy, sh), sx0 = pmod(x - ox, sw);
+	uint32_t stride = (uint32_t)((w + 31) / 32) * 4;
+	uint8_t *bits;
+	uint32_t off = tb_data_alloc(&eng->cb, (size_t)stride * k,
+				     (void **)&bits);
+
+	memset(bits, 0, (size_t)stride * k);
+	for (int r = 0; r < k; r++) {
+		const uint8_t *src = (const uint8_t *)stip->devPrivate.ptr +
+			(size_t)((sy0 + r) % sh) * stip->devKind;
+		uint8_t *d = bits + (size_t)r * stride;
+		int sx = sx0;
+
+		for (int i = 0; i < w; i++) {
+			if (src[sx >> 3] & (1u << (sx & 7)))
+				d[i >> 3] |= (uint8_t)(1u << (i & 7));
+			if (++sx == sw)
+				sx = 0;
+		}
+	}
+	for (int j = 0; j < h; j += k) {
+		int n = h - j < k ? h - j : k;
+
+		tb_emit_bitmap(&eng->cb, opaque ? TB_BITMAP_OPAQUE : 0, x,
+			       y + j, w, n, off, stride, 0);
+	}
+}
+
+void xo_fill_rect(xo_engine *eng, GCPtr gc, DrawablePtr d, int x, int y,
+		  int w, int h)
+{
+	int ox = gc->patOrg.x + d->x, oy = gc->patOrg.y + d->y;
+
+	if (w <= 0 || h <= 0)
+		return;
+	switch (gc->fillStyle) {
+	case FillSolid:
+		tb_emit_fill_rect(&eng->cb, x, y, w, h);
+		break;
+	case FillTiled:
+		fill_tiled(eng, gc->tile.pixmap, ox, oy, x, y, w, h);
+		break;
+	case FillStippled:
+	case FillOpaqueStippled:
+		fill_stippled(eng, gc->stipple, ox, oy, x, y, w, h,
+			      gc->fillStyle == FillOpaqueStippled);
+		break;
+	}
+}

@@ -1,0 +1,181 @@
+/*
+ * xlib_ops internals shared by its files: the screen and GC privates, the
+ * register cache in front of the command buffer, and the drawing helpers
+ * every op is built from (clip-box iteration, fill of a rectangle in the
+ * GC's fill style, bitmap and Bresenham emitters).
+ *
+ * Reference for every pixel is fb (the stock Xvfb): each helper names the
+ * fb routine whose output it reproduces with engine packets (§3 "twenty
+ * compact high level graphics instructions", §4.4 windowing).
+ */
+#ifndef XO_PRIV_H
+#define XO_PRIV_H
+
+#ifdef HAVE_DIX_CONFIG_H
+#include <dix-config.h>
+#endif
+
+#include <stdint.h>
+
+#include "xo.h"
+
+#include "fb.h"
+#include "gcstruct.h"
+#include "mi.h"
+#include "picturestr.h"
+#include "regionstr.h"
+#include "windowstr.h"
+
+/* Command buffer sizes after which an op flushes (words / bytes). */
+#define XO_FLUSH_CMD_WORDS (256u * 1024u)
+#define XO_FLUSH_DATA_BYTES (16u * 1024u * 1024u)
+
+typedef struct xo_screen {
+	xo_engine *eng;
+	PixmapPtr screen_pixmap; /* fb's, backed by the rgba quadrant */
+	CloseScreenProcPtr CloseScreen;
+	CreateGCProcPtr CreateGC;
+	GetImageProcPtr GetImage;
+	GetSpansProcPtr GetSpans;
+	CopyWindowProcPtr CopyWindow;
+	ClipNotifyProcPtr ClipNotify;
+	DestroyWindowProcPtr DestroyWindow;
+	/* RENDER hooks wrapped as counted fallbacks (xo_render.c) */
+	CompositeProcPtr Composite;
+	GlyphsProcPtr Glyphs;
+	CompositeRectsProcPtr CompositeRects;
+	TrapezoidsProcPtr Trapezoids;
+	TrianglesProcPtr Triangles;
+	AddTrapsProcPtr AddTraps;
+	AddTrianglesProcPtr AddTriangles;
+	RasterizeTrapezoidProcPtr RasterizeTrapezoid;
+	/* window Ids (xo_wid.c): owner of each tag value, NULL when free */
+	WindowPtr wid_owner[TB_NUM_WIDS];
+	Bool use_wids;
+} xo_screen;
+
+typedef struct xo_gc {
+	const GCFuncs *wrapped_funcs; /* fb's */
+} xo_gc;
+
+extern DevPrivateKeyRec xo_screen_key_rec;
+extern DevPrivateKeyRec xo_gc_key_rec;
+extern DevPrivateKeyRec xo_window_key_rec;
+
+static inline xo_screen *xo_scr(ScreenPtr s)
+{
+	return dixLookupPrivate(&s->devPrivates, &xo_screen_key_rec);
+}
+
+static inline xo_gc *xo_gc_priv(GCPtr gc)
+{
+	return dixLookupPrivate(&gc->devPrivates, &xo_gc_key_rec);
+}
+
+/* True when d's pixels live in the rgba quadrant: the screen pixmap, or a
+ * window drawn into it (a window redirected by Composite has a pixmap of
+ * its own in system memory and is drawn by fb like any pixmap). */
+Bool xo_in_engine(DrawablePtr d);
+
+/* ---- register cache and buffer (xo_engine.c) ---- */
+
+void xo_reg(xo_engine *eng, enum tb_reg reg, uint32_t value);
+void xo_invalidate_regs(xo_engine *eng);
+/* Flushes when the buffer has grown past the limits above. */
+void xo_maybe_flush(xo_engine *eng);
+/* Loads the quadrant, write-enable and clip registers every 2D op
+ * expects (data plane only, no clip mask, no visibility test). */
+void xo_begin(xo_engine *eng);
+/* xo_begin, then FG, BG, PLANEMASK and ROP the way fbValidateGC reduced them
+ * (fb's GC private: pixel values and plane mask as fb writes them). */
+void xo_load_gc(xo_engine *eng, GCPtr gc);
+/* Loads an explicit foreground (dashes' odd pixels, image text). */
+void xo_load_fg(xo_engine *eng, uint32_t fg);
+/* Reads a rectangle of the rgba quadrant into dst (stride in bytes)
+ * by DMA_READ, after submitting everything pending. */
+Bool xo_read_rect(xo_engine *eng, int x, int y, int w, int h, void *dst,
+		  uint32_t stride);
+
+/* ---- fills (xo_fill.c): fbFill with engine packets ---- */
+
+/* Fills the screen rectangle (already clipped) in gc's fill style, with
+ * fg as the foreground pixel (normally fb's reduced fg). */
+void xo_fill_rect(xo_engine *eng, GCPtr gc, DrawablePtr d, int x, int y,
+		  int w, int h);
+/* A batch of solid spans (x, y, w triples), for FILL_SOLID callers. */
+typedef struct xo_spanbuf {
+	xo_engine *eng;
+	uint32_t n;
+	int32_t xyw[3 * 256];
+} xo_spanbuf;
+void xo_span_init(xo_spanbuf *sb, xo_engine *eng);
+void xo_span_add(xo_spanbuf *sb, int x, int y, int w);
+void xo_span_flush(xo_spanbuf *sb);
+
+/* ---- bitmaps (xo_bitmap.c) ---- */
+
+/* Draws a 1-bit image (LSB-first bits, stride bytes per row, first pixel
+ * at bit bitx of each row) at screen (x, y) clipped by clip, as BITMAP
+ * packets: opaque draws 0 bits in BG. FG/BG/ROP/PLANEMASK must be
+ * loaded. */
+void xo_bitmap_clipped(xo_engine *eng, RegionPtr clip, const uint8_t *bits,
+		       uint32_t stride, int bitx, int x, int y, int w, int h,
+		       Bool opaque);
+/* fbPushImage: the 1 bits of a bitmap filled in gc's fill style. */
+void xo_push_image(xo_engine *eng, GCPtr gc, DrawablePtr d,
+		   const uint8_t *bits, uint32_t stride, int bitx, int x,
+		   int y, int w, int h);
+
+/* ---- zero-width lines (xo_line.c) ---- */
+
+void xo_segment(xo_engine *eng, GCPtr gc, DrawablePtr d, int x1, int y1,
+		int x2, int y2, Bool draw_last, int *dash_offset);
+
+/* ---- GC ops (xo_ops.c and the op files) ---- */
+
+extern GCOps xo_window_ops; /* drawable in the engine */
+extern GCOps xo_pixmap_ops; /* fb's, with window-source copies by DMA */
+void xo_ops_init(void);
+Bool xo_CreateGC(GCPtr gc);
+
+void xo_FillSpans(DrawablePtr, GCPtr, int, DDXPointPtr, int *, int);
+void xo_SetSpans(DrawablePtr, GCPtr, char *, DDXPointPtr, int *, int, int);
+void xo_PutImage(DrawablePtr, GCPtr, int, int, int, int, int, int, int,
+		 char *);
+RegionPtr xo_CopyArea(DrawablePtr, DrawablePtr, GCPtr, int, int, int, int,
+		      int, int);
+RegionPtr xo_CopyPlane(DrawablePtr, DrawablePtr, GCPtr, int, int, int, int,
+		       int, int, unsigned long);
+RegionPtr xo_pix_CopyArea(DrawablePtr, DrawablePtr, GCPtr, int, int, int,
+			  int, int, int);
+RegionPtr xo_pix_CopyPlane(DrawablePtr, DrawablePtr, GCPtr, int, int, int,
+			   int, int, int, unsigned long);
+void xo_PolyPoint(DrawablePtr, GCPtr, int, int, xPoint *);
+void xo_Polylines(DrawablePtr, GCPtr, int, int, DDXPointPtr);
+void xo_PolySegment(DrawablePtr, GCPtr, int, xSegment *);
+void xo_PolyArc(DrawablePtr, GCPtr, int, xArc *);
+void xo_PolyFillRect(DrawablePtr, GCPtr, int, xRectangle *);
+void xo_ImageGlyphBlt(DrawablePtr, GCPtr, int, int, unsigned int,
+		      CharInfoPtr *, void *);
+void xo_PolyGlyphBlt(DrawablePtr, GCPtr, int, int, unsigned int,
+		     CharInfoPtr *, void *);
+void xo_PushPixels(GCPtr, PixmapPtr, DrawablePtr, int, int, int, int);
+
+/* ---- screen hooks ---- */
+
+void xo_GetImage(DrawablePtr, int, int, int, int, unsigned int,
+		 unsigned long, char *);
+void xo_GetSpans(DrawablePtr, int, DDXPointPtr, int *, int, char *);
+void xo_CopyWindow(WindowPtr, DDXPointRec, RegionPtr);
+Bool xo_render_init(ScreenPtr screen);
+void xo_render_fini(ScreenPtr screen);
+
+/* ---- window Ids (xo_wid.c, §4.4) ---- */
+
+Bool xo_wid_init(ScreenPtr screen);
+void xo_ClipNotify(WindowPtr win, int dx, int dy);
+Bool xo_DestroyWindow(WindowPtr win);
+/* The Id to clip a GC's drawing by, or 0 to clip by boxes. */
+int xo_gc_wid(GCPtr gc, DrawablePtr d);
+
+#endif
