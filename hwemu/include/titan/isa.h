@@ -136,7 +136,8 @@ enum tb_clip_mode {
  * flags: TB_POLY_ON_EDGE_k: pixels 'on' edge k (f == 0) are drawn;
  *   a pixel is drawn when every edge is 'in' (f > 0) or drawable 'on'. */
 #define TB_POLY_ON_EDGE(k) (1u << (k))
-#define TB_POLY_WORDS(nedges) (4 + ((nedges) + 4) * TB_LINFN_WORDS)
+/* packet length, header included like the other *_WORDS: 47 / 53 */
+#define TB_POLY_WORDS(nedges) (5 + ((nedges) + 4) * TB_LINFN_WORDS)
 
 /* TB_OP_BITMAP: words after header:
  *   x, y, w, h          destination rectangle

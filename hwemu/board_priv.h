@@ -1,0 +1,302 @@
+/*
+ * The board's internal state and the interfaces between its blocks (Figure 3:
+ * IOPs -> IPEs under PCE control -> pixel memory -> video -> RAMDACs).
+ * Every block keeps its state in a plain struct inside tb_board, so a board
+ * can be snapshot and compared and several boards can share a process.
+ */
+#ifndef HWEMU_BOARD_PRIV_H
+#define HWEMU_BOARD_PRIV_H
+
+#include <stdarg.h>
+
+#include "titan/board.h"
+#include "titan/cmdbuf.h"
+
+/* ---- pixel memory (pixmem.c, §3.2) ---- */
+
+#define TB_QUAD_PIXELS ((size_t)TB_QUAD_W * TB_QUAD_H)
+#define TB_MAX_LOGICAL 32  /* logical quadrants a board hands out */
+#define TB_PHYS_DRAW 4     /* draw buffer: quadrants 0-3 (2x2) */
+#define TB_PHYS_DISPLAY0 4 /* display buffer quadrant 0: scanned out */
+#define TB_PHYS_MAX 8      /* 4 draw + up to 4 display */
+
+struct tb_plane {
+	uint32_t *data; /* 32 data bits per word */
+	uint8_t *tags;  /* the word's 4-bit tag */
+};
+
+struct tb_logical {
+	bool used;
+	enum tb_quad_use use;
+	int partner;           /* TB_QUAD_Z: the rgba quadrant it aligns with */
+	int slot;              /* physical quadrant, or -1 when paged out */
+	struct tb_plane back;  /* system-memory copy; NULL planes = zeros */
+	bool pinned;
+	int access;            /* open tb_prepare_access calls */
+	bool busy;             /* used by the packet being run */
+	uint64_t stamp;        /* last use, for LRU eviction */
+};
+
+struct tb_pixmem {
+	int nslots; /* 5 (256K VRAM) or 8 (1M VRAM) */
+	struct tb_plane phys[TB_PHYS_MAX];
+	int owner[TB_PHYS_MAX]; /* logical quadrant in each slot, or -1 */
+	struct tb_logical lq[TB_MAX_LOGICAL];
+	uint64_t clock;
+};
+
+/* ---- RAMDACs and video (ramdac.c, video.c, §3) ---- */
+
+struct tb_ramdac {
+	uint8_t lut[3][TB_NUM_CMAPS][256]; /* channel r, g, b */
+	uint8_t wid_table[TB_NUM_WIDS];    /* window Id -> colormap table */
+};
+
+struct tb_video {
+	double hz;
+	uint64_t period_ns;
+	bool started;
+	uint64_t last_ns;  /* time of the last refresh boundary */
+	uint64_t frames;   /* refresh events since creation */
+	unsigned pending;  /* raised but not yet serviced */
+	bool auto_post;
+	int post_quad;
+};
+
+/* ---- decoded instructions (iop.c) ---- */
+
+typedef struct tb_rect {
+	int x, y, w, h;
+} tb_rect;
+
+struct tb_instr {
+	uint32_t op, flags;
+	uint32_t index, offset; /* packet index and word offset */
+	union {
+		tb_rect rect; /* FILL_RECT, CLEAR */
+		struct {
+			const uint32_t *xyw;
+			uint32_t n;
+		} spans;
+		struct {
+			int x, y;
+			uint32_t count;
+			int32_t a, b, c;
+		} line;
+		struct {
+			tb_rect bbox;
+			int nedges;
+			tb_linfn edge[4], r, g, b, z;
+		} poly;
+		struct {
+			tb_rect rect;
+			uint32_t offset, stride, bitx;
+		} bitmap;
+		struct {
+			int sx, sy;
+			tb_rect dst;
+		} copy;
+		struct {
+			tb_rect rect; /* 3D physical: w = points */
+			uint32_t offset, stride, format;
+		} dma;
+		struct {
+			uint32_t w[6];
+		} video;
+		uint32_t seq;
+	} u;
+};
+
+/* ---- pixel logic (pixel_logic.c, §3.3 "pixel logic") ---- */
+
+struct tb_pl {
+	uint32_t *dst;
+	uint8_t *dtag;
+	const uint32_t *src; /* SRC_QUAD planes (area copy) */
+	const uint8_t *stag;
+	uint32_t *z;         /* Z_QUAD data plane when z is used */
+	unsigned rop;
+	uint32_t pm;
+	bool clip_dst, clip_src;
+	uint8_t wid, srcid;
+	bool we_data, we_tag, we_z, any_write;
+	uint8_t tag;
+	bool ztest;
+	unsigned zfunc;
+	uint32_t zconst; /* z written where no z array is given (CLEAR) */
+};
+
+uint32_t pl_rop(unsigned rop, uint32_t s, uint32_t d);
+bool pl_zpass(unsigned zfunc, uint32_t znew, uint32_t zold);
+/* Full pixel logic for one pixel; returns true when it was written. */
+bool pl_pixel(const struct tb_pl *pl, int x, int y, uint32_t s, uint8_t stag,
+	      uint32_t z);
+/* n pixels of row y from x: sources s[] (or sconst when s is NULL), source
+ * tags stags[] (area copy), depths z[] (or pl->zconst when NULL). Adds the
+ * pixels written by IPE column i to cnt[i]. */
+void pl_row(const struct tb_pl *pl, int x, int y, int n, const uint32_t *s,
+	    uint32_t sconst, const uint8_t *stags, const uint32_t *z,
+	    unsigned cnt[TB_IPE_COLS]);
+
+/* ---- PCE control and the cycle model (pce.c, §3.3 Figure 7) ---- */
+
+#define TB_PCE_CHAIN_MAX 10
+
+struct tb_pce_chain {
+	int n;
+	enum tb_pce pce[TB_PCE_CHAIN_MAX];
+	uint32_t setup;     /* cycles every IPE spends once */
+	uint32_t per_scan;  /* cycles per own pixel scanned */
+	uint32_t per_draw;  /* extra cycles per own pixel drawn */
+};
+
+struct tb_exec {
+	tb_board *b;
+	const struct tb_instr *in;
+	struct tb_pl pl;
+	const uint8_t *data; /* data buffer */
+	uint8_t *wdata;      /* same, writable (DMA read) */
+	size_t ndata;
+	struct tb_pce_chain chain;
+};
+
+void pce_chain_for(const tb_board *b, const struct tb_instr *in,
+		   const struct tb_pl *pl, struct tb_pce_chain *out);
+/* Runs the chain's per-instruction part: counts the PCE runs and charges
+ * every IPE the setup cycles. */
+void pce_begin(struct tb_exec *e);
+/* The per-pixel part, two ways of counting the same model: */
+void pce_account_pixel(struct tb_exec *e, int x, int y, bool drawn,
+		       bool written);
+void pce_account_rows(struct tb_exec *e, int x, int y, int w, int h,
+		      bool drawn);
+void pce_account_row_drawn(struct tb_exec *e, int x, int y, int n);
+void pce_account_rect_written(struct tb_exec *e, int x, int y, int w, int h);
+void pce_account_written(struct tb_exec *e, int y,
+			 const unsigned cnt[TB_IPE_COLS]);
+/* Services pending video refresh events (a PCE boundary). */
+void pce_service_refresh(tb_board *b);
+
+/* ---- scanning and interpolation (ipe_scan.c, ipe_interp.c) ---- */
+
+static inline int ipe_index(int x, int y)
+{
+	return (y & 3) * TB_IPE_COLS + x % TB_IPE_COLS;
+}
+/* Count of k in [start, start + n) with k mod m == r. */
+int scan_count_mod(int start, int n, int m, int r);
+/* Id alignment: the first coordinate >= lo (dir > 0) or <= hi (dir < 0)
+ * owned by interleave position r of period m. */
+int scan_align(int lo, int hi, int m, int r, int dir);
+/* Staircase scan of TB_OP_LINE: the k-th pixel, k from 0; state in *st. */
+struct scan_stair {
+	int x, y, sx, sy;
+	int64_t f;
+	int64_t a, b;
+	bool ymajor, on_zero;
+};
+void scan_stair_init(struct scan_stair *st, const struct tb_instr *in);
+void scan_stair_step(struct scan_stair *st);
+/* Area copy direction (like a blitter): +1/-1 per axis. */
+void scan_copy_dirs(const struct tb_instr *in, bool same_quad, int *dx,
+		    int *dy);
+
+int64_t interp_eval(const tb_linfn *f, int x, int y);
+uint32_t interp_color(int64_t v);  /* >> TB_COLOR_FRAC, clamped 0..255 */
+uint32_t interp_depth(int64_t v);  /* >> TB_Z_FRAC, clamped 32 bits */
+/* A pixel is drawable when every edge is 'in' or 'on' with its ON flag. */
+bool interp_drawable(const int64_t *ev, int nedges, uint32_t flags);
+/* The drawable pixels of row y as [*x0, *x1] within [lo, hi]; false when
+ * none. The edges are linear, so the set is one interval. */
+bool interp_row_span(const struct tb_instr *in, int y, int lo, int hi,
+		     int *x0, int *x1);
+bool interp_is_flat(const struct tb_instr *in);
+/* An interpolator after Id alignment: value at the IPE's current pixel and
+ * its interleaved steps 5A (next own pixel in x) and 4B (in y). */
+struct ipe_interp {
+	int64_t v, a5, b4;
+};
+void interp_start(struct ipe_interp *p, const tb_linfn *f, int x, int y);
+
+/* ---- DMA formats (dma.c, §3.1) ---- */
+
+/* bytes one row (or, 3D physical, all points) of the transfer needs */
+uint64_t dma_row_bytes(uint32_t format, int w);
+uint32_t dma_point_stride(uint32_t stride);
+uint32_t dma_load32(const uint8_t *p);
+void dma_store32(uint8_t *p, uint32_t v);
+/* Source pixel c of row r for 2D formats and 3D virtual (rgba, z). */
+void dma_fetch(const struct tb_exec *e, int r, int c, uint32_t *rgba,
+	       uint32_t *z);
+void dma_fetch_row(const struct tb_exec *e, int r, uint32_t *rgba,
+		   uint32_t *z);
+void dma_store_row(const struct tb_exec *e, int r, const uint32_t *rgba,
+		   const uint32_t *z);
+void dma_store_pixel(const struct tb_exec *e, int r, int c, uint32_t rgba,
+		     uint32_t z);
+void dma_point(const struct tb_exec *e, uint32_t i, int *x, int *y,
+	       uint32_t *z, uint32_t *rgba);
+void dma_store_point(const struct tb_exec *e, uint32_t i, uint32_t z,
+		     uint32_t rgba);
+/* Bitmap / packed-1 bit of source row r, column c. */
+bool dma_bit(const uint8_t *row, uint32_t bit, bool msb_first);
+
+/* ---- the two rendering paths (render_fast.c, render_ref.c) ---- */
+
+struct tb_render_impl {
+	const char *name;
+	/* FILL_RECT, each span of SPANS, CLEAR: rect in pl's colour */
+	void (*fill)(struct tb_exec *e, const tb_rect *r, uint32_t colour);
+	void (*line)(struct tb_exec *e);
+	void (*polygon)(struct tb_exec *e);
+	void (*bitmap)(struct tb_exec *e);
+	void (*copy)(struct tb_exec *e);
+	void (*dma_write)(struct tb_exec *e);
+	void (*dma_read)(struct tb_exec *e);
+};
+
+extern const struct tb_render_impl tb_render_fast;
+extern const struct tb_render_impl tb_render_ref;
+
+/* ---- pixmem.c ---- */
+
+bool pixmem_init(struct tb_pixmem *pm, enum tb_vram vram, char *err,
+		 size_t errlen);
+void pixmem_fini(struct tb_pixmem *pm);
+bool pixmem_valid(const struct tb_pixmem *pm, int quad);
+/* Makes quad resident and busy for the current packet; counts paging. */
+bool pixmem_page_in(tb_board *b, int quad, char *err, size_t errlen);
+void pixmem_release_busy(struct tb_pixmem *pm);
+struct tb_plane pixmem_plane(struct tb_pixmem *pm, int quad);
+struct tb_plane pixmem_display(struct tb_pixmem *pm);
+
+/* ---- ramdac.c / video.c ---- */
+
+void ramdac_init(struct tb_ramdac *dac);
+uint32_t ramdac_lookup(const struct tb_ramdac *dac, uint32_t pixel,
+		       uint8_t wid);
+void video_init(struct tb_video *v, double hz);
+bool video_set_rate_mhz(struct tb_video *v, uint32_t mhz);
+/* The draw-to-display copy: src rect -> display quadrant 0 at dx, dy,
+ * data and tags; runs its PCE chain 'times' times (the pixels once). */
+void video_post_copy(tb_board *b, const struct tb_plane *src, int sx, int sy,
+		     int dx, int dy, int w, int h, unsigned times);
+
+/* ---- the board ---- */
+
+struct tb_board {
+	tb_config cfg;
+	const struct tb_render_impl *impl;
+	struct tb_pixmem pm;
+	uint32_t reg[TB_REG_COUNT];
+	struct tb_ramdac dac;
+	struct tb_video video;
+	tb_stats stats;
+	uint32_t fence;
+	bool busy; /* inside tb_submit */
+};
+
+void tb_errorf(char *err, size_t errlen, const char *fmt, ...)
+	__attribute__((format(printf, 3, 4)));
+
+#endif

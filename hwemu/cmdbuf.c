@@ -1,0 +1,289 @@
+/*
+ * Packet builders (titan/cmdbuf.h): the system-memory side of §3, a
+ * command buffer of packets and a separate data buffer of pixel data, plus
+ * the host's setup arithmetic for edge and attribute functions (§5,
+ * "engine setup tasks"). Exact: the packets are the layouts of titan/isa.h
+ * and docs/isa.md.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "titan/cmdbuf.h"
+
+static void *grow(void *p, size_t *cap, size_t need, size_t elem)
+{
+	if (need <= *cap)
+		return p;
+	size_t n = *cap ? *cap : 256;
+	while (n < need)
+		n *= 2;
+	void *q = realloc(p, n * elem);
+	if (!q) {
+		fprintf(stderr, "tb_cmdbuf: out of memory growing to %zu "
+			"bytes\n", n * elem);
+		abort();
+	}
+	*cap = n;
+	return q;
+}
+
+void tb_cmdbuf_init(tb_cmdbuf *cb)
+{
+	memset(cb, 0, sizeof(*cb));
+}
+
+void tb_cmdbuf_fini(tb_cmdbuf *cb)
+{
+	free(cb->cmd);
+	free(cb->data);
+	memset(cb, 0, sizeof(*cb));
+}
+
+void tb_cmdbuf_reset(tb_cmdbuf *cb)
+{
+	cb->ncmd = 0;
+	cb->ndata = 0;
+}
+
+bool tb_cmdbuf_flush(tb_cmdbuf *cb, tb_board *board, tb_status *status)
+{
+	bool ok = tb_submit(board, cb->cmd, cb->ncmd, cb->data, cb->ndata,
+			    status);
+	tb_cmdbuf_reset(cb);
+	return ok;
+}
+
+static uint32_t *words(tb_cmdbuf *cb, size_t n)
+{
+	cb->cmd = grow(cb->cmd, &cb->cmd_cap, cb->ncmd + n, sizeof(uint32_t));
+	uint32_t *w = cb->cmd + cb->ncmd;
+	cb->ncmd += n;
+	return w;
+}
+
+uint32_t tb_data_alloc(tb_cmdbuf *cb, size_t n, void **ptr)
+{
+	size_t off = (cb->ndata + 3) & ~(size_t)3;
+	if (off + n > UINT32_MAX) {
+		fprintf(stderr, "tb_cmdbuf: data buffer beyond 4 GiB\n");
+		abort();
+	}
+	cb->data = grow(cb->data, &cb->data_cap, off + n, 1);
+	memset(cb->data + cb->ndata, 0, off + n - cb->ndata);
+	cb->ndata = off + n;
+	if (ptr)
+		*ptr = cb->data + off;
+	return (uint32_t)off;
+}
+
+uint32_t tb_data_append(tb_cmdbuf *cb, const void *src, size_t n)
+{
+	void *p;
+	uint32_t off = tb_data_alloc(cb, n, &p);
+	if (n)
+		memcpy(p, src, n);
+	return off;
+}
+
+void tb_emit_reg(tb_cmdbuf *cb, enum tb_reg reg, uint32_t value)
+{
+	uint32_t *w = words(cb, 3);
+	w[0] = TB_HDR(TB_OP_LOAD_REG, 0, 3);
+	w[1] = (uint32_t)reg;
+	w[2] = value;
+}
+
+static void emit_rect(uint32_t *w, int x, int y, int wd, int h)
+{
+	w[0] = (uint32_t)x;
+	w[1] = (uint32_t)y;
+	w[2] = (uint32_t)wd;
+	w[3] = (uint32_t)h;
+}
+
+void tb_emit_fill_rect(tb_cmdbuf *cb, int x, int y, int wd, int h)
+{
+	uint32_t *w = words(cb, 5);
+	w[0] = TB_HDR(TB_OP_FILL_RECT, 0, 5);
+	emit_rect(w + 1, x, y, wd, h);
+}
+
+/* The length field is 16 bits: longer lists go out as several packets. */
+#define SPANS_PER_PACKET ((0xffffu - 2) / 3)
+
+void tb_emit_spans(tb_cmdbuf *cb, const int32_t *xyw, uint32_t n)
+{
+	do {
+		uint32_t k = n < SPANS_PER_PACKET ? n : SPANS_PER_PACKET;
+		uint32_t *w = words(cb, 2 + 3 * (size_t)k);
+		w[0] = TB_HDR(TB_OP_SPANS, 0, 2 + 3 * k);
+		w[1] = k;
+		for (uint32_t i = 0; i < 3 * k; i++)
+			w[2 + i] = (uint32_t)xyw[i];
+		xyw += 3 * k;
+		n -= k;
+	} while (n > 0);
+}
+
+void tb_emit_line(tb_cmdbuf *cb, uint32_t flags, int x, int y, uint32_t count,
+		  int32_t a, int32_t b, int32_t c)
+{
+	uint32_t *w = words(cb, TB_LINE_WORDS);
+	w[0] = TB_HDR(TB_OP_LINE, flags, TB_LINE_WORDS);
+	w[1] = (uint32_t)x;
+	w[2] = (uint32_t)y;
+	w[3] = count;
+	w[4] = (uint32_t)a;
+	w[5] = (uint32_t)b;
+	w[6] = (uint32_t)c;
+}
+
+static uint32_t *emit_linfn(uint32_t *w, const tb_linfn *f)
+{
+	const int64_t v[3] = { f->a, f->b, f->c };
+	for (int i = 0; i < 3; i++) {
+		*w++ = (uint32_t)((uint64_t)v[i] & 0xffffffffu);
+		*w++ = (uint32_t)((uint64_t)v[i] >> 32);
+	}
+	return w;
+}
+
+void tb_emit_polygon(tb_cmdbuf *cb, uint32_t flags, int x, int y, int wd,
+		     int h, const tb_linfn *edges, int nedges,
+		     const tb_linfn *r, const tb_linfn *g, const tb_linfn *b,
+		     const tb_linfn *z)
+{
+	if (nedges != 3 && nedges != 4) {
+		fprintf(stderr, "tb_emit_polygon: %d edges (a TRIANGLE has 3, "
+			"a QUAD 4)\n", nedges);
+		abort();
+	}
+	uint32_t len = TB_POLY_WORDS(nedges);
+	uint32_t *w = words(cb, len);
+	w[0] = TB_HDR(nedges == 3 ? TB_OP_TRIANGLE : TB_OP_QUAD, flags, len);
+	emit_rect(w + 1, x, y, wd, h);
+	w += 5;
+	for (int k = 0; k < nedges; k++)
+		w = emit_linfn(w, &edges[k]);
+	const tb_linfn zero = { 0, 0, 0 };
+	w = emit_linfn(w, r ? r : &zero);
+	w = emit_linfn(w, g ? g : &zero);
+	w = emit_linfn(w, b ? b : &zero);
+	emit_linfn(w, z ? z : &zero);
+}
+
+void tb_emit_bitmap(tb_cmdbuf *cb, uint32_t flags, int x, int y, int wd,
+		    int h, uint32_t offset, uint32_t stride, uint32_t bitx)
+{
+	uint32_t *w = words(cb, TB_BITMAP_WORDS);
+	w[0] = TB_HDR(TB_OP_BITMAP, flags, TB_BITMAP_WORDS);
+	emit_rect(w + 1, x, y, wd, h);
+	w[5] = offset;
+	w[6] = stride;
+	w[7] = bitx;
+}
+
+void tb_emit_copy_area(tb_cmdbuf *cb, int sx, int sy, int dx, int dy, int wd,
+		       int h)
+{
+	uint32_t *w = words(cb, TB_COPY_WORDS);
+	w[0] = TB_HDR(TB_OP_COPY_AREA, 0, TB_COPY_WORDS);
+	w[1] = (uint32_t)sx;
+	w[2] = (uint32_t)sy;
+	w[3] = (uint32_t)dx;
+	w[4] = (uint32_t)dy;
+	w[5] = (uint32_t)wd;
+	w[6] = (uint32_t)h;
+}
+
+void tb_emit_dma(tb_cmdbuf *cb, enum tb_opcode op, enum tb_dma_format fmt,
+		 int x, int y, int wd, int h, uint32_t offset, uint32_t stride)
+{
+	uint32_t *w = words(cb, TB_DMA_WORDS);
+	w[0] = TB_HDR(op, fmt, TB_DMA_WORDS);
+	emit_rect(w + 1, x, y, wd, h);
+	w[5] = offset;
+	w[6] = stride;
+}
+
+void tb_emit_clear(tb_cmdbuf *cb, uint32_t flags, int x, int y, int wd, int h)
+{
+	uint32_t *w = words(cb, TB_CLEAR_WORDS);
+	w[0] = TB_HDR(TB_OP_CLEAR, flags, TB_CLEAR_WORDS);
+	emit_rect(w + 1, x, y, wd, h);
+}
+
+void tb_emit_fence(tb_cmdbuf *cb, uint32_t seq)
+{
+	uint32_t *w = words(cb, TB_FENCE_WORDS);
+	w[0] = TB_HDR(TB_OP_FENCE, 0, TB_FENCE_WORDS);
+	w[1] = seq;
+}
+
+void tb_emit_ramdac_store(tb_cmdbuf *cb, int channel, int table, int index,
+			  uint32_t value)
+{
+	uint32_t *w = words(cb, 5);
+	w[0] = TB_HDR(TB_OP_VIDEO, TB_VIDEO_RAMDAC_STORE, 5);
+	w[1] = (uint32_t)channel;
+	w[2] = (uint32_t)table;
+	w[3] = (uint32_t)index;
+	w[4] = value;
+}
+
+void tb_emit_wid_select(tb_cmdbuf *cb, int wid, int table)
+{
+	uint32_t *w = words(cb, 3);
+	w[0] = TB_HDR(TB_OP_VIDEO, TB_VIDEO_WID_SELECT, 3);
+	w[1] = (uint32_t)wid;
+	w[2] = (uint32_t)table;
+}
+
+void tb_emit_post_copy(tb_cmdbuf *cb, int sx, int sy, int dx, int dy, int wd,
+		       int h)
+{
+	uint32_t *w = words(cb, 7);
+	w[0] = TB_HDR(TB_OP_VIDEO, TB_VIDEO_POST_COPY, 7);
+	w[1] = (uint32_t)sx;
+	w[2] = (uint32_t)sy;
+	w[3] = (uint32_t)dx;
+	w[4] = (uint32_t)dy;
+	w[5] = (uint32_t)wd;
+	w[6] = (uint32_t)h;
+}
+
+tb_linfn tb_edge_through(int x0, int y0, int x1, int y1)
+{
+	/* f = dy*(x - x0) - dx*(y - y0): with y down, positive on the side a
+	 * viewer sees as the left of p0 -> p1 */
+	int64_t dx = (int64_t)x1 - x0, dy = (int64_t)y1 - y0;
+	tb_linfn f = { dy, -dx, dx * y0 - dy * x0 };
+	return f;
+}
+
+static int64_t div_round(__int128 n, __int128 d)
+{
+	if (d < 0) {
+		n = -n;
+		d = -d;
+	}
+	__int128 q = n >= 0 ? (n + d / 2) / d : -((-n + d / 2) / d);
+	return (int64_t)q;
+}
+
+tb_linfn tb_plane_through(const int xy[3][2], const int64_t v[3])
+{
+	__extension__ typedef __int128 i128;
+	i128 x10 = xy[1][0] - xy[0][0], y10 = xy[1][1] - xy[0][1];
+	i128 x20 = xy[2][0] - xy[0][0], y20 = xy[2][1] - xy[0][1];
+	i128 v10 = (i128)v[1] - v[0], v20 = (i128)v[2] - v[0];
+	i128 det = x10 * y20 - x20 * y10;
+	tb_linfn f = { 0, 0, v[0] };
+	if (det == 0)
+		return f; /* degenerate: constant */
+	f.a = div_round(v10 * y20 - v20 * y10, det);
+	f.b = div_round(x10 * v20 - x20 * v10, det);
+	f.c = v[0] - f.a * xy[0][0] - f.b * xy[0][1];
+	return f;
+}

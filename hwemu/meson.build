@@ -1,0 +1,28 @@
+# hwemu: the Stardent 3000 rendering engine as a static library (no X).
+hwemu_inc = include_directories('include')
+
+hwemu_lib = static_library('hwemu',
+  'board.c',
+  'pixmem.c',
+  'iop.c',
+  'dma.c',
+  'ipe_scan.c',
+  'ipe_interp.c',
+  'pixel_logic.c',
+  'pce.c',
+  'ramdac.c',
+  'video.c',
+  'stats.c',
+  'cmdbuf.c',
+  'render_fast.c',
+  'render_ref.c',
+  include_directories : hwemu_inc,
+  dependencies : [m_dep],
+  c_args : cc.get_supported_arguments(['-O3']),
+)
+
+hwemu_dep = declare_dependency(
+  include_directories : hwemu_inc,
+  link_with : hwemu_lib,
+  dependencies : [m_dep],
+)

@@ -1,0 +1,267 @@
+/*
+ * PCE control (§3.3, Figure 7): every instruction is broken into pixel
+ * control executables run through the six-stage pipeline adjustment ->
+ * scan (+ attribute scan) -> draw_compute -> compositing -> patterning ->
+ * memory_op, each stage looped (per pixel) or bypassed. The table below
+ * gives, per instruction and options, the explicit PCE chain; each PCE has
+ * a cycle cost, split into a once-per-instruction part that every IPE pays
+ * (the instruction is broadcast to all twenty) and per-pixel parts paid by
+ * the IPE that owns the pixel: per pixel scanned (the scan and attribute
+ * stages) and per pixel drawn (the later stages). Video refresh events are
+ * serviced at PCE boundaries by the refresh PCE.
+ *
+ * How the costs were chosen, from the paper at TB_IPE_CLOCK_HZ = 40 MHz and
+ * 20 IPEs (800 M IPE-cycles/s), Table 1 and §5:
+ *   clear colour + depth: scan 1 + 2 flash writes of 2 = 5 cycles/pixel
+ *     -> 160 MPixels/s (paper: 150);
+ *   area copy: scan 1 + source read 2 + write 2 = 5 -> 160 MPixels/s
+ *     (paper: 156; under clip mask the write is a read-modify-write of 4:
+ *     7 -> 114 MPixels/s, paper: 100);
+ *   100-pixel smooth-shaded z-buffered triangle: setup 20 + 24 + 40 + 2 + 2
+ *     = 88 cycles, ~10-14 bbox pixels and 5-8 drawn pixels per IPE at
+ *     1 + (2 + 4 + 2) -> ~170 cycles, ~235 K/s (paper: 225 K);
+ *   10-pixel vector: setup 20 + 40 + 4 + 2 = 66, at most two pixels per IPE
+ *     at 4 + 1 + 2 -> ~80 cycles, ~500 K/s (paper: 490 K).
+ * Approximates: stage overlap inside an IPE and the two-deep instruction
+ * queue are folded into these figures; an instruction's time on the board
+ * is the largest per-IPE (or per-IOP) cycle count, not a simulated clock.
+ */
+#include "board_priv.h"
+
+enum pce_stage {
+	STAGE_ADJUST, STAGE_SCAN, STAGE_ATTR_SCAN, STAGE_DRAW_COMPUTE,
+	STAGE_COMPOSITE, STAGE_PATTERN, STAGE_MEMOP, STAGE_CONTROL
+};
+
+static const struct {
+	const char *name;
+	enum pce_stage stage;
+	uint16_t setup, per_scan, per_draw;
+} pce_info[TB_PCE_COUNT] = {
+	[TB_PCE_ADJUST_ID] = { "adjust_id", STAGE_ADJUST, 20, 0, 0 },
+	[TB_PCE_SCAN_STAIRCASE] = { "scan_staircase", STAGE_SCAN, 40, 4, 0 },
+	[TB_PCE_SCAN_BIDIRECT] = { "scan_bidirect", STAGE_SCAN, 24, 1, 0 },
+	[TB_PCE_SCAN_LINE] = { "scan_line", STAGE_SCAN, 8, 1, 0 },
+	[TB_PCE_ATTR_SCAN] = { "attr_scan", STAGE_ATTR_SCAN, 6, 1, 0 },
+	[TB_PCE_DRAW_FLAT] = { "draw_flat", STAGE_DRAW_COMPUTE, 4, 0, 1 },
+	[TB_PCE_DRAW_SHADED] = { "draw_shaded", STAGE_DRAW_COMPUTE, 40, 0, 2 },
+	[TB_PCE_DRAW_COPY] = { "draw_copy", STAGE_DRAW_COMPUTE, 4, 0, 2 },
+	[TB_PCE_DRAW_DMA] = { "draw_dma", STAGE_DRAW_COMPUTE, 4, 0, 2 },
+	[TB_PCE_COMPOSITE] = { "composite", STAGE_COMPOSITE, 8, 0, 4 },
+	[TB_PCE_PATTERN_STIPPLE] = { "pattern_stipple", STAGE_PATTERN, 6, 1,
+				     0 },
+	[TB_PCE_MEMOP_WRITE] = { "memop_write", STAGE_MEMOP, 2, 0, 2 },
+	[TB_PCE_MEMOP_RMW] = { "memop_rmw", STAGE_MEMOP, 2, 0, 4 },
+	[TB_PCE_MEMOP_ZTEST] = { "memop_ztest", STAGE_MEMOP, 2, 0, 4 },
+	[TB_PCE_MEMOP_READ] = { "memop_read", STAGE_MEMOP, 2, 0, 3 },
+	[TB_PCE_MEMOP_FLASH] = { "memop_flash", STAGE_MEMOP, 2, 0, 2 },
+	[TB_PCE_VIDEO_REFRESH] = { "video_refresh", STAGE_CONTROL, 40, 0, 0 },
+	[TB_PCE_REGISTER] = { "register", STAGE_CONTROL, 2, 0, 0 },
+};
+
+const char *tb_pce_name(enum tb_pce pce)
+{
+	if ((int)pce < 0 || pce >= TB_PCE_COUNT)
+		return "unknown";
+	return pce_info[pce].name;
+}
+
+static void chain_add(struct tb_pce_chain *c, enum tb_pce p)
+{
+	if (c->n < TB_PCE_CHAIN_MAX)
+		c->pce[c->n++] = p;
+	c->setup += pce_info[p].setup;
+	c->per_scan += pce_info[p].per_scan;
+	c->per_draw += pce_info[p].per_draw;
+}
+
+/* memory_op: a plain (page-mode) write unless the pixel logic must read
+ * the destination word (raster op on d, partial plane mask, clip tag). */
+static enum tb_pce memop_for(const struct tb_pl *pl)
+{
+	bool reads_dst = pl->rop != TB_ROP_CLEAR && pl->rop != TB_ROP_COPY &&
+			 pl->rop != TB_ROP_COPY_INVERTED &&
+			 pl->rop != TB_ROP_SET;
+	if (pl->clip_dst || pl->clip_src ||
+	    (pl->we_data && (reads_dst || pl->pm != 0xffffffffu)))
+		return TB_PCE_MEMOP_RMW;
+	return TB_PCE_MEMOP_WRITE;
+}
+
+/* The PCE table: instruction + options -> chain. Stages not named are
+ * bypassed (compositing is bypassed by every instruction of this board
+ * revision; TABLE_LOAD, SPHERE, COMPUTE, POLYLINE, PATTERN and DIAG will
+ * add their chains here). */
+void pce_chain_for(const tb_board *b, const struct tb_instr *in,
+		   const struct tb_pl *pl, struct tb_pce_chain *c)
+{
+	(void)b;
+	c->n = 0;
+	c->setup = c->per_scan = c->per_draw = 0;
+	switch (in->op) {
+	case TB_OP_LOAD_REG:
+	case TB_OP_FENCE:
+		chain_add(c, TB_PCE_REGISTER);
+		break;
+	case TB_OP_VIDEO:
+		if (in->flags == TB_VIDEO_POST_COPY) {
+			chain_add(c, TB_PCE_ADJUST_ID);
+			chain_add(c, TB_PCE_SCAN_LINE);
+			chain_add(c, TB_PCE_DRAW_COPY);
+			chain_add(c, TB_PCE_MEMOP_WRITE);
+		} else {
+			chain_add(c, TB_PCE_REGISTER);
+		}
+		break;
+	case TB_OP_FILL_RECT:
+	case TB_OP_SPANS:
+	case TB_OP_LINE:
+		chain_add(c, TB_PCE_ADJUST_ID);
+		chain_add(c, in->op == TB_OP_FILL_RECT ? TB_PCE_SCAN_BIDIRECT
+			     : in->op == TB_OP_SPANS ? TB_PCE_SCAN_LINE
+			     : TB_PCE_SCAN_STAIRCASE);
+		chain_add(c, TB_PCE_DRAW_FLAT);
+		chain_add(c, memop_for(pl));
+		break;
+	case TB_OP_TRIANGLE:
+	case TB_OP_QUAD:
+		chain_add(c, TB_PCE_ADJUST_ID);
+		chain_add(c, TB_PCE_SCAN_BIDIRECT);
+		chain_add(c, interp_is_flat(in) ? TB_PCE_DRAW_FLAT
+			     : TB_PCE_DRAW_SHADED);
+		if (pl->ztest)
+			chain_add(c, TB_PCE_MEMOP_ZTEST);
+		chain_add(c, memop_for(pl));
+		break;
+	case TB_OP_BITMAP:
+		chain_add(c, TB_PCE_ADJUST_ID);
+		chain_add(c, TB_PCE_SCAN_LINE);
+		chain_add(c, TB_PCE_ATTR_SCAN);
+		chain_add(c, TB_PCE_DRAW_FLAT);
+		chain_add(c, TB_PCE_PATTERN_STIPPLE);
+		chain_add(c, memop_for(pl));
+		break;
+	case TB_OP_COPY_AREA:
+		chain_add(c, TB_PCE_ADJUST_ID);
+		chain_add(c, TB_PCE_SCAN_LINE);
+		chain_add(c, TB_PCE_DRAW_COPY);
+		chain_add(c, memop_for(pl));
+		break;
+	case TB_OP_DMA_WRITE:
+		chain_add(c, TB_PCE_ADJUST_ID);
+		chain_add(c, TB_PCE_SCAN_LINE);
+		chain_add(c, TB_PCE_DRAW_DMA);
+		if (in->u.dma.format == TB_DMA_2D_PACKED1)
+			chain_add(c, TB_PCE_PATTERN_STIPPLE);
+		if (pl->ztest)
+			chain_add(c, TB_PCE_MEMOP_ZTEST);
+		chain_add(c, memop_for(pl));
+		break;
+	case TB_OP_DMA_READ:
+		chain_add(c, TB_PCE_ADJUST_ID);
+		chain_add(c, TB_PCE_SCAN_LINE);
+		chain_add(c, TB_PCE_MEMOP_READ);
+		break;
+	case TB_OP_CLEAR:
+		chain_add(c, TB_PCE_ADJUST_ID);
+		chain_add(c, TB_PCE_SCAN_BIDIRECT);
+		if (in->flags & TB_CLEAR_COLOR)
+			chain_add(c, TB_PCE_MEMOP_FLASH);
+		if (in->flags & TB_CLEAR_DEPTH)
+			chain_add(c, TB_PCE_MEMOP_FLASH);
+		break;
+	default:
+		break; /* NOP: the IOP skips it */
+	}
+}
+
+void pce_begin(struct tb_exec *e)
+{
+	tb_stats *st = &e->b->stats;
+	for (int k = 0; k < e->chain.n; k++)
+		st->pce_runs[e->chain.pce[k]]++;
+	for (int i = 0; i < TB_NUM_IPES; i++)
+		st->ipe_cycles[i] += e->chain.setup;
+}
+
+void pce_account_pixel(struct tb_exec *e, int x, int y, bool drawn,
+		       bool written)
+{
+	int i = ipe_index(x, y);
+	tb_stats *st = &e->b->stats;
+	st->ipe_cycles[i] += e->chain.per_scan +
+			     (drawn ? e->chain.per_draw : 0);
+	if (written)
+		st->ipe_pixels[i]++;
+}
+
+void pce_account_rows(struct tb_exec *e, int x, int y, int w, int h,
+		      bool drawn)
+{
+	tb_stats *st = &e->b->stats;
+	uint64_t per = e->chain.per_scan + (drawn ? e->chain.per_draw : 0);
+	for (int j = 0; j < TB_IPE_ROWS; j++) {
+		int ny = scan_count_mod(y, h, TB_IPE_ROWS, j);
+		if (ny == 0)
+			continue;
+		for (int i = 0; i < TB_IPE_COLS; i++) {
+			uint64_t n = (uint64_t)ny *
+				     scan_count_mod(x, w, TB_IPE_COLS, i);
+			st->ipe_cycles[j * TB_IPE_COLS + i] += n * per;
+		}
+	}
+}
+
+void pce_account_row_drawn(struct tb_exec *e, int x, int y, int n)
+{
+	tb_stats *st = &e->b->stats;
+	int j = y & 3;
+	for (int i = 0; i < TB_IPE_COLS; i++)
+		st->ipe_cycles[j * TB_IPE_COLS + i] +=
+			(uint64_t)scan_count_mod(x, n, TB_IPE_COLS, i) *
+			e->chain.per_draw;
+}
+
+void pce_account_rect_written(struct tb_exec *e, int x, int y, int w, int h)
+{
+	tb_stats *st = &e->b->stats;
+	for (int j = 0; j < TB_IPE_ROWS; j++) {
+		uint64_t ny = (uint64_t)scan_count_mod(y, h, TB_IPE_ROWS, j);
+		for (int i = 0; i < TB_IPE_COLS && ny; i++)
+			st->ipe_pixels[j * TB_IPE_COLS + i] +=
+				ny * scan_count_mod(x, w, TB_IPE_COLS, i);
+	}
+}
+
+void pce_account_written(struct tb_exec *e, int y,
+			 const unsigned cnt[TB_IPE_COLS])
+{
+	tb_stats *st = &e->b->stats;
+	int j = y & 3;
+	for (int i = 0; i < TB_IPE_COLS; i++)
+		st->ipe_pixels[j * TB_IPE_COLS + i] += cnt[i];
+}
+
+void pce_service_refresh(tb_board *b)
+{
+	struct tb_video *v = &b->video;
+	if (v->pending == 0)
+		return;
+	unsigned n = v->pending;
+	v->pending = 0;
+	v->frames += n;
+	b->stats.refresh_events += n;
+	b->stats.pce_runs[TB_PCE_VIDEO_REFRESH] += n;
+	for (int i = 0; i < TB_NUM_IPES; i++)
+		b->stats.ipe_cycles[i] +=
+			(uint64_t)n * pce_info[TB_PCE_VIDEO_REFRESH].setup;
+	if (!v->auto_post || !pixmem_valid(&b->pm, v->post_quad))
+		return;
+	if (!pixmem_page_in(b, v->post_quad, NULL, 0))
+		return;
+	struct tb_plane src = pixmem_plane(&b->pm, v->post_quad);
+	/* every event copies; the copies after the first see the same draw
+	 * buffer, so they are charged but not repeated */
+	video_post_copy(b, &src, 0, 0, 0, 0, b->cfg.width, b->cfg.height, n);
+	pixmem_release_busy(&b->pm);
+}

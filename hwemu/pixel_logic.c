@@ -1,0 +1,169 @@
+/*
+ * Pixel logic (§3.3, "the final processing stage before pixel data is
+ * presented at the memory data bus"): clip mask (tag against the registered
+ * window Id, §4.4), visibility test, plane mask and the 16 boolean raster
+ * ops, in that order. pl_pixel is the one-pixel definition the reference
+ * path uses; pl_row is the same logic for a run of pixels, with loops
+ * specialised per raster op for the fast path. The arithmetic ops (add,
+ * multiply, max, MAC) come with the compute instructions of later issues.
+ */
+#include <string.h>
+
+#include "board_priv.h"
+
+/* X11 GX functions; s = the primitive's colour or source pixel, d = pixel
+ * memory. */
+#define TB_ROP_TABLE(OP)                                              \
+	OP(TB_ROP_CLEAR, 0u) OP(TB_ROP_AND, s & d)                    \
+	OP(TB_ROP_AND_REVERSE, s & ~d) OP(TB_ROP_COPY, s)             \
+	OP(TB_ROP_AND_INVERTED, ~s & d) OP(TB_ROP_NOOP, d)            \
+	OP(TB_ROP_XOR, s ^ d) OP(TB_ROP_OR, s | d)                    \
+	OP(TB_ROP_NOR, ~(s | d)) OP(TB_ROP_EQUIV, ~s ^ d)             \
+	OP(TB_ROP_INVERT, ~d) OP(TB_ROP_OR_REVERSE, s | ~d)           \
+	OP(TB_ROP_COPY_INVERTED, ~s) OP(TB_ROP_OR_INVERTED, ~s | d)   \
+	OP(TB_ROP_NAND, ~(s & d)) OP(TB_ROP_SET, 0xffffffffu)
+
+uint32_t pl_rop(unsigned rop, uint32_t s, uint32_t d)
+{
+	switch (rop) {
+#define ROP_ONE(n, e) case n: return (e);
+	TB_ROP_TABLE(ROP_ONE)
+#undef ROP_ONE
+	}
+	return d;
+}
+
+bool pl_zpass(unsigned zfunc, uint32_t znew, uint32_t zold)
+{
+	switch (zfunc) {
+	case TB_Z_ALWAYS: return true;
+	case TB_Z_NEVER: return false;
+	case TB_Z_LESS: return znew < zold;
+	case TB_Z_LEQUAL: return znew <= zold;
+	case TB_Z_EQUAL: return znew == zold;
+	case TB_Z_GEQUAL: return znew >= zold;
+	case TB_Z_GREATER: return znew > zold;
+	case TB_Z_NOTEQUAL: return znew != zold;
+	}
+	return false;
+}
+
+bool pl_pixel(const struct tb_pl *pl, int x, int y, uint32_t s, uint8_t stag,
+	      uint32_t z)
+{
+	size_t i = (size_t)y * TB_QUAD_W + (size_t)x;
+	if (pl->clip_src && stag != pl->srcid)
+		return false;
+	if (pl->clip_dst && pl->dtag[i] != pl->wid)
+		return false;
+	if (pl->ztest && !pl_zpass(pl->zfunc, z, pl->z[i]))
+		return false;
+	if (!pl->any_write)
+		return false;
+	if (pl->we_data) {
+		uint32_t d = pl->dst[i];
+		pl->dst[i] = (pl_rop(pl->rop, s, d) & pl->pm) | (d & ~pl->pm);
+	}
+	if (pl->we_tag)
+		pl->dtag[i] = pl->tag;
+	if (pl->we_z)
+		pl->z[i] = z;
+	return true;
+}
+
+/* Data plane of a run with no per-pixel test: one loop per raster op,
+ * a plain store loop for GXcopy under a full plane mask. */
+static void rop_run_const(uint32_t *dp, int n, unsigned rop, uint32_t s,
+			  uint32_t pm)
+{
+	if (pm == 0xffffffffu) {
+		switch (rop) {
+#define ROP_RUN(r, e)                                    \
+	case r:                                          \
+		for (int k = 0; k < n; k++) {            \
+			uint32_t d = dp[k];              \
+			(void)d;                         \
+			dp[k] = (e);                     \
+		}                                        \
+		return;
+		TB_ROP_TABLE(ROP_RUN)
+#undef ROP_RUN
+		}
+	}
+	switch (rop) {
+#define ROP_RUN(r, e)                                          \
+	case r:                                                \
+		for (int k = 0; k < n; k++) {                  \
+			uint32_t d = dp[k];                    \
+			dp[k] = ((e) & pm) | (d & ~pm);        \
+		}                                              \
+		return;
+	TB_ROP_TABLE(ROP_RUN)
+#undef ROP_RUN
+	}
+}
+
+static void rop_run_src(uint32_t *dp, int n, unsigned rop,
+			const uint32_t *sp, uint32_t pm)
+{
+	if (pm == 0xffffffffu && rop == TB_ROP_COPY) {
+		memmove(dp, sp, (size_t)n * 4);
+		return;
+	}
+	switch (rop) {
+#define ROP_RUN(r, e)                                          \
+	case r:                                                \
+		for (int k = 0; k < n; k++) {                  \
+			uint32_t s = sp[k], d = dp[k];         \
+			(void)s;                               \
+			dp[k] = ((e) & pm) | (d & ~pm);        \
+		}                                              \
+		return;
+	TB_ROP_TABLE(ROP_RUN)
+#undef ROP_RUN
+	}
+}
+
+void pl_row(const struct tb_pl *pl, int x, int y, int n, const uint32_t *s,
+	    uint32_t sconst, const uint8_t *stags, const uint32_t *z,
+	    unsigned cnt[TB_IPE_COLS])
+{
+	if (n <= 0)
+		return;
+	size_t base = (size_t)y * TB_QUAD_W + (size_t)x;
+	if (pl->clip_dst || pl->clip_src || pl->ztest) {
+		int col = x % TB_IPE_COLS;
+		for (int k = 0; k < n; k++) {
+			uint32_t sv = s ? s[k] : sconst;
+			uint8_t st = stags ? stags[k] : 0;
+			uint32_t zv = z ? z[k] : pl->zconst;
+			if (pl_pixel(pl, x + k, y, sv, st, zv))
+				cnt[col]++;
+			if (++col == TB_IPE_COLS)
+				col = 0;
+		}
+		return;
+	}
+	if (!pl->any_write)
+		return;
+	if (pl->we_data) {
+		if (s)
+			rop_run_src(pl->dst + base, n, pl->rop, s, pl->pm);
+		else
+			rop_run_const(pl->dst + base, n, pl->rop, sconst,
+				      pl->pm);
+	}
+	if (pl->we_tag)
+		memset(pl->dtag + base, pl->tag, (size_t)n);
+	if (pl->we_z) {
+		uint32_t *zp = pl->z + base;
+		if (z) {
+			memcpy(zp, z, (size_t)n * 4);
+		} else {
+			for (int k = 0; k < n; k++)
+				zp[k] = pl->zconst;
+		}
+	}
+	for (int i = 0; i < TB_IPE_COLS; i++)
+		cnt[i] += (unsigned)scan_count_mod(x, n, TB_IPE_COLS, i);
+}

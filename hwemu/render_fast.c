@@ -1,0 +1,236 @@
+/*
+ * The fast rendering path (the default): the functional result of the 20
+ * IPEs computed a row or span at a time, with plain store loops for GXcopy
+ * under a full plane mask and no clip (pixel_logic.c). Its statistics are
+ * the same cycle model as the reference path's, counted arithmetically per
+ * row (pixels per IPE in a run are a count on x mod 5) instead of per
+ * pixel. Exact, by test: tests/unit/test_paths.c compares it with
+ * render_ref.c over random packets.
+ */
+#include <string.h>
+
+#include "board_priv.h"
+
+static void fast_fill(struct tb_exec *e, const tb_rect *r, uint32_t colour)
+{
+	const struct tb_pl *pl = &e->pl;
+	bool per_pixel = pl->clip_dst || pl->ztest;
+	for (int y = r->y; y < r->y + r->h; y++) {
+		unsigned cnt[TB_IPE_COLS] = { 0 };
+		pl_row(pl, r->x, y, r->w, NULL, colour, NULL, NULL, cnt);
+		if (per_pixel)
+			pce_account_written(e, y, cnt);
+	}
+	pce_account_rows(e, r->x, r->y, r->w, r->h, true);
+	if (!per_pixel && pl->any_write)
+		pce_account_rect_written(e, r->x, r->y, r->w, r->h);
+}
+
+static void fast_line(struct tb_exec *e)
+{
+	struct scan_stair st;
+	uint32_t fg = e->b->reg[TB_REG_FG];
+	scan_stair_init(&st, e->in);
+	for (uint32_t k = 0; k < e->in->u.line.count; k++) {
+		bool w = pl_pixel(&e->pl, st.x, st.y, fg, 0, 0);
+		pce_account_pixel(e, st.x, st.y, true, w);
+		scan_stair_step(&st);
+	}
+}
+
+static uint32_t pack_rgb(uint32_t r, uint32_t g, uint32_t b)
+{
+	return r << 16 | g << 8 | b;
+}
+
+static void fast_polygon(struct tb_exec *e)
+{
+	const struct tb_instr *in = e->in;
+	const tb_rect *bb = &in->u.poly.bbox;
+	const struct tb_pl *pl = &e->pl;
+	bool flat = interp_is_flat(in);
+	bool need_z = pl->ztest || pl->we_z;
+	uint32_t flat_colour = pack_rgb(interp_color(in->u.poly.r.c),
+					interp_color(in->u.poly.g.c),
+					interp_color(in->u.poly.b.c));
+	uint32_t colour[TB_QUAD_W], depth[TB_QUAD_W];
+	pce_account_rows(e, bb->x, bb->y, bb->w, bb->h, false);
+	for (int y = bb->y; y < bb->y + bb->h; y++) {
+		int x0, x1;
+		if (bb->w == 0 ||
+		    !interp_row_span(in, y, bb->x, bb->x + bb->w - 1, &x0, &x1))
+			continue;
+		int n = x1 - x0 + 1;
+		pce_account_row_drawn(e, x0, y, n);
+		if (!flat) {
+			int64_t r = interp_eval(&in->u.poly.r, x0, y);
+			int64_t g = interp_eval(&in->u.poly.g, x0, y);
+			int64_t b = interp_eval(&in->u.poly.b, x0, y);
+			for (int k = 0; k < n; k++) {
+				colour[k] = pack_rgb(interp_color(r),
+						     interp_color(g),
+						     interp_color(b));
+				r += in->u.poly.r.a;
+				g += in->u.poly.g.a;
+				b += in->u.poly.b.a;
+			}
+		}
+		if (need_z) {
+			int64_t z = interp_eval(&in->u.poly.z, x0, y);
+			for (int k = 0; k < n; k++, z += in->u.poly.z.a)
+				depth[k] = interp_depth(z);
+		}
+		unsigned cnt[TB_IPE_COLS] = { 0 };
+		pl_row(pl, x0, y, n, flat ? NULL : colour, flat_colour, NULL,
+		       need_z ? depth : NULL, cnt);
+		pce_account_written(e, y, cnt);
+	}
+}
+
+static void fast_bitmap(struct tb_exec *e)
+{
+	const struct tb_instr *in = e->in;
+	const tb_rect *r = &in->u.bitmap.rect;
+	bool opaque = (in->flags & TB_BITMAP_OPAQUE) != 0;
+	bool msb = (in->flags & TB_BITMAP_MSB_FIRST) != 0;
+	uint32_t fg = e->b->reg[TB_REG_FG], bg = e->b->reg[TB_REG_BG];
+	uint32_t src[TB_QUAD_W];
+	pce_account_rows(e, r->x, r->y, r->w, r->h, false);
+	for (int row = 0; row < r->h; row++) {
+		const uint8_t *bits = e->data + in->u.bitmap.offset +
+				      (size_t)row * in->u.bitmap.stride;
+		int y = r->y + row;
+		unsigned cnt[TB_IPE_COLS] = { 0 };
+		if (opaque) {
+			for (int c = 0; c < r->w; c++)
+				src[c] = dma_bit(bits, in->u.bitmap.bitx +
+						 (uint32_t)c, msb) ? fg : bg;
+			pl_row(&e->pl, r->x, y, r->w, src, 0, NULL, NULL, cnt);
+			pce_account_row_drawn(e, r->x, y, r->w);
+		} else {
+			/* runs of 1 bits draw FG; 0 bits leave memory alone */
+			int c = 0;
+			while (c < r->w) {
+				while (c < r->w &&
+				       !dma_bit(bits, in->u.bitmap.bitx +
+						(uint32_t)c, msb))
+					c++;
+				int c0 = c;
+				while (c < r->w &&
+				       dma_bit(bits, in->u.bitmap.bitx +
+					       (uint32_t)c, msb))
+					c++;
+				if (c > c0) {
+					pl_row(&e->pl, r->x + c0, y, c - c0,
+					       NULL, fg, NULL, NULL, cnt);
+					pce_account_row_drawn(e, r->x + c0, y,
+							      c - c0);
+				}
+			}
+		}
+		pce_account_written(e, y, cnt);
+	}
+}
+
+static void fast_copy(struct tb_exec *e)
+{
+	const struct tb_instr *in = e->in;
+	const tb_rect *d = &in->u.copy.dst;
+	const struct tb_pl *pl = &e->pl;
+	bool same = e->b->reg[TB_REG_SRC_QUAD] == e->b->reg[TB_REG_DST_QUAD];
+	int xdir, ydir;
+	scan_copy_dirs(in, same, &xdir, &ydir);
+	(void)xdir; /* a row is buffered when it overlaps itself */
+	uint32_t row[TB_QUAD_W];
+	uint8_t tags[TB_QUAD_W];
+	bool per_pixel = pl->clip_dst || pl->clip_src;
+	for (int k = 0; k < d->h; k++) {
+		int r = ydir > 0 ? k : d->h - 1 - k;
+		size_t so = (size_t)(in->u.copy.sy + r) * TB_QUAD_W +
+			    (size_t)in->u.copy.sx;
+		const uint32_t *s = pl->src + so;
+		const uint8_t *st = pl->stag + so;
+		if (same && in->u.copy.sy == d->y) {
+			memcpy(row, s, (size_t)d->w * 4);
+			memcpy(tags, st, (size_t)d->w);
+			s = row;
+			st = tags;
+		}
+		unsigned cnt[TB_IPE_COLS] = { 0 };
+		pl_row(pl, d->x, d->y + r, d->w, s, 0, st, NULL, cnt);
+		if (per_pixel)
+			pce_account_written(e, d->y + r, cnt);
+	}
+	pce_account_rows(e, d->x, d->y, d->w, d->h, true);
+	if (!per_pixel && pl->any_write)
+		pce_account_rect_written(e, d->x, d->y, d->w, d->h);
+}
+
+static void fast_points_write(struct tb_exec *e)
+{
+	for (int k = 0; k < e->in->u.dma.rect.w; k++) {
+		int x, y;
+		uint32_t z, rgba;
+		dma_point(e, (uint32_t)k, &x, &y, &z, &rgba);
+		bool w = pl_pixel(&e->pl, x, y, rgba, 0, z);
+		pce_account_pixel(e, x, y, true, w);
+	}
+}
+
+static void fast_dma_write(struct tb_exec *e)
+{
+	const tb_rect *r = &e->in->u.dma.rect;
+	if (e->in->u.dma.format == TB_DMA_3D_PHYSICAL) {
+		fast_points_write(e);
+		return;
+	}
+	bool virt = e->in->u.dma.format == TB_DMA_3D_VIRTUAL;
+	uint32_t rgba[TB_QUAD_W], z[TB_QUAD_W];
+	const struct tb_pl *pl = &e->pl;
+	bool per_pixel = pl->clip_dst || pl->ztest;
+	for (int row = 0; row < r->h; row++) {
+		dma_fetch_row(e, row, rgba, z);
+		unsigned cnt[TB_IPE_COLS] = { 0 };
+		pl_row(pl, r->x, r->y + row, r->w, rgba, 0, NULL,
+		       virt ? z : NULL, cnt);
+		if (per_pixel)
+			pce_account_written(e, r->y + row, cnt);
+	}
+	pce_account_rows(e, r->x, r->y, r->w, r->h, true);
+	if (!per_pixel && pl->any_write)
+		pce_account_rect_written(e, r->x, r->y, r->w, r->h);
+}
+
+static void fast_dma_read(struct tb_exec *e)
+{
+	const tb_rect *r = &e->in->u.dma.rect;
+	const struct tb_pl *pl = &e->pl;
+	if (e->in->u.dma.format == TB_DMA_3D_PHYSICAL) {
+		for (int k = 0; k < r->w; k++) {
+			int x, y;
+			uint32_t z, rgba;
+			dma_point(e, (uint32_t)k, &x, &y, &z, &rgba);
+			size_t i = (size_t)y * TB_QUAD_W + (size_t)x;
+			dma_store_point(e, (uint32_t)k, pl->z[i], pl->src[i]);
+			pce_account_pixel(e, x, y, true, true);
+		}
+		return;
+	}
+	for (int row = 0; row < r->h; row++) {
+		size_t i = (size_t)(r->y + row) * TB_QUAD_W + (size_t)r->x;
+		dma_store_row(e, row, pl->src + i, pl->z ? pl->z + i : NULL);
+	}
+	pce_account_rows(e, r->x, r->y, r->w, r->h, true);
+	pce_account_rect_written(e, r->x, r->y, r->w, r->h);
+}
+
+const struct tb_render_impl tb_render_fast = {
+	.name = "fast",
+	.fill = fast_fill,
+	.line = fast_line,
+	.polygon = fast_polygon,
+	.bitmap = fast_bitmap,
+	.copy = fast_copy,
+	.dma_write = fast_dma_write,
+	.dma_read = fast_dma_read,
+};

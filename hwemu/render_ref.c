@@ -1,0 +1,292 @@
+/*
+ * The reference rendering path (TITAN_PATH=reference): the board as the
+ * paper describes it, one IPE at a time. Each of the 20 IPEs aligns its Id
+ * to the corner of the bounding box the scan starts from (adjustment),
+ * then visits only its own pixels (every fifth pixel of every fourth scan
+ * line) in its scan mode: bi-direct (serpentine) for rectangles and
+ * polygons, scan-line for copies, bitmaps and DMA, the staircase for lines.
+ * Polygon interpolators start at the IPE's first pixel and step by 5A and
+ * 4B. Each visited pixel goes through pl_pixel and is charged to its IPE.
+ * Slow on purpose; it is the definition the fast path is tested against.
+ * Approximates: the IPEs run one after another rather than in lockstep;
+ * an area copy reads its whole source first (the data the IOP fifo would
+ * carry), which is what the lockstep hardware's scan order guarantees.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "board_priv.h"
+
+typedef void (*ref_pixel_fn)(struct tb_exec *e, int x, int y, void *ctx);
+
+/* Every IPE's own pixels of r, starting from the corner given by xdir and
+ * ydir; bidirect reverses the x direction on each scan line. */
+static void ref_walk(struct tb_exec *e, const tb_rect *r, int xdir, int ydir,
+		     bool bidirect, ref_pixel_fn fn, void *ctx)
+{
+	if (r->w <= 0 || r->h <= 0)
+		return;
+	int x1 = r->x + r->w - 1, y1 = r->y + r->h - 1;
+	for (int j = 0; j < TB_IPE_ROWS; j++) {
+		for (int i = 0; i < TB_IPE_COLS; i++) {
+			int ys = scan_align(r->y, y1, TB_IPE_ROWS, j, ydir);
+			int xs = scan_align(r->x, x1, TB_IPE_COLS, i, xdir);
+			int xe = scan_align(r->x, x1, TB_IPE_COLS, i, -xdir);
+			if (ys < r->y || ys > y1 || xs < r->x || xs > x1)
+				continue; /* no pixel of this IPE */
+			int xd = xdir;
+			for (int y = ys; y >= r->y && y <= y1;
+			     y += TB_IPE_ROWS * ydir) {
+				for (int x = xs;; x += TB_IPE_COLS * xd) {
+					fn(e, x, y, ctx);
+					if (x == xe)
+						break;
+				}
+				if (bidirect) {
+					int t = xs;
+					xs = xe;
+					xe = t;
+					xd = -xd;
+				}
+			}
+		}
+	}
+}
+
+static void fill_pixel(struct tb_exec *e, int x, int y, void *ctx)
+{
+	uint32_t colour = *(const uint32_t *)ctx;
+	bool w = pl_pixel(&e->pl, x, y, colour, 0, e->pl.zconst);
+	pce_account_pixel(e, x, y, true, w);
+}
+
+static void ref_fill(struct tb_exec *e, const tb_rect *r, uint32_t colour)
+{
+	/* spans use the scan-line mode, rectangles and clears bi-direct */
+	bool bidirect = e->in->op != TB_OP_SPANS;
+	ref_walk(e, r, 1, 1, bidirect, fill_pixel, &colour);
+}
+
+static void ref_line(struct tb_exec *e)
+{
+	uint32_t fg = e->b->reg[TB_REG_FG];
+	/* every IPE walks the staircase; each draws the steps it owns */
+	for (int ipe = 0; ipe < TB_NUM_IPES; ipe++) {
+		struct scan_stair st;
+		scan_stair_init(&st, e->in);
+		for (uint32_t k = 0; k < e->in->u.line.count; k++) {
+			if (ipe_index(st.x, st.y) == ipe) {
+				bool w = pl_pixel(&e->pl, st.x, st.y, fg, 0, 0);
+				pce_account_pixel(e, st.x, st.y, true, w);
+			}
+			scan_stair_step(&st);
+		}
+	}
+}
+
+enum { RI_R = 4, RI_G, RI_B, RI_Z, RI_COUNT };
+
+static void ref_polygon(struct tb_exec *e)
+{
+	const struct tb_instr *in = e->in;
+	const tb_rect *bb = &in->u.poly.bbox;
+	if (bb->w <= 0 || bb->h <= 0)
+		return;
+	int n = in->u.poly.nedges;
+	const tb_linfn *fn[RI_COUNT] = { NULL };
+	for (int k = 0; k < n; k++)
+		fn[k] = &in->u.poly.edge[k];
+	fn[RI_R] = &in->u.poly.r;
+	fn[RI_G] = &in->u.poly.g;
+	fn[RI_B] = &in->u.poly.b;
+	fn[RI_Z] = &in->u.poly.z;
+	int x1 = bb->x + bb->w - 1, y1 = bb->y + bb->h - 1;
+	for (int j = 0; j < TB_IPE_ROWS; j++) {
+		for (int i = 0; i < TB_IPE_COLS; i++) {
+			/* adjustment: Id alignment to the top-left corner */
+			int ys = scan_align(bb->y, y1, TB_IPE_ROWS, j, 1);
+			int xs = scan_align(bb->x, x1, TB_IPE_COLS, i, 1);
+			int xe = scan_align(bb->x, x1, TB_IPE_COLS, i, -1);
+			if (ys > y1 || xs > x1)
+				continue;
+			struct ipe_interp ip[RI_COUNT];
+			for (int k = 0; k < RI_COUNT; k++)
+				if (fn[k])
+					interp_start(&ip[k], fn[k], xs, ys);
+			int xd = 1;
+			for (int y = ys; y <= y1; y += TB_IPE_ROWS) {
+				for (int x = xs;; x += TB_IPE_COLS * xd) {
+					int64_t ev[4];
+					for (int k = 0; k < n; k++)
+						ev[k] = ip[k].v;
+					bool drawn = interp_drawable(ev, n,
+								     in->flags);
+					bool w = false;
+					if (drawn) {
+						uint32_t c =
+							interp_color(ip[RI_R].v) << 16 |
+							interp_color(ip[RI_G].v) << 8 |
+							interp_color(ip[RI_B].v);
+						w = pl_pixel(&e->pl, x, y, c, 0,
+							     interp_depth(ip[RI_Z].v));
+					}
+					pce_account_pixel(e, x, y, drawn, w);
+					if (x == xe)
+						break;
+					for (int k = 0; k < RI_COUNT; k++)
+						if (fn[k])
+							ip[k].v += xd * ip[k].a5;
+				}
+				/* bi-direct: down one interleaved line, back */
+				for (int k = 0; k < RI_COUNT; k++)
+					if (fn[k])
+						ip[k].v += ip[k].b4;
+				int t = xs;
+				xs = xe;
+				xe = t;
+				xd = -xd;
+			}
+		}
+	}
+}
+
+static void bitmap_pixel(struct tb_exec *e, int x, int y, void *ctx)
+{
+	(void)ctx;
+	const struct tb_instr *in = e->in;
+	const tb_rect *r = &in->u.bitmap.rect;
+	const uint8_t *row = e->data + in->u.bitmap.offset +
+			     (size_t)(y - r->y) * in->u.bitmap.stride;
+	bool bit = dma_bit(row, in->u.bitmap.bitx + (uint32_t)(x - r->x),
+			   (in->flags & TB_BITMAP_MSB_FIRST) != 0);
+	bool drawn = bit || (in->flags & TB_BITMAP_OPAQUE);
+	bool w = false;
+	if (drawn)
+		w = pl_pixel(&e->pl, x, y,
+			     e->b->reg[bit ? TB_REG_FG : TB_REG_BG], 0, 0);
+	pce_account_pixel(e, x, y, drawn, w);
+}
+
+static void ref_bitmap(struct tb_exec *e)
+{
+	ref_walk(e, &e->in->u.bitmap.rect, 1, 1, false, bitmap_pixel, NULL);
+}
+
+struct copy_snap {
+	uint32_t *data;
+	uint8_t *tags;
+};
+
+static void copy_pixel(struct tb_exec *e, int x, int y, void *ctx)
+{
+	const struct copy_snap *s = ctx;
+	const tb_rect *d = &e->in->u.copy.dst;
+	size_t k = (size_t)(y - d->y) * (size_t)d->w + (size_t)(x - d->x);
+	bool w = pl_pixel(&e->pl, x, y, s->data[k], s->tags[k], 0);
+	pce_account_pixel(e, x, y, true, w);
+}
+
+static void ref_copy(struct tb_exec *e)
+{
+	const struct tb_instr *in = e->in;
+	const tb_rect *d = &in->u.copy.dst;
+	if (d->w <= 0 || d->h <= 0)
+		return;
+	struct copy_snap s;
+	size_t n = (size_t)d->w * (size_t)d->h;
+	s.data = malloc(n * 4);
+	s.tags = malloc(n);
+	if (!s.data || !s.tags) {
+		fprintf(stderr, "hwemu: out of memory in the reference area "
+			"copy\n");
+		abort();
+	}
+	for (int r = 0; r < d->h; r++) {
+		size_t so = (size_t)(in->u.copy.sy + r) * TB_QUAD_W +
+			    (size_t)in->u.copy.sx;
+		memcpy(s.data + (size_t)r * d->w, e->pl.src + so,
+		       (size_t)d->w * 4);
+		memcpy(s.tags + (size_t)r * d->w, e->pl.stag + so,
+		       (size_t)d->w);
+	}
+	int xdir, ydir;
+	bool same = e->b->reg[TB_REG_SRC_QUAD] == e->b->reg[TB_REG_DST_QUAD];
+	scan_copy_dirs(in, same, &xdir, &ydir);
+	/* Id alignment at the corner the blitter starts from */
+	ref_walk(e, d, xdir, ydir, false, copy_pixel, &s);
+	free(s.data);
+	free(s.tags);
+}
+
+static void dma_write_pixel(struct tb_exec *e, int x, int y, void *ctx)
+{
+	(void)ctx;
+	const tb_rect *r = &e->in->u.dma.rect;
+	uint32_t rgba, z;
+	dma_fetch(e, y - r->y, x - r->x, &rgba, &z);
+	bool w = pl_pixel(&e->pl, x, y, rgba, 0, z);
+	pce_account_pixel(e, x, y, true, w);
+}
+
+static void dma_read_pixel(struct tb_exec *e, int x, int y, void *ctx)
+{
+	(void)ctx;
+	const tb_rect *r = &e->in->u.dma.rect;
+	size_t i = (size_t)y * TB_QUAD_W + (size_t)x;
+	dma_store_pixel(e, y - r->y, x - r->x, e->pl.src[i],
+			e->pl.z ? e->pl.z[i] : 0);
+	pce_account_pixel(e, x, y, true, true);
+}
+
+/* 3D physical: each IPE takes the points that fall on its pixels, in
+ * stream order. */
+static void ref_points(struct tb_exec *e, bool write)
+{
+	for (int ipe = 0; ipe < TB_NUM_IPES; ipe++) {
+		for (int k = 0; k < e->in->u.dma.rect.w; k++) {
+			int x, y;
+			uint32_t z, rgba;
+			dma_point(e, (uint32_t)k, &x, &y, &z, &rgba);
+			if (ipe_index(x, y) != ipe)
+				continue;
+			size_t i = (size_t)y * TB_QUAD_W + (size_t)x;
+			bool w = true;
+			if (write)
+				w = pl_pixel(&e->pl, x, y, rgba, 0, z);
+			else
+				dma_store_point(e, (uint32_t)k, e->pl.z[i],
+						e->pl.src[i]);
+			pce_account_pixel(e, x, y, true, w);
+		}
+	}
+}
+
+static void ref_dma_write(struct tb_exec *e)
+{
+	if (e->in->u.dma.format == TB_DMA_3D_PHYSICAL)
+		ref_points(e, true);
+	else
+		ref_walk(e, &e->in->u.dma.rect, 1, 1, false, dma_write_pixel,
+			 NULL);
+}
+
+static void ref_dma_read(struct tb_exec *e)
+{
+	if (e->in->u.dma.format == TB_DMA_3D_PHYSICAL)
+		ref_points(e, false);
+	else
+		ref_walk(e, &e->in->u.dma.rect, 1, 1, false, dma_read_pixel,
+			 NULL);
+}
+
+const struct tb_render_impl tb_render_ref = {
+	.name = "reference",
+	.fill = ref_fill,
+	.line = ref_line,
+	.polygon = ref_polygon,
+	.bitmap = ref_bitmap,
+	.copy = ref_copy,
+	.dma_write = ref_dma_write,
+	.dma_read = ref_dma_read,
+};

@@ -1,0 +1,14 @@
+# cmocka unit tests of the board, one executable per board part.
+cmocka_dep = dependency('cmocka')
+hwemu_priv_inc = include_directories('../../hwemu')
+
+unit_parts = ['pixel_logic']
+
+foreach part : unit_parts
+  exe = executable('test_' + part,
+    'test_' + part + '.c', 'test_util.c',
+    include_directories : hwemu_priv_inc,
+    dependencies : [hwemu_dep, cmocka_dep],
+  )
+  test(part, exe, suite : 'unit', timeout : 300)
+endforeach

@@ -1,0 +1,37 @@
+/*
+ * Shared helpers of the hwemu unit tests: a board with an rgba (and
+ * optionally z) quadrant bound to the DST/SRC/Z registers, submission that
+ * fails the test with the board's own message, and pixel peeks.
+ */
+#ifndef TEST_UTIL_H
+#define TEST_UTIL_H
+
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <stdint.h>
+#include <cmocka.h>
+
+#include "titan/board.h"
+#include "titan/cmdbuf.h"
+
+typedef struct tu_env {
+	tb_board *b;
+	int rgba, z;
+	tb_cmdbuf cb;
+} tu_env;
+
+void tu_open(tu_env *t, enum tb_path path, bool with_z);
+void tu_close(tu_env *t);
+/* flushes t->cb; fails the test with the status message on error */
+void tu_run(tu_env *t);
+/* flushes t->cb expecting error err; returns the status */
+tb_status tu_run_fail(tu_env *t, enum tb_error err);
+uint32_t tu_px(tu_env *t, int quad, int x, int y);
+uint8_t tu_tag(tu_env *t, int quad, int x, int y);
+/* fills the whole quadrant's data plane with a deterministic pattern by
+ * DMA (so no fallback is counted) */
+void tu_pattern(tu_env *t, int quad, uint32_t seed);
+uint32_t tu_hash(uint32_t x);
+
+#endif
