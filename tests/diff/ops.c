@@ -548,6 +548,8 @@ static void op_window(op *p)
 	case 6:
 		if (xd_chance(p->r, 50)) {
 			m->bw = xd_range(p->r, 0, 6);
+			if (xd_no_borders)
+				m->bw = 0;
 			clamp_toplevel(m);
 			XWindowChanges c = { .x = m->x, .y = m->y, .width = m->w, .height = m->h, .border_width = m->bw };
 			XConfigureWindow(d, w, CWX | CWY | CWWidth | CWHeight | CWBorderWidth, &c);

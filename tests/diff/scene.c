@@ -11,6 +11,8 @@
 
 #include "xdiff.h"
 
+bool xd_no_borders;
+
 XImage *xd_create_image(xd_target *t, int depth, int format, int w, int h)
 {
 	XImage *im = XCreateImage(t->dpy, t->visual, depth, format, 0, NULL, w, h, 32, 0);
@@ -120,6 +122,8 @@ static void random_geometry(xd_win *w, xd_rng *r, int i)
 		break;
 	}
 	w->bw = xd_range(r, 0, 4);
+	if (xd_no_borders)
+		w->bw = 0;
 	if (w->parent < 0) { /* keep top-levels inside the compared area */
 		if (w->x + w->w + 2 * w->bw > XD_AREA_W)
 			w->w = XD_AREA_W - w->x - 2 * w->bw;
@@ -215,4 +219,23 @@ void xd_scene_destroy(xd_target *t)
 	XFreeGC(d, t->plain1);
 	memset(t->draw, 0, sizeof t->draw);
 	xd_sync_and_drain(t);
+}
+
+void xd_scene_describe(const xd_target *t, char *buf, size_t len)
+{
+	static const char *const kinds[] = { "pixel", "pixmap", "ParentRelative" };
+	size_t o = 0;
+	buf[0] = 0;
+	for (int i = 0; i < XD_NWIN && o < len; i++) {
+		const xd_win *w = &t->m.win[i];
+		int n = snprintf(buf + o, len - o, "%s%s %dx%d+%d+%d in %s border %d background %s", i ? "; " : "",
+				 xd_draw_name(i), w->w, w->h, w->x, w->y, w->parent < 0 ? "root" : xd_draw_name(w->parent),
+				 w->bw, kinds[w->bg_kind]);
+		if (n > 0)
+			o += (size_t)n;
+		if (o < len && w->bg_kind == XD_BG_PIXEL)
+			o += (size_t)snprintf(buf + o, len - o, " 0x%06lx", w->bg_pixel);
+		else if (o < len && w->bg_kind == XD_BG_PIXMAP)
+			o += (size_t)snprintf(buf + o, len - o, " %dx%d", w->bg_tile_w, w->bg_tile_h);
+	}
 }

@@ -27,6 +27,7 @@ typedef struct options {
 typedef struct result {
 	bool mismatch;
 	int op;          /* first differing op, -1: found only after the last op */
+#define XD_OP_SETUP (-2) /* differs right after the scene was built */
 	bool by_events;  /* the op's events/errors/GetImage data differed */
 	char desc[DESC_LEN];
 	xd_oplog la, lb;
@@ -45,7 +46,7 @@ static void usage(void)
 {
 	fprintf(stderr,
 		"usage: xdiff -a DISPLAY -b DISPLAY [-seeds SPEC] [-ops N] [-step] [-minimize] [-nobisect]\n"
-		"             [-only OPS] [-out DIR] [-list] [-v]\n"
+		"             [-only OPS] [-out DIR] [-list] [-save] [-noborders] [-v]\n"
 		"  -seeds SPEC  seeds to run: 7, 1-200, 1,5,9-12 (default 1-50)\n"
 		"  -ops N       ops per seed (default 60)\n"
 		"  -step        compare images after every op (slower; names the first differing op at once)\n"
@@ -55,6 +56,8 @@ static void usage(void)
 		"  -out DIR     where mismatch PNGs go (default xdiff-out)\n"
 		"  -list        print every op's description as it runs\n"
 		"  -save        also save the final image of every seed (DIR/seedN-a.png), to look at\n"
+		"  -retries N   straight runs per prefix when bisecting an intermittent difference (default 4)\n"
+		"  -noborders   force every window border width to 0 (to look past a known border bug)\n"
 		"  -v           print a line per seed\n");
 	exit(2);
 }
@@ -117,6 +120,11 @@ static void run_seed(uint64_t seed, int nops, const bool *keep, bool step, bool 
 	res->desc[0] = 0;
 	xd_scene_create(&A, seed);
 	xd_scene_create(&B, seed);
+	if (step && capture_both(res)) { /* the window tree itself differs */
+		res->mismatch = true;
+		res->op = XD_OP_SETUP;
+		xd_scene_describe(&A, res->desc, sizeof res->desc);
+	}
 	for (int i = 0; i < nops && !res->mismatch; i++) {
 		if (keep && !keep[i])
 			continue;
@@ -157,11 +165,13 @@ static void print_log(const char *name, const xd_oplog *l)
 	       l->expose, l->gexpose, l->noexpose, l->errors, l->getimages, (unsigned long long)l->digest);
 }
 
-static void report(const options *o, uint64_t seed, const char *what, const result *res)
+static void report(const options *o, uint64_t seed, const char *what, const char *tag, const result *res)
 {
 	printf("seed %llu: MISMATCH%s", (unsigned long long)seed, what);
 	if (res->op >= 0)
 		printf(" at op %d: %s\n", res->op, res->desc);
+	else if (res->op == XD_OP_SETUP)
+		printf(" at scene setup, before op 0 (CreateWindow/MapWindow/PutImage of the scene): %s\n", res->desc);
 	else
 		printf(" after the last op (not bisected)\n");
 	if (res->by_events) {
@@ -175,9 +185,10 @@ static void report(const options *o, uint64_t seed, const char *what, const resu
 		char stem[128];
 		if (res->op >= 0)
 			snprintf(stem, sizeof stem, "seed%llu-op%d%s", (unsigned long long)seed, res->op,
-				 what[0] ? "-min" : "");
+				 tag);
 		else
-			snprintf(stem, sizeof stem, "seed%llu-end", (unsigned long long)seed);
+			snprintf(stem, sizeof stem, "seed%llu-%s", (unsigned long long)seed,
+				 res->op == XD_OP_SETUP ? "setup" : "end");
 		if (mkdir(o->out, 0777) != 0 && errno != EEXIST)
 			fprintf(stderr, "xdiff: cannot create %s: %s\n", o->out, strerror(errno));
 		else if (xd_save_pngs(o->out, stem, &res->ia, &res->ib))
@@ -240,7 +251,7 @@ static void minimize(const options *o, uint64_t seed, int first)
 	if (res->mismatch) {
 		char what[8300];
 		snprintf(what, sizeof what, " (minimized, -only %s)", kept < 20 ? list : "...");
-		report(o, seed, what, res);
+		report(o, seed, what, "-min", res);
 	} else {
 		printf("  (the minimized sequence did not reproduce in step mode)\n");
 	}
@@ -249,6 +260,42 @@ static void minimize(const options *o, uint64_t seed, int first)
 	free(res);
 	free(keep);
 	free(trial);
+}
+
+/* Finds the shortest prefix of the seed's ops that differs when run
+ * straight through (no compares in between), by binary search. The result
+ * describes the prefix's last op. */
+static int retries = 4;
+
+/* A prefix "differs" if any of `retries` straight runs of it differs: the
+ * difference this hunts is intermittent. */
+static bool prefix_differs(uint64_t seed, int n, const bool *keep, result *res)
+{
+	for (int k = 0; k < retries; k++) {
+		run_seed(seed, n, keep, false, false, res);
+		if (res->mismatch)
+			return true;
+	}
+	return false;
+}
+
+static bool bisect_prefix(int nops, const bool *keep, uint64_t seed, result *res)
+{
+	int lo = 0, hi = nops; /* prefix of hi ops differs (known), of lo ops not (assumed) */
+	if (!prefix_differs(seed, hi, keep, res))
+		return false;
+	while (hi - lo > 1) {
+		int mid = lo + (hi - lo) / 2;
+		if (prefix_differs(seed, mid, keep, res))
+			hi = mid;
+		else
+			lo = mid;
+	}
+	if (!prefix_differs(seed, hi, keep, res))
+		return false;
+	if (res->op < 0)
+		res->op = hi - 1;
+	return true;
 }
 
 /* The default root background (the weave) must match too; drawn once per
@@ -265,7 +312,7 @@ static bool check_root(const options *o)
 		snprintf(res.desc, sizeof res.desc, "default root background");
 		res.op = 0;
 		printf("root: MISMATCH in the default root background\n");
-		report(o, 0, " (root background check, before any seed)", &res);
+		report(o, 0, " (root background check, before any seed)", "-root", &res);
 	}
 	xd_image_free(&res.ia);
 	xd_image_free(&res.ib);
@@ -289,6 +336,8 @@ int main(int argc, char **argv)
 		else if (!strcmp(a, "-nobisect")) o.bisect = false;
 		else if (!strcmp(a, "-list")) o.list = true;
 		else if (!strcmp(a, "-save")) o.save = true;
+		else if (!strcmp(a, "-noborders")) xd_no_borders = true;
+		else if (!strcmp(a, "-retries") && v) retries = atoi(v) > 0 ? atoi(v) : 1, i++;
 		else if (!strcmp(a, "-v")) o.verbose = true;
 		else {
 			fprintf(stderr, "xdiff: unknown or incomplete argument \"%s\"\n", a);
@@ -323,7 +372,11 @@ int main(int argc, char **argv)
 
 	bool root_ok = check_root(&o);
 	int passed = 0, failed = 0;
-	result *res = calloc(1, sizeof *res);
+	result *res = calloc(1, sizeof *res), *again = calloc(1, sizeof *again);
+	if (!res || !again) {
+		fprintf(stderr, "xdiff: out of memory\n");
+		return 2;
+	}
 	for (long s = 0; s <= maxseed; s++) {
 		if (!seeds[s])
 			continue;
@@ -337,14 +390,27 @@ int main(int argc, char **argv)
 			continue;
 		}
 		failed++;
-		if (res->op < 0 && o.bisect)
-			run_seed((uint64_t)s, o.ops, keep, true, false, res);
-		if (!res->mismatch) {
-			printf("seed %ld: MISMATCH at the end, but not when re-run op by op: the servers are not deterministic\n",
-			       s);
-			continue;
+		/* Re-run op by op: an image difference may start before the op
+		 * whose events differ, or before the end. */
+		if (!o.step && o.bisect) {
+			run_seed((uint64_t)s, o.ops, keep, true, false, again);
+			if (!again->mismatch) {
+				printf("seed %ld: differs when run straight through but not when compared after every op "
+				       "(ordering/timing-dependent, e.g. pixels read before the drawing finished); "
+				       "bisecting by prefix\n", s);
+				if (bisect_prefix(o.ops, keep, (uint64_t)s, again)) {
+					report(&o, (uint64_t)s, " (prefix bisection, no per-op compares)", "-prefix", again);
+				} else {
+					printf("seed %ld: the prefix runs did not reproduce it: the server is not deterministic; "
+					       "the straight run's result:\n", s);
+					report(&o, (uint64_t)s, " (straight run, not reproduced)", "-straight", res);
+				}
+				continue;
+			}
+			result *t = res;
+			res = again, again = t;
 		}
-		report(&o, (uint64_t)s, "", res);
+		report(&o, (uint64_t)s, "", "", res);
 		if (o.minimize && res->op >= 0)
 			minimize(&o, (uint64_t)s, res->op);
 	}
@@ -355,7 +421,10 @@ int main(int argc, char **argv)
 	printf("%d passed, %d failed\n", passed, failed);
 	xd_image_free(&res->ia);
 	xd_image_free(&res->ib);
+	xd_image_free(&again->ia);
+	xd_image_free(&again->ib);
 	free(res);
+	free(again);
 	free(seeds);
 	free(keep);
 	xd_target_close(&A);

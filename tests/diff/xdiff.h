@@ -90,6 +90,9 @@ typedef struct xd_target {
 } xd_target;
 
 extern const char *const xd_font_names[XD_NFONT];
+/* -noborders: every window border width forced to 0 (a debugging aid for
+ * looking past a known border bug; the random streams stay the same). */
+extern bool xd_no_borders;
 extern const char *const xd_function_names[16];
 
 /* target.c: connecting, fonts, events and errors */
@@ -103,6 +106,7 @@ const char *xd_draw_name(int d);
 /* scene.c: the window tree, pixmaps and GCs of one seed */
 void xd_scene_create(xd_target *t, uint64_t seed);
 void xd_scene_destroy(xd_target *t);
+void xd_scene_describe(const xd_target *t, char *buf, size_t len);
 XImage *xd_create_image(xd_target *t, int depth, int format, int w, int h);
 void xd_set_background(xd_target *t, int i, xd_rng *r);
 Pixmap xd_random_pixmap(xd_target *t, xd_rng *r, int w, int h, int depth);
