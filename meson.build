@@ -24,3 +24,8 @@ subdir('tests/unit')
 # The X server (issue 3): Xtitan, its TITAN-3D extension and its tools, when
 # the xorg-server subproject is there (option 'server', scripts/unpack-xserver).
 subdir('ddx/xserver')
+if xserver_found
+  subdir('xlib_ops')
+  subdir('ddx')
+  subdir('tools')
+endif

@@ -1,0 +1,41 @@
+# Xtitan: our DDX (this directory and ext3d/) plus xlib_ops, linked with the
+# xorg-server subproject's libraries as hw/vfb links Xvfb.
+
+fs = import('fs')
+titan3d_inc = include_directories('../include')
+
+have_xlib_ops = xlib_ops_sources.length() > 0
+if not have_xlib_ops
+  warning('xlib_ops/meson.build lists no sources yet: Xtitan is built ' +
+          'without the xlib_ops drawing hooks (HAVE_XLIB_OPS=0)')
+endif
+
+xtitan_sources = files(
+  'titan_args.c',
+  'titan_cmap.c',
+  'titan_input.c',
+  'titan_monitor.c',
+  'titan_output.c',
+  'titan_randr.c',
+  'titan_screen.c',
+  'titan_video.c',
+  'ext3d/titan3d.c',
+  'ext3d/titan3d_swap.c',
+)
+# window and GC hooks the xlib_ops helper may add to this directory
+foreach f : ['titan_gc.c', 'titan_window.c']
+  if fs.exists(f)
+    xtitan_sources += files(f)
+  endif
+endforeach
+
+xtitan = executable('Xtitan',
+  xtitan_sources, xlib_ops_sources,
+  c_args : ['-DHAVE_XLIB_OPS=@0@'.format(have_xlib_ops ? 1 : 0)],
+  include_directories : [titan3d_inc, include_directories('../xlib_ops')],
+  dependencies : [xserver_dep, hwemu_dep, m_dep, thread_dep],
+  link_with : xserver_libs,
+  install : true,
+)
+
+install_man('../man/Xtitan.1')

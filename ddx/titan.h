@@ -1,0 +1,118 @@
+/*
+ * Xtitan's DDX: the state its files share. One titan_screen per X screen,
+ * each holding one emulated rendering board (the paper allows two boards per
+ * system, §3); the board, its quadrants and the monitor output outlive
+ * server resets, so statistics cover the whole run, as Xvfb's framebuffer
+ * outlives its resets.
+ */
+#ifndef TITAN_DDX_H
+#define TITAN_DDX_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "scrnintstr.h"
+#include "colormapst.h"
+
+#include "titan/board.h"
+#include "xo.h"
+
+#define TITAN_MAX_SCREENS 2 /* boards per system (§3) */
+#define TITAN_DEFAULT_WIDTH 1280
+#define TITAN_DEFAULT_HEIGHT 1024
+#define TITAN_DEPTH 24
+
+/* Where -fbdir / -shmem put the monitor image (Xvfb's conventions). */
+enum titan_monitor_kind { TITAN_MONITOR_NONE, TITAN_MONITOR_FILE,
+			  TITAN_MONITOR_SHM };
+
+typedef struct titan_monitor {
+	enum titan_monitor_kind kind;
+	char path[4096];
+	int fd, shmid;
+	void *base;       /* XWD header, window name, colormap, pixels */
+	size_t size;
+	uint32_t *pixels; /* width x height 0x00RRGGBB, stride = width */
+} titan_monitor;
+
+/* Command-line settings (titan_args.c), read by the other files. */
+typedef struct titan_screen_args {
+	int width, height, depth;
+	Pixel black_pixel, white_pixel;
+	unsigned line_bias;
+} titan_screen_args;
+
+typedef struct titan_args {
+	int num_screens; /* 0: none given, one default screen */
+	titan_screen_args screen[TITAN_MAX_SCREENS];
+	enum tb_vram vram;
+	double refresh_hz;
+	enum tb_path path;
+	bool path_given;
+	enum titan_monitor_kind monitor;
+	const char *fbdir;
+	bool render;
+	bool pixmap_depths[33];
+} titan_args;
+
+extern titan_args titan_opts;
+/* Adds the default screen when the command line named none. */
+void titan_args_finish(void);
+
+typedef struct titan_screen {
+	int index;
+	titan_screen_args args;
+	tb_board *board;
+	int rgba_quad, z_quad;
+	xo_engine eng;
+	uint64_t t0_ns;         /* host time the video clock counts from */
+	OsTimerPtr refresh_timer;
+	titan_monitor monitor;
+	uint64_t monitor_packets; /* board packet count at the last scanout */
+	uint64_t monitor_cmap_serial;
+	uint32_t *scan;         /* monitor image for GetMonitorImage */
+	/* colormaps: the RAMDACs' five tables (§3) */
+	ColormapPtr table_map[TB_NUM_CMAPS];
+	uint64_t table_stamp[TB_NUM_CMAPS];
+	uint64_t install_clock, cmap_serial;
+	WindowPtr wid_window[TB_NUM_WIDS];
+	/* wrapped screen procedures */
+	CloseScreenProcPtr close_screen;
+	ScreenBlockHandlerProcPtr block_handler;
+	ChangeWindowAttributesProcPtr change_window_attributes;
+	DestroyWindowProcPtr destroy_window;
+} titan_screen;
+
+titan_screen *titan_screen_get(ScreenPtr screen);
+titan_screen *titan_screen_by_index(int index);
+
+/* titan_screen.c */
+Bool titan_screen_init(ScreenPtr screen, int argc, char **argv);
+void titan_screens_give_up(void);
+/* Submits the engine's pending packets. */
+void titan_engine_flush(titan_screen *ts);
+
+/* titan_randr.c */
+Bool titan_randr_init(ScreenPtr screen);
+
+/* titan_cmap.c */
+Bool titan_cmap_screen_init(ScreenPtr screen);
+void titan_cmap_wid_changed(ScreenPtr screen, WindowPtr win, int wid);
+
+/* titan_video.c */
+void titan_video_start(titan_screen *ts);
+void titan_video_stop(titan_screen *ts);
+/* Flushes, advances the video clock and scans the monitor image into
+ * ts->scan; returns it (width x height, stride width) or NULL. */
+const uint32_t *titan_video_snapshot(titan_screen *ts);
+uint64_t titan_host_ns(void);
+
+/* titan_monitor.c: the XWD file or shm segment (-fbdir / -shmem) */
+bool titan_monitor_open(titan_monitor *m, enum titan_monitor_kind kind,
+			const char *fbdir, int screen, int width, int height);
+void titan_monitor_close(titan_monitor *m);
+
+/* ext3d/titan3d.c */
+void titan3d_extension_init(void);
+
+#endif

@@ -1,0 +1,295 @@
+/*
+ * Colormaps in the RAMDACs (§3: three RAMDACs, one per colour channel, each
+ * with five colormap tables chosen per pixel through its window Id, §4.4).
+ * Each installed colormap owns one of the five tables, so up to five maps
+ * are installed at once (MaxInstalledMaps = 5); installing a sixth evicts
+ * the least recently installed. TrueColor maps load identity ramps,
+ * DirectColor maps their cells. Every window that holds a window Id gets
+ * that Id's table select pointed at its colormap's table; windows without an
+ * Id of their own show through whatever Id their pixels carry.
+ *
+ * Approximates: the table loads and selects are engine packets in the
+ * command buffer; they reach the RAMDACs when it is next submitted (the
+ * block handler, or the refresh timer), not at a vertical blank.
+ */
+#ifdef HAVE_DIX_CONFIG_H
+#include <dix-config.h>
+#endif
+
+#include "colormapst.h"
+#include "resource.h"
+#include "scrnintstr.h"
+#include "windowstr.h"
+
+#include "titan/cmdbuf.h"
+#include "titan.h"
+
+#define RAMDAC_ENTRIES 256
+#define RAMDAC_CHANNELS 3
+
+static int
+table_of(titan_screen *ts, ColormapPtr map)
+{
+	for (int t = 0; t < TB_NUM_CMAPS; t++)
+		if (ts->table_map[t] == map)
+			return t;
+	return -1;
+}
+
+static int
+table_of_id(titan_screen *ts, Colormap id)
+{
+	for (int t = 0; t < TB_NUM_CMAPS; t++)
+		if (ts->table_map[t] && ts->table_map[t]->mid == id)
+			return t;
+	return -1;
+}
+
+/* The table a window's pixels should be seen through. */
+static int
+table_for_window(titan_screen *ts, ScreenPtr screen, WindowPtr win)
+{
+	Colormap id = win ? wColormap(win) : None;
+	int t = id != None ? table_of_id(ts, id) : -1;
+
+	if (t < 0)
+		t = table_of_id(ts, screen->defColormap);
+	return t < 0 ? 0 : t;
+}
+
+static void
+retarget_wids(titan_screen *ts, ScreenPtr screen)
+{
+	for (int wid = 0; wid < TB_NUM_WIDS; wid++)
+		tb_emit_wid_select(&ts->eng.cb, wid,
+				   table_for_window(ts, screen,
+						    ts->wid_window[wid]));
+	ts->cmap_serial++;
+}
+
+static void
+load_identity(titan_screen *ts, int table)
+{
+	for (int i = 0; i < RAMDAC_ENTRIES; i++)
+		for (int ch = 0; ch < RAMDAC_CHANNELS; ch++)
+			tb_emit_ramdac_store(&ts->eng.cb, ch, table, i,
+					     (uint32_t)i);
+}
+
+static void
+load_table(titan_screen *ts, int table, ColormapPtr map)
+{
+	if (map->class != DirectColor) {
+		load_identity(ts, table);
+	} else {
+		for (int i = 0; i < RAMDAC_ENTRIES; i++) {
+			tb_emit_ramdac_store(&ts->eng.cb, 0, table, i,
+					     map->red[i].co.local.red >> 8);
+			tb_emit_ramdac_store(&ts->eng.cb, 1, table, i,
+					     map->green[i].co.local.green >> 8);
+			tb_emit_ramdac_store(&ts->eng.cb, 2, table, i,
+					     map->blue[i].co.local.blue >> 8);
+		}
+	}
+	ts->cmap_serial++;
+}
+
+static int
+pick_table(titan_screen *ts)
+{
+	int lru = 0;
+
+	for (int t = 0; t < TB_NUM_CMAPS; t++) {
+		if (!ts->table_map[t])
+			return t;
+		if (ts->table_stamp[t] < ts->table_stamp[lru])
+			lru = t;
+	}
+	return lru;
+}
+
+static void
+titan_install_colormap(ColormapPtr map)
+{
+	ScreenPtr screen = map->pScreen;
+	titan_screen *ts = titan_screen_get(screen);
+	int t = table_of(ts, map);
+	ColormapPtr old;
+
+	if (t >= 0) {
+		ts->table_stamp[t] = ++ts->install_clock;
+		return;
+	}
+	t = pick_table(ts);
+	old = ts->table_map[t];
+	ts->table_map[t] = map;
+	ts->table_stamp[t] = ++ts->install_clock;
+	load_table(ts, t, map);
+	retarget_wids(ts, screen);
+	titan_engine_flush(ts);
+	if (old)
+		WalkTree(screen, TellLostMap, &old->mid);
+	WalkTree(screen, TellGainedMap, &map->mid);
+}
+
+static void
+titan_uninstall_colormap(ColormapPtr map)
+{
+	ScreenPtr screen = map->pScreen;
+	titan_screen *ts = titan_screen_get(screen);
+	int t = table_of(ts, map);
+	void *def = NULL;
+
+	/* As mi does: the default map stays; others leave room for it. */
+	if (t < 0 || map->mid == screen->defColormap)
+		return;
+	ts->table_map[t] = NULL;
+	WalkTree(screen, TellLostMap, &map->mid);
+	if (dixLookupResourceByType(&def, screen->defColormap, RT_COLORMAP,
+				    serverClient, DixUseAccess) == Success &&
+	    table_of(ts, def) < 0)
+		titan_install_colormap(def);
+	retarget_wids(ts, screen);
+	titan_engine_flush(ts);
+}
+
+static int
+titan_list_installed_colormaps(ScreenPtr screen, Colormap *ids)
+{
+	titan_screen *ts = titan_screen_get(screen);
+	bool listed[TB_NUM_CMAPS] = { false };
+	int n = 0;
+
+	/* most recently installed first */
+	for (;;) {
+		int best = -1;
+
+		for (int t = 0; t < TB_NUM_CMAPS; t++)
+			if (ts->table_map[t] && !listed[t] &&
+			    (best < 0 ||
+			     ts->table_stamp[t] > ts->table_stamp[best]))
+				best = t;
+		if (best < 0)
+			return n;
+		listed[best] = true;
+		ids[n++] = ts->table_map[best]->mid;
+	}
+}
+
+static void
+titan_store_colors(ColormapPtr map, int n, xColorItem *defs)
+{
+	titan_screen *ts = titan_screen_get(map->pScreen);
+	VisualPtr v = map->pVisual;
+	int t = table_of(ts, map);
+
+	if (t < 0 || map->class != DirectColor)
+		return; /* TrueColor ramps never change */
+	for (int i = 0; i < n; i++) {
+		Pixel p = defs[i].pixel;
+
+		if (defs[i].flags & DoRed)
+			tb_emit_ramdac_store(&ts->eng.cb, 0, t,
+					     (p & v->redMask) >> v->offsetRed,
+					     defs[i].red >> 8);
+		if (defs[i].flags & DoGreen)
+			tb_emit_ramdac_store(&ts->eng.cb, 1, t,
+					     (p & v->greenMask) >>
+					     v->offsetGreen,
+					     defs[i].green >> 8);
+		if (defs[i].flags & DoBlue)
+			tb_emit_ramdac_store(&ts->eng.cb, 2, t,
+					     (p & v->blueMask) >> v->offsetBlue,
+					     defs[i].blue >> 8);
+	}
+	ts->cmap_serial++;
+	titan_engine_flush(ts);
+}
+
+static void
+forget_window(titan_screen *ts, WindowPtr win)
+{
+	for (int wid = 0; wid < TB_NUM_WIDS; wid++)
+		if (ts->wid_window[wid] == win)
+			ts->wid_window[wid] = NULL;
+}
+
+/* xo_engine.wid_changed: xlib_ops gave win the Id wid, or took it (-1). */
+void
+titan_cmap_wid_changed(ScreenPtr screen, WindowPtr win, int wid)
+{
+	titan_screen *ts = titan_screen_get(screen);
+
+	forget_window(ts, win);
+	if (wid < 0 || wid >= TB_NUM_WIDS)
+		return;
+	ts->wid_window[wid] = win;
+	tb_emit_wid_select(&ts->eng.cb, wid,
+			   table_for_window(ts, screen, win));
+	ts->cmap_serial++;
+}
+
+static Bool
+titan_change_window_attributes(WindowPtr win, unsigned long mask)
+{
+	ScreenPtr screen = win->drawable.pScreen;
+	titan_screen *ts = titan_screen_get(screen);
+	Bool ok;
+
+	screen->ChangeWindowAttributes = ts->change_window_attributes;
+	ok = (*screen->ChangeWindowAttributes)(win, mask);
+	ts->change_window_attributes = screen->ChangeWindowAttributes;
+	screen->ChangeWindowAttributes = titan_change_window_attributes;
+
+	if (mask & CWColormap)
+		for (int wid = 0; wid < TB_NUM_WIDS; wid++)
+			if (ts->wid_window[wid] == win) {
+				tb_emit_wid_select(&ts->eng.cb, wid,
+						   table_for_window(ts, screen,
+								    win));
+				ts->cmap_serial++;
+			}
+	return ok;
+}
+
+static Bool
+titan_destroy_window(WindowPtr win)
+{
+	ScreenPtr screen = win->drawable.pScreen;
+	titan_screen *ts = titan_screen_get(screen);
+	Bool ok;
+
+	/* a window that dies holding an Id must not leave a stale pointer */
+	forget_window(ts, win);
+	screen->DestroyWindow = ts->destroy_window;
+	ok = (*screen->DestroyWindow)(win);
+	ts->destroy_window = screen->DestroyWindow;
+	screen->DestroyWindow = titan_destroy_window;
+	return ok;
+}
+
+Bool
+titan_cmap_screen_init(ScreenPtr screen)
+{
+	titan_screen *ts = titan_screen_get(screen);
+
+	screen->minInstalledCmaps = 1;
+	screen->maxInstalledCmaps = TB_NUM_CMAPS;
+	screen->InstallColormap = titan_install_colormap;
+	screen->UninstallColormap = titan_uninstall_colormap;
+	screen->ListInstalledColormaps = titan_list_installed_colormaps;
+	screen->StoreColors = titan_store_colors;
+
+	ts->change_window_attributes = screen->ChangeWindowAttributes;
+	screen->ChangeWindowAttributes = titan_change_window_attributes;
+	ts->destroy_window = screen->DestroyWindow;
+	screen->DestroyWindow = titan_destroy_window;
+
+	/* power-on state: every table an identity ramp, every Id on table 0 */
+	for (int t = 0; t < TB_NUM_CMAPS; t++)
+		load_identity(ts, t);
+	for (int wid = 0; wid < TB_NUM_WIDS; wid++)
+		tb_emit_wid_select(&ts->eng.cb, wid, 0);
+	ts->cmap_serial++;
+	return TRUE;
+}

@@ -1,0 +1,105 @@
+/*
+ * The video output (§3, §3.3): a timer at the refresh rate drives the
+ * board's timing generator (tb_video_advance), whose refresh events run the
+ * post-rendering area copy from the rgba quadrant to the display buffer.
+ * After a refresh that showed new work, the monitor image (display buffer
+ * through the RAMDACs) is written to the -fbdir / -shmem XWD image.
+ *
+ * Approximates: the X server's timers have millisecond resolution and run
+ * only between requests, so a refresh may come up to one request late; the
+ * board counts each elapsed period as one event all the same.
+ */
+#ifdef HAVE_DIX_CONFIG_H
+#include <dix-config.h>
+#endif
+
+#include <stdlib.h>
+#include <time.h>
+
+#include "os.h"
+
+#include "titan.h"
+
+uint64_t
+titan_host_ns(void)
+{
+	struct timespec t;
+
+	clock_gettime(CLOCK_MONOTONIC, &t);
+	return (uint64_t)t.tv_sec * 1000000000u + (uint64_t)t.tv_nsec;
+}
+
+static uint64_t
+period_ns(void)
+{
+	return (uint64_t)(1e9 / titan_opts.refresh_hz);
+}
+
+static uint64_t
+video_now(titan_screen *ts)
+{
+	return titan_host_ns() - ts->t0_ns;
+}
+
+/* Rewrites the XWD image when the display can have changed. */
+static void
+update_monitor(titan_screen *ts)
+{
+	tb_stats st;
+
+	if (!ts->monitor.pixels)
+		return;
+	tb_stats_get(ts->board, &st);
+	if (st.packets == ts->monitor_packets &&
+	    ts->cmap_serial == ts->monitor_cmap_serial)
+		return;
+	tb_video_scanout(ts->board, ts->monitor.pixels,
+			 (size_t)ts->args.width);
+	ts->monitor_packets = st.packets;
+	ts->monitor_cmap_serial = ts->cmap_serial;
+}
+
+static CARD32
+refresh(OsTimerPtr timer, CARD32 now, void *arg)
+{
+	titan_screen *ts = arg;
+	uint64_t p = period_ns(), t, next;
+
+	titan_engine_flush(ts);
+	t = video_now(ts);
+	if (tb_video_advance(ts->board, t))
+		update_monitor(ts);
+	next = (t / p + 1) * p;
+	return (CARD32)((next - t + 999999) / 1000000);
+}
+
+void
+titan_video_start(titan_screen *ts)
+{
+	/* the first frame shows the root window without waiting a period */
+	ts->monitor_packets = UINT64_MAX;
+	ts->refresh_timer = TimerSet(NULL, 0, 1, refresh, ts);
+}
+
+void
+titan_video_stop(titan_screen *ts)
+{
+	TimerFree(ts->refresh_timer);
+	ts->refresh_timer = NULL;
+}
+
+const uint32_t *
+titan_video_snapshot(titan_screen *ts)
+{
+	size_t n = (size_t)ts->args.width * ts->args.height;
+
+	titan_engine_flush(ts);
+	if (tb_video_advance(ts->board, video_now(ts)))
+		update_monitor(ts);
+	if (!ts->scan)
+		ts->scan = malloc(n * sizeof(*ts->scan));
+	if (!ts->scan)
+		return NULL;
+	tb_video_scanout(ts->board, ts->scan, (size_t)ts->args.width);
+	return ts->scan;
+}

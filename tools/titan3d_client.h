@@ -1,0 +1,37 @@
+/*
+ * The client side of the TITAN-3D requests the tools use (titanstat,
+ * titanshot), written with Xlib's extension conventions (GetReq, _XReply)
+ * until the TITAN-3D client library exists.
+ */
+#ifndef TITAN3D_CLIENT_H
+#define TITAN3D_CLIENT_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include <X11/Xlib.h>
+
+#include "titan3dproto.h"
+
+typedef struct titan3d_stats {
+	int num_scalars, num_opcodes, num_pces, num_ipes, num_iops;
+	int ipe_cols, ipe_rows;
+	uint64_t *scalar, *instructions, *pce_runs;
+	uint64_t *ipe_pixels, *ipe_cycles, *iop_cycles;
+	uint64_t *all; /* one allocation behind the pointers above */
+} titan3d_stats;
+
+/* The extension's major opcode, or false with a message on stderr. */
+bool titan3d_open(Display *dpy, int *major, int *version_major,
+		  int *version_minor);
+bool titan3d_get_stats(Display *dpy, int major, int screen,
+		       titan3d_stats *out);
+void titan3d_stats_free(titan3d_stats *s);
+bool titan3d_reset_stats(Display *dpy, int major, int screen);
+/* rows firstRow.. into out (numRows * width 0x00RRGGBB); sets *width and
+ * *height from the reply. */
+bool titan3d_get_monitor_rows(Display *dpy, int major, int screen,
+			      int first_row, int num_rows, uint32_t *out,
+			      size_t out_words, int *width, int *height);
+
+#endif
