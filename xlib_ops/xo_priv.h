@@ -38,8 +38,6 @@ typedef struct xo_screen {
 	GetImageProcPtr GetImage;
 	GetSpansProcPtr GetSpans;
 	CopyWindowProcPtr CopyWindow;
-	ClipNotifyProcPtr ClipNotify;
-	DestroyWindowProcPtr DestroyWindow;
 	/* RENDER hooks wrapped as counted fallbacks (xo_render.c) */
 	CompositeProcPtr Composite;
 	GlyphsProcPtr Glyphs;
@@ -49,9 +47,6 @@ typedef struct xo_screen {
 	AddTrapsProcPtr AddTraps;
 	AddTrianglesProcPtr AddTriangles;
 	RasterizeTrapezoidProcPtr RasterizeTrapezoid;
-	/* window Ids (xo_wid.c): owner of each tag value, NULL when free */
-	WindowPtr wid_owner[TB_NUM_WIDS];
-	Bool use_wids;
 } xo_screen;
 
 typedef struct xo_gc {
@@ -169,13 +164,5 @@ void xo_GetSpans(DrawablePtr, int, DDXPointPtr, int *, int, char *);
 void xo_CopyWindow(WindowPtr, DDXPointRec, RegionPtr);
 Bool xo_render_init(ScreenPtr screen);
 void xo_render_fini(ScreenPtr screen);
-
-/* ---- window Ids (xo_wid.c, §4.4) ---- */
-
-Bool xo_wid_init(ScreenPtr screen);
-void xo_ClipNotify(WindowPtr win, int dx, int dy);
-Bool xo_DestroyWindow(WindowPtr win);
-/* The Id to clip a GC's drawing by, or 0 to clip by boxes. */
-int xo_gc_wid(GCPtr gc, DrawablePtr d);
 
 #endif

@@ -2,8 +2,8 @@
  * xo_screen_init: the screen hooks that route every core drawing request
  * on a window through the engine (§3: the board draws, the host only
  * builds packets). Wraps CreateGC (GC validation, xo_gc.c), GetImage and
- * GetSpans (DMA reads), CopyWindow (area copy), ClipNotify / DestroyWindow
- * (window Ids, xo_wid.c) and the RENDER entry points (counted fallbacks).
+ * GetSpans (DMA reads), CopyWindow (area copy) and the RENDER entry points
+ * (counted fallbacks). Window Ids are not assigned yet (xo_wid.c).
  */
 #include "xo_priv.h"
 
@@ -41,8 +41,6 @@ static Bool xo_CloseScreen(ScreenPtr screen)
 	screen->GetImage = s->GetImage;
 	screen->GetSpans = s->GetSpans;
 	screen->CopyWindow = s->CopyWindow;
-	screen->ClipNotify = s->ClipNotify;
-	screen->DestroyWindow = s->DestroyWindow;
 	dixSetPrivate(&screen->devPrivates, &xo_screen_key_rec, NULL);
 	free(s);
 	return (*screen->CloseScreen)(screen);
@@ -76,7 +74,5 @@ Bool xo_screen_init(ScreenPtr screen, xo_engine *eng)
 	screen->GetSpans = xo_GetSpans;
 	s->CopyWindow = screen->CopyWindow;
 	screen->CopyWindow = xo_CopyWindow;
-	if (!xo_wid_init(screen) || !xo_render_init(screen))
-		return FALSE;
-	return TRUE;
+	return xo_render_init(screen);
 }
