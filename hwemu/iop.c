@@ -247,12 +247,14 @@ static tb_linfn read_linfn(const struct iop *c, int k)
 
 static bool linfn_ok(struct iop *c, const tb_linfn *f, const char *what)
 {
-	const int64_t ab = (int64_t)1 << 40, cmax = (int64_t)1 << 60;
+	/* bounds that keep A*x + B*y + C inside int64 over the quadrant and
+	 * one interleaved step beyond it */
+	const int64_t ab = (int64_t)1 << 50, cmax = (int64_t)1 << 61;
 	if (f->a >= -ab && f->a <= ab && f->b >= -ab && f->b <= ab &&
 	    f->c >= -cmax && f->c <= cmax)
 		return true;
 	return fail(c, TB_ERR_PARAM, "%s coefficients out of range (|A|, |B| "
-		    "<= 2^40, |C| <= 2^60)", what);
+		    "<= 2^50, |C| <= 2^61)", what);
 }
 
 static bool decode_poly(struct iop *c, int nedges)

@@ -4,7 +4,7 @@
  * classify a pixel 'in' (f > 0), 'on' (f == 0) or 'out' (f < 0); colours
  * and depth are fixed point (>> 16) clamped to 8 and 32 bits. Exact: the
  * hardware's 46-bit depth interpolator is modelled as 64-bit arithmetic on
- * coefficients the IOP bounds (|A|, |B| <= 2^40, |C| <= 2^60), so stepping
+ * coefficients the IOP bounds (|A|, |B| <= 2^50, |C| <= 2^61), so stepping
  * by 5A / 4B (reference path) and evaluating per row (fast path) agree.
  */
 #include "board_priv.h"

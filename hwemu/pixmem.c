@@ -117,18 +117,26 @@ static int choose_slot(const struct tb_pixmem *pm, int quad, bool may_evict)
 			return s;
 		return -1;
 	}
+	/* rank: free slots first, rgba and z where the other half of the
+	 * draw-buffer row is free, other uses where it is taken (keeping
+	 * pairs free); then the least recently used evictable one */
+	bool wants_pair = pm->lq[quad].use == TB_QUAD_RGBA ||
+			  pm->lq[quad].use == TB_QUAD_Z;
 	int best = -1, best_rank = 1 << 30;
 	uint64_t best_stamp = UINT64_MAX;
 	for (int s = 0; s < pm->nslots; s++) {
 		if (!slot_allocatable(pm, s))
 			continue;
-		/* rank: free beside a usable mate slot, free, then evict */
+		int m = s ^ 1;
+		bool mate_ok = slot_allocatable(pm, m);
+		bool mate_free = mate_ok && pm->owner[m] < 0;
 		int rank;
-		bool pairable = slot_allocatable(pm, s ^ 1);
-		if (pm->owner[s] < 0)
-			rank = (mate >= 0 && !pairable) ? 1 : 0;
+		if (pm->owner[s] < 0 && wants_pair)
+			rank = mate_free ? 0 : mate_ok ? 1 : 2;
+		else if (pm->owner[s] < 0)
+			rank = mate_free ? 1 : 0;
 		else if (may_evict && evictable(pm, s))
-			rank = 2;
+			rank = 3;
 		else
 			continue;
 		uint64_t stamp = pm->owner[s] < 0 ? 0

@@ -103,3 +103,94 @@ void tu_pattern(tu_env *t, int quad, uint32_t seed)
 		fail_msg("pattern: %s", st.message);
 	tb_cmdbuf_fini(&cb);
 }
+
+int tu_bres_pixels(int x0, int y0, int x1, int y1, bool on_zero,
+		   int (*out)[2], int max)
+{
+	int dx = abs(x1 - x0), dy = abs(y1 - y0);
+	int sx = x1 >= x0 ? 1 : -1, sy = y1 >= y0 ? 1 : -1;
+	bool xmaj = dx >= dy;
+	int major = xmaj ? dx : dy, minor = xmaj ? dy : dx;
+	int d = 2 * minor - major;
+	int x = x0, y = y0, n = 0;
+	for (int k = 0; k <= major; k++) {
+		if (n < max) {
+			out[n][0] = x;
+			out[n][1] = y;
+		}
+		n++;
+		if (d > 0 || (on_zero && d == 0)) {
+			if (xmaj)
+				y += sy;
+			else
+				x += sx;
+			d -= 2 * major;
+		}
+		d += 2 * minor;
+		if (xmaj)
+			x += sx;
+		else
+			y += sy;
+	}
+	return n;
+}
+
+void tu_emit_bres_line(tb_cmdbuf *cb, int x0, int y0, int x1, int y1,
+		       bool on_zero)
+{
+	int dx = abs(x1 - x0), dy = abs(y1 - y0);
+	uint32_t flags = on_zero ? TB_LINE_STEP_ON_ZERO : 0;
+	if (x1 < x0)
+		flags |= TB_LINE_XNEG;
+	if (y1 < y0)
+		flags |= TB_LINE_YNEG;
+	if (dx >= dy) {
+		/* f = d - 2*minor before each step: C = -major, the major
+		 * increment 2*minor, the minor one -2*major */
+		tb_emit_line(cb, flags, x0, y0, (uint32_t)dx + 1, 2 * dy,
+			     -2 * dx, -dx);
+	} else {
+		tb_emit_line(cb, flags | TB_LINE_YMAJOR, x0, y0,
+			     (uint32_t)dy + 1, -2 * dy, 2 * dx, -dy);
+	}
+}
+
+void tu_emit_poly(tb_cmdbuf *cb, int n, const int v[][2], uint32_t flags,
+		  const int rgb[][3], const uint32_t *z)
+{
+	tb_linfn e[4] = { { 0, 0, 0 } };
+	int minx = v[0][0], maxx = minx, miny = v[0][1], maxy = miny;
+	for (int k = 0; k < n; k++) {
+		e[k] = tb_edge_through(v[k][0], v[k][1], v[(k + 1) % n][0],
+				       v[(k + 1) % n][1]);
+		minx = v[k][0] < minx ? v[k][0] : minx;
+		maxx = v[k][0] > maxx ? v[k][0] : maxx;
+		miny = v[k][1] < miny ? v[k][1] : miny;
+		maxy = v[k][1] > maxy ? v[k][1] : maxy;
+	}
+	/* interior positive: flip when the third vertex is on the negative
+	 * side of the first edge */
+	int64_t s = e[0].a * v[2][0] + e[0].b * v[2][1] + e[0].c;
+	if (s < 0)
+		for (int k = 0; k < n; k++) {
+			e[k].a = -e[k].a;
+			e[k].b = -e[k].b;
+			e[k].c = -e[k].c;
+		}
+	int xy[3][2];
+	for (int k = 0; k < 3; k++) {
+		xy[k][0] = v[k][0];
+		xy[k][1] = v[k][1];
+	}
+	tb_linfn attr[4];
+	for (int a = 0; a < 4; a++) {
+		int64_t val[3];
+		for (int k = 0; k < 3; k++)
+			val[k] = a < 3 ? (int64_t)rgb[k][a] << 16
+				       : (int64_t)z[k] << 16;
+		attr[a] = tb_plane_through(xy, val);
+	}
+	tb_emit_polygon(cb, flags, minx, miny, maxx - minx + 1,
+			maxy - miny + 1, e, n, &attr[0], &attr[1], &attr[2],
+			&attr[3]);
+}

@@ -35,3 +35,17 @@ void tu_pattern(tu_env *t, int quad, uint32_t seed);
 uint32_t tu_hash(uint32_t x);
 
 #endif
+
+/* An independent Bresenham (the classic decision-variable loop, the minor
+ * step when d > 0, or d >= 0 with on_zero); returns the pixel count and
+ * stores up to max pixels. */
+int tu_bres_pixels(int x0, int y0, int x1, int y1, bool on_zero,
+		   int (*out)[2], int max);
+/* The same line as a TB_OP_LINE packet (the mapping of docs/isa.md). */
+void tu_emit_bres_line(tb_cmdbuf *cb, int x0, int y0, int x1, int y1,
+		       bool on_zero);
+/* A triangle (n = 3) or convex quad (n = 4) through v[], interior positive
+ * whatever the winding, bbox = the vertices' extent; r/g/b/z per vertex
+ * (colours 0..255, z 32-bit) interpolated over the first three vertices. */
+void tu_emit_poly(tb_cmdbuf *cb, int n, const int v[][2], uint32_t flags,
+		  const int rgb[][3], const uint32_t *z);

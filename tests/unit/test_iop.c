@@ -1,0 +1,196 @@
+/*
+ * The IOP's packet checks (§3, §3.1): every kind of malformed packet gets
+ * its named error with the packet index, opcode name and offset; packets
+ * before it have taken effect, none after it ran, the error is counted,
+ * and the board keeps working.
+ */
+#include <string.h>
+
+#include "test_util.h"
+
+/* Runs: fill (0,0) red, the bad words, fill (1,0) green; checks the error
+ * and message, that only the first fill happened, then that the board
+ * still draws. */
+static void check_bad(const uint32_t *bad, size_t n, enum tb_error err,
+		      const char *msg, size_t data_bytes)
+{
+	tu_env t;
+	tu_open(&t, TB_PATH_FAST, true);
+	tb_emit_reg(&t.cb, TB_REG_FG, 0xff0000);
+	tb_emit_fill_rect(&t.cb, 0, 0, 1, 1);
+	size_t off = t.cb.ncmd;
+	for (size_t k = 0; k < n; k++) {
+		tb_emit_fence(&t.cb, 0); /* reserve, then overwrite */
+		t.cb.ncmd -= 2;
+		t.cb.cmd[t.cb.ncmd++] = bad[k];
+	}
+	tb_emit_reg(&t.cb, TB_REG_FG, 0x00ff00);
+	tb_emit_fill_rect(&t.cb, 1, 0, 1, 1);
+	if (data_bytes)
+		tb_data_alloc(&t.cb, data_bytes, NULL);
+	tb_status st = tu_run_fail(&t, err);
+	assert_int_equal(st.packet_index, 2);
+	assert_int_equal(st.offset, off);
+	assert_string_equal(st.message, msg);
+	assert_int_equal(tu_px(&t, t.rgba, 0, 0), 0xff0000);
+	assert_int_equal(tu_px(&t, t.rgba, 1, 0), 0);
+	tb_stats s;
+	tb_stats_get(t.b, &s);
+	assert_int_equal(s.errors, 1);
+	assert_int_equal(s.packets, 2);
+	/* still usable */
+	tb_emit_fill_rect(&t.cb, 2, 0, 1, 1);
+	tu_run(&t);
+	assert_int_equal(tu_px(&t, t.rgba, 2, 0), 0xff0000);
+	tu_close(&t);
+}
+
+static void test_bad_opcode(void **state)
+{
+	(void)state;
+	const uint32_t unknown[] = { TB_HDR(0x2a, 0, 1) };
+	check_bad(unknown, 1, TB_ERR_OPCODE, "packet 2 (UNKNOWN) at offset "
+		  "0x8: unknown opcode 0x2a", 0);
+	const uint32_t sphere[] = { TB_HDR(TB_OP_SPHERE, 0, 1) };
+	check_bad(sphere, 1, TB_ERR_OPCODE, "packet 2 (SPHERE) at offset 0x8: "
+		  "SPHERE is not implemented on this board revision", 0);
+	const uint32_t table[] = { TB_HDR(TB_OP_TABLE_LOAD, 0, 1) };
+	check_bad(table, 1, TB_ERR_OPCODE, "packet 2 (TABLE_LOAD) at offset "
+		  "0x8: TABLE_LOAD is not implemented on this board revision",
+		  0);
+}
+
+static void test_bad_length(void **state)
+{
+	(void)state;
+	const uint32_t short_fill[] = { TB_HDR(TB_OP_FILL_RECT, 0, 4), 0, 0, 1 };
+	check_bad(short_fill, 4, TB_ERR_LENGTH, "packet 2 (FILL_RECT) at "
+		  "offset 0x8: length 4, FILL_RECT takes 5 words", 0);
+	const uint32_t zero[] = { TB_HDR(TB_OP_NOP, 0, 0) };
+	check_bad(zero, 1, TB_ERR_LENGTH, "packet 2 (NOP) at offset 0x8: "
+		  "length 0", 0);
+	const uint32_t past[] = { TB_HDR(TB_OP_NOP, 0, 100) };
+	check_bad(past, 1, TB_ERR_LENGTH, "packet 2 (NOP) at offset 0x8: "
+		  "length 100 runs past the end of the 17-word buffer", 0);
+	const uint32_t tri[] = { TB_HDR(TB_OP_TRIANGLE, 0, 46) };
+	check_bad(tri, 1, TB_ERR_LENGTH, "packet 2 (TRIANGLE) at offset 0x8: "
+		  "length 46 runs past the end of the 17-word buffer", 0);
+}
+
+static void test_bad_coord(void **state)
+{
+	(void)state;
+	uint32_t tri[TB_POLY_WORDS(3)];
+	memset(tri, 0, sizeof(tri));
+	tri[0] = TB_HDR(TB_OP_TRIANGLE, 0, TB_POLY_WORDS(3));
+	tri[1] = 1200;
+	tri[3] = 100;
+	tri[4] = 10;
+	check_bad(tri, TB_POLY_WORDS(3), TB_ERR_COORD, "packet 2 (TRIANGLE) "
+		  "at offset 0x8: bounding box 1200,0 100x10 beyond quadrant",
+		  0);
+	/* a line that leaves the quadrant draws nothing, not even the
+	 * pixels inside it */
+	const uint32_t line[] = { TB_HDR(TB_OP_LINE, TB_LINE_XNEG, 7), 3, 0,
+				  10, 0, 0, -1 };
+	check_bad(line, 7, TB_ERR_COORD, "packet 2 (LINE) at offset 0x8: "
+		  "line pixel 4 at -1,0 beyond quadrant", 0);
+	const uint32_t span[] = { TB_HDR(TB_OP_SPANS, 0, 8), 2, 0, 0, 1,
+				  1279, 5, 2 };
+	check_bad(span, 8, TB_ERR_COORD, "packet 2 (SPANS) at offset 0x8: "
+		  "span 1 (1279,5 width 2) beyond quadrant", 0);
+	const uint32_t neg[] = { TB_HDR(TB_OP_FILL_RECT, 0, 5), 0, 0,
+				 (uint32_t)-3, 1 };
+	check_bad(neg, 5, TB_ERR_COORD, "packet 2 (FILL_RECT) at offset 0x8: "
+		  "rectangle -3x1 has a negative size", 0);
+}
+
+static void test_bad_data_ref(void **state)
+{
+	(void)state;
+	const uint32_t dma[] = { TB_HDR(TB_OP_DMA_WRITE, TB_DMA_2D_UNPACKED,
+					7), 0, 0, 4, 4, 0, 16 };
+	check_bad(dma, 7, TB_ERR_DATA_REF, "packet 2 (DMA_WRITE) at offset "
+		  "0x8: pixel data bytes 0x0..0x3f beyond the 60-byte data "
+		  "buffer", 60);
+	const uint32_t bm[] = { TB_HDR(TB_OP_BITMAP, 0, 8), 0, 0, 9, 2, 4, 2,
+				8 };
+	check_bad(bm, 8, TB_ERR_DATA_REF, "packet 2 (BITMAP) at offset 0x8: "
+		  "bitmap bytes 0x4..0x8 beyond the 8-byte data buffer", 8);
+	const uint32_t rd[] = { TB_HDR(TB_OP_DMA_READ, TB_DMA_3D_VIRTUAL, 7),
+				0, 0, 2, 1, 0, 16 };
+	check_bad(rd, 7, TB_ERR_DATA_REF, "packet 2 (DMA_READ) at offset 0x8: "
+		  "pixel data bytes 0x0..0xf beyond the 0-byte data buffer", 0);
+}
+
+static void test_bad_register(void **state)
+{
+	(void)state;
+	const uint32_t unk[] = { TB_HDR(TB_OP_LOAD_REG, 0, 5), TB_REG_FG, 1,
+				 20, 0 };
+	check_bad(unk, 5, TB_ERR_REGISTER, "packet 2 (LOAD_REG) at offset "
+		  "0x8: unknown register 20", 0);
+	const uint32_t rop[] = { TB_HDR(TB_OP_LOAD_REG, 0, 3), TB_REG_ROP, 16 };
+	check_bad(rop, 3, TB_ERR_REGISTER, "packet 2 (LOAD_REG) at offset "
+		  "0x8: ROP value 16 out of range 0..15", 0);
+	const uint32_t wid[] = { TB_HDR(TB_OP_LOAD_REG, 0, 3),
+				 TB_REG_WINDOW_ID, 16 };
+	check_bad(wid, 3, TB_ERR_REGISTER, "packet 2 (LOAD_REG) at offset "
+		  "0x8: WINDOW_ID value 16 out of range 0..15", 0);
+	const uint32_t we[] = { TB_HDR(TB_OP_LOAD_REG, 0, 3), TB_REG_WRITE_EN,
+				8 };
+	check_bad(we, 3, TB_ERR_REGISTER, "packet 2 (LOAD_REG) at offset "
+		  "0x8: WRITE_EN value 8 out of range 0..7", 0);
+	const uint32_t zf[] = { TB_HDR(TB_OP_LOAD_REG, 0, 3), TB_REG_ZFUNC,
+				TB_Z_COUNT };
+	check_bad(zf, 3, TB_ERR_REGISTER, "packet 2 (LOAD_REG) at offset "
+		  "0x8: ZFUNC value 8 out of range 0..7", 0);
+}
+
+static void test_bad_quadrant(void **state)
+{
+	(void)state;
+	const uint32_t q[] = { TB_HDR(TB_OP_LOAD_REG, 0, 3), TB_REG_SRC_QUAD,
+			       9 };
+	check_bad(q, 3, TB_ERR_QUADRANT, "packet 2 (LOAD_REG) at offset 0x8: "
+		  "SRC_QUAD value 9 is not an allocated quadrant", 0);
+}
+
+static void test_bad_param(void **state)
+{
+	(void)state;
+	const uint32_t fl[] = { TB_HDR(TB_OP_FILL_RECT, 0x10, 5), 0, 0, 1, 1 };
+	check_bad(fl, 5, TB_ERR_PARAM, "packet 2 (FILL_RECT) at offset 0x8: "
+		  "unknown flags 0x10", 0);
+	const uint32_t fmt[] = { TB_HDR(TB_OP_DMA_WRITE, 9, 7), 0, 0, 1, 1, 0,
+				 4 };
+	check_bad(fmt, 7, TB_ERR_PARAM, "packet 2 (DMA_WRITE) at offset 0x8: "
+		  "unknown DMA format 9", 0);
+	const uint32_t dac[] = { TB_HDR(TB_OP_VIDEO, TB_VIDEO_RAMDAC_STORE, 5),
+				 3, 0, 0, 0 };
+	check_bad(dac, 5, TB_ERR_PARAM, "packet 2 (VIDEO) at offset 0x8: "
+		  "RAMDAC store channel 3 table 0 index 0 value 0 out of range "
+		  "(0..2, 0..4, 0..255, 0..255)", 0);
+	uint32_t tri[TB_POLY_WORDS(3)];
+	memset(tri, 0, sizeof(tri));
+	tri[0] = TB_HDR(TB_OP_TRIANGLE, 0, TB_POLY_WORDS(3));
+	tri[3] = tri[4] = 4;
+	tri[5 + 6 + 1] = 0x00100000; /* edge 1 A = 2^52 */
+	check_bad(tri, TB_POLY_WORDS(3), TB_ERR_PARAM, "packet 2 (TRIANGLE) "
+		  "at offset 0x8: edge 1 coefficients out of range (|A|, |B| "
+		  "<= 2^50, |C| <= 2^61)", 0);
+}
+
+int main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_bad_opcode),
+		cmocka_unit_test(test_bad_length),
+		cmocka_unit_test(test_bad_coord),
+		cmocka_unit_test(test_bad_data_ref),
+		cmocka_unit_test(test_bad_register),
+		cmocka_unit_test(test_bad_quadrant),
+		cmocka_unit_test(test_bad_param),
+	};
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}

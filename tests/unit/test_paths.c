@@ -1,0 +1,405 @@
+/*
+ * The fast path against the reference path (pixman style): thousands of
+ * random valid packets (every implemented opcode, random registers, raster
+ * ops, plane masks, clip modes, tags, z functions, overlapping copies, all
+ * DMA formats) go to two boards, one per path. After every packet the work
+ * region of every quadrant (data, tags, z) and the statistics must be
+ * identical, as must DMA readbacks; at the end a checksum over all
+ * quadrants. A failure names the packet, the pixel and the expected
+ * (reference) value.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <stddef.h>
+#include <string.h>
+
+#include "test_util.h"
+
+#define RX 37
+#define RY 51
+#define RW 200
+#define RH 150
+#define NPACKETS 4000
+
+static uint64_t rng_state;
+
+static uint32_t rnd(void)
+{
+	rng_state ^= rng_state >> 12;
+	rng_state ^= rng_state << 25;
+	rng_state ^= rng_state >> 27;
+	return (uint32_t)((rng_state * 0x2545f4914f6cdd1dull) >> 32);
+}
+
+static int rr(int lo, int hi) /* inclusive */
+{
+	return lo + (int)(rnd() % (uint32_t)(hi - lo + 1));
+}
+
+struct pair {
+	tb_board *b[2]; /* [0] reference, [1] fast */
+	int quad[3];    /* A (rgba), Z (z of A), B (rgba) */
+};
+
+static void submit_both(struct pair *p, tb_cmdbuf *cb, uint32_t n,
+			const char *what)
+{
+	uint8_t *copy = NULL;
+	if (cb->ndata) {
+		copy = malloc(cb->ndata);
+		memcpy(copy, cb->data, cb->ndata);
+	}
+	tb_status st[2];
+	bool ok0 = tb_submit(p->b[0], cb->cmd, cb->ncmd, cb->data, cb->ndata,
+			     &st[0]);
+	bool ok1 = tb_submit(p->b[1], cb->cmd, cb->ncmd, copy, cb->ndata,
+			     &st[1]);
+	if (!ok0 || !ok1)
+		fail_msg("packet %u (%s): generated packet rejected: %s / %s",
+			 n, what, st[0].message, st[1].message);
+	if (cb->ndata && memcmp(copy, cb->data, cb->ndata) != 0) {
+		for (size_t k = 0; k < cb->ndata; k++)
+			if (copy[k] != cb->data[k])
+				fail_msg("packet %u (%s): readback byte %zu is "
+					 "0x%02x, reference 0x%02x", n, what, k,
+					 copy[k], cb->data[k]);
+	}
+	free(copy);
+	tb_cmdbuf_reset(cb);
+}
+
+static void compare(struct pair *p, uint32_t n, const char *what)
+{
+	for (int q = 0; q < 3; q++) {
+		const uint32_t *d0 = tb_quadrant_data(p->b[0], p->quad[q]);
+		const uint32_t *d1 = tb_quadrant_data(p->b[1], p->quad[q]);
+		const uint8_t *t0 = tb_quadrant_tags(p->b[0], p->quad[q]);
+		const uint8_t *t1 = tb_quadrant_tags(p->b[1], p->quad[q]);
+		for (int y = RY - 8; y < RY + RH + 8; y++) {
+			size_t o = (size_t)y * TB_QUAD_W + RX - 8;
+			if (memcmp(d0 + o, d1 + o, (RW + 16) * 4) == 0 &&
+			    memcmp(t0 + o, t1 + o, RW + 16) == 0)
+				continue;
+			for (int x = RX - 8; x < RX + RW + 8; x++) {
+				size_t i = (size_t)y * TB_QUAD_W + x;
+				if (d0[i] != d1[i] || t0[i] != t1[i])
+					fail_msg("packet %u (%s): quadrant %d pixel "
+						 "%d,%d is %08x tag %u, reference "
+						 "%08x tag %u", n, what, q, x, y,
+						 d1[i], t1[i], d0[i], t0[i]);
+			}
+		}
+	}
+	tb_stats s0, s1;
+	tb_stats_get(p->b[0], &s0);
+	tb_stats_get(p->b[1], &s1);
+	if (memcmp(&s0, &s1, sizeof(s0)) != 0) {
+		const uint64_t *a = (const uint64_t *)&s0;
+		const uint64_t *b = (const uint64_t *)&s1;
+		static const struct { const char *name; size_t off; } f[] = {
+			{ "packets", offsetof(tb_stats, packets) },
+			{ "errors", offsetof(tb_stats, errors) },
+			{ "instructions", offsetof(tb_stats, instructions) },
+			{ "pce_runs", offsetof(tb_stats, pce_runs) },
+			{ "ipe_pixels", offsetof(tb_stats, ipe_pixels) },
+			{ "ipe_cycles", offsetof(tb_stats, ipe_cycles) },
+			{ "iop_cycles", offsetof(tb_stats, iop_cycles) },
+			{ "dma_bytes_in", offsetof(tb_stats, dma_bytes_in) },
+			{ "dma_bytes_out", offsetof(tb_stats, dma_bytes_out) },
+			{ "page_ins", offsetof(tb_stats, page_ins) },
+			{ "page_outs", offsetof(tb_stats, page_outs) },
+			{ "refresh_events", offsetof(tb_stats, refresh_events) },
+			{ "fallbacks", offsetof(tb_stats, fallbacks) },
+		};
+		for (size_t k = 0; k < sizeof(s0) / 8; k++) {
+			if (a[k] == b[k])
+				continue;
+			size_t g = 0;
+			while (g + 1 < sizeof(f) / sizeof(f[0]) &&
+			       f[g + 1].off <= k * 8)
+				g++;
+			fail_msg("packet %u (%s): statistics %s[%zu] is %llu, "
+				 "reference %llu", n, what, f[g].name,
+				 k - f[g].off / 8, (unsigned long long)b[k],
+				 (unsigned long long)a[k]);
+		}
+	}
+}
+
+static void rand_regs(tb_cmdbuf *cb, struct pair *p)
+{
+	int k = rr(0, 4);
+	while (k--) {
+		switch (rr(0, 12)) {
+		case 0: tb_emit_reg(cb, TB_REG_FG, rnd()); break;
+		case 1: tb_emit_reg(cb, TB_REG_BG, rnd()); break;
+		case 2: {
+			static const uint32_t pm[] = { 0xffffffffu, 0x00ffffffu,
+						       0, 0x0f0f00ffu };
+			tb_emit_reg(cb, TB_REG_PLANEMASK,
+				    rr(0, 4) == 4 ? rnd() : pm[rr(0, 3)]);
+			break;
+		}
+		case 3:
+			tb_emit_reg(cb, TB_REG_ROP,
+				    rr(0, 2) ? (uint32_t)rr(0, 15) : TB_ROP_COPY);
+			break;
+		case 4: tb_emit_reg(cb, TB_REG_ZFUNC, (uint32_t)rr(0, 7)); break;
+		case 5:
+			tb_emit_reg(cb, TB_REG_CLIP_MODE, (uint32_t)rr(0, 3));
+			break;
+		case 6:
+			tb_emit_reg(cb, TB_REG_WINDOW_ID, (uint32_t)rr(0, 3));
+			break;
+		case 7: tb_emit_reg(cb, TB_REG_SRC_ID, (uint32_t)rr(0, 3)); break;
+		case 8:
+			tb_emit_reg(cb, TB_REG_WRITE_EN,
+				    rr(0, 1) ? TB_WE_DATA : (uint32_t)rr(0, 7));
+			break;
+		case 9: tb_emit_reg(cb, TB_REG_TAG, (uint32_t)rr(0, 3)); break;
+		case 10:
+			tb_emit_reg(cb, TB_REG_DST_QUAD,
+				    (uint32_t)p->quad[rr(0, 1) ? 0 : 2]);
+			break;
+		case 11:
+			tb_emit_reg(cb, TB_REG_SRC_QUAD,
+				    (uint32_t)p->quad[rr(0, 1) ? 0 : 2]);
+			break;
+		default: tb_emit_reg(cb, TB_REG_CLEAR_Z, rnd()); break;
+		}
+	}
+}
+
+static void rand_rect(int *x, int *y, int *w, int *h, int maxw, int maxh)
+{
+	*w = rr(0, maxw);
+	*h = rr(0, maxh);
+	*x = rr(RX, RX + RW - *w);
+	*y = rr(RY, RY + RH - *h);
+}
+
+static void rand_point(int *x, int *y)
+{
+	*x = rr(RX, RX + RW - 1);
+	*y = rr(RY, RY + RH - 1);
+}
+
+static const char *rand_instr(tb_cmdbuf *cb, struct pair *p)
+{
+	(void)p;
+	int x, y, w, h;
+	switch (rr(0, 11)) {
+	case 0:
+		rand_rect(&x, &y, &w, &h, 60, 40);
+		tb_emit_fill_rect(cb, x, y, w, h);
+		return "FILL_RECT";
+	case 1: {
+		int32_t s[24];
+		uint32_t n = (uint32_t)rr(1, 8);
+		for (uint32_t k = 0; k < n; k++) {
+			rand_rect(&x, &y, &w, &h, 50, 0);
+			s[3 * k] = x;
+			s[3 * k + 1] = y;
+			s[3 * k + 2] = w;
+		}
+		tb_emit_spans(cb, s, n);
+		return "SPANS";
+	}
+	case 2: {
+		int x1, y1;
+		rand_point(&x, &y);
+		rand_point(&x1, &y1);
+		tu_emit_bres_line(cb, x, y, x1, y1, rr(0, 1));
+		return "LINE";
+	}
+	case 3:
+	case 4: {
+		int n = rr(3, 4), v[4][2], rgb[3][3];
+		uint32_t z[3];
+		int cx = rr(RX + 30, RX + RW - 31), cy = rr(RY + 30, RY + RH - 31);
+		int r = rr(1, 30);
+		/* convex: points on a circle at increasing angles */
+		double a0 = rr(0, 359) * 3.14159265 / 180;
+		for (int k = 0; k < n; k++) {
+			double a = a0 + k * (6.2831853 / n) +
+				   rr(-20, 20) * 3.14159265 / 180;
+			v[k][0] = cx + (int)(r * __builtin_cos(a));
+			v[k][1] = cy + (int)(r * __builtin_sin(a));
+		}
+		bool flat = rr(0, 2) == 0;
+		for (int k = 0; k < 3; k++) {
+			for (int c = 0; c < 3; c++)
+				rgb[k][c] = flat && k ? rgb[0][c] : rr(0, 255);
+			z[k] = rnd();
+		}
+		tu_emit_poly(cb, n, (const int (*)[2])v, (uint32_t)rr(0, 15) &
+			     ((1u << n) - 1), (const int (*)[3])rgb, z);
+		return n == 3 ? "TRIANGLE" : "QUAD";
+	}
+	case 5: {
+		rand_rect(&x, &y, &w, &h, 70, 20);
+		uint32_t bitx = (uint32_t)rr(0, 40);
+		uint32_t stride = (uint32_t)((bitx + (uint32_t)w + 7) / 8 +
+					     (uint32_t)rr(0, 3));
+		uint8_t *bits;
+		uint32_t off = tb_data_alloc(cb, stride * (size_t)h + 1,
+					     (void **)&bits);
+		for (uint32_t k = 0; k < stride * (uint32_t)h; k++)
+			bits[k] = (uint8_t)rnd();
+		tb_emit_bitmap(cb, (uint32_t)rr(0, 3), x, y, w, h, off, stride,
+			       bitx);
+		return "BITMAP";
+	}
+	case 6: {
+		rand_rect(&x, &y, &w, &h, 60, 40);
+		int dx = x + rr(-8, 8), dy = y + rr(-6, 6);
+		if (rr(0, 3) == 0) {
+			dx = rr(RX, RX + RW - w);
+			dy = rr(RY, RY + RH - h);
+		}
+		dx = dx < RX ? RX : dx > RX + RW - w ? RX + RW - w : dx;
+		dy = dy < RY ? RY : dy > RY + RH - h ? RY + RH - h : dy;
+		tb_emit_copy_area(cb, x, y, dx, dy, w, h);
+		return "COPY_AREA";
+	}
+	case 7:
+	case 8: {
+		bool write = rr(0, 1);
+		enum tb_dma_format f = (enum tb_dma_format)rr(0, 4);
+		if (f == TB_DMA_3D_PHYSICAL) {
+			int n = rr(0, 30);
+			uint32_t *pt;
+			uint32_t off = tb_data_alloc(cb, (size_t)n * 12,
+						     (void **)&pt);
+			for (int k = 0; k < n; k++) {
+				rand_point(&x, &y);
+				pt[3 * k] = (uint32_t)x | (uint32_t)y << 16;
+				pt[3 * k + 1] = rnd();
+				pt[3 * k + 2] = rnd();
+			}
+			tb_emit_dma(cb, write ? TB_OP_DMA_WRITE : TB_OP_DMA_READ,
+				    f, 0, 0, n, 1, off, 12);
+			return write ? "DMA_WRITE physical" : "DMA_READ physical";
+		}
+		rand_rect(&x, &y, &w, &h, 50, 30);
+		uint32_t row = f == TB_DMA_2D_UNPACKED ? 4u * w
+			     : f == TB_DMA_2D_PACKED8 ? (uint32_t)w
+			     : f == TB_DMA_2D_PACKED1 ? (uint32_t)(w + 7) / 8
+						      : 8u * w;
+		uint32_t stride = row + (uint32_t)rr(0, 5);
+		uint8_t *d;
+		uint32_t off = tb_data_alloc(cb, (size_t)stride * h + 8,
+					     (void **)&d);
+		for (size_t k = 0; k < (size_t)stride * h + 8; k++)
+			d[k] = (uint8_t)rnd();
+		tb_emit_dma(cb, write ? TB_OP_DMA_WRITE : TB_OP_DMA_READ, f, x,
+			    y, w, h, off, stride);
+		return write ? "DMA_WRITE" : "DMA_READ";
+	}
+	case 9:
+		rand_rect(&x, &y, &w, &h, 60, 40);
+		tb_emit_clear(cb, (uint32_t)rr(0, 3), x, y, w, h);
+		return "CLEAR";
+	case 10:
+		rand_rect(&x, &y, &w, &h, 40, 30);
+		tb_emit_post_copy(cb, x, y, rr(0, 100), rr(0, 100), w, h);
+		return "VIDEO post copy";
+	default:
+		tb_emit_fence(cb, rnd());
+		return "FENCE";
+	}
+}
+
+static uint64_t checksum(tb_board *b, const int *quads, int n)
+{
+	uint64_t h = 1469598103934665603ull;
+	for (int q = 0; q < n; q++) {
+		const uint32_t *d = tb_quadrant_data(b, quads[q]);
+		const uint8_t *t = tb_quadrant_tags(b, quads[q]);
+		for (size_t i = 0; i < (size_t)TB_QUAD_W * TB_QUAD_H; i++) {
+			h = (h ^ d[i]) * 1099511628211ull;
+			h = (h ^ t[i]) * 1099511628211ull;
+		}
+	}
+	return h;
+}
+
+static void test_random_packets_agree(void **state)
+{
+	(void)state;
+	struct pair p;
+	char err[160];
+	for (int k = 0; k < 2; k++) {
+		tb_config cfg;
+		tb_config_defaults(&cfg);
+		cfg.path = k == 0 ? TB_PATH_REFERENCE : TB_PATH_FAST;
+		p.b[k] = tb_board_create(&cfg, err, sizeof(err));
+		assert_non_null(p.b[k]);
+		p.quad[0] = tb_quadrant_alloc(p.b[k], TB_QUAD_RGBA, -1, err,
+					      sizeof(err));
+		p.quad[1] = tb_quadrant_alloc(p.b[k], TB_QUAD_Z, p.quad[0], err,
+					      sizeof(err));
+		p.quad[2] = tb_quadrant_alloc(p.b[k], TB_QUAD_RGBA, -1, err,
+					      sizeof(err));
+		assert_true(p.quad[0] >= 0 && p.quad[1] >= 0 && p.quad[2] >= 0);
+		tu_env t = { .b = p.b[k], .rgba = p.quad[0] };
+		for (int q = 0; q < 3; q++)
+			tu_pattern(&t, p.quad[q], 100 + (uint32_t)q);
+	}
+	tb_cmdbuf cb;
+	tb_cmdbuf_init(&cb);
+	rng_state = 0x9e3779b97f4a7c15ull;
+	tb_emit_reg(&cb, TB_REG_DST_QUAD, (uint32_t)p.quad[0]);
+	tb_emit_reg(&cb, TB_REG_SRC_QUAD, (uint32_t)p.quad[0]);
+	tb_emit_reg(&cb, TB_REG_Z_QUAD, (uint32_t)p.quad[1]);
+	/* some window Ids in both rgba quadrants' tag planes */
+	tb_emit_reg(&cb, TB_REG_WRITE_EN, TB_WE_TAG);
+	for (int k = 0; k < 40; k++) {
+		int x, y, w, h;
+		rand_rect(&x, &y, &w, &h, 80, 60);
+		tb_emit_reg(&cb, TB_REG_TAG, (uint32_t)rr(0, 3));
+		tb_emit_reg(&cb, TB_REG_DST_QUAD, (uint32_t)p.quad[k % 2 ? 2 : 0]);
+		tb_emit_fill_rect(&cb, x, y, w, h);
+	}
+	tb_emit_reg(&cb, TB_REG_DST_QUAD, (uint32_t)p.quad[0]);
+	tb_emit_reg(&cb, TB_REG_WRITE_EN, TB_WE_DATA);
+	submit_both(&p, &cb, 0, "setup");
+	compare(&p, 0, "setup");
+	uint64_t ops[TB_OP_COUNT] = { 0 };
+	for (uint32_t n = 1; n <= NPACKETS; n++) {
+		rand_regs(&cb, &p);
+		const char *what = rand_instr(&cb, &p);
+		submit_both(&p, &cb, n, what);
+		compare(&p, n, what);
+	}
+	tb_stats st;
+	tb_stats_get(p.b[1], &st);
+	for (int op = 0; op < TB_OP_COUNT; op++)
+		ops[op] = st.instructions[op];
+	static const int needed[] = { TB_OP_LOAD_REG, TB_OP_FILL_RECT,
+		TB_OP_SPANS, TB_OP_LINE, TB_OP_TRIANGLE, TB_OP_QUAD,
+		TB_OP_BITMAP, TB_OP_COPY_AREA, TB_OP_DMA_WRITE, TB_OP_DMA_READ,
+		TB_OP_CLEAR, TB_OP_FENCE, TB_OP_VIDEO };
+	for (size_t k = 0; k < sizeof(needed) / sizeof(needed[0]); k++)
+		if (ops[needed[k]] < 50)
+			fail_msg("only %llu %s packets were exercised",
+				 (unsigned long long)ops[needed[k]],
+				 tb_opcode_name((uint32_t)needed[k]));
+	assert_true(checksum(p.b[0], p.quad, 3) == checksum(p.b[1], p.quad, 3));
+	/* the display quadrant, through the monitor image */
+	static uint32_t img[2][TB_QUAD_W * TB_QUAD_H];
+	tb_video_scanout(p.b[0], img[0], TB_QUAD_W);
+	tb_video_scanout(p.b[1], img[1], TB_QUAD_W);
+	assert_memory_equal(img[0], img[1], sizeof(img[0]));
+	tb_cmdbuf_fini(&cb);
+	tb_board_destroy(p.b[0]);
+	tb_board_destroy(p.b[1]);
+}
+
+int main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_random_packets_agree),
+	};
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
