@@ -39,3 +39,10 @@ xtitan = executable('Xtitan',
 )
 
 install_man('../man/Xtitan.1')
+
+python3 = find_program('python3', required : false)
+if python3.found()
+  test('titan3d-protocol', python3,
+    args : [files('ext3d/test_titan3d.py'), xtitan.full_path()],
+    depends : xtitan, timeout : 60)
+endif
