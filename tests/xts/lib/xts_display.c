@@ -152,7 +152,13 @@ XFontStruct *xts_font(xts_ctx *t, const char *name)
 bool xts_setup(xts_ctx *t, const char *display)
 {
     current = t;
-    t->dpy = XOpenDisplay(display);
+    /* A loaded server may refuse a connection for a moment; only a server
+     * that stays unreachable counts as gone. */
+    for (int i = 0; i < 20 && !t->dpy; i++) {
+        t->dpy = XOpenDisplay(display);
+        if (!t->dpy)
+            usleep(100000);
+    }
     if (!t->dpy)
         return false;
     XSetErrorHandler(on_error);
