@@ -53,10 +53,10 @@ struct tb_ramdac {
 };
 
 struct tb_video {
-	double hz;
-	uint64_t period_ns;
+	uint32_t mhz;      /* refresh rate in millihertz */
 	bool started;
-	uint64_t last_ns;  /* time of the last refresh boundary */
+	uint64_t start_ns; /* phase: a refresh boundary */
+	uint64_t count;    /* refresh boundaries passed since start_ns */
 	uint64_t frames;   /* refresh events since creation */
 	unsigned pending;  /* raised but not yet serviced */
 	bool auto_post;

@@ -9,6 +9,7 @@
  * packet to completion.
  */
 #include <math.h>
+#include <stdint.h>
 #include <string.h>
 
 #include "board_priv.h"
@@ -16,17 +17,22 @@
 void video_init(struct tb_video *v, double hz)
 {
 	memset(v, 0, sizeof(*v));
-	v->hz = hz;
-	v->period_ns = (uint64_t)llround(1e9 / hz);
+	v->mhz = (uint32_t)llround(hz * 1000.0);
 	v->post_quad = -1;
 }
 
+/* Boundaries are counted exactly: event k falls at start + k / rate. */
 bool video_set_rate_mhz(struct tb_video *v, uint32_t mhz)
 {
 	if (mhz < 1000 || mhz > 240000)
 		return false;
-	v->hz = mhz / 1000.0;
-	v->period_ns = (uint64_t)llround(1e12 / mhz);
+	if (v->started) {
+		/* rebase the phase on the last boundary passed */
+		unsigned __int128 ps = (unsigned __int128)v->count * 1000000000000ull;
+		v->start_ns += (uint64_t)((ps + v->mhz - 1) / v->mhz);
+		v->count = 0;
+	}
+	v->mhz = mhz;
 	return true;
 }
 
@@ -35,15 +41,17 @@ unsigned tb_video_advance(tb_board *board, uint64_t now_ns)
 	struct tb_video *v = &board->video;
 	if (!v->started) {
 		v->started = true;
-		v->last_ns = now_ns;
+		v->start_ns = now_ns;
 		return 0;
 	}
-	if (now_ns <= v->last_ns)
+	if (now_ns <= v->start_ns)
 		return 0;
-	uint64_t n = (now_ns - v->last_ns) / v->period_ns;
-	if (n == 0)
+	unsigned __int128 e = (unsigned __int128)(now_ns - v->start_ns) * v->mhz;
+	uint64_t total = (uint64_t)(e / 1000000000000ull);
+	if (total <= v->count)
 		return 0;
-	v->last_ns += n * v->period_ns;
+	uint64_t n = total - v->count;
+	v->count = total;
 	if (n > 0x7fffffff)
 		n = 0x7fffffff;
 	v->pending += (unsigned)n;

@@ -2,7 +2,8 @@
 cmocka_dep = dependency('cmocka')
 hwemu_priv_inc = include_directories('../../hwemu')
 
-unit_parts = ['board', 'pixmem', 'iop', 'dma', 'ipe_scan', 'ipe_interp', 'pixel_logic', 'paths']
+unit_parts = ['board', 'pixmem', 'iop', 'dma', 'ipe_scan', 'ipe_interp',
+  'pixel_logic', 'pce', 'ramdac', 'video', 'cmdbuf', 'paths']
 
 foreach part : unit_parts
   exe = executable('test_' + part,

@@ -19,7 +19,7 @@
 #define RY 51
 #define RW 200
 #define RH 150
-#define NPACKETS 4000
+#define NPACKETS 10000
 
 static uint64_t rng_state;
 
