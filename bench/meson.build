@@ -1,1 +1,4 @@
-# the board benchmark (bench/board_bench.c) comes in the next commit
+# The board benchmark: host rate beside the cycle model's rate (not a test).
+board_bench = executable('board_bench', 'board_bench.c',
+  dependencies : [hwemu_dep, m_dep],
+)

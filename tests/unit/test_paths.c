@@ -385,6 +385,10 @@ static void test_random_packets_agree(void **state)
 			fail_msg("only %llu %s packets were exercised",
 				 (unsigned long long)ops[needed[k]],
 				 tb_opcode_name((uint32_t)needed[k]));
+	print_message("%llu packets, %llu pixels written, %llu IPE cycles on "
+		      "IPE 0 agreed\n", (unsigned long long)st.packets,
+		      (unsigned long long)st.ipe_pixels[0] * TB_NUM_IPES,
+		      (unsigned long long)st.ipe_cycles[0]);
 	assert_true(checksum(p.b[0], p.quad, 3) == checksum(p.b[1], p.quad, 3));
 	/* the display quadrant, through the monitor image */
 	static uint32_t img[2][TB_QUAD_W * TB_QUAD_H];
