@@ -156,6 +156,13 @@ int xts_collect_exposures(xts_ctx *t, Drawable w, int type, Region r,
 void xts_drain(xts_ctx *t);
 bool xts_region_is_rect(Region r, int x, int y, int w, int h);
 
+/* Tiles and stipples with known contents (w, h <= 64). */
+uint32_t xts_tile_value(int tx, int ty);
+Pixmap xts_tile(xts_ctx *t, int w, int h);
+bool xts_stipple_bit(int sx, int sy);
+Pixmap xts_stipple(xts_ctx *t, int w, int h);
+int xts_mod(int a, int m);
+
 /* GC function semantics, as the protocol's table defines them. */
 uint32_t xts_rop(int function, uint32_t src, uint32_t dst);
 const char *xts_rop_name(int function);
