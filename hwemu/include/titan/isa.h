@@ -115,7 +115,16 @@ enum tb_clip_mode {
  * flags: TB_LINE_XNEG, TB_LINE_YNEG step directions, TB_LINE_YMAJOR,
  *   TB_LINE_STEP_ON_ZERO: minor step when f >= 0 rather than f > 0.
  * Staircase scan (§2.2): after each pixel, step the major axis and add its
- * increment; if f then calls for it, step the minor axis and add that one. */
+ * increment; if f then calls for it, step the minor axis and add that one.
+ * Precisely, with f = C at the first pixel (x, y), for each further pixel:
+ *   x-major: x += sx; f += A; if (f > 0 || (STEP_ON_ZERO && f == 0))
+ *            { y += sy; f += B; }
+ *   y-major: y += sy; f += B; if (same test) { x += sx; f += A; }
+ * sx, sy = -1 with XNEG / YNEG, else +1. A and B are added as given
+ * whatever the direction (the host folds the signs in), so a Bresenham
+ * loop "e += e1; if (e >= 0) { minor step; e += e3; }" is C = e,
+ * major increment = e1, minor increment = e3, STEP_ON_ZERO. A line any of
+ * whose pixels leaves the quadrant is rejected (TB_ERR_COORD) undrawn. */
 #define TB_LINE_XNEG 0x01u
 #define TB_LINE_YNEG 0x02u
 #define TB_LINE_YMAJOR 0x04u
