@@ -163,6 +163,13 @@ bool xts_stipple_bit(int sx, int sy);
 Pixmap xts_stipple(xts_ctx *t, int w, int h);
 int xts_mod(int a, int m);
 
+/* Text: metrics and ink boxes; xts_changed maps the test window to 1 where
+ * a pixel differs from bg. */
+const XCharStruct *xts_char(const XFontStruct *f, unsigned c);
+void xts_ink_boxes(xts_img *im, const XFontStruct *f, const char *s, int n, int x, int y);
+int xts_text_width(const XFontStruct *f, const char *s, int n);
+xts_img *xts_changed(xts_ctx *t, uint32_t bg);
+
 /* GC function semantics, as the protocol's table defines them. */
 uint32_t xts_rop(int function, uint32_t src, uint32_t dst);
 const char *xts_rop_name(int function);
