@@ -9,6 +9,10 @@
 
 #include "os.h"
 
+/* XO_FLUSH_ALWAYS=1 in the environment submits after every op, so that a
+ * difference that depends on how ops share a command buffer shows. */
+Bool xo_flush_always;
+
 void xo_invalidate_regs(xo_engine *eng)
 {
 	eng->xo_regs_valid = 0;
@@ -44,7 +48,7 @@ void xo_flush(xo_engine *eng)
 
 void xo_maybe_flush(xo_engine *eng)
 {
-	if (eng->cb.ncmd > XO_FLUSH_CMD_WORDS ||
+	if (xo_flush_always || eng->cb.ncmd > XO_FLUSH_CMD_WORDS ||
 	    eng->cb.ndata > XO_FLUSH_DATA_BYTES)
 		xo_flush(eng);
 }

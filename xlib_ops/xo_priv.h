@@ -76,7 +76,9 @@ Bool xo_in_engine(DrawablePtr d);
 
 void xo_reg(xo_engine *eng, enum tb_reg reg, uint32_t value);
 void xo_invalidate_regs(xo_engine *eng);
-/* Flushes when the buffer has grown past the limits above. */
+/* Flushes when the buffer has grown past the limits above (or always,
+ * with XO_FLUSH_ALWAYS set in the environment: a debugging switch). */
+extern Bool xo_flush_always;
 void xo_maybe_flush(xo_engine *eng);
 /* Loads the quadrant, write-enable and clip registers every 2D op
  * expects (data plane only, no clip mask, no visibility test). */

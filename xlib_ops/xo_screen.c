@@ -7,6 +7,8 @@
  */
 #include "xo_priv.h"
 
+#include <stdlib.h>
+
 DevPrivateKeyRec xo_screen_key_rec;
 DevPrivateKeyRec xo_gc_key_rec;
 DevPrivateKeyRec xo_window_key_rec;
@@ -59,6 +61,7 @@ Bool xo_screen_init(ScreenPtr screen, xo_engine *eng)
 	if (!s)
 		return FALSE;
 	s->eng = eng;
+	xo_flush_always = getenv("XO_FLUSH_ALWAYS") != NULL;
 	eng->xo_regs_valid = 0;
 	eng->xo_access_depth = 0;
 	dixSetPrivate(&screen->devPrivates, &xo_screen_key_rec, s);
