@@ -154,6 +154,8 @@ bool xts_wait_event(xts_ctx *t, Window w, int type, XEvent *ev, int ms);
 int xts_collect_exposures(xts_ctx *t, Drawable w, int type, Region r,
                           int ms);
 void xts_drain(xts_ctx *t);
+/* After XSync: the union of every queued Expose rectangle for w. */
+Region xts_queued_exposures(xts_ctx *t, Window w);
 bool xts_region_is_rect(Region r, int x, int y, int w, int h);
 
 /* Tiles and stipples with known contents (w, h <= 64). */

@@ -96,3 +96,16 @@ bool xts_region_is_rect(Region r, int x, int y, int w, int h)
     XDestroyRegion(e);
     return eq;
 }
+
+Region xts_queued_exposures(xts_ctx *t, Window w)
+{
+    Region r = XCreateRegion();
+    XEvent ev;
+    XSync(t->dpy, False);
+    while (XCheckTypedWindowEvent(t->dpy, w, Expose, &ev)) {
+        XRectangle rc = {(short)ev.xexpose.x, (short)ev.xexpose.y, (unsigned short)ev.xexpose.width,
+                         (unsigned short)ev.xexpose.height};
+        XUnionRectWithRegion(&rc, r, r);
+    }
+    return r;
+}
