@@ -270,7 +270,7 @@ void xo_CopyWindow(WindowPtr win, DDXPointRec old, RegionPtr src_rgn)
 	RegionRec dst_rgn;
 	int dx, dy;
 
-	if (pix != s->screen_pixmap) {
+	if (!xo_in_engine(&win->drawable)) {
 		screen->CopyWindow = s->CopyWindow;
 		(*screen->CopyWindow)(win, old, src_rgn);
 		screen->CopyWindow = xo_CopyWindow;

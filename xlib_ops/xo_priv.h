@@ -32,7 +32,6 @@
 
 typedef struct xo_screen {
 	xo_engine *eng;
-	PixmapPtr screen_pixmap; /* fb's, backed by the rgba quadrant */
 	CloseScreenProcPtr CloseScreen;
 	CreateGCProcPtr CreateGC;
 	GetImageProcPtr GetImage;
