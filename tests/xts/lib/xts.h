@@ -172,6 +172,13 @@ void xts_ink_boxes(xts_img *im, const XFontStruct *f, const char *s, int n, int 
 int xts_text_width(const XFontStruct *f, const char *s, int n);
 xts_img *xts_changed(xts_ctx *t, uint32_t bg);
 
+/* Colormaps: a visual of the class (UNSUPPORTED if none), a colormap on
+ * it, and an 8-bit intensity scaled to 16 bits as the protocol scales
+ * hardware values (full intensity 65535). */
+Visual *xts_visual(xts_ctx *t, int class);
+Colormap xts_colormap(xts_ctx *t, int class, int alloc);
+unsigned short xts_hw16(unsigned v8);
+
 /* GC function semantics, as the protocol's table defines them. */
 uint32_t xts_rop(int function, uint32_t src, uint32_t dst);
 const char *xts_rop_name(int function);
