@@ -168,7 +168,7 @@ static bool run_one(const char *func, const xts_assertion *a,
         ;
     if (timed_out) {
         *result = 1;
-        snprintf(detail, dsz, "time limit of %.0f s exceeded (hang)", limit);
+        snprintf(detail, dsz, "time limit of %.3g s exceeded (hang)", limit);
         return true;
     }
     if (WIFEXITED(status) && WEXITSTATUS(status) == XTS_EXIT_NODISPLAY)
