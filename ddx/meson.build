@@ -4,12 +4,6 @@
 fs = import('fs')
 titan3d_inc = include_directories('../include')
 
-have_xlib_ops = xlib_ops_sources.length() > 0
-if not have_xlib_ops
-  warning('xlib_ops/meson.build lists no sources yet: Xtitan is built ' +
-          'without the xlib_ops drawing hooks (HAVE_XLIB_OPS=0)')
-endif
-
 xtitan_sources = files(
   'titan_args.c',
   'titan_cmap.c',
@@ -31,7 +25,6 @@ endforeach
 
 xtitan = executable('Xtitan',
   xtitan_sources, xlib_ops_sources,
-  c_args : ['-DHAVE_XLIB_OPS=@0@'.format(have_xlib_ops ? 1 : 0)],
   include_directories : [titan3d_inc, include_directories('../xlib_ops')],
   dependencies : [xserver_dep, hwemu_dep, m_dep, thread_dep],
   link_with : xserver_libs,

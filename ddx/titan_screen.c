@@ -44,19 +44,7 @@ titan_screen_get(ScreenPtr screen)
 void
 titan_engine_flush(titan_screen *ts)
 {
-#if HAVE_XLIB_OPS
 	xo_flush(&ts->eng);
-#else
-	/* Until xlib_ops is linked in, the DDX's own packets (RAMDAC and
-	 * window-Id table selects) are the only ones: submit them here. */
-	tb_status st;
-
-	if (ts->eng.cb.ncmd &&
-	    !tb_cmdbuf_flush(&ts->eng.cb, ts->board, &st)) {
-		ts->eng.submit_errors++;
-		ErrorF("Xtitan: screen %d: %s\n", ts->index, st.message);
-	}
-#endif
 }
 
 /* Creates the board and its screen quadrants once; they outlive resets. */
@@ -204,10 +192,8 @@ titan_screen_init(ScreenPtr screen, int argc, char **argv)
 		return FALSE;
 	if (titan_opts.render && !fbPictureInit(screen, NULL, 0))
 		return FALSE;
-#if HAVE_XLIB_OPS
 	if (!xo_screen_init(screen, &ts->eng))
 		return FALSE;
-#endif
 	if (!titan_randr_init(screen))
 		return FALSE;
 	if (!titan_cmap_screen_init(screen))
