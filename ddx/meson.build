@@ -2,7 +2,7 @@
 # xorg-server subproject's libraries as hw/vfb links Xvfb.
 
 fs = import('fs')
-titan3d_inc = include_directories('../include')
+titan3d_inc = include_directories('../proto')
 
 xtitan_sources = files(
   'titan_args.c',

@@ -5,11 +5,11 @@ png_dep = dependency('libpng', required : get_option('server'))
 
 if x11_dep.found()
   titan3d_client = static_library('titan3d_client', 'titan3d_client.c',
-    include_directories : include_directories('../include'),
+    include_directories : include_directories('../proto'),
     dependencies : x11_dep)
   titan3d_client_dep = declare_dependency(
     link_with : titan3d_client,
-    include_directories : include_directories('.', '../include'),
+    include_directories : include_directories('.', '../proto'),
     dependencies : x11_dep)
 
   executable('titanstat', 'titanstat.c',
