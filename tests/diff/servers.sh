@@ -4,6 +4,7 @@
 #
 #   start_server NAME BINARY "EXTRA ARGS"   -> sets STARTED_DISPLAY (":n") and STARTED_PID
 #   server_alive PID
+#   stop_server PID
 #
 # Display numbers are tried from a random start in 100..499 (clear of the
 # :20-:39 manual range); taken ones (/tmp/.X11-unix/X<n>, /tmp/.X<n>-lock)
@@ -38,6 +39,12 @@ _drop_pid() {
 
 _display_free() {
   [ ! -e "/tmp/.X11-unix/X$1" ] && [ ! -e "/tmp/.X$1-lock" ]
+}
+
+stop_server() {
+  kill "$1" 2>/dev/null || true
+  wait "$1" 2>/dev/null || true
+  _drop_pid "$1"
 }
 
 server_alive() {

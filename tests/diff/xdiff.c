@@ -13,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "xdiff.h"
 
@@ -21,6 +22,7 @@
 typedef struct options {
 	const char *a, *b, *out, *seeds, *only;
 	int ops;
+	long from;
 	bool step, minimize, bisect, verbose, list, save;
 } options;
 
@@ -42,6 +44,28 @@ typedef struct totals {
 static xd_target A, B;
 static totals tot;
 
+/* What is running, for the report when a server dies mid-op. */
+static struct {
+	uint64_t seed;
+	int op;
+	const char *desc;
+} now = { 0, -1, NULL };
+
+static int passed, failed;
+
+static int on_io_error(Display *dpy)
+{
+	const char *who = dpy == A.dpy ? "a" : dpy == B.dpy ? "b" : "?";
+	printf("server %s (%s) died or closed the connection during seed %llu %s%d: %s\n", who,
+	       DisplayString(dpy), (unsigned long long)now.seed, now.op >= 0 ? "op " : "scene setup ",
+	       now.op >= 0 ? now.op : 0, now.op >= 0 && now.desc ? now.desc : "(building the scene)");
+	printf("reproduce: xdiff -a A -b B -seeds %llu -list (the op above is the last one sent)\n",
+	       (unsigned long long)now.seed);
+	printf("before seed %llu: %d passed, %d failed\n", (unsigned long long)now.seed, passed, failed);
+	fflush(stdout);
+	_exit(2);
+}
+
 static void usage(void)
 {
 	fprintf(stderr,
@@ -52,6 +76,7 @@ static void usage(void)
 		"  -step        compare images after every op (slower; names the first differing op at once)\n"
 		"  -nobisect    do not re-run a failing seed op by op to find the first differing op\n"
 		"  -minimize    for a failing seed, also drop earlier ops not needed to reproduce it\n"
+		"  -from N      skip the seeds below N (to resume after a server died)\n"
 		"  -only OPS    run only these op indices of each seed, e.g. 3,17 or 0-17\n"
 		"  -out DIR     where mismatch PNGs go (default xdiff-out)\n"
 		"  -list        print every op's description as it runs\n"
@@ -118,6 +143,7 @@ static void run_seed(uint64_t seed, int nops, const bool *keep, bool step, bool 
 	res->op = -1;
 	res->by_events = false;
 	res->desc[0] = 0;
+	now.seed = seed, now.op = -1, now.desc = res->desc;
 	xd_scene_create(&A, seed);
 	xd_scene_create(&B, seed);
 	if (step && capture_both(res)) { /* the window tree itself differs */
@@ -131,6 +157,7 @@ static void run_seed(uint64_t seed, int nops, const bool *keep, bool step, bool 
 		xd_rng ra = xd_rng_for(seed, (uint64_t)i), rb = ra;
 		xd_log_reset(&A);
 		xd_log_reset(&B);
+		now.op = i;
 		xd_op_run(&A, &ra, res->desc, sizeof res->desc);
 		xd_op_run(&B, &rb, desc_b, sizeof desc_b);
 		xd_sync_and_drain(&A);
@@ -330,6 +357,7 @@ int main(int argc, char **argv)
 		else if (!strcmp(a, "-seeds") && v) o.seeds = v, i++;
 		else if (!strcmp(a, "-ops") && v) o.ops = atoi(v), i++;
 		else if (!strcmp(a, "-only") && v) o.only = v, i++;
+		else if (!strcmp(a, "-from") && v) o.from = atol(v), i++;
 		else if (!strcmp(a, "-out") && v) o.out = v, i++;
 		else if (!strcmp(a, "-step")) o.step = true;
 		else if (!strcmp(a, "-minimize")) o.minimize = true;
@@ -367,18 +395,18 @@ int main(int argc, char **argv)
 			return 2;
 		}
 	}
+	XSetIOErrorHandler(on_io_error);
 	if (!xd_target_open(&A, "a", o.a) || !xd_target_open(&B, "b", o.b))
 		return 2;
 
 	bool root_ok = check_root(&o);
-	int passed = 0, failed = 0;
 	result *res = calloc(1, sizeof *res), *again = calloc(1, sizeof *again);
 	if (!res || !again) {
 		fprintf(stderr, "xdiff: out of memory\n");
 		return 2;
 	}
 	for (long s = 0; s <= maxseed; s++) {
-		if (!seeds[s])
+		if (!seeds[s] || s < o.from)
 			continue;
 		run_seed((uint64_t)s, o.ops, keep, o.step, o.list, res);
 		if (o.save)
