@@ -28,6 +28,7 @@ typedef struct xo_engine {
 	uint32_t xo_regs[TB_REG_COUNT];
 	uint32_t xo_regs_valid; /* bit per enum tb_reg */
 	int xo_access_depth;
+	struct xo_wids *xo_wids; /* window-Id state (xo_wid.c) */
 } xo_engine;
 
 /* Called by the DDX right after fbScreenInit and fbPictureInit (and before

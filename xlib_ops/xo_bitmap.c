@@ -2,7 +2,9 @@
  * 1-bit images drawn by the engine's BITMAP instruction (§4.4 "bitmap":
  * non-aligned with regard to word or bounding-box boundaries, stippled or
  * opaque stippled colour assignment). The bits are copied into the data
- * buffer once; each clip box is a packet naming its first bit.
+ * buffer once; each clip box is a packet naming its first bit, or, in a
+ * window holding a window Id, one packet over the clip's extents that the
+ * tag plane clips (§4.4 clip mask).
  * xo_push_image is fbPushImage: solid fills are transparent BITMAPs, other
  * fill styles fill each run of 1 bits like fbPushPattern.
  */
@@ -12,11 +14,28 @@ void xo_bitmap_clipped(xo_engine *eng, RegionPtr clip, const uint8_t *bits,
 		       uint32_t stride, int bitx, int x, int y, int w, int h,
 		       Bool opaque)
 {
+	int wid = xo_clip_id(eng, clip);
 	int nbox = RegionNumRects(clip);
 	BoxPtr b = RegionRects(clip);
 	Bool uploaded = FALSE;
 	uint32_t off = 0;
 
+	if (wid >= 0) {
+		BoxPtr ext = RegionExtents(clip);
+		BoxRec prim = { max(x, ext->x1), max(y, ext->y1),
+				min(x + w, ext->x2), min(y + h, ext->y2) };
+
+		if (prim.x1 >= prim.x2 || prim.y1 >= prim.y2)
+			return;
+		if (xo_tags_pay(clip, &prim, TB_OP_BITMAP,
+				xo_loaded_rop_reads_dst(eng))) {
+			xo_clip_begin(eng, wid);
+			b = ext;
+			nbox = 1;
+		} else {
+			xo_clip_end(eng);
+		}
+	}
 	for (; nbox--; b++) {
 		int x1 = max(x, b->x1), y1 = max(y, b->y1);
 		int x2 = min(x + w, b->x2), y2 = min(y + h, b->y2);
@@ -67,6 +86,10 @@ void xo_push_image(xo_engine *eng, GCPtr gc, DrawablePtr d,
 		   int y, int w, int h)
 {
 	RegionPtr clip = fbGetCompositeClip(gc);
+	BoxPtr ext = RegionExtents(clip);
+	int wid = xo_draw_id(d, gc);
+	int nbox = RegionNumRects(clip);
+	BoxPtr boxes = RegionRects(clip);
 
 	xo_load_gc(eng, gc);
 	if (gc->fillStyle == FillSolid) {
@@ -74,8 +97,24 @@ void xo_push_image(xo_engine *eng, GCPtr gc, DrawablePtr d,
 				  FALSE);
 		return;
 	}
-	for (int nbox = RegionNumRects(clip), i = 0; i < nbox; i++) {
-		BoxPtr b = RegionRects(clip) + i;
+	if (wid >= 0) {
+		BoxRec prim = { max(x, ext->x1), max(y, ext->y1),
+				min(x + w, ext->x2), min(y + h, ext->y2) };
+
+		/* the runs are packets of the fill style: as many as boxes
+		 * cut them, roughly */
+		if (prim.x1 < prim.x2 && prim.y1 < prim.y2 &&
+		    xo_tags_pay(clip, &prim, TB_OP_FILL_RECT,
+				xo_rop_reads_dst(gc))) {
+			xo_clip_begin(eng, wid);
+			boxes = ext;
+			nbox = 1;
+		} else {
+			xo_clip_end(eng);
+		}
+	}
+	for (int i = 0; i < nbox; i++) {
+		BoxPtr b = boxes + i;
 		int x1 = max(x, b->x1), y1 = max(y, b->y1);
 		int x2 = min(x + w, b->x2), y2 = min(y + h, b->y2);
 

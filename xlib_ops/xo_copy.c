@@ -9,22 +9,83 @@
  *   window -> pixmap   DMA_READ of the boxes' extents, then fb's copy
  *   CopyPlane -> window  the selected plane as an opaque BITMAP (fg/bg)
  * rop and plane mask are the board's pixel logic, loaded from the GC.
+ * When each side's clip is a window Id in the tag plane (or one box), the
+ * boxes become one packet over their extents with source and/or
+ * destination Id masks (§4.4): same pixels, since the tags lie exactly
+ * over the clipLists miDoCopy cut the boxes from.
  */
 #include "xo_priv.h"
 
 #include <stdlib.h>
 #include <string.h>
 
+/* How a copy into a window may be clipped by the tag plane instead of box
+ * by box (§4.4 "area copy masking is per either a source window Id, a
+ * destination window Id, or both"): mode is the CLIP_MODE for one packet
+ * over the extents of miDoCopy's boxes, -1 for one packet per box. */
+typedef struct xo_copy_clip {
+	int mode;
+	int dst_id, src_id;
+} xo_copy_clip;
+
+/* Whether the boxes go as one packet over their extents (set in *ext). */
+static Bool one_packet(const xo_copy_clip *cc, GCPtr gc, BoxPtr box,
+		       int nbox, enum tb_opcode op, BoxPtr ext)
+{
+	return cc && cc->mode >= 0 && nbox > 1 &&
+		xo_tags_pay_boxes(box, nbox, ext, op, xo_rop_reads_dst(gc));
+}
+
+static void copy_clip_begin(xo_engine *eng, const xo_copy_clip *cc)
+{
+	xo_reg(eng, TB_REG_WINDOW_ID, (uint32_t)cc->dst_id);
+	xo_reg(eng, TB_REG_SRC_ID, (uint32_t)cc->src_id);
+	xo_reg(eng, TB_REG_CLIP_MODE, (uint32_t)cc->mode);
+}
+
 static void copy_win_win(DrawablePtr src, DrawablePtr dst, GCPtr gc,
 			 BoxPtr box, int nbox, int dx, int dy, Bool reverse,
 			 Bool upsidedown, Pixel bitplane, void *closure)
 {
 	xo_engine *eng = xo_screen_engine(dst->pScreen);
+	const xo_copy_clip *cc = closure;
+	BoxRec ext;
 
+	if (one_packet(cc, gc, box, nbox, TB_OP_COPY_AREA, &ext)) {
+		copy_clip_begin(eng, cc);
+		tb_emit_copy_area(&eng->cb, ext.x1 + dx, ext.y1 + dy, ext.x1,
+				  ext.y1, ext.x2 - ext.x1, ext.y2 - ext.y1);
+		xo_clip_end(eng);
+		return;
+	}
 	for (; nbox--; box++)
 		tb_emit_copy_area(&eng->cb, box->x1 + dx, box->y1 + dy, box->x1,
 				  box->y1, box->x2 - box->x1,
 				  box->y2 - box->y1);
+}
+
+/* Source pixels of box (+dx, dy) of a pixmap as one DMA_WRITE. */
+static void dma_box(xo_engine *eng, DrawablePtr src, BoxPtr box, int dx,
+		    int dy)
+{
+	FbBits *bits;
+	FbStride stride;
+	int bpp, xoff, yoff;
+	int w = box->x2 - box->x1, h = box->y2 - box->y1;
+	const uint8_t *s;
+	uint32_t *d;
+	uint32_t off;
+
+	fbGetDrawable(src, bits, stride, bpp, xoff, yoff);
+	s = (const uint8_t *)(bits + (box->y1 + dy + yoff) * stride) +
+		(box->x1 + dx + xoff) * 4;
+	off = tb_data_alloc(&eng->cb, (size_t)w * h * 4, (void **)&d);
+	for (int r = 0; r < h; r++)
+		memcpy(d + (size_t)r * w, s + (size_t)r * stride * sizeof(FbBits),
+		       (size_t)w * 4);
+	tb_emit_dma(&eng->cb, TB_OP_DMA_WRITE, TB_DMA_2D_UNPACKED, box->x1,
+		    box->y1, w, h, off, (uint32_t)w * 4);
+	(void)bpp;
 }
 
 static void copy_pix_win(DrawablePtr src, DrawablePtr dst, GCPtr gc,
@@ -32,28 +93,18 @@ static void copy_pix_win(DrawablePtr src, DrawablePtr dst, GCPtr gc,
 			 Bool upsidedown, Pixel bitplane, void *closure)
 {
 	xo_engine *eng = xo_screen_engine(dst->pScreen);
-	FbBits *bits;
-	FbStride stride;
-	int bpp, xoff, yoff;
+	const xo_copy_clip *cc = closure;
+	BoxRec ext;
 
-	fbGetDrawable(src, bits, stride, bpp, xoff, yoff);
-	for (; nbox--; box++) {
-		int w = box->x2 - box->x1, h = box->y2 - box->y1;
-		const uint8_t *s = (const uint8_t *)(bits +
-			(box->y1 + dy + yoff) * stride) +
-			(box->x1 + dx + xoff) * 4;
-		uint32_t *d;
-		uint32_t off = tb_data_alloc(&eng->cb, (size_t)w * h * 4,
-					     (void **)&d);
-
-		for (int r = 0; r < h; r++)
-			memcpy(d + (size_t)r * w,
-			       s + (size_t)r * stride * sizeof(FbBits),
-			       (size_t)w * 4);
-		tb_emit_dma(&eng->cb, TB_OP_DMA_WRITE, TB_DMA_2D_UNPACKED,
-			    box->x1, box->y1, w, h, off, (uint32_t)w * 4);
+	/* the boxes lie inside the pixmap, so their extents do too */
+	if (one_packet(cc, gc, box, nbox, TB_OP_DMA_WRITE, &ext)) {
+		copy_clip_begin(eng, cc);
+		dma_box(eng, src, &ext, dx, dy);
+		xo_clip_end(eng);
+		return;
 	}
-	(void)bpp;
+	for (; nbox--; box++)
+		dma_box(eng, src, box, dx, dy);
 }
 
 /* The source rectangles of boxes (dst + dx, dy) read from the engine into
@@ -172,40 +223,91 @@ static void plane_to_win(DrawablePtr src, DrawablePtr dst, GCPtr gc,
 	}
 }
 
+/* One opaque BITMAP of a depth-1 pixmap's bits over box (+dx, dy). */
+static void bitmap_box(xo_engine *eng, DrawablePtr src, BoxPtr box, int dx,
+		       int dy)
+{
+	FbStip *bits;
+	FbStride stride;
+	int bpp, xoff, yoff;
+	int h = box->y2 - box->y1;
+	uint32_t bstride, off;
+
+	fbGetStipDrawable(src, bits, stride, bpp, xoff, yoff);
+	bstride = (uint32_t)stride * sizeof(FbStip);
+	off = tb_data_append(&eng->cb, bits + (box->y1 + dy + yoff) * stride,
+			     (size_t)bstride * h);
+	tb_emit_bitmap(&eng->cb, TB_BITMAP_OPAQUE, box->x1, box->y1,
+		       box->x2 - box->x1, h, off, bstride,
+		       (uint32_t)(box->x1 + dx + xoff));
+	(void)bpp;
+}
+
 /* fbCopy1toN into a window: a depth-1 pixmap's bits as opaque BITMAPs. */
 static void bitmap_to_win(DrawablePtr src, DrawablePtr dst, GCPtr gc,
 			  BoxPtr box, int nbox, int dx, int dy, Bool reverse,
 			  Bool upsidedown, Pixel bitplane, void *closure)
 {
 	xo_engine *eng = xo_screen_engine(dst->pScreen);
-	FbStip *bits;
-	FbStride stride;
-	int bpp, xoff, yoff;
+	const xo_copy_clip *cc = closure;
+	BoxRec ext;
 
-	fbGetStipDrawable(src, bits, stride, bpp, xoff, yoff);
-	for (; nbox--; box++) {
-		int h = box->y2 - box->y1;
-		uint32_t bstride = (uint32_t)stride * sizeof(FbStip);
-		uint32_t off = tb_data_append(&eng->cb,
-			bits + (box->y1 + dy + yoff) * stride,
-			(size_t)bstride * h);
-
-		tb_emit_bitmap(&eng->cb, TB_BITMAP_OPAQUE, box->x1, box->y1,
-			       box->x2 - box->x1, h, off, bstride,
-			       (uint32_t)(box->x1 + dx + xoff));
+	if (one_packet(cc, gc, box, nbox, TB_OP_BITMAP, &ext)) {
+		copy_clip_begin(eng, cc);
+		bitmap_box(eng, src, &ext, dx, dy);
+		xo_clip_end(eng);
+		return;
 	}
-	(void)bpp;
+	for (; nbox--; box++)
+		bitmap_box(eng, src, box, dx, dy);
+}
+
+/* Whether the boxes miDoCopy will hand over can be drawn as one packet
+ * over their extents under the tag plane. They are the request's rectangle
+ * cut by the destination's composite clip and, for a window source, the
+ * source's clipList (ClipByChildren). Each side is exact by itself when
+ * its clip is one box (the extents lie inside it) or when it is a
+ * clipList whose window holds an Id (the tag test is the clipList). A
+ * pixmap source is cut by its bounds only, a rectangle. */
+static void copy_clip_for(DrawablePtr src, DrawablePtr dst, GCPtr gc,
+			  int dst_id, xo_copy_clip *cc)
+{
+	Bool dst_ok = dst_id >= 0 ||
+		RegionNumRects(fbGetCompositeClip(gc)) == 1;
+	int mode = dst_id >= 0 ? TB_CLIP_DST : TB_CLIP_NONE;
+
+	cc->mode = -1;
+	cc->dst_id = dst_id < 0 ? 0 : dst_id;
+	cc->src_id = 0;
+	if (!dst_ok || gc->subWindowMode != ClipByChildren)
+		return;
+	if (src->type == DRAWABLE_WINDOW) {
+		WindowPtr sw = (WindowPtr)src;
+		int src_id = xo_clip_id(xo_screen_engine(src->pScreen),
+					&sw->clipList);
+
+		if (src_id >= 0) {
+			cc->src_id = src_id;
+			mode |= TB_CLIP_SRC;
+		} else if (RegionNumRects(&sw->clipList) > 1) {
+			return;
+		}
+	}
+	cc->mode = mode;
 }
 
 RegionPtr xo_CopyArea(DrawablePtr src, DrawablePtr dst, GCPtr gc, int sx,
 		      int sy, int w, int h, int dx, int dy)
 {
 	xo_engine *eng = xo_screen_engine(dst->pScreen);
+	int dst_id = xo_draw_id(dst, gc);
+	xo_copy_clip cc;
 	RegionPtr r;
 
-	xo_load_gc(eng, gc);
+	xo_load_gc(eng, gc); /* writes any pending tags first */
+	copy_clip_for(src, dst, gc, dst_id, &cc);
 	r = miDoCopy(src, dst, gc, sx, sy, w, h, dx, dy,
-		     xo_in_engine(src) ? copy_win_win : copy_pix_win, 0, NULL);
+		     xo_in_engine(src) ? copy_win_win : copy_pix_win, 0, &cc);
 	xo_maybe_flush(eng);
 	return r;
 }
@@ -215,15 +317,22 @@ RegionPtr xo_CopyPlane(DrawablePtr src, DrawablePtr dst, GCPtr gc, int sx,
 		       unsigned long bitplane)
 {
 	xo_engine *eng = xo_screen_engine(dst->pScreen);
+	int dst_id = src->bitsPerPixel == 1 ? xo_draw_id(dst, gc) : -1;
+	xo_copy_clip cc;
 	RegionPtr r;
 
 	xo_load_gc(eng, gc);
+	/* a plane of a window source is per box: only COPY_AREA has the
+	 * source test */
+	cc.mode = dst_id >= 0 ? TB_CLIP_DST : -1;
+	cc.dst_id = dst_id;
+	cc.src_id = 0;
 	if (src->bitsPerPixel > 1)
 		r = miDoCopy(src, dst, gc, sx, sy, w, h, dx, dy, plane_to_win,
 			     (Pixel)bitplane, NULL);
 	else if (bitplane & 1)
 		r = miDoCopy(src, dst, gc, sx, sy, w, h, dx, dy, bitmap_to_win,
-			     (Pixel)bitplane, NULL);
+			     (Pixel)bitplane, &cc);
 	else
 		r = miHandleExposures(src, dst, gc, sx, sy, w, h, dx, dy);
 	xo_maybe_flush(eng);
@@ -284,6 +393,8 @@ void xo_CopyWindow(WindowPtr win, DDXPointRec old, RegionPtr src_rgn)
 	xo_begin(eng);
 	xo_reg(eng, TB_REG_ROP, GXcopy);
 	xo_reg(eng, TB_REG_PLANEMASK, 0xffffffffu);
+	/* the old borderClip holds the subtree's many Ids: box by box; the
+	 * tags stay where ClipNotify put them, tags are never copied */
 	miCopyRegion(&pix->drawable, &pix->drawable, NULL, &dst_rgn, dx, dy,
 		     copy_window_proc, 0, NULL);
 	RegionUninit(&dst_rgn);

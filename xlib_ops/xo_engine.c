@@ -33,6 +33,7 @@ void xo_flush(xo_engine *eng)
 {
 	tb_status st;
 
+	xo_wid_sync(eng); /* the monitor shows tags: they must be current */
 	if (eng->cb.ncmd != 0 &&
 	    !tb_cmdbuf_flush(&eng->cb, eng->board, &st)) {
 		eng->submit_errors++;
@@ -70,6 +71,8 @@ void xo_finish_access(xo_engine *eng)
 
 void xo_begin(xo_engine *eng)
 {
+	if (eng->xo_wids && eng->xo_wids->ndirty)
+		xo_wid_sync(eng);
 	xo_reg(eng, TB_REG_DST_QUAD, (uint32_t)eng->rgba_quad);
 	xo_reg(eng, TB_REG_SRC_QUAD, (uint32_t)eng->rgba_quad);
 	xo_reg(eng, TB_REG_WRITE_EN, TB_WE_DATA);

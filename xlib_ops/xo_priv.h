@@ -30,8 +30,30 @@
 #define XO_FLUSH_CMD_WORDS (256u * 1024u)
 #define XO_FLUSH_DATA_BYTES (16u * 1024u * 1024u)
 
+/* Window Ids (xo_wid.c): slot k (1..15) is Id k. tagged is where tag k
+ * lies in the tag plane (or will, once the pending writes are emitted);
+ * dirty slots have tag writes pending. */
+typedef struct xo_wid_slot {
+	WindowPtr win; /* holder, NULL when free */
+	RegionRec tagged;
+	Bool dirty;
+	int prio;
+	uint64_t last_use;
+} xo_wid_slot;
+
+typedef struct xo_wids {
+	ScreenPtr screen;
+	xo_wid_slot slot[TB_NUM_WIDS];
+	int ndirty;
+	uint64_t clock; /* counts draws, for least recently drawn */
+} xo_wids;
+
 typedef struct xo_screen {
 	xo_engine *eng;
+	xo_wids wids;
+	ClipNotifyProcPtr ClipNotify;
+	DestroyWindowProcPtr DestroyWindow;
+	ChangeWindowAttributesProcPtr ChangeWindowAttributes;
 	CloseScreenProcPtr CloseScreen;
 	CreateGCProcPtr CreateGC;
 	GetImageProcPtr GetImage;
@@ -92,6 +114,38 @@ void xo_load_fg(xo_engine *eng, uint32_t fg);
 Bool xo_read_rect(xo_engine *eng, int x, int y, int w, int h, void *dst,
 		  uint32_t stride);
 
+/* ---- window Ids (xo_wid.c, §4.4 clip mask) ---- */
+
+Bool xo_wid_init(ScreenPtr screen);
+void xo_wid_fini(ScreenPtr screen);
+/* Emits the pending tag writes (xo_begin and xo_flush call it). Leaves
+ * WRITE_EN = DATA, CLIP_MODE = NONE, DST_QUAD = the rgba quadrant. */
+void xo_wid_sync(xo_engine *eng);
+/* The Id to draw d with gc by one packet per primitive under CLIP_DST, or
+ * -1 (then: one packet per clip box). An Id exists for this only when the
+ * composite clip is d's clipList (no client clip, ClipByChildren) of more
+ * than one box; may give d an Id now and emit its tag writes, so call it
+ * before loading the GC's registers. */
+int xo_draw_id(DrawablePtr d, GCPtr gc);
+/* The Id of the window whose clipList clip is, when it has more than one
+ * box and its tags are written, else -1. For helpers given only a clip. */
+int xo_clip_id(xo_engine *eng, RegionPtr clip);
+/* Whether one op packet over prim (inside clip's extents) under the tag
+ * test costs the board less than one per box of clip it meets, by the
+ * cycle costs of docs/isa.md; rmw: the rop or plane mask reads the
+ * destination anyway. The _boxes form takes the boxes themselves and
+ * returns their extents. */
+Bool xo_tags_pay(RegionPtr clip, const BoxRec *prim, enum tb_opcode op,
+		 Bool rmw);
+Bool xo_tags_pay_boxes(BoxPtr box, int nbox, BoxPtr ext, enum tb_opcode op,
+		       Bool rmw);
+Bool xo_rop_reads_dst(GCPtr gc);
+/* The same for the ROP and PLANEMASK registers as last loaded. */
+Bool xo_loaded_rop_reads_dst(xo_engine *eng);
+/* CLIP_MODE = DST against wid / back to NONE. */
+void xo_clip_begin(xo_engine *eng, int wid);
+void xo_clip_end(xo_engine *eng);
+
 /* ---- fills (xo_fill.c): fbFill with engine packets ---- */
 
 /* Fills the screen rectangle (already clipped) in gc's fill style, with
@@ -113,7 +167,9 @@ void xo_span_flush(xo_spanbuf *sb);
 /* Draws a 1-bit image (LSB-first bits, stride bytes per row, first pixel
  * at bit bitx of each row) at screen (x, y) clipped by clip, as BITMAP
  * packets: opaque draws 0 bits in BG. FG/BG/ROP/PLANEMASK must be
- * loaded. */
+ * loaded. When clip is the clipList of a window with an Id (xo_clip_id)
+ * it may leave CLIP_MODE = DST loaded (harmless for anything drawn inside
+ * clip; the next xo_begin resets it). */
 void xo_bitmap_clipped(xo_engine *eng, RegionPtr clip, const uint8_t *bits,
 		       uint32_t stride, int bitx, int x, int y, int w, int h,
 		       Bool opaque);

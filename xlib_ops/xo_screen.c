@@ -3,7 +3,8 @@
  * on a window through the engine (§3: the board draws, the host only
  * builds packets). Wraps CreateGC (GC validation, xo_gc.c), GetImage and
  * GetSpans (DMA reads), CopyWindow (area copy) and the RENDER entry points
- * (counted fallbacks). Window Ids are not assigned yet (xo_wid.c).
+ * (counted fallbacks), and the window hooks that keep window Ids
+ * (xo_wid.c).
  */
 #include "xo_priv.h"
 
@@ -38,6 +39,7 @@ static Bool xo_CloseScreen(ScreenPtr screen)
 
 	xo_flush(s->eng);
 	xo_render_fini(screen);
+	xo_wid_fini(screen);
 	screen->CloseScreen = s->CloseScreen;
 	screen->CreateGC = s->CreateGC;
 	screen->GetImage = s->GetImage;
@@ -77,5 +79,5 @@ Bool xo_screen_init(ScreenPtr screen, xo_engine *eng)
 	screen->GetSpans = xo_GetSpans;
 	s->CopyWindow = screen->CopyWindow;
 	screen->CopyWindow = xo_CopyWindow;
-	return xo_render_init(screen);
+	return xo_wid_init(screen) && xo_render_init(screen);
 }
