@@ -10,7 +10,9 @@
  * The scene: a DirectColor window D with its own installed colormap, an
  * inverted ramp on every channel; a TrueColor window T beside it; a small
  * TrueColor window S mapped over D and then moved to cover D's right edge
- * (so D's tags must follow its clipList as it changes). All hold the pixel
+ * (so D's tags must follow its clipList as it changes). Twenty TrueColor
+ * windows mapped first take every window Id before D asks for one, so D
+ * must take its Id from one of them. All hold the pixel
  * value 0x204080 (S: 0x00ff00); a band of D is then filled with 0x0000ff
  * by PolyFillRect. Through the RAMDACs, D's pixels must show inverted,
  * T's and S's unchanged, and GetImage of D must return the pixel values,
@@ -34,6 +36,7 @@ enum { DX = 100, DY = 100, DW = 200, DH = 150 };
 enum { TX = 350, TY = 100, TW = 200, TH = 150 };
 enum { S0X = 120, S0Y = 120, SX = 250, SY = 180, SW = 60, SH = 40 };
 enum { BAND_Y = 100, BAND_H = 20 }; /* relative to D */
+enum { NFILL = 20, FX = 20, FY = 320, FW = 40, FH = 40, FSTEP = 50 };
 
 static const struct probe {
 	int x, y;
@@ -49,6 +52,8 @@ static const struct probe {
 	{ TX + 10, TY + 10, PIX, "TrueColor window beside D" },
 	{ TX + TW - 2, TY + TH - 2, PIX, "TrueColor window's far corner" },
 };
+
+#define NPROBES (sizeof(probes) / sizeof(probes[0]))
 
 static Window make_window(Display *d, Visual *v, int depth, Colormap cmap,
 			  int x, int y, int w, int h, unsigned long bg)
@@ -101,6 +106,12 @@ static int show(void)
 	XStoreColors(d, cmap, c, 256);
 	XInstallColormap(d, cmap);
 
+	for (int i = 0; i < NFILL; i++)
+		XMapWindow(d, make_window(d, DefaultVisual(d, DefaultScreen(d)),
+					  DefaultDepth(d, DefaultScreen(d)),
+					  DefaultColormap(d, DefaultScreen(d)),
+					  FX + i * FSTEP, FY, FW, FH, PIX));
+	XSync(d, False);
 	dw = make_window(d, vi->visual, 24, cmap, DX, DY, DW, DH, PIX);
 	tw = make_window(d, DefaultVisual(d, DefaultScreen(d)),
 			 DefaultDepth(d, DefaultScreen(d)),
@@ -161,8 +172,12 @@ static int check(const char *path)
 		free(px);
 		return 2;
 	}
-	for (size_t i = 0; i < sizeof(probes) / sizeof(probes[0]); i++) {
-		const struct probe *p = &probes[i];
+	for (size_t i = 0; i < NPROBES + NFILL; i++) {
+		/* one of them lost its Id to D: its pixels must not carry it */
+		struct probe fill = { FX + (int)(i - NPROBES) * FSTEP + FW / 2,
+				      FY + FH / 2, PIX,
+				      "a window mapped before D" };
+		const struct probe *p = i < NPROBES ? &probes[i] : &fill;
 		const uint8_t *q;
 		unsigned long got;
 
