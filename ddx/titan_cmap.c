@@ -5,8 +5,10 @@
  * are installed at once (MaxInstalledMaps = 5); installing a sixth evicts
  * the least recently installed. TrueColor maps load identity ramps,
  * DirectColor maps their cells. Every window that holds a window Id gets
- * that Id's table select pointed at its colormap's table; windows without an
- * Id of their own show through whatever Id their pixels carry.
+ * that Id's table select pointed at its colormap's table; every other pixel
+ * carries tag 0 (xlib_ops keeps the tag plane so, xo_wid.c) and shows
+ * through Id 0's table, the default colormap's. Window borders lie outside
+ * the clipList the Id covers, so they show through Id 0 too.
  *
  * Approximates: the table loads and selects are engine packets in the
  * command buffer; they reach the RAMDACs when it is next submitted (the
