@@ -121,6 +121,44 @@ int main(int argc, char **argv)
 		tb_emit_fill_rect(&bn.cb, rnd(1180), rnd(924), 100, 100);
 	run(&bn, "fill rect 100x100", "rects", n, n * 1e4, NAN);
 
+	/* the small primitives X draws most (x11perf -rect10, -circle10,
+	 * -ftext, -copywinwin10): per-packet cost dominates them */
+	n = (int)(300000 * scale) + 1;
+	for (int k = 0; k < n; k++)
+		tb_emit_fill_rect(&bn.cb, rnd(1270), rnd(1014), 10, 10);
+	run(&bn, "fill rect 10x10", "rects", n, n * 100.0, NAN);
+
+	n = (int)(30000 * scale) + 1;
+	for (int k = 0; k < n; k++) {
+		int32_t xyw[3 * 40];
+		int x = rnd(1260), y = rnd(1000);
+		for (int i = 0; i < 40; i++) {
+			xyw[3 * i] = x + i % 11;
+			xyw[3 * i + 1] = y + i / 4;
+			xyw[3 * i + 2] = 1;
+		}
+		tb_emit_spans(&bn.cb, xyw, 40);
+	}
+	run(&bn, "spans 40 x 1 px", "packets", n, n * 40.0, NAN);
+
+	n = (int)(300000 * scale) + 1;
+	{
+		uint8_t glyph[13 * 4];
+		for (int i = 0; i < 13 * 4; i++)
+			glyph[i] = (uint8_t)rnd(256);
+		uint32_t off = tb_data_append(&bn.cb, glyph, sizeof(glyph));
+		for (int k = 0; k < n; k++)
+			tb_emit_bitmap(&bn.cb, 0, rnd(1270), rnd(1010), 6, 13,
+				       off, 4, 0);
+	}
+	run(&bn, "bitmap 6x13", "glyphs", n, n * 78.0, NAN);
+
+	n = (int)(300000 * scale) + 1;
+	for (int k = 0; k < n; k++)
+		tb_emit_copy_area(&bn.cb, rnd(1260), rnd(1000), rnd(1260),
+				  rnd(1000), 10, 10);
+	run(&bn, "area copy 10x10", "copies", n, n * 100.0, NAN);
+
 	/* 100-pixel smooth-shaded z-buffered triangles */
 	n = (int)(100000 * scale) + 1;
 	tb_emit_reg(&bn.cb, TB_REG_ZFUNC, TB_Z_LEQUAL);

@@ -172,6 +172,8 @@ void pce_account_rows(struct tb_exec *e, int x, int y, int w, int h,
 		      bool drawn);
 void pce_account_row_drawn(struct tb_exec *e, int x, int y, int n);
 void pce_account_rect_written(struct tb_exec *e, int x, int y, int w, int h);
+/* One row of w pixels scanned and drawn (and written, or not). */
+void pce_account_span(struct tb_exec *e, int x, int y, int w, bool written);
 void pce_account_written(struct tb_exec *e, int y,
 			 const unsigned cnt[TB_IPE_COLS]);
 /* Services pending video refresh events (a PCE boundary). */
@@ -185,6 +187,33 @@ static inline int ipe_index(int x, int y)
 }
 /* Count of k in [start, start + n) with k mod m == r. */
 int scan_count_mod(int start, int n, int m, int r);
+/* The same for every r at once, by arithmetic: out[i] is the number of
+ * pixels of the run [x, x + n) that IPE column i (x mod 5 == i) owns;
+ * out[j] of scan lines [y, y + n) that IPE row j (y mod 4 == j) owns.
+ * start >= 0, n >= 0. */
+static inline void scan_counts_cols(int x, int n, unsigned out[TB_IPE_COLS])
+{
+	unsigned q = (unsigned)n / TB_IPE_COLS, r = (unsigned)n % TB_IPE_COLS;
+	unsigned i = (unsigned)x % TB_IPE_COLS;
+	for (int k = 0; k < TB_IPE_COLS; k++)
+		out[k] = q;
+	for (unsigned k = 0; k < r; k++) {
+		out[i]++;
+		if (++i == TB_IPE_COLS)
+			i = 0;
+	}
+}
+static inline void scan_counts_rows(int y, int n, unsigned out[TB_IPE_ROWS])
+{
+	unsigned q = (unsigned)n / TB_IPE_ROWS, r = (unsigned)n % TB_IPE_ROWS;
+	unsigned j = (unsigned)y % TB_IPE_ROWS;
+	for (int k = 0; k < TB_IPE_ROWS; k++)
+		out[k] = q;
+	for (unsigned k = 0; k < r; k++) {
+		out[j]++;
+		j = (j + 1) & 3;
+	}
+}
 /* Id alignment: the first coordinate >= lo (dir > 0) or <= hi (dir < 0)
  * owned by interleave position r of period m. */
 int scan_align(int lo, int hi, int m, int r, int dir);

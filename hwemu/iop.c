@@ -566,9 +566,12 @@ static bool bind_quads(struct iop *c, struct tb_exec *e)
 
 static void iop_rows(tb_board *b, int y, int h, uint64_t words)
 {
+	if (h <= 0 || words == 0)
+		return;
+	unsigned cy[TB_IPE_ROWS]; /* an IOP per IPE row: y mod 4 */
+	scan_counts_rows(y, h, cy);
 	for (int j = 0; j < TB_NUM_IOPS; j++)
-		b->stats.iop_cycles[j] +=
-			(uint64_t)scan_count_mod(y, h, TB_NUM_IOPS, j) * words;
+		b->stats.iop_cycles[j] += (uint64_t)cy[j] * words;
 }
 
 static void iop_account(struct iop *c, const struct tb_exec *e)

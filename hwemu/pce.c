@@ -198,38 +198,64 @@ void pce_account_pixel(struct tb_exec *e, int x, int y, bool drawn,
 void pce_account_rows(struct tb_exec *e, int x, int y, int w, int h,
 		      bool drawn)
 {
+	if (w <= 0 || h <= 0)
+		return;
 	tb_stats *st = &e->b->stats;
 	uint64_t per = e->chain.per_scan + (drawn ? e->chain.per_draw : 0);
+	unsigned cx[TB_IPE_COLS], cy[TB_IPE_ROWS];
+	scan_counts_cols(x, w, cx);
+	scan_counts_rows(y, h, cy);
 	for (int j = 0; j < TB_IPE_ROWS; j++) {
-		int ny = scan_count_mod(y, h, TB_IPE_ROWS, j);
-		if (ny == 0)
+		if (cy[j] == 0)
 			continue;
-		for (int i = 0; i < TB_IPE_COLS; i++) {
-			uint64_t n = (uint64_t)ny *
-				     scan_count_mod(x, w, TB_IPE_COLS, i);
-			st->ipe_cycles[j * TB_IPE_COLS + i] += n * per;
-		}
+		uint64_t *c = st->ipe_cycles + j * TB_IPE_COLS;
+		uint64_t pj = per * cy[j];
+		for (int i = 0; i < TB_IPE_COLS; i++)
+			c[i] += pj * cx[i];
 	}
 }
 
 void pce_account_row_drawn(struct tb_exec *e, int x, int y, int n)
 {
-	tb_stats *st = &e->b->stats;
-	int j = y & 3;
+	if (n <= 0)
+		return;
+	uint64_t *c = e->b->stats.ipe_cycles + (y & 3) * TB_IPE_COLS;
+	unsigned cx[TB_IPE_COLS];
+	scan_counts_cols(x, n, cx);
 	for (int i = 0; i < TB_IPE_COLS; i++)
-		st->ipe_cycles[j * TB_IPE_COLS + i] +=
-			(uint64_t)scan_count_mod(x, n, TB_IPE_COLS, i) *
-			e->chain.per_draw;
+		c[i] += (uint64_t)cx[i] * e->chain.per_draw;
 }
 
 void pce_account_rect_written(struct tb_exec *e, int x, int y, int w, int h)
 {
+	if (w <= 0 || h <= 0)
+		return;
 	tb_stats *st = &e->b->stats;
+	unsigned cx[TB_IPE_COLS], cy[TB_IPE_ROWS];
+	scan_counts_cols(x, w, cx);
+	scan_counts_rows(y, h, cy);
 	for (int j = 0; j < TB_IPE_ROWS; j++) {
-		uint64_t ny = (uint64_t)scan_count_mod(y, h, TB_IPE_ROWS, j);
-		for (int i = 0; i < TB_IPE_COLS && ny; i++)
-			st->ipe_pixels[j * TB_IPE_COLS + i] +=
-				ny * scan_count_mod(x, w, TB_IPE_COLS, i);
+		if (cy[j] == 0)
+			continue;
+		uint64_t *p = st->ipe_pixels + j * TB_IPE_COLS;
+		for (int i = 0; i < TB_IPE_COLS; i++)
+			p[i] += (uint64_t)cy[j] * cx[i];
+	}
+}
+
+void pce_account_span(struct tb_exec *e, int x, int y, int w, bool written)
+{
+	if (w <= 0)
+		return;
+	tb_stats *st = &e->b->stats;
+	uint64_t per = e->chain.per_scan + e->chain.per_draw;
+	unsigned cx[TB_IPE_COLS];
+	scan_counts_cols(x, w, cx);
+	int j = (y & 3) * TB_IPE_COLS;
+	for (int i = 0; i < TB_IPE_COLS; i++) {
+		st->ipe_cycles[j + i] += per * cx[i];
+		if (written)
+			st->ipe_pixels[j + i] += cx[i];
 	}
 }
 

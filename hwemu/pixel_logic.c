@@ -164,6 +164,8 @@ void pl_row(const struct tb_pl *pl, int x, int y, int n, const uint32_t *s,
 				zp[k] = pl->zconst;
 		}
 	}
+	unsigned cx[TB_IPE_COLS];
+	scan_counts_cols(x, n, cx);
 	for (int i = 0; i < TB_IPE_COLS; i++)
-		cnt[i] += (unsigned)scan_count_mod(x, n, TB_IPE_COLS, i);
+		cnt[i] += cx[i];
 }
