@@ -127,6 +127,25 @@ struct tb_pl {
 };
 
 uint32_t pl_rop(unsigned rop, uint32_t s, uint32_t d);
+/* pl_pixel for a pixel logic with no per-pixel test (no clip mask, no
+ * visibility test), by index: the fast paths' inner loops. */
+static inline void pl_put(const struct tb_pl *pl, size_t i, uint32_t s)
+{
+	if (pl->we_data) {
+		uint32_t d = pl->dst[i];
+		uint32_t v = pl->rop == TB_ROP_COPY ? s
+			     : pl_rop(pl->rop, s, d);
+		pl->dst[i] = (v & pl->pm) | (d & ~pl->pm);
+	}
+	if (pl->we_tag)
+		pl->dtag[i] = pl->tag;
+	if (pl->we_z)
+		pl->z[i] = pl->zconst;
+}
+static inline bool pl_simple(const struct tb_pl *pl)
+{
+	return !pl->clip_dst && !pl->clip_src && !pl->ztest;
+}
 bool pl_zpass(unsigned zfunc, uint32_t znew, uint32_t zold);
 /* Full pixel logic for one pixel; returns true when it was written. */
 bool pl_pixel(const struct tb_pl *pl, int x, int y, uint32_t s, uint8_t stag,
@@ -176,6 +195,14 @@ void pce_account_rect_written(struct tb_exec *e, int x, int y, int w, int h);
 void pce_account_span(struct tb_exec *e, int x, int y, int w, bool written);
 void pce_account_written(struct tb_exec *e, int y,
 			 const unsigned cnt[TB_IPE_COLS]);
+/* Per-IPE counts gathered over a packet and charged once: cycles are
+ * per_scan * scanned + per_draw * drawn, pixels the written count. The
+ * sums are the same as charging pixel by pixel. */
+struct pce_acc {
+	uint32_t scanned[TB_NUM_IPES], drawn[TB_NUM_IPES],
+		written[TB_NUM_IPES];
+};
+void pce_acc_flush(struct tb_exec *e, const struct pce_acc *a);
 /* Services pending video refresh events (a PCE boundary). */
 void pce_service_refresh(tb_board *b);
 
@@ -276,6 +303,7 @@ struct tb_render_impl {
 	const char *name;
 	/* FILL_RECT, each span of SPANS, CLEAR: rect in pl's colour */
 	void (*fill)(struct tb_exec *e, const tb_rect *r, uint32_t colour);
+	void (*spans)(struct tb_exec *e); /* SPANS, in FG */
 	void (*line)(struct tb_exec *e);
 	void (*polygon)(struct tb_exec *e);
 	void (*bitmap)(struct tb_exec *e);

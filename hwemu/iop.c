@@ -660,13 +660,7 @@ static void execute(struct iop *c, struct tb_exec *e)
 	case TB_OP_CLEAR:
 		impl->fill(e, &in->u.rect, b->reg[TB_REG_BG]);
 		break;
-	case TB_OP_SPANS:
-		for (uint32_t k = 0; k < in->u.spans.n; k++) {
-			const uint32_t *s = in->u.spans.xyw + 3 * k;
-			tb_rect r = { (int)s[0], (int)s[1], (int)s[2], 1 };
-			impl->fill(e, &r, b->reg[TB_REG_FG]);
-		}
-		break;
+	case TB_OP_SPANS: impl->spans(e); break;
 	case TB_OP_LINE: impl->line(e); break;
 	case TB_OP_TRIANGLE:
 	case TB_OP_QUAD: impl->polygon(e); break;

@@ -268,6 +268,16 @@ void pce_account_written(struct tb_exec *e, int y,
 		st->ipe_pixels[j * TB_IPE_COLS + i] += cnt[i];
 }
 
+void pce_acc_flush(struct tb_exec *e, const struct pce_acc *a)
+{
+	tb_stats *st = &e->b->stats;
+	uint64_t ps = e->chain.per_scan, pd = e->chain.per_draw;
+	for (int i = 0; i < TB_NUM_IPES; i++) {
+		st->ipe_cycles[i] += ps * a->scanned[i] + pd * a->drawn[i];
+		st->ipe_pixels[i] += a->written[i];
+	}
+}
+
 void pce_service_refresh(tb_board *b)
 {
 	struct tb_video *v = &b->video;

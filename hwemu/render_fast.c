@@ -87,49 +87,120 @@ static void fast_polygon(struct tb_exec *e)
 	}
 }
 
+/* SPANS: each span one row; the pixels of narrow spans go straight
+ * through the pixel logic, wider ones as a run (pl_row). Charged once per
+ * packet. */
+static void fast_spans(struct tb_exec *e)
+{
+	const struct tb_pl *pl = &e->pl;
+	uint32_t fg = e->b->reg[TB_REG_FG];
+	bool simple = pl_simple(pl);
+	struct pce_acc acc;
+	memset(&acc, 0, sizeof(acc));
+	for (uint32_t k = 0; k < e->in->u.spans.n; k++) {
+		const uint32_t *sp = e->in->u.spans.xyw + 3 * k;
+		int x = (int)sp[0], y = (int)sp[1], w = (int)sp[2];
+		int j = (y & 3) * TB_IPE_COLS;
+		if (w <= 0)
+			continue;
+		unsigned cnt[TB_IPE_COLS] = { 0 };
+		if (simple && w <= 4) {
+			size_t i = (size_t)y * TB_QUAD_W + (size_t)x;
+			int col = x % TB_IPE_COLS;
+			for (int c = 0; c < w; c++) {
+				if (pl->any_write)
+					pl_put(pl, i + (size_t)c, fg);
+				cnt[col]++;
+				if (++col == TB_IPE_COLS)
+					col = 0;
+			}
+			for (int i5 = 0; i5 < TB_IPE_COLS; i5++) {
+				acc.scanned[j + i5] += cnt[i5];
+				acc.drawn[j + i5] += cnt[i5];
+				if (pl->any_write)
+					acc.written[j + i5] += cnt[i5];
+			}
+			continue;
+		}
+		unsigned cx[TB_IPE_COLS];
+		scan_counts_cols(x, w, cx);
+		pl_row(pl, x, y, w, NULL, fg, NULL, NULL, cnt);
+		for (int i5 = 0; i5 < TB_IPE_COLS; i5++) {
+			acc.scanned[j + i5] += cx[i5];
+			acc.drawn[j + i5] += cx[i5];
+			acc.written[j + i5] += cnt[i5];
+		}
+	}
+	pce_acc_flush(e, &acc);
+}
+
+static inline bool bit_at(const uint8_t *bits, uint32_t b, bool msb)
+{
+	unsigned byte = bits[b >> 3], k = b & 7;
+	return ((msb ? byte >> (7 - k) : byte >> k) & 1) != 0;
+}
+
+/* BITMAP: every pixel of the rectangle is scanned; opaque ones are all
+ * drawn (FG or BG), transparent ones only where the bit is 1. */
 static void fast_bitmap(struct tb_exec *e)
 {
 	const struct tb_instr *in = e->in;
 	const tb_rect *r = &in->u.bitmap.rect;
+	const struct tb_pl *pl = &e->pl;
 	bool opaque = (in->flags & TB_BITMAP_OPAQUE) != 0;
 	bool msb = (in->flags & TB_BITMAP_MSB_FIRST) != 0;
+	bool simple = pl_simple(pl);
 	uint32_t fg = e->b->reg[TB_REG_FG], bg = e->b->reg[TB_REG_BG];
+	uint32_t bitx = in->u.bitmap.bitx;
 	uint32_t src[TB_QUAD_W];
+	struct pce_acc acc;
+	if (r->w <= 0 || r->h <= 0)
+		return;
 	pce_account_rows(e, r->x, r->y, r->w, r->h, false);
+	memset(&acc, 0, sizeof(acc));
 	for (int row = 0; row < r->h; row++) {
 		const uint8_t *bits = e->data + in->u.bitmap.offset +
 				      (size_t)row * in->u.bitmap.stride;
 		int y = r->y + row;
+		int j = (y & 3) * TB_IPE_COLS;
 		unsigned cnt[TB_IPE_COLS] = { 0 };
 		if (opaque) {
+			unsigned cx[TB_IPE_COLS];
 			for (int c = 0; c < r->w; c++)
-				src[c] = dma_bit(bits, in->u.bitmap.bitx +
-						 (uint32_t)c, msb) ? fg : bg;
-			pl_row(&e->pl, r->x, y, r->w, src, 0, NULL, NULL, cnt);
-			pce_account_row_drawn(e, r->x, y, r->w);
-		} else {
-			/* runs of 1 bits draw FG; 0 bits leave memory alone */
-			int c = 0;
-			while (c < r->w) {
-				while (c < r->w &&
-				       !dma_bit(bits, in->u.bitmap.bitx +
-						(uint32_t)c, msb))
-					c++;
-				int c0 = c;
-				while (c < r->w &&
-				       dma_bit(bits, in->u.bitmap.bitx +
-					       (uint32_t)c, msb))
-					c++;
-				if (c > c0) {
-					pl_row(&e->pl, r->x + c0, y, c - c0,
-					       NULL, fg, NULL, NULL, cnt);
-					pce_account_row_drawn(e, r->x + c0, y,
-							      c - c0);
+				src[c] = bit_at(bits, bitx + (uint32_t)c, msb)
+					 ? fg : bg;
+			pl_row(pl, r->x, y, r->w, src, 0, NULL, NULL, cnt);
+			scan_counts_cols(r->x, r->w, cx);
+			for (int i = 0; i < TB_IPE_COLS; i++) {
+				acc.drawn[j + i] += cx[i];
+				acc.written[j + i] += cnt[i];
+			}
+			continue;
+		}
+		/* 1 bits draw FG; 0 bits leave memory alone */
+		size_t base = (size_t)y * TB_QUAD_W + (size_t)r->x;
+		unsigned drawn[TB_IPE_COLS] = { 0 };
+		int col = r->x % TB_IPE_COLS;
+		for (int c = 0; c < r->w; c++) {
+			if (bit_at(bits, bitx + (uint32_t)c, msb)) {
+				drawn[col]++;
+				if (!simple) {
+					if (pl_pixel(pl, r->x + c, y, fg, 0, 0))
+						cnt[col]++;
+				} else if (pl->any_write) {
+					pl_put(pl, base + (size_t)c, fg);
+					cnt[col]++;
 				}
 			}
+			if (++col == TB_IPE_COLS)
+				col = 0;
 		}
-		pce_account_written(e, y, cnt);
+		for (int i = 0; i < TB_IPE_COLS; i++) {
+			acc.drawn[j + i] += drawn[i];
+			acc.written[j + i] += cnt[i];
+		}
 	}
+	pce_acc_flush(e, &acc);
 }
 
 static void fast_copy(struct tb_exec *e)
@@ -227,6 +298,7 @@ static void fast_dma_read(struct tb_exec *e)
 const struct tb_render_impl tb_render_fast = {
 	.name = "fast",
 	.fill = fast_fill,
+	.spans = fast_spans,
 	.line = fast_line,
 	.polygon = fast_polygon,
 	.bitmap = fast_bitmap,

@@ -68,6 +68,16 @@ static void ref_fill(struct tb_exec *e, const tb_rect *r, uint32_t colour)
 	ref_walk(e, r, 1, 1, bidirect, fill_pixel, &colour);
 }
 
+static void ref_spans(struct tb_exec *e)
+{
+	uint32_t fg = e->b->reg[TB_REG_FG];
+	for (uint32_t k = 0; k < e->in->u.spans.n; k++) {
+		const uint32_t *s = e->in->u.spans.xyw + 3 * k;
+		tb_rect r = { (int)s[0], (int)s[1], (int)s[2], 1 };
+		ref_fill(e, &r, fg);
+	}
+}
+
 static void ref_line(struct tb_exec *e)
 {
 	uint32_t fg = e->b->reg[TB_REG_FG];
@@ -283,6 +293,7 @@ static void ref_dma_read(struct tb_exec *e)
 const struct tb_render_impl tb_render_ref = {
 	.name = "reference",
 	.fill = ref_fill,
+	.spans = ref_spans,
 	.line = ref_line,
 	.polygon = ref_polygon,
 	.bitmap = ref_bitmap,
