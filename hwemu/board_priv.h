@@ -61,6 +61,12 @@ struct tb_video {
 	unsigned pending;  /* raised but not yet serviced */
 	bool auto_post;
 	int post_quad;
+	/* Host bookkeeping, not board state: display rows [dirty_y0,
+	 * dirty_y1) that may differ from post_quad's (written since the last
+	 * auto post copy). The board copies the whole frame every refresh
+	 * and is charged for it; the host skips copying rows that cannot
+	 * have changed. */
+	int dirty_y0, dirty_y1;
 };
 
 /* ---- decoded instructions (iop.c) ---- */
@@ -77,11 +83,13 @@ struct tb_instr {
 		struct {
 			const uint32_t *xyw;
 			uint32_t n;
+			int ymin, ymax; /* rows touched (decode) */
 		} spans;
 		struct {
 			int x, y;
 			uint32_t count;
 			int32_t a, b, c;
+			int ymin, ymax; /* rows touched (decode) */
 		} line;
 		struct {
 			tb_rect bbox;
@@ -338,6 +346,14 @@ bool video_set_rate_mhz(struct tb_video *v, uint32_t mhz);
  * data and tags; runs its PCE chain 'times' times (the pixels once). */
 void video_post_copy(tb_board *b, const struct tb_plane *src, int sx, int sy,
 		     int dx, int dy, int w, int h, unsigned times);
+/* The refresh events' full-frame post copy of post_quad ('times' events),
+ * moving only the dirty rows. */
+void video_auto_post(tb_board *b, const struct tb_plane *src, unsigned times);
+/* Rows [y, y + h) of quad were (or may have been) written; display rows
+ * [y, y + h) were written by another post copy; everything may differ. */
+void video_damage(tb_board *b, int quad, int y, int h);
+void video_damage_display(tb_board *b, int y, int h);
+void video_damage_all(tb_board *b);
 
 /* ---- the board ---- */
 

@@ -187,6 +187,7 @@ static bool decode_spans(struct iop *c)
 			    (unsigned long long)(2 + 3 * (uint64_t)n));
 	if (!check_flags(c, 0))
 		return false;
+	int ymin = TB_QUAD_H, ymax = -1;
 	for (uint32_t k = 0; k < n; k++) {
 		int32_t x = sword(c, 1 + 3 * k), y = sword(c, 2 + 3 * k);
 		int32_t w = sword(c, 3 + 3 * k);
@@ -194,7 +195,11 @@ static bool decode_spans(struct iop *c)
 		    (int64_t)x + w > TB_QUAD_W)
 			return fail(c, TB_ERR_COORD, "span %u (%d,%d width "
 				    "%d) beyond quadrant", k, x, y, w);
+		ymin = y < ymin ? y : ymin;
+		ymax = y > ymax ? y : ymax;
 	}
+	c->in.u.spans.ymin = ymin;
+	c->in.u.spans.ymax = ymax;
 	c->in.u.spans.xyw = c->p + 1;
 	c->in.u.spans.n = n;
 	return true;
@@ -222,13 +227,18 @@ static bool decode_line(struct iop *c)
 	 * quadrant is rejected before any of it is drawn */
 	struct scan_stair st;
 	scan_stair_init(&st, &c->in);
+	int ymin = TB_QUAD_H, ymax = -1;
 	for (uint32_t k = 0; k < count; k++) {
 		if (st.x < 0 || st.y < 0 || st.x >= TB_QUAD_W ||
 		    st.y >= TB_QUAD_H)
 			return fail(c, TB_ERR_COORD, "line pixel %u at %d,%d "
 				    "beyond quadrant", k, st.x, st.y);
+		ymin = st.y < ymin ? st.y : ymin;
+		ymax = st.y > ymax ? st.y : ymax;
 		scan_stair_step(&st);
 	}
+	c->in.u.line.ymin = ymin;
+	c->in.u.line.ymax = ymax;
 	return true;
 }
 
@@ -562,6 +572,52 @@ static bool bind_quads(struct iop *c, struct tb_exec *e)
 	return true;
 }
 
+/* Rows of the destination (and z) quadrant the instruction may write,
+ * for the host's post-copy bookkeeping (video_damage). */
+static void written_rows(const struct tb_instr *in, int *y, int *h)
+{
+	const tb_rect *r = NULL;
+	*y = 0;
+	*h = 0;
+	switch (in->op) {
+	case TB_OP_FILL_RECT: case TB_OP_CLEAR: r = &in->u.rect; break;
+	case TB_OP_SPANS:
+		*y = in->u.spans.ymin;
+		*h = in->u.spans.ymax - in->u.spans.ymin + 1;
+		return;
+	case TB_OP_LINE:
+		*y = in->u.line.ymin;
+		*h = in->u.line.ymax - in->u.line.ymin + 1;
+		return;
+	case TB_OP_TRIANGLE: case TB_OP_QUAD: r = &in->u.poly.bbox; break;
+	case TB_OP_BITMAP: r = &in->u.bitmap.rect; break;
+	case TB_OP_COPY_AREA: r = &in->u.copy.dst; break;
+	case TB_OP_DMA_WRITE:
+		if (in->u.dma.format == TB_DMA_3D_PHYSICAL) {
+			*h = TB_QUAD_H; /* points anywhere */
+			return;
+		}
+		r = &in->u.dma.rect;
+		break;
+	default: return;
+	}
+	*y = r->y;
+	*h = r->h;
+}
+
+static void damage(tb_board *b, const struct tb_instr *in,
+		   const struct tb_pl *pl)
+{
+	int y, h;
+	written_rows(in, &y, &h);
+	if (h <= 0)
+		return;
+	if (pl->dst)
+		video_damage(b, (int)b->reg[TB_REG_DST_QUAD], y, h);
+	if (pl->z && pl->we_z)
+		video_damage(b, (int)b->reg[TB_REG_Z_QUAD], y, h);
+}
+
 /* ---- cycles and bytes of the IOPs ---- */
 
 static void iop_rows(tb_board *b, int y, int h, uint64_t words)
@@ -684,6 +740,7 @@ static bool run_packet(struct iop *c)
 		return false;
 	}
 	pce_chain_for(b, &c->in, &e.pl, &e.chain);
+	damage(b, &c->in, &e.pl);
 	iop_account(c, &e);
 	execute(c, &e);
 	pixmem_release_busy(&b->pm);

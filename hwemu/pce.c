@@ -295,9 +295,11 @@ void pce_service_refresh(tb_board *b)
 		return;
 	if (!pixmem_page_in(b, v->post_quad, NULL, 0))
 		return;
+	if (b->pm.lq[v->post_quad].access > 0)
+		video_damage_all(b); /* the host is writing it */
 	struct tb_plane src = pixmem_plane(&b->pm, v->post_quad);
 	/* every event copies; the copies after the first see the same draw
 	 * buffer, so they are charged but not repeated */
-	video_post_copy(b, &src, 0, 0, 0, 0, b->cfg.width, b->cfg.height, n);
+	video_auto_post(b, &src, n);
 	pixmem_release_busy(&b->pm);
 }

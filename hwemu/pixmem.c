@@ -337,6 +337,7 @@ uint32_t *tb_prepare_access(tb_board *board, int quad)
 {
 	tb_wait(board);
 	board->stats.fallbacks++;
+	video_damage(board, quad, 0, TB_QUAD_H); /* the host may write it */
 	if (!pixmem_valid(&board->pm, quad) ||
 	    !make_resident(board, quad, NULL, 0))
 		return NULL;
@@ -349,6 +350,7 @@ void tb_finish_access(tb_board *board, int quad)
 {
 	if (pixmem_valid(&board->pm, quad) && board->pm.lq[quad].access > 0)
 		board->pm.lq[quad].access--;
+	video_damage(board, quad, 0, TB_QUAD_H);
 }
 
 const uint32_t *tb_quadrant_data(tb_board *board, int quad)

@@ -88,48 +88,49 @@ static void fast_polygon(struct tb_exec *e)
 }
 
 /* SPANS: each span one row; the pixels of narrow spans go straight
- * through the pixel logic, wider ones as a run (pl_row). Charged once per
- * packet. */
+ * through the pixel logic, wider ones as a run (pl_row). Every pixel of a
+ * span is scanned and drawn; charged once per packet. */
 static void fast_spans(struct tb_exec *e)
 {
 	const struct tb_pl *pl = &e->pl;
 	uint32_t fg = e->b->reg[TB_REG_FG];
-	bool simple = pl_simple(pl);
+	bool simple = pl_simple(pl), put = simple && pl->any_write;
+	/* narrow: pixels of the spans drawn pixel by pixel (all written
+	 * when put); the wide spans' counts go to acc directly */
+	uint32_t narrow[TB_NUM_IPES] = { 0 };
 	struct pce_acc acc;
 	memset(&acc, 0, sizeof(acc));
-	for (uint32_t k = 0; k < e->in->u.spans.n; k++) {
-		const uint32_t *sp = e->in->u.spans.xyw + 3 * k;
+	const uint32_t *sp = e->in->u.spans.xyw;
+	for (uint32_t k = 0; k < e->in->u.spans.n; k++, sp += 3) {
 		int x = (int)sp[0], y = (int)sp[1], w = (int)sp[2];
-		int j = (y & 3) * TB_IPE_COLS;
 		if (w <= 0)
 			continue;
-		unsigned cnt[TB_IPE_COLS] = { 0 };
+		int j = (y & 3) * TB_IPE_COLS;
 		if (simple && w <= 4) {
 			size_t i = (size_t)y * TB_QUAD_W + (size_t)x;
 			int col = x % TB_IPE_COLS;
 			for (int c = 0; c < w; c++) {
-				if (pl->any_write)
+				if (put)
 					pl_put(pl, i + (size_t)c, fg);
-				cnt[col]++;
+				narrow[j + col]++;
 				if (++col == TB_IPE_COLS)
 					col = 0;
 			}
-			for (int i5 = 0; i5 < TB_IPE_COLS; i5++) {
-				acc.scanned[j + i5] += cnt[i5];
-				acc.drawn[j + i5] += cnt[i5];
-				if (pl->any_write)
-					acc.written[j + i5] += cnt[i5];
-			}
 			continue;
 		}
-		unsigned cx[TB_IPE_COLS];
+		unsigned cx[TB_IPE_COLS], cnt[TB_IPE_COLS] = { 0 };
 		scan_counts_cols(x, w, cx);
 		pl_row(pl, x, y, w, NULL, fg, NULL, NULL, cnt);
-		for (int i5 = 0; i5 < TB_IPE_COLS; i5++) {
-			acc.scanned[j + i5] += cx[i5];
-			acc.drawn[j + i5] += cx[i5];
-			acc.written[j + i5] += cnt[i5];
+		for (int i = 0; i < TB_IPE_COLS; i++) {
+			acc.scanned[j + i] += cx[i];
+			acc.written[j + i] += cnt[i];
 		}
+	}
+	for (int i = 0; i < TB_NUM_IPES; i++) {
+		acc.scanned[i] += narrow[i];
+		acc.drawn[i] = acc.scanned[i];
+		if (put)
+			acc.written[i] += narrow[i];
 	}
 	pce_acc_flush(e, &acc);
 }

@@ -6,7 +6,11 @@
  * window's colormap table. Approximates: time is host time handed in by
  * tb_video_advance (the first call sets the phase); events are serviced at
  * the next PCE boundary, which is at once because tb_submit runs each
- * packet to completion.
+ * packet to completion. The auto post copy of each refresh is charged
+ * as the full frame the board copies, but the host moves only the rows
+ * written since the last one (packets, VIDEO post copies over the
+ * display, host access through tb_prepare_access): the other rows of the
+ * display already hold the same words.
  */
 #include <math.h>
 #include <stdint.h>
@@ -19,6 +23,36 @@ void video_init(struct tb_video *v, double hz)
 	memset(v, 0, sizeof(*v));
 	v->mhz = (uint32_t)llround(hz * 1000.0);
 	v->post_quad = -1;
+	v->dirty_y0 = 0;
+	v->dirty_y1 = TB_QUAD_H;
+}
+
+void video_damage_display(tb_board *b, int y, int h)
+{
+	struct tb_video *v = &b->video;
+	if (h <= 0)
+		return;
+	if (v->dirty_y0 >= v->dirty_y1) {
+		v->dirty_y0 = y;
+		v->dirty_y1 = y + h;
+		return;
+	}
+	if (y < v->dirty_y0)
+		v->dirty_y0 = y;
+	if (y + h > v->dirty_y1)
+		v->dirty_y1 = y + h;
+}
+
+void video_damage(tb_board *b, int quad, int y, int h)
+{
+	if (quad == b->video.post_quad)
+		video_damage_display(b, y, h);
+}
+
+void video_damage_all(tb_board *b)
+{
+	b->video.dirty_y0 = 0;
+	b->video.dirty_y1 = TB_QUAD_H;
 }
 
 /* Boundaries are counted exactly: event k falls at start + k / rate. */
@@ -64,6 +98,7 @@ void tb_video_set_auto_post(tb_board *board, int src_quad, bool enable)
 {
 	board->video.auto_post = enable && pixmem_valid(&board->pm, src_quad);
 	board->video.post_quad = src_quad;
+	video_damage_all(board);
 }
 
 uint64_t tb_video_frame_count(const tb_board *board)
@@ -71,16 +106,44 @@ uint64_t tb_video_frame_count(const tb_board *board)
 	return board->video.frames;
 }
 
-void video_post_copy(tb_board *b, const struct tb_plane *src, int sx, int sy,
-		     int dx, int dy, int w, int h, unsigned times)
+static void copy_rows(tb_board *b, const struct tb_plane *src, int sx, int sy,
+		      int dx, int dy, int w, int r0, int r1)
 {
 	struct tb_plane disp = pixmem_display(&b->pm);
-	for (int r = 0; r < h; r++) {
+	for (int r = r0; r < r1; r++) {
 		size_t so = (size_t)(sy + r) * TB_QUAD_W + (size_t)sx;
 		size_t d = (size_t)(dy + r) * TB_QUAD_W + (size_t)dx;
 		memcpy(disp.data + d, src->data + so, (size_t)w * 4);
 		memcpy(disp.tags + d, src->tags + so, (size_t)w);
 	}
+}
+
+static void charge_post_copy(tb_board *b, int dx, int dy, int w, int h,
+			     unsigned times);
+
+void video_post_copy(tb_board *b, const struct tb_plane *src, int sx, int sy,
+		     int dx, int dy, int w, int h, unsigned times)
+{
+	copy_rows(b, src, sx, sy, dx, dy, w, 0, h);
+	video_damage_display(b, dy, h);
+	charge_post_copy(b, dx, dy, w, h, times);
+}
+
+void video_auto_post(tb_board *b, const struct tb_plane *src, unsigned times)
+{
+	struct tb_video *v = &b->video;
+	int h = b->cfg.height;
+	int r0 = v->dirty_y0 > 0 ? v->dirty_y0 : 0;
+	int r1 = v->dirty_y1 < h ? v->dirty_y1 : h;
+	copy_rows(b, src, 0, 0, 0, 0, b->cfg.width, r0, r1);
+	v->dirty_y0 = v->dirty_y1 = 0;
+	/* the board copies every row of every event all the same */
+	charge_post_copy(b, 0, 0, b->cfg.width, h, times);
+}
+
+static void charge_post_copy(tb_board *b, int dx, int dy, int w, int h,
+			     unsigned times)
+{
 	struct tb_instr in = { .op = TB_OP_VIDEO, .flags = TB_VIDEO_POST_COPY };
 	struct tb_exec e = { .b = b, .in = &in };
 	e.pl.rop = TB_ROP_COPY;

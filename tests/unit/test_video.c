@@ -79,6 +79,59 @@ static void test_auto_post_copy(void **state)
 	tu_close(&t);
 }
 
+/* The host copies only rows written since the last refresh (the board is
+ * charged the full frame each time): later drawing, a VIDEO post copy over
+ * the display and a host write through tb_prepare_access all show. */
+static void test_auto_post_follows_changes(void **state)
+{
+	(void)state;
+	tu_env t;
+	tu_open(&t, TB_PATH_FAST, false);
+	uint32_t *img = calloc((size_t)TB_QUAD_W * TB_QUAD_H, 4);
+	tb_video_set_auto_post(t.b, t.rgba, true);
+	tb_video_advance(t.b, 0);
+	tb_emit_reg(&t.cb, TB_REG_FG, 0x0000cc);
+	tb_emit_fill_rect(&t.cb, 10, 10, 4, 4);
+	tu_run(&t);
+	assert_int_equal(tb_video_advance(t.b, SEC / 60 + 1), 1);
+	tb_video_scanout(t.b, img, TB_QUAD_W);
+	assert_int_equal(img[11 * TB_QUAD_W + 11], 0x0000cc);
+	/* a second rectangle far below; the first stays */
+	tb_emit_fill_rect(&t.cb, 500, 900, 4, 4);
+	tu_run(&t);
+	tb_stats_reset(t.b);
+	assert_int_equal(tb_video_advance(t.b, 2 * SEC / 60 + 1), 1);
+	tb_stats st;
+	tb_stats_get(t.b, &st);
+	assert_int_equal(st.ipe_pixels[0], 256 * 256); /* full frame */
+	tb_video_scanout(t.b, img, TB_QUAD_W);
+	assert_int_equal(img[901 * TB_QUAD_W + 501], 0x0000cc);
+	assert_int_equal(img[11 * TB_QUAD_W + 11], 0x0000cc);
+	/* a post-copy packet overwrites display rows; the next refresh
+	 * restores them from the rgba quadrant */
+	tb_emit_post_copy(&t.cb, 10, 10, 0, 900, 4, 4);
+	tu_run(&t);
+	tb_video_scanout(t.b, img, TB_QUAD_W);
+	assert_int_equal(img[901 * TB_QUAD_W + 1], 0x0000cc);
+	tb_emit_fill_rect(&t.cb, 0, 0, 2, 2);
+	tu_run(&t);
+	assert_int_equal(tb_video_advance(t.b, 3 * SEC / 60 + 1), 1);
+	tb_video_scanout(t.b, img, TB_QUAD_W);
+	assert_int_equal(img[901 * TB_QUAD_W + 501], 0x0000cc);
+	assert_int_equal(img[901 * TB_QUAD_W + 1], 0);
+	assert_int_equal(img[0], 0x0000cc);
+	/* a host write (a counted fallback) */
+	uint32_t *px = tb_prepare_access(t.b, t.rgba);
+	assert_non_null(px);
+	px[700 * TB_QUAD_W + 700] = 0x00ff00;
+	tb_finish_access(t.b, t.rgba);
+	assert_int_equal(tb_video_advance(t.b, 4 * SEC / 60 + 1), 1);
+	tb_video_scanout(t.b, img, TB_QUAD_W);
+	assert_int_equal(img[700 * TB_QUAD_W + 700], 0x00ff00);
+	free(img);
+	tu_close(&t);
+}
+
 static void test_post_copy_packet_and_small_display(void **state)
 {
 	(void)state;
@@ -119,6 +172,7 @@ int main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_refresh_events),
 		cmocka_unit_test(test_auto_post_copy),
+		cmocka_unit_test(test_auto_post_follows_changes),
 		cmocka_unit_test(test_post_copy_packet_and_small_display),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
