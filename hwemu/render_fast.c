@@ -178,12 +178,31 @@ static void fast_bitmap(struct tb_exec *e)
 			}
 			continue;
 		}
-		/* 1 bits draw FG; 0 bits leave memory alone */
+		/* 1 bits draw FG; 0 bits leave memory alone. LSB-first bits
+		 * are taken 56 at a time and visited by their set bits. */
 		size_t base = (size_t)y * TB_QUAD_W + (size_t)r->x;
 		unsigned drawn[TB_IPE_COLS] = { 0 };
-		int col = r->x % TB_IPE_COLS;
-		for (int c = 0; c < r->w; c++) {
-			if (bit_at(bits, bitx + (uint32_t)c, msb)) {
+		for (int c0 = 0; c0 < r->w; c0 += 56) {
+			int n = r->w - c0 < 56 ? r->w - c0 : 56;
+			uint64_t word = 0;
+			if (msb) {
+				for (int k = 0; k < n; k++)
+					word |= (uint64_t)bit_at(bits, bitx +
+						(uint32_t)(c0 + k), true) << k;
+			} else {
+				uint32_t b = bitx + (uint32_t)c0;
+				const uint8_t *p = bits + (b >> 3);
+				unsigned sh = b & 7, nb = (sh + (unsigned)n + 7) / 8;
+				for (unsigned k = 0; k < nb; k++)
+					word |= (uint64_t)p[k] << (8 * k);
+				word >>= sh;
+				if (n < 64)
+					word &= ((uint64_t)1 << n) - 1;
+			}
+			while (word) {
+				int c = c0 + __builtin_ctzll(word);
+				int col = (r->x + c) % TB_IPE_COLS;
+				word &= word - 1;
 				drawn[col]++;
 				if (!simple) {
 					if (pl_pixel(pl, r->x + c, y, fg, 0, 0))
@@ -193,8 +212,6 @@ static void fast_bitmap(struct tb_exec *e)
 					cnt[col]++;
 				}
 			}
-			if (++col == TB_IPE_COLS)
-				col = 0;
 		}
 		for (int i = 0; i < TB_IPE_COLS; i++) {
 			acc.drawn[j + i] += drawn[i];
