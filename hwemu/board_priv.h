@@ -43,6 +43,7 @@ struct tb_pixmem {
 	int owner[TB_PHYS_MAX]; /* logical quadrant in each slot, or -1 */
 	struct tb_logical lq[TB_MAX_LOGICAL];
 	uint64_t clock;
+	int nbusy, busy[4]; /* the quadrants marked busy (at most dst, src, z) */
 };
 
 /* ---- RAMDACs and video (ramdac.c, video.c, §3) ---- */

@@ -223,14 +223,27 @@ bool pixmem_page_in(tb_board *b, int quad, char *err, size_t errlen)
 	}
 	if (!make_resident(b, quad, err, errlen))
 		return false;
-	b->pm.lq[quad].busy = true;
+	struct tb_pixmem *pm = &b->pm;
+	if (!pm->lq[quad].busy) {
+		pm->lq[quad].busy = true;
+		if (pm->nbusy < 4)
+			pm->busy[pm->nbusy++] = quad;
+		else
+			pm->nbusy = 5; /* more than tracked: release all */
+	}
 	return true;
 }
 
 void pixmem_release_busy(struct tb_pixmem *pm)
 {
-	for (int q = 0; q < TB_MAX_LOGICAL; q++)
-		pm->lq[q].busy = false;
+	if (pm->nbusy <= 4) {
+		for (int k = 0; k < pm->nbusy; k++)
+			pm->lq[pm->busy[k]].busy = false;
+	} else {
+		for (int q = 0; q < TB_MAX_LOGICAL; q++)
+			pm->lq[q].busy = false;
+	}
+	pm->nbusy = 0;
 }
 
 struct tb_plane pixmem_plane(struct tb_pixmem *pm, int quad)
