@@ -20,6 +20,7 @@ m_dep = cc.find_library('m', required : false)
 subdir('hwemu')
 subdir('bench')
 subdir('tests/unit')
+subdir('tests/diff')
 
 # The X server (issue 3): Xtitan, its TITAN-3D extension and its tools, when
 # the xorg-server subproject is there (option 'server', scripts/unpack-xserver).
