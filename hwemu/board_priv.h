@@ -161,7 +161,8 @@ bool pl_pixel(const struct tb_pl *pl, int x, int y, uint32_t s, uint8_t stag,
 	      uint32_t z);
 /* n pixels of row y from x: sources s[] (or sconst when s is NULL), source
  * tags stags[] (area copy), depths z[] (or pl->zconst when NULL). Adds the
- * pixels written by IPE column i to cnt[i]. */
+ * pixels written by IPE column i to cnt[i] (cnt may be NULL when the
+ * caller counts the run itself). */
 void pl_row(const struct tb_pl *pl, int x, int y, int n, const uint32_t *s,
 	    uint32_t sconst, const uint8_t *stags, const uint32_t *z,
 	    unsigned cnt[TB_IPE_COLS]);

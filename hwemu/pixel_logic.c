@@ -137,7 +137,7 @@ void pl_row(const struct tb_pl *pl, int x, int y, int n, const uint32_t *s,
 			uint32_t sv = s ? s[k] : sconst;
 			uint8_t st = stags ? stags[k] : 0;
 			uint32_t zv = z ? z[k] : pl->zconst;
-			if (pl_pixel(pl, x + k, y, sv, st, zv))
+			if (pl_pixel(pl, x + k, y, sv, st, zv) && cnt)
 				cnt[col]++;
 			if (++col == TB_IPE_COLS)
 				col = 0;
@@ -164,6 +164,8 @@ void pl_row(const struct tb_pl *pl, int x, int y, int n, const uint32_t *s,
 				zp[k] = pl->zconst;
 		}
 	}
+	if (!cnt)
+		return;
 	unsigned cx[TB_IPE_COLS];
 	scan_counts_cols(x, n, cx);
 	for (int i = 0; i < TB_IPE_COLS; i++)

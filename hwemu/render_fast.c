@@ -17,7 +17,8 @@ static void fast_fill(struct tb_exec *e, const tb_rect *r, uint32_t colour)
 	bool per_pixel = pl->clip_dst || pl->ztest;
 	for (int y = r->y; y < r->y + r->h; y++) {
 		unsigned cnt[TB_IPE_COLS] = { 0 };
-		pl_row(pl, r->x, y, r->w, NULL, colour, NULL, NULL, cnt);
+		pl_row(pl, r->x, y, r->w, NULL, colour, NULL, NULL,
+		       per_pixel ? cnt : NULL);
 		if (per_pixel)
 			pce_account_written(e, y, cnt);
 	}
@@ -246,7 +247,8 @@ static void fast_copy(struct tb_exec *e)
 			st = tags;
 		}
 		unsigned cnt[TB_IPE_COLS] = { 0 };
-		pl_row(pl, d->x, d->y + r, d->w, s, 0, st, NULL, cnt);
+		pl_row(pl, d->x, d->y + r, d->w, s, 0, st, NULL,
+		       per_pixel ? cnt : NULL);
 		if (per_pixel)
 			pce_account_written(e, d->y + r, cnt);
 	}
@@ -281,7 +283,7 @@ static void fast_dma_write(struct tb_exec *e)
 		dma_fetch_row(e, row, rgba, z);
 		unsigned cnt[TB_IPE_COLS] = { 0 };
 		pl_row(pl, r->x, r->y + row, r->w, rgba, 0, NULL,
-		       virt ? z : NULL, cnt);
+		       virt ? z : NULL, per_pixel ? cnt : NULL);
 		if (per_pixel)
 			pce_account_written(e, r->y + row, cnt);
 	}
