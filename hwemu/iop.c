@@ -762,7 +762,9 @@ bool tb_submit(tb_board *board, const uint32_t *cmd, size_t ncmd,
 	bool ok = true;
 	while (off < ncmd) {
 		uint32_t h = cmd[off];
-		memset(&c.in, 0, sizeof(c.in));
+		/* the operands are set by decode for what each opcode reads
+		 * (no memset of the whole union: it was a fifth of the cost of
+		 * a small packet) */
 		c.in.op = TB_HDR_OP(h);
 		c.in.flags = TB_HDR_FLAGS(h);
 		c.in.index = index;
