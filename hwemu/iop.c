@@ -475,32 +475,42 @@ static void setup_pl(const tb_board *b, const struct tb_instr *in,
 		     struct tb_pl *pl)
 {
 	const uint32_t *reg = b->reg;
-	memset(pl, 0, sizeof(*pl));
-	pl->rop = reg[TB_REG_ROP];
-	pl->pm = reg[TB_REG_PLANEMASK];
-	pl->clip_dst = (reg[TB_REG_CLIP_MODE] & TB_CLIP_DST) != 0;
-	pl->clip_src = in->op == TB_OP_COPY_AREA &&
-		       (reg[TB_REG_CLIP_MODE] & TB_CLIP_SRC) != 0;
-	pl->wid = (uint8_t)reg[TB_REG_WINDOW_ID];
-	pl->srcid = (uint8_t)reg[TB_REG_SRC_ID];
-	pl->tag = (uint8_t)reg[TB_REG_TAG];
-	pl->zfunc = reg[TB_REG_ZFUNC];
 	uint32_t we = reg[TB_REG_WRITE_EN];
-	pl->we_data = (we & TB_WE_DATA) != 0;
-	pl->we_tag = (we & TB_WE_TAG) != 0;
+	/* flags worked out in locals and stored once: reading back bytes
+	 * just stored (any_write from we_*) stalled store forwarding */
+	bool we_data = (we & TB_WE_DATA) != 0, we_tag = (we & TB_WE_TAG) != 0;
+	bool we_z = false, ztest = false;
+	unsigned rop = reg[TB_REG_ROP];
+	uint32_t pm = reg[TB_REG_PLANEMASK], zconst = 0;
 	if (in->op == TB_OP_CLEAR) {
 		bool colour = (in->flags & TB_CLEAR_COLOR) != 0;
-		pl->rop = TB_ROP_COPY;
-		pl->pm = 0xffffffffu;
-		pl->we_data &= colour;
-		pl->we_tag &= colour;
-		pl->we_z = (in->flags & TB_CLEAR_DEPTH) != 0;
-		pl->zconst = reg[TB_REG_CLEAR_Z];
+		rop = TB_ROP_COPY;
+		pm = 0xffffffffu;
+		we_data = we_data && colour;
+		we_tag = we_tag && colour;
+		we_z = (in->flags & TB_CLEAR_DEPTH) != 0;
+		zconst = reg[TB_REG_CLEAR_Z];
 	} else if (is_3d(in) && in->op != TB_OP_DMA_READ) {
-		pl->we_z = (we & TB_WE_Z) != 0;
-		pl->ztest = pl->zfunc != TB_Z_ALWAYS;
+		we_z = (we & TB_WE_Z) != 0;
+		ztest = reg[TB_REG_ZFUNC] != TB_Z_ALWAYS;
 	}
-	pl->any_write = pl->we_data || pl->we_tag || pl->we_z;
+	*pl = (struct tb_pl){
+		.rop = rop,
+		.pm = pm,
+		.clip_dst = (reg[TB_REG_CLIP_MODE] & TB_CLIP_DST) != 0,
+		.clip_src = in->op == TB_OP_COPY_AREA &&
+			    (reg[TB_REG_CLIP_MODE] & TB_CLIP_SRC) != 0,
+		.wid = (uint8_t)reg[TB_REG_WINDOW_ID],
+		.srcid = (uint8_t)reg[TB_REG_SRC_ID],
+		.we_data = we_data,
+		.we_tag = we_tag,
+		.we_z = we_z,
+		.any_write = we_data || we_tag || we_z,
+		.tag = (uint8_t)reg[TB_REG_TAG],
+		.ztest = ztest,
+		.zfunc = reg[TB_REG_ZFUNC],
+		.zconst = zconst,
+	};
 }
 
 /* Which quadrant registers the instruction reads. */
