@@ -211,6 +211,26 @@ int main(int argc, char **argv)
 	}
 	run(&bn, "line 10px", "vectors", n, n * 10.0, 490e3);
 
+	/* 100-pixel vectors: the staircase walk itself rather than the
+	 * per-packet cost */
+	n = (int)(50000 * scale) + 1;
+	for (int k = 0; k < n; k++) {
+		int x = 110 + rnd(1060), y = 110 + rnd(804);
+		int dx = rnd(199) - 99, dy = rnd(199) - 99;
+		int adx = abs(dx), ady = abs(dy);
+		uint32_t fl = TB_LINE_STEP_ON_ZERO | (dx < 0 ? TB_LINE_XNEG : 0) |
+			      (dy < 0 ? TB_LINE_YNEG : 0);
+		if (adx >= ady) {
+			int maj = adx ? adx : 1;
+			tb_emit_line(&bn.cb, fl, x, y, 100, 2 * ady, -2 * maj,
+				     -maj);
+		} else {
+			tb_emit_line(&bn.cb, fl | TB_LINE_YMAJOR, x, y, 100,
+				     -2 * ady, 2 * adx, -ady);
+		}
+	}
+	run(&bn, "line 100px", "vectors", n, n * 100.0, NAN);
+
 	/* area copy 256x256, overlapping */
 	n = (int)(1000 * scale) + 1;
 	for (int k = 0; k < n; k++) {

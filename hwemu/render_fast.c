@@ -4,7 +4,8 @@
  * under a full plane mask and no clip (pixel_logic.c). Its statistics are
  * the same cycle model as the reference path's, counted arithmetically per
  * row (pixels per IPE in a run are a count on x mod 5) instead of per
- * pixel. Exact, by test: tests/unit/test_paths.c compares it with
+ * pixel; a line (§2.2 staircase) counts its pixels per IPE in a local
+ * array on x mod 5 and y mod 4 stepped with the walk. Exact, by test: tests/unit/test_paths.c compares it with
  * render_ref.c over random packets.
  */
 #include <string.h>
@@ -27,16 +28,121 @@ static void fast_fill(struct tb_exec *e, const tb_rect *r, uint32_t colour)
 		pce_account_rect_written(e, r->x, r->y, r->w, r->h);
 }
 
+/* How a line pixel reaches memory, fixed for the packet: a plain store
+ * (GXcopy, full plane mask, data plane only), pl_put (no per-pixel test),
+ * nothing (no plane written), or the full pl_pixel. */
+enum line_mode { LINE_STORE, LINE_PUT, LINE_NONE, LINE_TEST };
+
+/* The staircase of scan_stair_step with the pixel logic inlined. The
+ * IPE of each pixel is tracked as x mod 5 and y mod 4 stepped along with
+ * x and y (no division per pixel) and counted in a local array that is
+ * charged once per packet. Always inlined with a constant mode so that
+ * each mode gets its own loop. */
+static inline __attribute__((always_inline)) void
+line_walk(struct tb_exec *e, enum line_mode mode, uint32_t fg,
+	  uint32_t scanned[TB_NUM_IPES], uint32_t written[TB_NUM_IPES])
+{
+	const struct tb_instr *in = e->in;
+	const struct tb_pl *pl = &e->pl;
+	struct scan_stair st;
+	scan_stair_init(&st, in);
+	int x = st.x, y = st.y, sx = st.sx, sy = st.sy;
+	int col = x % TB_IPE_COLS, row = y & 3;
+	ptrdiff_t i = (ptrdiff_t)y * TB_QUAD_W + x;
+	ptrdiff_t di_x = sx, di_y = (ptrdiff_t)sy * TB_QUAD_W;
+	int64_t f = st.f, a = st.a, b = st.b;
+	/* the minor axis steps when f > 0, or f >= 0 with STEP_ON_ZERO */
+	int64_t thr = st.on_zero ? -1 : 0;
+	bool ymajor = st.ymajor;
+	for (uint32_t k = in->u.line.count; k > 0; k--) {
+		int ipe = row * TB_IPE_COLS + col;
+		scanned[ipe]++;
+		switch (mode) {
+		case LINE_STORE:
+			pl->dst[i] = fg;
+			break;
+		case LINE_PUT:
+			pl_put(pl, (size_t)i, fg);
+			break;
+		case LINE_NONE:
+			break;
+		case LINE_TEST:
+			if (pl_pixel(pl, x, y, fg, 0, 0))
+				written[ipe]++;
+			break;
+		}
+		bool step_x, step_y;
+		if (!ymajor) {
+			f += a;
+			step_x = true;
+			step_y = f > thr;
+			if (step_y)
+				f += b;
+		} else {
+			f += b;
+			step_y = true;
+			step_x = f > thr;
+			if (step_x)
+				f += a;
+		}
+		if (step_x) {
+			x += sx;
+			i += di_x;
+			col += sx;
+			if (col == TB_IPE_COLS)
+				col = 0;
+			else if (col < 0)
+				col = TB_IPE_COLS - 1;
+		}
+		if (step_y) {
+			y += sy;
+			i += di_y;
+			row = (row + sy) & 3;
+		}
+	}
+}
+
 static void fast_line(struct tb_exec *e)
 {
-	struct scan_stair st;
+	const struct tb_pl *pl = &e->pl;
 	uint32_t fg = e->b->reg[TB_REG_FG];
-	scan_stair_init(&st, e->in);
-	for (uint32_t k = 0; k < e->in->u.line.count; k++) {
-		bool w = pl_pixel(&e->pl, st.x, st.y, fg, 0, 0);
-		pce_account_pixel(e, st.x, st.y, true, w);
-		scan_stair_step(&st);
+	struct pce_acc acc;
+	memset(&acc, 0, sizeof(acc));
+	if (e->in->u.line.count == 0)
+		return;
+	enum line_mode mode;
+	if (!pl_simple(pl))
+		mode = LINE_TEST;
+	else if (!pl->any_write)
+		mode = LINE_NONE;
+	else if (pl->we_data && !pl->we_tag && !pl->we_z &&
+		 pl->rop == TB_ROP_COPY && pl->pm == 0xffffffffu)
+		mode = LINE_STORE;
+	else
+		mode = LINE_PUT;
+	switch (mode) {
+	case LINE_STORE:
+		line_walk(e, LINE_STORE, fg, acc.scanned, acc.written);
+		break;
+	case LINE_PUT:
+		line_walk(e, LINE_PUT, fg, acc.scanned, acc.written);
+		break;
+	case LINE_NONE:
+		line_walk(e, LINE_NONE, fg, acc.scanned, acc.written);
+		break;
+	case LINE_TEST:
+		line_walk(e, LINE_TEST, fg, acc.scanned, acc.written);
+		break;
 	}
+	/* every pixel is drawn; without a per-pixel test every one is
+	 * written when any plane is */
+	bool all_written = mode == LINE_STORE || mode == LINE_PUT;
+	for (int k = 0; k < TB_NUM_IPES; k++) {
+		acc.drawn[k] = acc.scanned[k];
+		if (all_written)
+			acc.written[k] = acc.scanned[k];
+	}
+	pce_acc_flush(e, &acc);
 }
 
 static uint32_t pack_rgb(uint32_t r, uint32_t g, uint32_t b)
