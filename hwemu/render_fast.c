@@ -5,8 +5,9 @@
  * the same cycle model as the reference path's, counted arithmetically per
  * row (pixels per IPE in a run are a count on x mod 5) instead of per
  * pixel; a line (§2.2 staircase) counts its pixels per IPE in a local
- * array on x mod 5 and y mod 4 stepped with the walk. Exact, by test: tests/unit/test_paths.c compares it with
- * render_ref.c over random packets.
+ * array on x mod 5 and y mod 4 stepped with the walk. Exact, by test:
+ * tests/unit/test_paths.c compares it with render_ref.c over random
+ * packets.
  */
 #include <string.h>
 
