@@ -172,3 +172,49 @@ titan3d_get_monitor_rows(Display *dpy, int major, int screen, int first_row,
 			TITAN3D_NAME, first_row, first_row + num_rows - 1);
 	return ok;
 }
+
+int titan3d_common_arg(const char *prog, int argc, char **argv, int *i,
+		       const char **display, int *screen)
+{
+	const char *a = argv[*i];
+	char *end;
+
+	if (*i + 1 >= argc ||
+	    (strcmp(a, "-display") != 0 && strcmp(a, "-screen") != 0))
+		return 0;
+	if (a[1] == 'd') {
+		*display = argv[++*i];
+		return 1;
+	}
+	*screen = (int)strtol(argv[++*i], &end, 10);
+	if (*end || *screen < 0 || end == argv[*i]) {
+		fprintf(stderr, "%s: bad screen '%s'\n", prog, argv[*i]);
+		return -1;
+	}
+	return 1;
+}
+
+Display *titan3d_connect(const char *prog, const char *display, int *screen,
+			 int *major, int *version_major, int *version_minor)
+{
+	Display *dpy = XOpenDisplay(display);
+
+	if (!dpy) {
+		fprintf(stderr, "%s: cannot open display '%s'\n", prog,
+			XDisplayName(display));
+		return NULL;
+	}
+	if (*screen < 0)
+		*screen = DefaultScreen(dpy);
+	if (*screen >= ScreenCount(dpy)) {
+		fprintf(stderr, "%s: display %s has no screen %d\n", prog,
+			DisplayString(dpy), *screen);
+		XCloseDisplay(dpy);
+		return NULL;
+	}
+	if (!titan3d_open(dpy, major, version_major, version_minor)) {
+		XCloseDisplay(dpy);
+		return NULL;
+	}
+	return dpy;
+}

@@ -21,6 +21,15 @@ typedef struct titan3d_stats {
 	uint64_t *all; /* one allocation behind the pointers above */
 } titan3d_stats;
 
+/* The -display NAME and -screen N options every tool takes: returns 1 when
+ * argv[*i] was one of them (and advances *i past its value), 0 when it is
+ * not, -1 (with a message naming prog) when its value is bad. */
+int titan3d_common_arg(const char *prog, int argc, char **argv, int *i,
+		       const char **display, int *screen);
+/* Opens the display, checks the screen (defaulting -1 to the default
+ * screen) and the extension; NULL with a message naming prog otherwise. */
+Display *titan3d_connect(const char *prog, const char *display, int *screen,
+			 int *major, int *version_major, int *version_minor);
 /* The extension's major opcode, or false with a message on stderr. */
 bool titan3d_open(Display *dpy, int *major, int *version_major,
 		  int *version_minor);

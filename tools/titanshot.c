@@ -121,18 +121,14 @@ main(int argc, char **argv)
 	Display *dpy;
 
 	for (int i = 1; i < argc; i++) {
-		if (strcmp(argv[i], "-display") == 0 && i + 1 < argc) {
-			display = argv[++i];
-		} else if (strcmp(argv[i], "-screen") == 0 && i + 1 < argc) {
-			char *end;
+		int common = titan3d_common_arg("titanshot", argc, argv, &i,
+						&display, &screen);
 
-			screen = (int)strtol(argv[++i], &end, 10);
-			if (*end || screen < 0) {
-				fprintf(stderr, "titanshot: bad screen '%s'\n",
-					argv[i]);
-				return 2;
-			}
-		} else if (strcmp(argv[i], "-nowait") == 0) {
+		if (common < 0)
+			return 2;
+		if (common > 0)
+			continue;
+		if (strcmp(argv[i], "-nowait") == 0) {
 			wait = false;
 		} else if (strcmp(argv[i], "-h") == 0 ||
 			   strcmp(argv[i], "-help") == 0) {
@@ -151,20 +147,9 @@ main(int argc, char **argv)
 		usage(stderr);
 		return 2;
 	}
-	dpy = XOpenDisplay(display);
-	if (!dpy) {
-		fprintf(stderr, "titanshot: cannot open display '%s'\n",
-			XDisplayName(display));
-		return 1;
-	}
-	if (screen < 0)
-		screen = DefaultScreen(dpy);
-	if (screen >= ScreenCount(dpy)) {
-		fprintf(stderr, "titanshot: display %s has no screen %d\n",
-			DisplayString(dpy), screen);
-		return 1;
-	}
-	if (!titan3d_open(dpy, &major, &vmaj, &vmin))
+	dpy = titan3d_connect("titanshot", display, &screen, &major, &vmaj,
+			      &vmin);
+	if (!dpy)
 		return 1;
 	if (wait)
 		wait_for_refresh(dpy, major, screen);

@@ -102,18 +102,14 @@ main(int argc, char **argv)
 	Display *dpy;
 
 	for (int i = 1; i < argc; i++) {
-		if (strcmp(argv[i], "-display") == 0 && i + 1 < argc) {
-			display = argv[++i];
-		} else if (strcmp(argv[i], "-screen") == 0 && i + 1 < argc) {
-			char *end;
+		int common = titan3d_common_arg("titanstat", argc, argv, &i,
+						&display, &screen);
 
-			screen = (int)strtol(argv[++i], &end, 10);
-			if (*end || screen < 0) {
-				fprintf(stderr, "titanstat: bad screen '%s'\n",
-					argv[i]);
-				return 2;
-			}
-		} else if (strcmp(argv[i], "-reset") == 0) {
+		if (common < 0)
+			return 2;
+		if (common > 0)
+			continue;
+		if (strcmp(argv[i], "-reset") == 0) {
 			reset = true;
 		} else if (strcmp(argv[i], "-h") == 0 ||
 			   strcmp(argv[i], "-help") == 0) {
@@ -126,16 +122,9 @@ main(int argc, char **argv)
 			return 2;
 		}
 	}
-	dpy = XOpenDisplay(display);
-	if (!dpy) {
-		fprintf(stderr, "titanstat: cannot open display '%s'\n",
-			XDisplayName(display));
-		return 1;
-	}
-	if (screen < 0)
-		screen = DefaultScreen(dpy);
-	if (!titan3d_open(dpy, &major, &vmaj, &vmin) ||
-	    !titan3d_get_stats(dpy, major, screen, &s))
+	dpy = titan3d_connect("titanstat", display, &screen, &major, &vmaj,
+			      &vmin);
+	if (!dpy || !titan3d_get_stats(dpy, major, screen, &s))
 		return 1;
 	printf("%s %d.%d on %s, screen %d\n\n", TITAN3D_NAME, vmaj, vmin,
 	       DisplayString(dpy), screen);
