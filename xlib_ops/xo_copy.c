@@ -64,6 +64,30 @@ static void copy_win_win(DrawablePtr src, DrawablePtr dst, GCPtr gc,
 				  box->y2 - box->y1);
 }
 
+typedef void box_emitter(xo_engine *eng, DrawablePtr src, BoxPtr box,
+			 int dx, int dy);
+
+/* A copy whose source is in system memory: one packet (op) over the boxes'
+ * extents under the window-Id masks where that pays, else one per box. */
+static void host_source_boxes(DrawablePtr src, DrawablePtr dst, GCPtr gc,
+			      BoxPtr box, int nbox, int dx, int dy,
+			      void *closure, enum tb_opcode op,
+			      box_emitter *emit)
+{
+	xo_engine *eng = xo_screen_engine(dst->pScreen);
+	const xo_copy_clip *cc = closure;
+	BoxRec ext;
+
+	if (one_packet(cc, gc, box, nbox, op, &ext)) {
+		copy_clip_begin(eng, cc);
+		emit(eng, src, &ext, dx, dy);
+		xo_clip_end(eng);
+		return;
+	}
+	for (; nbox--; box++)
+		emit(eng, src, box, dx, dy);
+}
+
 /* Source pixels of box (+dx, dy) of a pixmap as one DMA_WRITE. */
 static void dma_box(xo_engine *eng, DrawablePtr src, BoxPtr box, int dx,
 		    int dy)
@@ -92,19 +116,9 @@ static void copy_pix_win(DrawablePtr src, DrawablePtr dst, GCPtr gc,
 			 BoxPtr box, int nbox, int dx, int dy, Bool reverse,
 			 Bool upsidedown, Pixel bitplane, void *closure)
 {
-	xo_engine *eng = xo_screen_engine(dst->pScreen);
-	const xo_copy_clip *cc = closure;
-	BoxRec ext;
-
 	/* the boxes lie inside the pixmap, so their extents do too */
-	if (one_packet(cc, gc, box, nbox, TB_OP_DMA_WRITE, &ext)) {
-		copy_clip_begin(eng, cc);
-		dma_box(eng, src, &ext, dx, dy);
-		xo_clip_end(eng);
-		return;
-	}
-	for (; nbox--; box++)
-		dma_box(eng, src, box, dx, dy);
+	host_source_boxes(src, dst, gc, box, nbox, dx, dy, closure,
+			  TB_OP_DMA_WRITE, dma_box);
 }
 
 /* The source rectangles of boxes (dst + dx, dy) read from the engine into
@@ -248,18 +262,8 @@ static void bitmap_to_win(DrawablePtr src, DrawablePtr dst, GCPtr gc,
 			  BoxPtr box, int nbox, int dx, int dy, Bool reverse,
 			  Bool upsidedown, Pixel bitplane, void *closure)
 {
-	xo_engine *eng = xo_screen_engine(dst->pScreen);
-	const xo_copy_clip *cc = closure;
-	BoxRec ext;
-
-	if (one_packet(cc, gc, box, nbox, TB_OP_BITMAP, &ext)) {
-		copy_clip_begin(eng, cc);
-		bitmap_box(eng, src, &ext, dx, dy);
-		xo_clip_end(eng);
-		return;
-	}
-	for (; nbox--; box++)
-		bitmap_box(eng, src, box, dx, dy);
+	host_source_boxes(src, dst, gc, box, nbox, dx, dy, closure,
+			  TB_OP_BITMAP, bitmap_box);
 }
 
 /* Whether the boxes miDoCopy will hand over can be drawn as one packet
