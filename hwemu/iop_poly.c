@@ -1,0 +1,63 @@
+/*
+ * The IOP's decoder of the polygon instructions (§2.1, §4.2): TRIANGLE and
+ * QUAD, a bounding box and linear functions A x + B y + C (edges, then the
+ * attributes r, g, b, z), each sent as three int64s low word first and
+ * bounded so that no evaluation over the quadrant overflows. Exact.
+ */
+#include <stdio.h>
+
+#include "iop_priv.h"
+
+tb_linfn iop_read_linfn(const struct iop *c, int k)
+{
+	tb_linfn f;
+	int64_t v[3];
+	for (int i = 0; i < 3; i++)
+		v[i] = (int64_t)((uint64_t)c->p[k + 2 * i] |
+				 (uint64_t)c->p[k + 2 * i + 1] << 32);
+	f.a = v[0];
+	f.b = v[1];
+	f.c = v[2];
+	return f;
+}
+
+bool iop_linfn_ok(struct iop *c, const tb_linfn *f, const char *what)
+{
+	/* bounds that keep A*x + B*y + C inside int64 over the quadrant and
+	 * one interleaved step beyond it */
+	const int64_t ab = (int64_t)1 << 50, cmax = (int64_t)1 << 61;
+	if (f->a >= -ab && f->a <= ab && f->b >= -ab && f->b <= ab &&
+	    f->c >= -cmax && f->c <= cmax)
+		return true;
+	return iop_fail(c, TB_ERR_PARAM, "%s coefficients out of range "
+			"(|A|, |B| <= 2^50, |C| <= 2^61)", what);
+}
+
+bool iop_decode_poly(struct iop *c, int nedges)
+{
+	if (!iop_check_len(c, TB_POLY_WORDS(nedges)) ||
+	    !iop_check_flags(c, (1u << nedges) - 1))
+		return false;
+	if (!iop_check_rect(c, "bounding box", iop_sword(c, 0),
+			    iop_sword(c, 1), iop_sword(c, 2), iop_sword(c, 3),
+			    &c->in.u.poly.bbox))
+		return false;
+	c->in.u.poly.nedges = nedges;
+	int k = 4;
+	char what[16];
+	for (int e = 0; e < nedges; e++, k += TB_LINFN_WORDS) {
+		c->in.u.poly.edge[e] = iop_read_linfn(c, k);
+		snprintf(what, sizeof(what), "edge %d", e);
+		if (!iop_linfn_ok(c, &c->in.u.poly.edge[e], what))
+			return false;
+	}
+	tb_linfn *attr[4] = { &c->in.u.poly.r, &c->in.u.poly.g,
+			      &c->in.u.poly.b, &c->in.u.poly.z };
+	static const char *const attr_names[4] = { "r", "g", "b", "z" };
+	for (int a = 0; a < 4; a++, k += TB_LINFN_WORDS) {
+		*attr[a] = iop_read_linfn(c, k);
+		if (!iop_linfn_ok(c, attr[a], attr_names[a]))
+			return false;
+	}
+	return true;
+}
