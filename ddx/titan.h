@@ -97,6 +97,7 @@ Bool titan_randr_init(ScreenPtr screen);
 
 /* titan_cmap.c */
 Bool titan_cmap_screen_init(ScreenPtr screen);
+void titan_cmap_screen_fini(ScreenPtr screen);
 void titan_cmap_wid_changed(ScreenPtr screen, WindowPtr win, int wid);
 
 /* titan_video.c */

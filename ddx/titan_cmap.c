@@ -18,6 +18,8 @@
 #include <dix-config.h>
 #endif
 
+#include <string.h>
+
 #include "colormapst.h"
 #include "resource.h"
 #include "scrnintstr.h"
@@ -134,25 +136,50 @@ titan_install_colormap(ColormapPtr map)
 	WalkTree(screen, TellGainedMap, &map->mid);
 }
 
+/* The installed map seen last by the layers above: the default map when
+ * uninstalling took it away, else the most recently installed one. */
+static ColormapPtr
+current_after_uninstall(titan_screen *ts, ScreenPtr screen)
+{
+	void *def = NULL;
+	int best = -1;
+
+	if (dixLookupResourceByType(&def, screen->defColormap, RT_COLORMAP,
+				    serverClient, DixUseAccess) == Success &&
+	    table_of(ts, def) < 0)
+		return def;
+	for (int t = 0; t < TB_NUM_CMAPS; t++)
+		if (ts->table_map[t] &&
+		    (best < 0 || ts->table_stamp[t] > ts->table_stamp[best]))
+			best = t;
+	return best < 0 ? NULL : ts->table_map[best];
+}
+
 static void
 titan_uninstall_colormap(ColormapPtr map)
 {
 	ScreenPtr screen = map->pScreen;
 	titan_screen *ts = titan_screen_get(screen);
 	int t = table_of(ts, map);
-	void *def = NULL;
+	ColormapPtr next;
 
 	/* As mi does: the default map stays; others leave room for it. */
 	if (t < 0 || map->mid == screen->defColormap)
 		return;
 	ts->table_map[t] = NULL;
 	WalkTree(screen, TellLostMap, &map->mid);
-	if (dixLookupResourceByType(&def, screen->defColormap, RT_COLORMAP,
-				    serverClient, DixUseAccess) == Success &&
-	    table_of(ts, def) < 0)
-		titan_install_colormap(def);
 	retarget_wids(ts, screen);
 	titan_engine_flush(ts);
+	/*
+	 * Layers above keep the map last installed through the screen (mi's
+	 * sprite finds the cursor's colours in it, and this map is about to
+	 * be freed): install the map that is current now through
+	 * pScreen->InstallColormap, as miUninstallColormap does, even when it
+	 * is already in a table (then only its stamp moves, to where it is).
+	 */
+	next = current_after_uninstall(ts, screen);
+	if (next)
+		(*screen->InstallColormap)(next);
 }
 
 static int
@@ -294,4 +321,20 @@ titan_cmap_screen_init(ScreenPtr screen)
 		tb_emit_wid_select(&ts->eng.cb, wid, 0);
 	ts->cmap_serial++;
 	return TRUE;
+}
+
+/* CloseScreen: this layer's window hooks come off (when nothing wrapped
+ * them since), and no table or Id keeps a map or window of the old
+ * generation. */
+void
+titan_cmap_screen_fini(ScreenPtr screen)
+{
+	titan_screen *ts = titan_screen_get(screen);
+
+	if (screen->ChangeWindowAttributes == titan_change_window_attributes)
+		screen->ChangeWindowAttributes = ts->change_window_attributes;
+	if (screen->DestroyWindow == titan_destroy_window)
+		screen->DestroyWindow = ts->destroy_window;
+	memset(ts->table_map, 0, sizeof(ts->table_map));
+	memset(ts->wid_window, 0, sizeof(ts->wid_window));
 }

@@ -136,8 +136,7 @@ titan_close_screen(ScreenPtr screen)
 
 	titan_video_stop(ts);
 	titan_engine_flush(ts);
-	memset(ts->table_map, 0, sizeof(ts->table_map));
-	memset(ts->wid_window, 0, sizeof(ts->wid_window));
+	titan_cmap_screen_fini(screen);
 	screen->BlockHandler = ts->block_handler;
 	screen->CloseScreen = ts->close_screen;
 	/* fb's CloseScreen does not free the screen pixmap it created */

@@ -386,6 +386,7 @@ void xo_CopyWindow(WindowPtr win, DDXPointRec old, RegionPtr src_rgn)
 	if (!xo_in_engine(&win->drawable)) {
 		screen->CopyWindow = s->CopyWindow;
 		(*screen->CopyWindow)(win, old, src_rgn);
+		s->CopyWindow = screen->CopyWindow;
 		screen->CopyWindow = xo_CopyWindow;
 		return;
 	}

@@ -117,6 +117,7 @@ Bool xo_CreateGC(GCPtr gc)
 
 	screen->CreateGC = s->CreateGC;
 	ok = (*screen->CreateGC)(gc);
+	s->CreateGC = screen->CreateGC;
 	screen->CreateGC = xo_CreateGC;
 	if (ok) {
 		REWRAP(gc);

@@ -81,6 +81,7 @@ void xo_GetImage(DrawablePtr d, int x, int y, int w, int h,
 	if (!xo_in_engine(d) || w <= 0 || h <= 0) {
 		screen->GetImage = s->GetImage;
 		(*screen->GetImage)(d, x, y, w, h, format, planemask, dst);
+		s->GetImage = screen->GetImage;
 		screen->GetImage = xo_GetImage;
 		return;
 	}
@@ -109,6 +110,7 @@ void xo_GetSpans(DrawablePtr d, int wmax, DDXPointPtr ppt, int *pwidth,
 	if (!xo_in_engine(d)) {
 		screen->GetSpans = s->GetSpans;
 		(*screen->GetSpans)(d, wmax, ppt, pwidth, nspans, dst);
+		s->GetSpans = screen->GetSpans;
 		screen->GetSpans = xo_GetSpans;
 		return;
 	}
