@@ -11,6 +11,13 @@
 # are skipped and a lost race is retried on the next number. A server that
 # does not answer xdpyinfo within XSERVER_WAIT seconds (default 60) fails.
 
+# Sanitized builds (build-asan): ASan stops the server at its first report
+# (leaks are not checked: a server exits through FatalError paths), UBSan
+# prints a stack and goes on, with upstream xorg-server's known benign
+# reports suppressed (tests/sanitize/ubsan.supp). The callers grep the logs.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0:abort_on_error=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:suppressions=$(cd "$(dirname "${BASH_SOURCE[0]}")/../sanitize" && pwd)/ubsan.supp}
+
 SERVER_PIDS=()
 SERVER_LOGDIR=$(mktemp -d /tmp/xservers.XXXXXX)
 SERVER_KEEP_LOGS=${SERVER_KEEP_LOGS:-0}
