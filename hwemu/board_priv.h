@@ -19,6 +19,7 @@
 #define TB_PHYS_DRAW 4     /* draw buffer: quadrants 0-3 (2x2) */
 #define TB_PHYS_DISPLAY0 4 /* display buffer quadrant 0: scanned out */
 #define TB_PHYS_MAX 8      /* 4 draw + up to 4 display */
+#define TB_BIND_MAX 8      /* quadrants one packet may bind */
 
 struct tb_plane {
 	uint32_t *data; /* 32 data bits per word */
@@ -43,7 +44,9 @@ struct tb_pixmem {
 	int owner[TB_PHYS_MAX]; /* logical quadrant in each slot, or -1 */
 	struct tb_logical lq[TB_MAX_LOGICAL];
 	uint64_t clock;
-	int nbusy, busy[4]; /* the quadrants marked busy (at most dst, src, z) */
+	/* the quadrants marked busy by the packet being run: dst, src, z,
+	 * buildup and the table quadrants it reads */
+	int nbusy, busy[TB_BIND_MAX];
 };
 
 /* ---- RAMDACs and video (ramdac.c, video.c, §3) ---- */
@@ -113,8 +116,25 @@ struct tb_instr {
 			uint32_t w[6];
 		} video;
 		uint32_t seq;
+		struct {
+			uint32_t kind, slot, offset;
+			int quad;
+			tb_rect fp; /* footprint in the quadrant */
+		} table;
+		struct {
+			tb_rect rect;
+			uint32_t slot, ox, oy, rx, ry;
+		} pattern;
 	} u;
 };
+
+struct tb_exec;
+
+/* ---- patterning (pattern.c, §2.2 attribute scan, §4.4) ---- */
+
+/* The pattern word of pixel (x, y) of a PATTERN packet, and whether the
+ * style draws it (with the colour it draws in *colour). */
+bool pattern_pixel(const struct tb_exec *e, int x, int y, uint32_t *colour);
 
 /* ---- pixel logic (pixel_logic.c, §3.3 "pixel logic") ---- */
 
@@ -179,6 +199,41 @@ struct tb_pce_chain {
 	uint32_t per_draw;  /* extra cycles per own pixel drawn */
 };
 
+/* ---- tables in pixel memory (tables.c, §3.2) ---- */
+
+struct tb_table_geom {
+	uint32_t slots;  /* slots of the kind */
+	uint32_t w, h;   /* footprint in words */
+	uint32_t bits;   /* entry width */
+	const char *name;
+};
+/* NULL for an unknown kind; the geometry of slot (texture: 0 or 1..7) */
+const struct tb_table_geom *table_geom(uint32_t kind, uint32_t slot);
+struct tb_table_ent {
+	bool loaded;
+	int quad;
+	int x, y;
+};
+struct tb_tables {
+	struct tb_table_ent ent[TB_TABLE_KIND_COUNT][TB_TABLE_SLOTS_MAX];
+};
+/* A table bound for a packet: its origin word in the resident quadrant. */
+struct tb_table_view {
+	const uint32_t *base;
+	uint32_t w, n; /* footprint width, entries */
+};
+static inline uint32_t table_at(const struct tb_table_view *t, uint32_t i)
+{
+	return t->base[(size_t)(i / t->w) * TB_QUAD_W + i % t->w];
+}
+#define TB_EXEC_TABLES 4 /* tables one instruction reads */
+/* Forgets the tables of a freed quadrant. */
+void tables_forget_quad(tb_board *b, int quad);
+/* TABLE_LOAD's effect on the directory, once the entries are written. */
+void tables_register(tb_board *b, const struct tb_instr *in);
+/* Entry i of a TABLE_LOAD packet's data (host-order word). */
+uint32_t tables_load_entry(const struct tb_exec *e, uint32_t i);
+
 struct tb_exec {
 	tb_board *b;
 	const struct tb_instr *in;
@@ -187,6 +242,8 @@ struct tb_exec {
 	uint8_t *wdata;      /* same, writable (DMA read) */
 	size_t ndata;
 	struct tb_pce_chain chain;
+	struct tb_table_view tab[TB_EXEC_TABLES]; /* as the op lists them */
+	uint32_t *buildup; /* BUILDUP_QUAD data plane when bound */
 };
 
 void pce_chain_for(const tb_board *b, const struct tb_instr *in,
@@ -320,6 +377,9 @@ struct tb_render_impl {
 	void (*copy)(struct tb_exec *e);
 	void (*dma_write)(struct tb_exec *e);
 	void (*dma_read)(struct tb_exec *e);
+	/* ISA version 2 */
+	void (*table_load)(struct tb_exec *e); /* into pl.dst */
+	void (*pattern)(struct tb_exec *e);
 };
 
 extern const struct tb_render_impl tb_render_fast;
@@ -369,6 +429,7 @@ struct tb_board {
 	tb_stats stats;
 	uint32_t fence;
 	bool busy; /* inside tb_submit */
+	struct tb_tables tables; /* the table directory */
 };
 
 void tb_errorf(char *err, size_t errlen, const char *fmt, ...)

@@ -214,6 +214,30 @@ void tb_emit_clear(tb_cmdbuf *cb, uint32_t flags, int x, int y, int wd, int h)
 	emit_rect(w + 1, x, y, wd, h);
 }
 
+void tb_emit_table_load(tb_cmdbuf *cb, enum tb_table_kind kind,
+			uint32_t slot, int quad, int x, int y, uint32_t offset)
+{
+	uint32_t *w = words(cb, TB_TABLE_LOAD_WORDS);
+	w[0] = TB_HDR(TB_OP_TABLE_LOAD, kind, TB_TABLE_LOAD_WORDS);
+	w[1] = slot;
+	w[2] = (uint32_t)quad;
+	w[3] = (uint32_t)x;
+	w[4] = (uint32_t)y;
+	w[5] = offset;
+}
+
+void tb_emit_pattern(tb_cmdbuf *cb, enum tb_pattern_style style, int x,
+		     int y, int wd, int h, uint32_t slot, uint32_t ox,
+		     uint32_t oy, uint32_t rx, uint32_t ry)
+{
+	uint32_t *w = words(cb, TB_PATTERN_WORDS);
+	w[0] = TB_HDR(TB_OP_PATTERN, style, TB_PATTERN_WORDS);
+	emit_rect(w + 1, x, y, wd, h);
+	w[5] = slot;
+	w[6] = ox | oy << 16;
+	w[7] = rx | ry << 16;
+}
+
 void tb_emit_fence(tb_cmdbuf *cb, uint32_t seq)
 {
 	uint32_t *w = words(cb, TB_FENCE_WORDS);

@@ -26,7 +26,7 @@ static const char *const op_names[TB_OP_COUNT] = {
 
 static const char *const err_names[TB_ERR_COUNT] = {
 	"OK", "OPCODE", "LENGTH", "COORD", "DATA_REF", "REGISTER",
-	"QUADRANT", "PARAM"
+	"QUADRANT", "PARAM", "TABLE"
 };
 
 const char *tb_opcode_name(uint32_t opcode)
@@ -56,6 +56,8 @@ static bool decode(struct iop *c)
 	case TB_OP_CLEAR: return iop_decode_clear(c);
 	case TB_OP_FENCE: return iop_decode_fence(c);
 	case TB_OP_VIDEO: return iop_decode_video(c);
+	case TB_OP_TABLE_LOAD: return iop_decode_table_load(c);
+	case TB_OP_PATTERN: return iop_decode_pattern(c);
 	}
 	if (c->in.op < TB_OP_COUNT)
 		return iop_fail(c, TB_ERR_OPCODE, "%s is not implemented on "
@@ -89,6 +91,11 @@ static void execute(struct iop *c, struct tb_exec *e)
 	case TB_OP_COPY_AREA: impl->copy(e); break;
 	case TB_OP_DMA_WRITE: impl->dma_write(e); break;
 	case TB_OP_DMA_READ: impl->dma_read(e); break;
+	case TB_OP_TABLE_LOAD:
+		impl->table_load(e);
+		tables_register(b, in);
+		break;
+	case TB_OP_PATTERN: impl->pattern(e); break;
 	}
 }
 

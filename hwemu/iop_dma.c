@@ -90,6 +90,11 @@ void iop_account_data(struct iop *c, const struct tb_exec *e)
 		uint64_t last = ((uint64_t)in->u.bitmap.bitx + r->w + 7) / 8;
 		iop_rows(b, r->y, r->h, r->w ? (last - first + 3) / 4 : 0);
 	}
+	if (in->op == TB_OP_TABLE_LOAD && in->u.table.kind != TB_TABLE_XY2) {
+		const tb_rect *fp = &in->u.table.fp;
+		iop_rows(b, fp->y, fp->h, (uint64_t)fp->w);
+		st->dma_bytes_in += (uint64_t)fp->w * (uint64_t)fp->h * 4;
+	}
 	if (in->op != TB_OP_DMA_WRITE && in->op != TB_OP_DMA_READ)
 		return;
 	const tb_rect *r = &in->u.dma.rect;

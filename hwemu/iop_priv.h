@@ -65,6 +65,12 @@ bool iop_decode_dma(struct iop *c); /* iop_dma.c */
 void iop_account_data(struct iop *c, const struct tb_exec *e);
 void iop_rows(tb_board *b, int y, int h, uint64_t words);
 
+bool iop_decode_table_load(struct iop *c); /* iop_tables.c */
+bool iop_decode_pattern(struct iop *c);
+/* Checks that every table the instruction reads is loaded, pages its
+ * quadrant in (busy) and fills e->tab. */
+bool iop_bind_tables(struct iop *c, struct tb_exec *e);
+
 /* ---- iop_quad.c: pixel logic state and quadrant binding ---- */
 
 void iop_setup_pl(const tb_board *b, const struct tb_instr *in,

@@ -29,7 +29,13 @@ void iop_setup_pl(const tb_board *b, const struct tb_instr *in,
 	bool we_z = false, ztest = false;
 	unsigned rop = reg[TB_REG_ROP];
 	uint32_t pm = reg[TB_REG_PLANEMASK], zconst = 0;
-	if (in->op == TB_OP_CLEAR) {
+	if (in->op == TB_OP_TABLE_LOAD) {
+		/* a table load is a transfer into memory: no pixel logic */
+		rop = TB_ROP_COPY;
+		pm = 0xffffffffu;
+		we_data = true;
+		we_tag = false;
+	} else if (in->op == TB_OP_CLEAR) {
 		bool colour = (in->flags & TB_CLEAR_COLOR) != 0;
 		rop = TB_ROP_COPY;
 		pm = 0xffffffffu;
@@ -44,7 +50,8 @@ void iop_setup_pl(const tb_board *b, const struct tb_instr *in,
 	*pl = (struct tb_pl){
 		.rop = rop,
 		.pm = pm,
-		.clip_dst = (reg[TB_REG_CLIP_MODE] & TB_CLIP_DST) != 0,
+		.clip_dst = in->op != TB_OP_TABLE_LOAD &&
+			    (reg[TB_REG_CLIP_MODE] & TB_CLIP_DST) != 0,
 		.clip_src = in->op == TB_OP_COPY_AREA &&
 			    (reg[TB_REG_CLIP_MODE] & TB_CLIP_SRC) != 0,
 		.wid = (uint8_t)reg[TB_REG_WINDOW_ID],
@@ -68,7 +75,7 @@ static void quads_used(const struct tb_instr *in, const struct tb_pl *pl,
 	switch (in->op) {
 	case TB_OP_FILL_RECT: case TB_OP_SPANS: case TB_OP_LINE:
 	case TB_OP_BITMAP: case TB_OP_DMA_WRITE:
-	case TB_OP_TRIANGLE: case TB_OP_QUAD:
+	case TB_OP_TRIANGLE: case TB_OP_QUAD: case TB_OP_PATTERN:
 		*dst = true;
 		*z = pl->ztest || pl->we_z;
 		break;
@@ -126,7 +133,15 @@ bool iop_bind_quads(struct iop *c, struct tb_exec *e)
 	}
 	if (z)
 		e->pl.z = pixmem_plane(&b->pm, (int)zq).data;
-	return true;
+	if (c->in.op == TB_OP_TABLE_LOAD) {
+		int tq = c->in.u.table.quad;
+		if (!pixmem_page_in(b, tq, why, sizeof(why)))
+			return iop_fail(c, TB_ERR_QUADRANT, "%s", why);
+		struct tb_plane p = pixmem_plane(&b->pm, tq);
+		e->pl.dst = p.data;
+		e->pl.dtag = p.tags;
+	}
+	return iop_bind_tables(c, e);
 }
 
 /* Rows of the destination (and z) quadrant the instruction may write,
@@ -149,6 +164,8 @@ static void written_rows(const struct tb_instr *in, int *y, int *h)
 	case TB_OP_TRIANGLE: case TB_OP_QUAD: r = &in->u.poly.bbox; break;
 	case TB_OP_BITMAP: r = &in->u.bitmap.rect; break;
 	case TB_OP_COPY_AREA: r = &in->u.copy.dst; break;
+	case TB_OP_PATTERN: r = &in->u.pattern.rect; break;
+	case TB_OP_TABLE_LOAD: r = &in->u.table.fp; break;
 	case TB_OP_DMA_WRITE:
 		if (in->u.dma.format == TB_DMA_3D_PHYSICAL) {
 			*h = TB_QUAD_H; /* points anywhere */
@@ -170,7 +187,9 @@ void iop_damage(tb_board *b, const struct tb_instr *in,
 	if (h <= 0)
 		return;
 	if (pl->dst)
-		video_damage(b, (int)b->reg[TB_REG_DST_QUAD], y, h);
+		video_damage(b, in->op == TB_OP_TABLE_LOAD
+				     ? in->u.table.quad
+				     : (int)b->reg[TB_REG_DST_QUAD], y, h);
 	if (pl->z && pl->we_z)
 		video_damage(b, (int)b->reg[TB_REG_Z_QUAD], y, h);
 }

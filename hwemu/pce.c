@@ -57,6 +57,9 @@ static const struct {
 	[TB_PCE_MEMOP_FLASH] = { "memop_flash", STAGE_MEMOP, 2, 0, 2 },
 	[TB_PCE_VIDEO_REFRESH] = { "video_refresh", STAGE_CONTROL, 40, 0, 0 },
 	[TB_PCE_REGISTER] = { "register", STAGE_CONTROL, 2, 0, 0 },
+	/* ISA version 2 */
+	[TB_PCE_TABLE_GEN] = { "table_gen", STAGE_DRAW_COMPUTE, 4, 0, 2 },
+	[TB_PCE_PATTERN_TILE] = { "pattern_tile", STAGE_PATTERN, 6, 2, 0 },
 };
 
 const char *tb_pce_name(enum tb_pce pce)
@@ -89,9 +92,8 @@ static enum tb_pce memop_for(const struct tb_pl *pl)
 }
 
 /* The PCE table: instruction + options -> chain. Stages not named are
- * bypassed (compositing is bypassed by every instruction of this board
- * revision; TABLE_LOAD, SPHERE, COMPUTE, POLYLINE, PATTERN and DIAG will
- * add their chains here). */
+ * bypassed. ISA 2 adds TABLE_LOAD and PATTERN (SPHERE, COMPUTE, POLYLINE
+ * and DIAG are still reserved). */
 void pce_chain_for(const tb_board *b, const struct tb_instr *in,
 		   const struct tb_pl *pl, struct tb_pce_chain *c)
 {
@@ -169,6 +171,25 @@ void pce_chain_for(const tb_board *b, const struct tb_instr *in,
 			chain_add(c, TB_PCE_MEMOP_FLASH);
 		if (in->flags & TB_CLEAR_DEPTH)
 			chain_add(c, TB_PCE_MEMOP_FLASH);
+		break;
+	case TB_OP_TABLE_LOAD:
+		chain_add(c, TB_PCE_ADJUST_ID);
+		if (in->u.table.kind == TB_TABLE_XY2) {
+			chain_add(c, TB_PCE_SCAN_BIDIRECT);
+			chain_add(c, TB_PCE_TABLE_GEN);
+		} else {
+			chain_add(c, TB_PCE_SCAN_LINE);
+			chain_add(c, TB_PCE_DRAW_DMA);
+		}
+		chain_add(c, TB_PCE_MEMOP_WRITE);
+		break;
+	case TB_OP_PATTERN:
+		chain_add(c, TB_PCE_ADJUST_ID);
+		chain_add(c, TB_PCE_SCAN_BIDIRECT);
+		chain_add(c, TB_PCE_ATTR_SCAN);
+		chain_add(c, TB_PCE_DRAW_FLAT);
+		chain_add(c, TB_PCE_PATTERN_TILE);
+		chain_add(c, memop_for(pl));
 		break;
 	default:
 		break; /* NOP: the IOP skips it */

@@ -226,17 +226,17 @@ bool pixmem_page_in(tb_board *b, int quad, char *err, size_t errlen)
 	struct tb_pixmem *pm = &b->pm;
 	if (!pm->lq[quad].busy) {
 		pm->lq[quad].busy = true;
-		if (pm->nbusy < 4)
+		if (pm->nbusy < TB_BIND_MAX)
 			pm->busy[pm->nbusy++] = quad;
 		else
-			pm->nbusy = 5; /* more than tracked: release all */
+			pm->nbusy = TB_BIND_MAX + 1; /* untracked: release all */
 	}
 	return true;
 }
 
 void pixmem_release_busy(struct tb_pixmem *pm)
 {
-	if (pm->nbusy <= 4) {
+	if (pm->nbusy <= TB_BIND_MAX) {
 		for (int k = 0; k < pm->nbusy; k++)
 			pm->lq[pm->busy[k]].busy = false;
 	} else {
@@ -317,6 +317,7 @@ void tb_quadrant_free(tb_board *board, int quad)
 	if (l->slot >= 0)
 		pm->owner[l->slot] = -1;
 	plane_free(&l->back);
+	tables_forget_quad(board, quad);
 	memset(l, 0, sizeof(*l));
 	l->slot = -1;
 	if (board->video.post_quad == quad)

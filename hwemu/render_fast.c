@@ -422,6 +422,55 @@ static void fast_dma_read(struct tb_exec *e)
 	pce_account_rect_written(e, r->x, r->y, r->w, r->h);
 }
 
+/* TABLE_LOAD: the footprint's rows stored directly (a transfer, no pixel
+ * logic), or x^2 + y^2 row by row. */
+static void fast_table_load(struct tb_exec *e)
+{
+	const tb_rect *fp = &e->in->u.table.fp;
+	bool gen = e->in->u.table.kind == TB_TABLE_XY2;
+	for (int r = 0; r < fp->h; r++) {
+		int y = fp->y + r;
+		uint32_t *d = e->pl.dst + (size_t)y * TB_QUAD_W + (size_t)fp->x;
+		uint32_t yy = (uint32_t)y * (uint32_t)y;
+		uint32_t i0 = (uint32_t)r * (uint32_t)fp->w;
+		for (int c = 0; c < fp->w; c++) {
+			uint32_t x = (uint32_t)(fp->x + c);
+			d[c] = gen ? x * x + yy
+				   : tables_load_entry(e, i0 + (uint32_t)c);
+		}
+	}
+	pce_account_rows(e, fp->x, fp->y, fp->w, fp->h, true);
+	pce_account_rect_written(e, fp->x, fp->y, fp->w, fp->h);
+}
+
+/* PATTERN: each row's pattern words looked up, the drawn runs (all of the
+ * row but for a transparent stipple's 0 words) through pl_row. */
+static void fast_pattern(struct tb_exec *e)
+{
+	const tb_rect *r = &e->in->u.pattern.rect;
+	uint32_t colour[TB_QUAD_W];
+	bool drawn[TB_QUAD_W];
+	pce_account_rows(e, r->x, r->y, r->w, r->h, false);
+	for (int y = r->y; y < r->y + r->h; y++) {
+		for (int k = 0; k < r->w; k++)
+			drawn[k] = pattern_pixel(e, r->x + k, y, &colour[k]);
+		unsigned cnt[TB_IPE_COLS] = { 0 };
+		for (int k = 0; k < r->w;) {
+			if (!drawn[k]) {
+				k++;
+				continue;
+			}
+			int k0 = k;
+			while (k < r->w && drawn[k])
+				k++;
+			pce_account_row_drawn(e, r->x + k0, y, k - k0);
+			pl_row(&e->pl, r->x + k0, y, k - k0, colour + k0, 0,
+			       NULL, NULL, cnt);
+		}
+		pce_account_written(e, y, cnt);
+	}
+}
+
 const struct tb_render_impl tb_render_fast = {
 	.name = "fast",
 	.fill = fast_fill,
@@ -432,4 +481,6 @@ const struct tb_render_impl tb_render_fast = {
 	.copy = fast_copy,
 	.dma_write = fast_dma_write,
 	.dma_read = fast_dma_read,
+	.table_load = fast_table_load,
+	.pattern = fast_pattern,
 };

@@ -290,6 +290,43 @@ static void ref_dma_read(struct tb_exec *e)
 			 NULL);
 }
 
+/* TABLE_LOAD: a transfer into the table's footprint (scan-line mode), or
+ * x^2 + y^2 of every pixel address computed by the IPE's MAC. */
+static void table_pixel(struct tb_exec *e, int x, int y, void *ctx)
+{
+	(void)ctx;
+	const tb_rect *fp = &e->in->u.table.fp;
+	uint32_t v;
+	if (e->in->u.table.kind == TB_TABLE_XY2)
+		v = (uint32_t)x * (uint32_t)x + (uint32_t)y * (uint32_t)y;
+	else
+		v = tables_load_entry(e, (uint32_t)(y - fp->y) *
+						 (uint32_t)fp->w +
+					 (uint32_t)(x - fp->x));
+	e->pl.dst[(size_t)y * TB_QUAD_W + (size_t)x] = v;
+	pce_account_pixel(e, x, y, true, true);
+}
+
+static void ref_table_load(struct tb_exec *e)
+{
+	bool gen = e->in->u.table.kind == TB_TABLE_XY2;
+	ref_walk(e, &e->in->u.table.fp, 1, 1, gen, table_pixel, NULL);
+}
+
+static void pattern_px(struct tb_exec *e, int x, int y, void *ctx)
+{
+	(void)ctx;
+	uint32_t colour;
+	bool drawn = pattern_pixel(e, x, y, &colour);
+	bool w = drawn && pl_pixel(&e->pl, x, y, colour, 0, 0);
+	pce_account_pixel(e, x, y, drawn, w);
+}
+
+static void ref_pattern(struct tb_exec *e)
+{
+	ref_walk(e, &e->in->u.pattern.rect, 1, 1, true, pattern_px, NULL);
+}
+
 const struct tb_render_impl tb_render_ref = {
 	.name = "reference",
 	.fill = ref_fill,
@@ -300,4 +337,6 @@ const struct tb_render_impl tb_render_ref = {
 	.copy = ref_copy,
 	.dma_write = ref_dma_write,
 	.dma_read = ref_dma_read,
+	.table_load = ref_table_load,
+	.pattern = ref_pattern,
 };

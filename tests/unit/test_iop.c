@@ -54,10 +54,13 @@ static void test_bad_opcode(void **state)
 	const uint32_t sphere[] = { TB_HDR(TB_OP_SPHERE, 0, 1) };
 	check_bad(sphere, 1, TB_ERR_OPCODE, "packet 2 (SPHERE) at offset 0x8: "
 		  "SPHERE is not implemented on this board revision", 0);
+	const uint32_t diag[] = { TB_HDR(TB_OP_DIAG, 0, 1) };
+	check_bad(diag, 1, TB_ERR_OPCODE, "packet 2 (DIAG) at offset "
+		  "0x8: DIAG is not implemented on this board revision", 0);
+	/* ISA 2 implements TABLE_LOAD: a short one is a length error */
 	const uint32_t table[] = { TB_HDR(TB_OP_TABLE_LOAD, 0, 1) };
-	check_bad(table, 1, TB_ERR_OPCODE, "packet 2 (TABLE_LOAD) at offset "
-		  "0x8: TABLE_LOAD is not implemented on this board revision",
-		  0);
+	check_bad(table, 1, TB_ERR_LENGTH, "packet 2 (TABLE_LOAD) at offset "
+		  "0x8: length 1, TABLE_LOAD takes 6 words", 0);
 }
 
 static void test_bad_length(void **state)

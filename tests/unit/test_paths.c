@@ -38,7 +38,7 @@ static int rr(int lo, int hi) /* inclusive */
 
 struct pair {
 	tb_board *b[2]; /* [0] reference, [1] fast */
-	int quad[3];    /* A (rgba), Z (z of A), B (rgba) */
+	int quad[4];    /* A (rgba), Z (z of A), B (rgba), T (tables) */
 };
 
 static void submit_both(struct pair *p, tb_cmdbuf *cb, uint32_t n,
@@ -70,7 +70,7 @@ static void submit_both(struct pair *p, tb_cmdbuf *cb, uint32_t n,
 
 static void compare(struct pair *p, uint32_t n, const char *what)
 {
-	for (int q = 0; q < 3; q++) {
+	for (int q = 0; q < 4; q++) {
 		const uint32_t *d0 = tb_quadrant_data(p->b[0], p->quad[q]);
 		const uint32_t *d1 = tb_quadrant_data(p->b[1], p->quad[q]);
 		const uint8_t *t0 = tb_quadrant_tags(p->b[0], p->quad[q]);
@@ -184,11 +184,46 @@ static void rand_point(int *x, int *y)
 	*y = rr(RY, RY + RH - 1);
 }
 
+/* A table of a random kind at a random origin of the table quadrant's
+ * work region (x^2 + y^2, the whole quadrant, rarely). */
+static const char *rand_table_load(tb_cmdbuf *cb, struct pair *p)
+{
+	static const struct { enum tb_table_kind kind; int slots, w, bits; }
+	k4[] = { { TB_TABLE_PATTERN, 8, 32, 32 }, { TB_TABLE_PATTERN, 8, 32, 32 },
+		 { TB_TABLE_INVERSE, 1, 64, 32 }, { TB_TABLE_SQRT, 1, 64, 16 },
+		 { TB_TABLE_POWER, 1, 64, 16 }, { TB_TABLE_SHADING, 16, 64, 16 },
+		 { TB_TABLE_PSEUDO, 16, 64, 24 }, { TB_TABLE_TEXTURE, 8, 64, 32 } };
+	if (rr(0, 60) == 0) {
+		tb_emit_table_load(cb, TB_TABLE_XY2, 0, p->quad[3], 0, 0, 0);
+		return "TABLE_LOAD x^2+y^2";
+	}
+	int k = rr(0, (int)(sizeof(k4) / sizeof(k4[0])) - 1);
+	int w = k4[k].w;
+	uint32_t slot = (uint32_t)rr(k4[k].kind == TB_TABLE_TEXTURE ? 1 : 0,
+				     k4[k].slots - 1);
+	uint32_t *d;
+	uint32_t off = tb_data_alloc(cb, (size_t)w * w * 4, (void **)&d);
+	uint32_t mask = k4[k].bits == 32 ? ~0u : (1u << k4[k].bits) - 1;
+	for (int i = 0; i < w * w; i++)
+		d[i] = (rr(0, 3) ? rnd() : 0) & mask;
+	tb_emit_table_load(cb, k4[k].kind, slot, p->quad[3],
+			   rr(RX, RX + RW - w), rr(RY, RY + RH - w), off);
+	return "TABLE_LOAD";
+}
+
 static const char *rand_instr(tb_cmdbuf *cb, struct pair *p)
 {
-	(void)p;
 	int x, y, w, h;
-	switch (rr(0, 11)) {
+	switch (rr(0, 13)) {
+	case 12:
+		return rand_table_load(cb, p);
+	case 13:
+		rand_rect(&x, &y, &w, &h, 60, 40);
+		tb_emit_pattern(cb, (enum tb_pattern_style)rr(0, 2), x, y, w, h,
+				(uint32_t)rr(0, 7), (uint32_t)rr(0, 31),
+				(uint32_t)rr(0, 31), (uint32_t)rr(1, 32),
+				(uint32_t)rr(1, 32));
+		return "PATTERN";
 	case 0:
 		rand_rect(&x, &y, &w, &h, 60, 40);
 		tb_emit_fill_rect(cb, x, y, w, h);
@@ -341,9 +376,12 @@ static void test_random_packets_agree(void **state)
 					      sizeof(err));
 		p.quad[2] = tb_quadrant_alloc(p.b[k], TB_QUAD_RGBA, -1, err,
 					      sizeof(err));
-		assert_true(p.quad[0] >= 0 && p.quad[1] >= 0 && p.quad[2] >= 0);
+		p.quad[3] = tb_quadrant_alloc(p.b[k], TB_QUAD_TABLE, -1, err,
+					      sizeof(err));
+		assert_true(p.quad[0] >= 0 && p.quad[1] >= 0 && p.quad[2] >= 0 &&
+			    p.quad[3] >= 0);
 		tu_env t = { .b = p.b[k], .rgba = p.quad[0] };
-		for (int q = 0; q < 3; q++)
+		for (int q = 0; q < 4; q++)
 			tu_pattern(&t, p.quad[q], 100 + (uint32_t)q);
 	}
 	tb_cmdbuf cb;
@@ -363,6 +401,16 @@ static void test_random_packets_agree(void **state)
 	}
 	tb_emit_reg(&cb, TB_REG_DST_QUAD, (uint32_t)p.quad[0]);
 	tb_emit_reg(&cb, TB_REG_WRITE_EN, TB_WE_DATA);
+	/* every pattern array loaded, so that any PATTERN packet is valid */
+	for (uint32_t k = 0; k < 8; k++) {
+		uint32_t *d;
+		uint32_t off = tb_data_alloc(&cb, 4096, (void **)&d);
+		for (int i = 0; i < 1024; i++)
+			d[i] = rr(0, 2) ? rnd() : 0;
+		tb_emit_table_load(&cb, TB_TABLE_PATTERN, k, p.quad[3],
+				   RX + 32 * (int)(k % 4), RY + 32 * (int)(k / 4),
+				   off);
+	}
 	submit_both(&p, &cb, 0, "setup");
 	compare(&p, 0, "setup");
 	uint64_t ops[TB_OP_COUNT] = { 0 };
@@ -379,7 +427,8 @@ static void test_random_packets_agree(void **state)
 	static const int needed[] = { TB_OP_LOAD_REG, TB_OP_FILL_RECT,
 		TB_OP_SPANS, TB_OP_LINE, TB_OP_TRIANGLE, TB_OP_QUAD,
 		TB_OP_BITMAP, TB_OP_COPY_AREA, TB_OP_DMA_WRITE, TB_OP_DMA_READ,
-		TB_OP_CLEAR, TB_OP_FENCE, TB_OP_VIDEO };
+		TB_OP_CLEAR, TB_OP_FENCE, TB_OP_VIDEO, TB_OP_TABLE_LOAD,
+		TB_OP_PATTERN };
 	for (size_t k = 0; k < sizeof(needed) / sizeof(needed[0]); k++)
 		if (ops[needed[k]] < 50)
 			fail_msg("only %llu %s packets were exercised",
@@ -389,7 +438,7 @@ static void test_random_packets_agree(void **state)
 		      "IPE 0 agreed\n", (unsigned long long)st.packets,
 		      (unsigned long long)st.ipe_pixels[0] * TB_NUM_IPES,
 		      (unsigned long long)st.ipe_cycles[0]);
-	assert_true(checksum(p.b[0], p.quad, 3) == checksum(p.b[1], p.quad, 3));
+	assert_true(checksum(p.b[0], p.quad, 4) == checksum(p.b[1], p.quad, 4));
 	/* the display quadrant, through the monitor image */
 	static uint32_t img[2][TB_QUAD_W * TB_QUAD_H];
 	tb_video_scanout(p.b[0], img[0], TB_QUAD_W);

@@ -80,6 +80,7 @@ enum tb_error {
 	TB_ERR_REGISTER,     /* unknown register or value out of range */
 	TB_ERR_QUADRANT,     /* quadrant not allocated */
 	TB_ERR_PARAM,        /* other parameter out of range */
+	TB_ERR_TABLE,        /* ISA 2: table not loaded, index out of range */
 	TB_ERR_COUNT
 };
 
@@ -154,6 +155,9 @@ enum tb_pce {
 	TB_PCE_MEMOP_FLASH,        /* memory_op: flash (block) write for clear */
 	TB_PCE_VIDEO_REFRESH,      /* video refresh service */
 	TB_PCE_REGISTER,           /* register load */
+	/* ISA version 2 */
+	TB_PCE_TABLE_GEN,          /* draw_compute: x^2 + y^2 by the MAC */
+	TB_PCE_PATTERN_TILE,       /* patterning: tile / pattern array word */
 	TB_PCE_COUNT
 };
 

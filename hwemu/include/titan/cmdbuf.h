@@ -55,6 +55,13 @@ void tb_emit_dma(tb_cmdbuf *cb, enum tb_opcode op, enum tb_dma_format fmt,
 		 int x, int y, int w, int h, uint32_t offset, uint32_t stride);
 void tb_emit_clear(tb_cmdbuf *cb, uint32_t flags, int x, int y, int w, int h);
 void tb_emit_fence(tb_cmdbuf *cb, uint32_t seq);
+/* ISA version 2: a table's entries at offset in the data buffer (0 for
+ * the generated TB_TABLE_XY2) into quadrant quad at x, y. */
+void tb_emit_table_load(tb_cmdbuf *cb, enum tb_table_kind kind,
+			uint32_t slot, int quad, int x, int y, uint32_t offset);
+void tb_emit_pattern(tb_cmdbuf *cb, enum tb_pattern_style style, int x,
+		     int y, int w, int h, uint32_t slot, uint32_t ox,
+		     uint32_t oy, uint32_t rx, uint32_t ry);
 void tb_emit_ramdac_store(tb_cmdbuf *cb, int channel, int table, int index,
 			  uint32_t value);
 void tb_emit_wid_select(tb_cmdbuf *cb, int wid, int table);

@@ -77,7 +77,9 @@ enum tb_reg {
 	TB_REG_Z_QUAD = 11,    /* logical quadrant holding z */
 	TB_REG_TAG = 12,       /* tag value written when TB_WE_TAG is set */
 	TB_REG_CLEAR_Z = 13,   /* depth written by TB_OP_CLEAR */
-	TB_REG_COUNT = 14
+	/* ISA version 2 */
+	TB_REG_BUILDUP_QUAD = 14, /* image buildup quadrant (§3.2, §4.7) */
+	TB_REG_COUNT = 15
 };
 
 /* X11 GC function numbering. */
@@ -197,5 +199,55 @@ enum tb_video_op {
 	TB_VIDEO_REFRESH_RATE = 3,
 	TB_VIDEO_OP_COUNT = 4
 };
+
+/* ---- ISA version 2: tables in pixel memory (§3.2, §4.1-§4.6) ----
+ *
+ * A table is addressed inside a quadrant: its entries occupy a footprint
+ * of W x H words from an origin (x, y) of a TB_QUAD_TABLE (or, for
+ * texture, TB_QUAD_TEXTURE) quadrant, entry i at (x + i % W, y + i / W),
+ * so several tables share one quadrant. The board keeps a directory of
+ * loaded tables (kind, slot -> quadrant, origin); an instruction that
+ * reads a table not loaded is rejected (TB_ERR_TABLE).
+ *
+ * TB_OP_TABLE_LOAD: flags = kind; words after header:
+ *   slot, quad, x, y, offset
+ * The kind's entries (one 32-bit host-order word each, row by row of the
+ * footprint) are read from the data buffer at offset and written to the
+ * quadrant; each must fit the kind's entry width. TB_TABLE_XY2 is not
+ * read from the data buffer (offset must be 0): the IPEs compute
+ * x*x + y*y of every pixel address of the quadrant with their MAC
+ * (origin 0, 0, the whole quadrant). */
+enum tb_table_kind {
+	TB_TABLE_INVERSE = 0,   /* 4096 x 32: 1/q for perspective (§4.6) */
+	TB_TABLE_SQRT = 1,      /* 4096 x 16: square root (§4.3) */
+	TB_TABLE_XY2 = 2,       /* the quadrant: x^2 + y^2 (§4.3) */
+	TB_TABLE_POWER = 3,     /* 4096 x 16: power, specular (§3.2) */
+	TB_TABLE_DEPTHCUE = 4,  /* 65536 x 8: z high byte, distance low (§4.1) */
+	TB_TABLE_SHADING = 5,   /* 16 slots of 4096 x 16 (§4.3) */
+	TB_TABLE_PSEUDO = 6,    /* 16 slots of 4096 x 24 (§4.2) */
+	TB_TABLE_LOOKUP2D = 7,  /* 65536 x 24: 2D lookup (§4.6) */
+	TB_TABLE_PATTERN = 8,   /* 8 slots of 32 x 32 x 32 (§4.4) */
+	TB_TABLE_TEXTURE = 9,   /* slot 0: 256 x 256; 1..7: 64 x 64 (§4.6) */
+	TB_TABLE_KIND_COUNT = 10
+};
+#define TB_TABLE_SLOTS_MAX 16
+#define TB_TABLE_LOAD_WORDS 6
+
+/* TB_OP_PATTERN (§4.4 primitive patterning): flags = fill style;
+ * words after header:
+ *   x, y, w, h          rectangle
+ *   slot                pattern array 0..7 (TB_TABLE_PATTERN)
+ *   ox | oy << 16       pattern offset, 0..31 each
+ *   rx | ry << 16       repeat count (pattern period), 1..32 each
+ * Pixel (x, y) takes pattern word p = P[(y + oy) % ry][(x + ox) % rx]
+ * (the attribute scan). TILED draws p; STIPPLED draws FG where p != 0;
+ * OPAQUE_STIPPLED draws FG where p != 0 and BG elsewhere. */
+enum tb_pattern_style {
+	TB_PATTERN_TILED = 0,
+	TB_PATTERN_STIPPLED = 1,
+	TB_PATTERN_OPAQUE_STIPPLED = 2,
+	TB_PATTERN_STYLE_COUNT = 3
+};
+#define TB_PATTERN_WORDS 8
 
 #endif
