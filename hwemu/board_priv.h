@@ -98,7 +98,8 @@ struct tb_instr {
 		struct {
 			tb_rect bbox;
 			int nedges;
-			tb_linfn edge[4], r, g, b, z;
+			uint32_t mode; /* ISA 2 mode word (0: ISA 1 layout) */
+			tb_linfn edge[4], r, g, b, z, a;
 		} poly;
 		struct {
 			tb_rect rect;
@@ -129,6 +130,21 @@ struct tb_instr {
 };
 
 struct tb_exec;
+
+/* ---- draw_compute shading modes (ipe_shade.c, texture.c; §4.2, §4.6) ---- */
+
+/* The pixel of a drawable polygon pixel of an ISA 2 (TB_POLY_EXT) packet
+ * from its attribute interpolators' raw values r, g, b, a. */
+uint32_t shade_pixel(const struct tb_exec *e, int64_t r, int64_t g,
+		     int64_t b, int64_t a);
+/* Point-sampled perspective texel: U, V, Q raw interpolator values. */
+uint32_t texture_sample(const struct tb_exec *e, int64_t u, int64_t v,
+			int64_t q);
+/* True when the packet needs shade_pixel (not the ISA 1 r, g, b pack). */
+static inline bool shade_general(const struct tb_instr *in)
+{
+	return in->u.poly.mode != 0;
+}
 
 /* ---- patterning (pattern.c, §2.2 attribute scan, §4.4) ---- */
 

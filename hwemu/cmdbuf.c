@@ -173,6 +173,32 @@ void tb_emit_polygon(tb_cmdbuf *cb, uint32_t flags, int x, int y, int wd,
 	emit_linfn(w, z ? z : &zero);
 }
 
+void tb_emit_polygon_ext(tb_cmdbuf *cb, uint32_t flags, uint32_t mode,
+			 int x, int y, int wd, int h, const tb_linfn *edges,
+			 int nedges, const tb_linfn *r, const tb_linfn *g,
+			 const tb_linfn *b, const tb_linfn *z,
+			 const tb_linfn *a)
+{
+	if (nedges != 3 && nedges != 4) {
+		fprintf(stderr, "tb_emit_polygon_ext: %d edges (a TRIANGLE has "
+			"3, a QUAD 4)\n", nedges);
+		abort();
+	}
+	uint32_t len = TB_POLY_EXT_WORDS(nedges);
+	uint32_t *w = words(cb, len);
+	w[0] = TB_HDR(nedges == 3 ? TB_OP_TRIANGLE : TB_OP_QUAD,
+		      flags | TB_POLY_EXT, len);
+	emit_rect(w + 1, x, y, wd, h);
+	w[5] = mode;
+	w += 6;
+	for (int k = 0; k < nedges; k++)
+		w = emit_linfn(w, &edges[k]);
+	const tb_linfn zero = { 0, 0, 0 };
+	const tb_linfn *attr[5] = { r, g, b, z, a };
+	for (int k = 0; k < 5; k++)
+		w = emit_linfn(w, attr[k] ? attr[k] : &zero);
+}
+
 void tb_emit_bitmap(tb_cmdbuf *cb, uint32_t flags, int x, int y, int wd,
 		    int h, uint32_t offset, uint32_t stride, uint32_t bitx)
 {

@@ -1,8 +1,9 @@
 /*
  * The IOP's decoder of the polygon instructions (§2.1, §4.2): TRIANGLE and
  * QUAD, a bounding box and linear functions A x + B y + C (edges, then the
- * attributes r, g, b, z), each sent as three int64s low word first and
- * bounded so that no evaluation over the quadrant overflows. Exact.
+ * attributes r, g, b, z, and with ISA 2's TB_POLY_EXT a mode word and the
+ * alpha function a, §4.2, §4.6), each sent as three int64s low word first
+ * and bounded so that no evaluation over the quadrant overflows. Exact.
  */
 #include <stdio.h>
 
@@ -33,17 +34,31 @@ bool iop_linfn_ok(struct iop *c, const tb_linfn *f, const char *what)
 			"(|A|, |B| <= 2^50, |C| <= 2^61)", what);
 }
 
+static bool mode_ok(struct iop *c, uint32_t mode)
+{
+	if (mode & ~TB_POLY_MODE_MASK)
+		return iop_fail(c, TB_ERR_PARAM, "unknown polygon mode bits "
+				"0x%x", mode & ~TB_POLY_MODE_MASK);
+	return true;
+}
+
 bool iop_decode_poly(struct iop *c, int nedges)
 {
-	if (!iop_check_len(c, TB_POLY_WORDS(nedges)) ||
-	    !iop_check_flags(c, (1u << nedges) - 1))
+	bool ext = (c->in.flags & TB_POLY_EXT) != 0;
+	if (!iop_check_len(c, ext ? TB_POLY_EXT_WORDS(nedges)
+				  : TB_POLY_WORDS(nedges)) ||
+	    !iop_check_flags(c, ((1u << nedges) - 1) | TB_POLY_EXT))
 		return false;
 	if (!iop_check_rect(c, "bounding box", iop_sword(c, 0),
 			    iop_sword(c, 1), iop_sword(c, 2), iop_sword(c, 3),
 			    &c->in.u.poly.bbox))
 		return false;
 	c->in.u.poly.nedges = nedges;
-	int k = 4;
+	c->in.u.poly.mode = ext ? c->p[4] : 0;
+	c->in.u.poly.a = (tb_linfn){ 0, 0, 0 };
+	if (ext && !mode_ok(c, c->p[4]))
+		return false;
+	int k = ext ? 5 : 4;
 	char what[16];
 	for (int e = 0; e < nedges; e++, k += TB_LINFN_WORDS) {
 		c->in.u.poly.edge[e] = iop_read_linfn(c, k);
@@ -51,10 +66,11 @@ bool iop_decode_poly(struct iop *c, int nedges)
 		if (!iop_linfn_ok(c, &c->in.u.poly.edge[e], what))
 			return false;
 	}
-	tb_linfn *attr[4] = { &c->in.u.poly.r, &c->in.u.poly.g,
-			      &c->in.u.poly.b, &c->in.u.poly.z };
-	static const char *const attr_names[4] = { "r", "g", "b", "z" };
-	for (int a = 0; a < 4; a++, k += TB_LINFN_WORDS) {
+	tb_linfn *attr[5] = { &c->in.u.poly.r, &c->in.u.poly.g,
+			      &c->in.u.poly.b, &c->in.u.poly.z,
+			      &c->in.u.poly.a };
+	static const char *const attr_names[5] = { "r", "g", "b", "z", "a" };
+	for (int a = 0; a < (ext ? 5 : 4); a++, k += TB_LINFN_WORDS) {
 		*attr[a] = iop_read_linfn(c, k);
 		if (!iop_linfn_ok(c, attr[a], attr_names[a]))
 			return false;

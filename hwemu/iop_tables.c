@@ -101,6 +101,27 @@ static int tables_used(const struct tb_instr *in, uint32_t kind[],
 		kind[0] = TB_TABLE_PATTERN;
 		slot[0] = in->u.pattern.slot;
 		return 1;
+	case TB_OP_TRIANGLE:
+	case TB_OP_QUAD: {
+		uint32_t m = in->u.poly.mode;
+		switch (TB_POLY_MODE_SHADE(m)) {
+		case TB_SHADE_PSEUDO:
+			kind[0] = TB_TABLE_PSEUDO;
+			slot[0] = (m >> 4) & 15;
+			return 1;
+		case TB_SHADE_TEXTURE:
+			kind[0] = TB_TABLE_TEXTURE;
+			slot[0] = (m >> 8) & 7;
+			kind[1] = TB_TABLE_INVERSE;
+			slot[1] = 0;
+			return 2;
+		case TB_SHADE_LOOKUP2D:
+			kind[0] = TB_TABLE_LOOKUP2D;
+			slot[0] = 0;
+			return 1;
+		}
+		return 0;
+	}
 	default:
 		return 0;
 	}

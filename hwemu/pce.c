@@ -60,6 +60,11 @@ static const struct {
 	/* ISA version 2 */
 	[TB_PCE_TABLE_GEN] = { "table_gen", STAGE_DRAW_COMPUTE, 4, 0, 2 },
 	[TB_PCE_PATTERN_TILE] = { "pattern_tile", STAGE_PATTERN, 6, 2, 0 },
+	[TB_PCE_DRAW_PSEUDO] = { "draw_pseudo", STAGE_DRAW_COMPUTE, 40, 0, 4 },
+	[TB_PCE_DRAW_TEXTURE] = { "draw_texture", STAGE_DRAW_COMPUTE, 48, 0,
+				  8 },
+	[TB_PCE_DRAW_LOOKUP2D] = { "draw_lookup2d", STAGE_DRAW_COMPUTE, 40, 0,
+				   4 },
 };
 
 const char *tb_pce_name(enum tb_pce pce)
@@ -89,6 +94,20 @@ static enum tb_pce memop_for(const struct tb_pl *pl)
 	    (pl->we_data && (reads_dst || pl->pm != 0xffffffffu)))
 		return TB_PCE_MEMOP_RMW;
 	return TB_PCE_MEMOP_WRITE;
+}
+
+/* draw_compute for a polygon: flat, shaded, or an ISA 2 shading mode
+ * (each reads its tables from pixel memory) */
+static enum tb_pce poly_draw_pce(const struct tb_instr *in)
+{
+	switch (TB_POLY_MODE_SHADE(in->u.poly.mode)) {
+	case TB_SHADE_PSEUDO: return TB_PCE_DRAW_PSEUDO;
+	case TB_SHADE_TEXTURE: return TB_PCE_DRAW_TEXTURE;
+	case TB_SHADE_LOOKUP2D: return TB_PCE_DRAW_LOOKUP2D;
+	}
+	if (interp_is_flat(in) && !(in->u.poly.mode & TB_POLY_MODE_ALPHA))
+		return TB_PCE_DRAW_FLAT;
+	return TB_PCE_DRAW_SHADED;
 }
 
 /* The PCE table: instruction + options -> chain. Stages not named are
@@ -129,8 +148,7 @@ void pce_chain_for(const tb_board *b, const struct tb_instr *in,
 	case TB_OP_QUAD:
 		chain_add(c, TB_PCE_ADJUST_ID);
 		chain_add(c, TB_PCE_SCAN_BIDIRECT);
-		chain_add(c, interp_is_flat(in) ? TB_PCE_DRAW_FLAT
-			     : TB_PCE_DRAW_SHADED);
+		chain_add(c, poly_draw_pce(in));
 		if (pl->ztest)
 			chain_add(c, TB_PCE_MEMOP_ZTEST);
 		chain_add(c, memop_for(pl));

@@ -156,7 +156,8 @@ static void fast_polygon(struct tb_exec *e)
 	const struct tb_instr *in = e->in;
 	const tb_rect *bb = &in->u.poly.bbox;
 	const struct tb_pl *pl = &e->pl;
-	bool flat = interp_is_flat(in);
+	bool general = shade_general(in);
+	bool flat = interp_is_flat(in) && !general;
 	bool need_z = pl->ztest || pl->we_z;
 	uint32_t flat_colour = pack_rgb(interp_color(in->u.poly.r.c),
 					interp_color(in->u.poly.g.c),
@@ -170,7 +171,19 @@ static void fast_polygon(struct tb_exec *e)
 			continue;
 		int n = x1 - x0 + 1;
 		pce_account_row_drawn(e, x0, y, n);
-		if (!flat) {
+		if (general) {
+			int64_t r = interp_eval(&in->u.poly.r, x0, y);
+			int64_t g = interp_eval(&in->u.poly.g, x0, y);
+			int64_t b = interp_eval(&in->u.poly.b, x0, y);
+			int64_t a = interp_eval(&in->u.poly.a, x0, y);
+			for (int k = 0; k < n; k++) {
+				colour[k] = shade_pixel(e, r, g, b, a);
+				r += in->u.poly.r.a;
+				g += in->u.poly.g.a;
+				b += in->u.poly.b.a;
+				a += in->u.poly.a.a;
+			}
+		} else if (!flat) {
 			int64_t r = interp_eval(&in->u.poly.r, x0, y);
 			int64_t g = interp_eval(&in->u.poly.g, x0, y);
 			int64_t b = interp_eval(&in->u.poly.b, x0, y);

@@ -95,7 +95,7 @@ static void ref_line(struct tb_exec *e)
 	}
 }
 
-enum { RI_R = 4, RI_G, RI_B, RI_Z, RI_COUNT };
+enum { RI_R = 4, RI_G, RI_B, RI_Z, RI_A, RI_COUNT };
 
 static void ref_polygon(struct tb_exec *e)
 {
@@ -111,6 +111,9 @@ static void ref_polygon(struct tb_exec *e)
 	fn[RI_G] = &in->u.poly.g;
 	fn[RI_B] = &in->u.poly.b;
 	fn[RI_Z] = &in->u.poly.z;
+	bool general = shade_general(in);
+	if (general)
+		fn[RI_A] = &in->u.poly.a;
 	int x1 = bb->x + bb->w - 1, y1 = bb->y + bb->h - 1;
 	for (int j = 0; j < TB_IPE_ROWS; j++) {
 		for (int i = 0; i < TB_IPE_COLS; i++) {
@@ -134,10 +137,14 @@ static void ref_polygon(struct tb_exec *e)
 								     in->flags);
 					bool w = false;
 					if (drawn) {
-						uint32_t c =
-							interp_color(ip[RI_R].v) << 16 |
-							interp_color(ip[RI_G].v) << 8 |
-							interp_color(ip[RI_B].v);
+						uint32_t c = general
+							? shade_pixel(e, ip[RI_R].v,
+								      ip[RI_G].v,
+								      ip[RI_B].v,
+								      ip[RI_A].v)
+							: interp_color(ip[RI_R].v) << 16 |
+							  interp_color(ip[RI_G].v) << 8 |
+							  interp_color(ip[RI_B].v);
 						w = pl_pixel(&e->pl, x, y, c, 0,
 							     interp_depth(ip[RI_Z].v));
 					}

@@ -267,9 +267,28 @@ static const char *rand_instr(tb_cmdbuf *cb, struct pair *p)
 				rgb[k][c] = flat && k ? rgb[0][c] : rr(0, 255);
 			z[k] = rnd();
 		}
-		tu_emit_poly(cb, n, (const int (*)[2])v, (uint32_t)rr(0, 15) &
-			     ((1u << n) - 1), (const int (*)[3])rgb, z);
-		return n == 3 ? "TRIANGLE" : "QUAD";
+		uint32_t on = (uint32_t)rr(0, 15) & ((1u << n) - 1);
+		if (rr(0, 1)) {
+			tu_emit_poly(cb, n, (const int (*)[2])v, on,
+				     (const int (*)[3])rgb, z);
+			return n == 3 ? "TRIANGLE" : "QUAD";
+		}
+		/* ISA 2: a random shading mode over random attributes
+		 * (texture coordinates up to 2^28, q up to 2^24) */
+		uint32_t mode = (uint32_t)rr(0, 3) |
+				TB_POLY_MODE_PSEUDO_TABLE(rr(0, 15)) |
+				TB_POLY_MODE_TEXTURE_SLOT(rr(0, 7)) |
+				(rr(0, 1) ? TB_POLY_MODE_ALPHA : 0);
+		int64_t attr[5][3];
+		for (int k = 0; k < 3; k++) {
+			attr[0][k] = rnd() % (1u << 28);
+			attr[1][k] = rnd() % (1u << 28);
+			attr[2][k] = rnd() % (1u << 24);
+			attr[3][k] = (int64_t)z[k] << 16;
+			attr[4][k] = (int64_t)rr(-20, 280) << 16;
+		}
+		tu_emit_poly_ext(cb, n, (const int (*)[2])v, on, mode, attr);
+		return n == 3 ? "TRIANGLE ext" : "QUAD ext";
 	}
 	case 5: {
 		rand_rect(&x, &y, &w, &h, 70, 20);
@@ -411,6 +430,35 @@ static void test_random_packets_agree(void **state)
 				   RX + 32 * (int)(k % 4), RY + 32 * (int)(k / 4),
 				   off);
 	}
+	/* and every table an ISA 2 polygon may read, beyond the compared
+	 * region (the final checksum covers them) */
+	struct { enum tb_table_kind kind; uint32_t slot; int x, y, w; } tl[] = {
+		{ TB_TABLE_INVERSE, 0, 300, 0, 64 },
+		{ TB_TABLE_LOOKUP2D, 0, 400, 0, 256 },
+		{ TB_TABLE_TEXTURE, 0, 700, 0, 256 },
+	};
+	for (size_t k = 0; k < sizeof(tl) / sizeof(tl[0]); k++) {
+		uint32_t *d, n = (uint32_t)(tl[k].w * tl[k].w);
+		uint32_t off = tb_data_alloc(&cb, (size_t)n * 4, (void **)&d);
+		for (uint32_t i = 0; i < n; i++)
+			d[i] = tl[k].kind == TB_TABLE_INVERSE
+				? (i ? (1u << 24) / i : 0)
+				: tl[k].kind == TB_TABLE_LOOKUP2D
+				? rnd() & 0xffffff : rnd();
+		tb_emit_table_load(&cb, tl[k].kind, tl[k].slot, p.quad[3],
+				   tl[k].x, tl[k].y, off);
+	}
+	for (uint32_t k = 0; k < 16 + 7; k++) {
+		uint32_t *d;
+		uint32_t off = tb_data_alloc(&cb, 4096 * 4, (void **)&d);
+		for (uint32_t i = 0; i < 4096; i++)
+			d[i] = rnd() & (k < 16 ? 0xffffffu : ~0u);
+		tb_emit_table_load(&cb, k < 16 ? TB_TABLE_PSEUDO
+					       : TB_TABLE_TEXTURE,
+				   k < 16 ? k : k - 15, p.quad[3],
+				   64 * (int)(k % 16), 400 + 64 * (int)(k / 16),
+				   off);
+	}
 	submit_both(&p, &cb, 0, "setup");
 	compare(&p, 0, "setup");
 	uint64_t ops[TB_OP_COUNT] = { 0 };
@@ -434,6 +482,14 @@ static void test_random_packets_agree(void **state)
 			fail_msg("only %llu %s packets were exercised",
 				 (unsigned long long)ops[needed[k]],
 				 tb_opcode_name((uint32_t)needed[k]));
+	/* the ISA 2 modes and PCEs were reached too */
+	static const int pces[] = { TB_PCE_DRAW_PSEUDO, TB_PCE_DRAW_TEXTURE,
+		TB_PCE_DRAW_LOOKUP2D, TB_PCE_PATTERN_TILE, TB_PCE_TABLE_GEN };
+	for (size_t k = 0; k < sizeof(pces) / sizeof(pces[0]); k++)
+		if (st.pce_runs[pces[k]] < (pces[k] == TB_PCE_TABLE_GEN ? 2 : 50))
+			fail_msg("only %llu %s PCE runs were exercised",
+				 (unsigned long long)st.pce_runs[pces[k]],
+				 tb_pce_name((enum tb_pce)pces[k]));
 	print_message("%llu packets, %llu pixels written, %llu IPE cycles on "
 		      "IPE 0 agreed\n", (unsigned long long)st.packets,
 		      (unsigned long long)st.ipe_pixels[0] * TB_NUM_IPES,

@@ -155,10 +155,9 @@ void tu_emit_bres_line(tb_cmdbuf *cb, int x0, int y0, int x1, int y1,
 	}
 }
 
-void tu_emit_poly(tb_cmdbuf *cb, int n, const int v[][2], uint32_t flags,
-		  const int rgb[][3], const uint32_t *z)
+/* the edges through v[], interior positive, and the vertices' extent */
+static void poly_edges(int n, const int v[][2], tb_linfn e[4], int box[4])
 {
-	tb_linfn e[4] = { { 0, 0, 0 } };
 	int minx = v[0][0], maxx = minx, miny = v[0][1], maxy = miny;
 	for (int k = 0; k < n; k++) {
 		e[k] = tb_edge_through(v[k][0], v[k][1], v[(k + 1) % n][0],
@@ -177,20 +176,49 @@ void tu_emit_poly(tb_cmdbuf *cb, int n, const int v[][2], uint32_t flags,
 			e[k].b = -e[k].b;
 			e[k].c = -e[k].c;
 		}
+	box[0] = minx;
+	box[1] = miny;
+	box[2] = maxx - minx + 1;
+	box[3] = maxy - miny + 1;
+}
+
+static tb_linfn plane3(const int v[][2], const int64_t val[3])
+{
 	int xy[3][2];
 	for (int k = 0; k < 3; k++) {
 		xy[k][0] = v[k][0];
 		xy[k][1] = v[k][1];
 	}
+	return tb_plane_through(xy, val);
+}
+
+void tu_emit_poly(tb_cmdbuf *cb, int n, const int v[][2], uint32_t flags,
+		  const int rgb[][3], const uint32_t *z)
+{
+	tb_linfn e[4] = { { 0, 0, 0 } };
+	int box[4];
+	poly_edges(n, v, e, box);
 	tb_linfn attr[4];
 	for (int a = 0; a < 4; a++) {
 		int64_t val[3];
 		for (int k = 0; k < 3; k++)
 			val[k] = a < 3 ? (int64_t)rgb[k][a] << 16
 				       : (int64_t)z[k] << 16;
-		attr[a] = tb_plane_through(xy, val);
+		attr[a] = plane3(v, val);
 	}
-	tb_emit_polygon(cb, flags, minx, miny, maxx - minx + 1,
-			maxy - miny + 1, e, n, &attr[0], &attr[1], &attr[2],
-			&attr[3]);
+	tb_emit_polygon(cb, flags, box[0], box[1], box[2], box[3], e, n,
+			&attr[0], &attr[1], &attr[2], &attr[3]);
+}
+
+void tu_emit_poly_ext(tb_cmdbuf *cb, int n, const int v[][2], uint32_t flags,
+		      uint32_t mode, const int64_t attr[5][3])
+{
+	tb_linfn e[4] = { { 0, 0, 0 } };
+	int box[4];
+	poly_edges(n, v, e, box);
+	tb_linfn f[5];
+	for (int a = 0; a < 5; a++)
+		f[a] = plane3(v, attr[a]);
+	tb_emit_polygon_ext(cb, flags, mode, box[0], box[1], box[2], box[3],
+			    e, n, &f[0], &f[1], &f[2], &f[3], &f[4]);
 }

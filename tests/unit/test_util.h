@@ -49,3 +49,7 @@ void tu_emit_bres_line(tb_cmdbuf *cb, int x0, int y0, int x1, int y1,
  * (colours 0..255, z 32-bit) interpolated over the first three vertices. */
 void tu_emit_poly(tb_cmdbuf *cb, int n, const int v[][2], uint32_t flags,
 		  const int rgb[][3], const uint32_t *z);
+/* The same in the ISA 2 layout (TB_POLY_EXT) with a mode word: attr[a][k]
+ * is attribute a (r, g, b, z, a) at vertex k, already scaled. */
+void tu_emit_poly_ext(tb_cmdbuf *cb, int n, const int v[][2], uint32_t flags,
+		      uint32_t mode, const int64_t attr[5][3]);

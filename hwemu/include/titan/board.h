@@ -158,6 +158,9 @@ enum tb_pce {
 	/* ISA version 2 */
 	TB_PCE_TABLE_GEN,          /* draw_compute: x^2 + y^2 by the MAC */
 	TB_PCE_PATTERN_TILE,       /* patterning: tile / pattern array word */
+	TB_PCE_DRAW_PSEUDO,        /* draw_compute: 12-bit pseudo colour */
+	TB_PCE_DRAW_TEXTURE,       /* draw_compute: perspective texel */
+	TB_PCE_DRAW_LOOKUP2D,      /* draw_compute: 2D lookup table */
 	TB_PCE_COUNT
 };
 

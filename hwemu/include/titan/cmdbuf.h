@@ -47,6 +47,13 @@ void tb_emit_polygon(tb_cmdbuf *cb, uint32_t flags, int x, int y, int w,
 		     int h, const tb_linfn *edges, int nedges,
 		     const tb_linfn *r, const tb_linfn *g, const tb_linfn *b,
 		     const tb_linfn *z);
+/* ISA version 2: the TB_POLY_EXT layout with a mode word and the alpha
+ * function a (NULL: zero). */
+void tb_emit_polygon_ext(tb_cmdbuf *cb, uint32_t flags, uint32_t mode,
+			 int x, int y, int w, int h, const tb_linfn *edges,
+			 int nedges, const tb_linfn *r, const tb_linfn *g,
+			 const tb_linfn *b, const tb_linfn *z,
+			 const tb_linfn *a);
 void tb_emit_bitmap(tb_cmdbuf *cb, uint32_t flags, int x, int y, int w, int h,
 		    uint32_t offset, uint32_t stride, uint32_t bitx);
 void tb_emit_copy_area(tb_cmdbuf *cb, int sx, int sy, int dx, int dy, int w,

@@ -150,6 +150,38 @@ enum tb_clip_mode {
 /* packet length, header included like the other *_WORDS: 47 / 53 */
 #define TB_POLY_WORDS(nedges) (5 + ((nedges) + 4) * TB_LINFN_WORDS)
 
+/* ISA version 2: general attribute functions (§4.2, §4.6). With flag
+ * TB_POLY_EXT the packet is
+ *   x, y, w, h, mode, edge[n], r, g, b, z, a
+ * (a: alpha / transmission, 8.16 like a colour), and the mode word says
+ * how the draw_compute stage turns the attributes into a pixel:
+ *   bits 0-1 shading: RGB (r, g, b as in ISA 1), PSEUDO (the r function's
+ *            value >> 12, clamped 0..4095, indexes pseudo-colour table
+ *            bits 4-7), TEXTURE (r, g, b evaluate u*q, v*q and q: the
+ *            texel at u = U * INV[Q] >> 24, v = V * INV[Q] >> 24 with
+ *            U, V, Q the values >> 12, Q clamped 1..4095, U, V clamped
+ *            0..2^20 - 1, wrapped to the texture's size; texture slot in
+ *            bits 8-10, INV the inverse table), LOOKUP2D (u = r >> 16,
+ *            v = g >> 16 clamped 0..255 index the 2D lookup table at
+ *            v << 8 | u)
+ *   bit 12   ALPHA: the a function's 8-bit value is written to bits 24-31
+ *            (texture: the texel's own bits 24-31 are kept without it)
+ */
+#define TB_POLY_EXT 0x80u
+#define TB_POLY_EXT_WORDS(nedges) (6 + ((nedges) + 5) * TB_LINFN_WORDS)
+enum tb_shade_mode {
+	TB_SHADE_RGB = 0,
+	TB_SHADE_PSEUDO = 1,
+	TB_SHADE_TEXTURE = 2,
+	TB_SHADE_LOOKUP2D = 3
+};
+#define TB_POLY_MODE_SHADE(m) ((m) & 3u)
+#define TB_POLY_MODE_PSEUDO_TABLE(t) ((uint32_t)(t) << 4)  /* 0..15 */
+#define TB_POLY_MODE_TEXTURE_SLOT(t) ((uint32_t)(t) << 8)  /* 0..7 */
+#define TB_POLY_MODE_ALPHA 0x1000u
+#define TB_POLY_MODE_MASK 0x17f3u
+#define TB_INV_FRAC 24 /* inverse table entry i holds 2^24 / i */
+
 /* TB_OP_BITMAP: words after header:
  *   x, y, w, h          destination rectangle
  *   offset              byte offset of the first source row in the data buffer
