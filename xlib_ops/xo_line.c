@@ -180,6 +180,19 @@ static void bres_setup(ScreenPtr screen, int x1, int y1, int x2, int y2,
 	b->y = y1;
 }
 
+/* The error term unwound to the first visible pixel, major / minor steps
+ * past the first one. Each product can pass 2^31 near +-32768 (e3 is about
+ * -2 * 65536) although the sum, an error term on the line, fits; fb
+ * computes it in int and wraps, so the 64-bit sum taken modulo 2^32 is
+ * fb's value and the pixels stay fb's. */
+static int clip_error(const bres *b, int major, int minor)
+{
+	int64_t e = (int64_t)b->e + (int64_t)b->e3 * minor +
+		    (int64_t)b->e1 * major;
+
+	return (int)(int32_t)(uint32_t)(uint64_t)e;
+}
+
 void xo_segment(xo_engine *eng, GCPtr gc, DrawablePtr d, int x1, int y1,
 		int x2, int y2, Bool draw_last, int *dash_offset)
 {
@@ -221,14 +234,11 @@ void xo_segment(xo_engine *eng, GCPtr gc, DrawablePtr d, int x1, int y1,
 			continue;
 		if (clip1) {
 			int cdx = abs(nx1 - x1), cdy = abs(ny1 - y1);
+			Bool xmajor = b.axis == X_AXIS;
 
-			if (b.axis == X_AXIS) {
-				doff += cdx;
-				c.e += b.e3 * cdy + b.e1 * cdx;
-			} else {
-				doff += cdy;
-				c.e += b.e3 * cdx + b.e1 * cdy;
-			}
+			doff += xmajor ? cdx : cdy;
+			c.e = clip_error(&b, xmajor ? cdx : cdy,
+					 xmajor ? cdy : cdx);
 		}
 		c.x = nx1;
 		c.y = ny1;
