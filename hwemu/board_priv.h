@@ -126,6 +126,11 @@ struct tb_instr {
 			tb_rect rect;
 			uint32_t slot, ox, oy, rx, ry;
 		} pattern;
+		struct {
+			const uint32_t *seg; /* first segment's words */
+			uint32_t n, style, filter;
+			int ymin, ymax;
+		} polyline;
 	} u;
 };
 
@@ -145,6 +150,23 @@ static inline bool shade_general(const struct tb_instr *in)
 {
 	return in->u.poly.mode != 0;
 }
+
+/* ---- lines by the normalised edge function (ipe_line.c, §4.1) ---- */
+
+/* One POLYLINE segment, decoded from its words. */
+struct line_seg {
+	tb_rect bbox;
+	tb_linfn d, p0, p1, r, g, b, z;
+};
+void line_seg_read(const uint32_t *w, struct line_seg *s);
+/* The pixels of row y the segment's scan visits, [*x0, *x1]; false when
+ * none (the band |d| <= reach, p0, p1 >= -margin, inside the bbox). */
+bool line_row_span(const struct tb_exec *e, const struct line_seg *s, int y,
+		   int *x0, int *x1);
+/* The draw_compute of one visited pixel: whether it is drawn, its colour
+ * and depth. */
+bool line_pixel(const struct tb_exec *e, const struct line_seg *s, int x,
+		int y, uint32_t *colour, uint32_t *z);
 
 /* ---- patterning (pattern.c, §2.2 attribute scan, §4.4) ---- */
 
@@ -396,6 +418,7 @@ struct tb_render_impl {
 	/* ISA version 2 */
 	void (*table_load)(struct tb_exec *e); /* into pl.dst */
 	void (*pattern)(struct tb_exec *e);
+	void (*polyline)(struct tb_exec *e);
 };
 
 extern const struct tb_render_impl tb_render_fast;

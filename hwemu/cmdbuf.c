@@ -5,6 +5,7 @@
  * "engine setup tasks"). Exact: the packets are the layouts of titan/isa.h
  * and docs/isa.md.
  */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -336,4 +337,72 @@ tb_linfn tb_plane_through(const int xy[3][2], const int64_t v[3])
 	f.b = div_round(x10 * v20 - x20 * v10, det);
 	f.c = v[0] - f.a * xy[0][0] - f.b * xy[0][1];
 	return f;
+}
+
+/* f(x, y) = (ka (x - x0) + kb (y - y0)) * scale + c0 as integers */
+static tb_linfn lin_from(double ka, double kb, int x0, int y0, double scale,
+			 int64_t c0)
+{
+	tb_linfn f;
+	f.a = llround(ka * scale);
+	f.b = llround(kb * scale);
+	f.c = c0 - f.a * x0 - f.b * y0;
+	return f;
+}
+
+void tb_line_setup(tb_line_seg *s, int x0, int y0, int x1, int y1,
+		   double grow, const int rgb0[3], const int rgb1[3],
+		   uint32_t z0, uint32_t z1)
+{
+	double dx = x1 - x0, dy = y1 - y0, len = sqrt(dx * dx + dy * dy);
+	if (len == 0) {
+		dx = 1;
+		dy = 0;
+		len = 1;
+	}
+	double ux = dx / len, uy = dy / len, one = 65536.0;
+	s->d = lin_from(-uy, ux, x0, y0, one, 0);
+	s->p0 = lin_from(ux, uy, x0, y0, one, 0);
+	s->p1 = lin_from(-ux, -uy, x1, y1, one, 0);
+	/* attributes: v0 + (v1 - v0) * (distance along) / len */
+	tb_linfn *c[3] = { &s->r, &s->g, &s->b };
+	for (int k = 0; k < 3; k++) {
+		double dv = (double)(rgb1[k] - rgb0[k]) / len;
+		*c[k] = lin_from(ux * dv, uy * dv, x0, y0, one,
+				 (int64_t)rgb0[k] << 16);
+	}
+	double dz = ((double)z1 - (double)z0) / len;
+	s->z = lin_from(ux * dz, uy * dz, x0, y0, one, (int64_t)z0 << 16);
+	int g = (int)ceil(grow);
+	int bx0 = (x0 < x1 ? x0 : x1) - g, bx1 = (x0 < x1 ? x1 : x0) + g;
+	int by0 = (y0 < y1 ? y0 : y1) - g, by1 = (y0 < y1 ? y1 : y0) + g;
+	bx0 = bx0 < 0 ? 0 : bx0;
+	by0 = by0 < 0 ? 0 : by0;
+	bx1 = bx1 >= TB_QUAD_W ? TB_QUAD_W - 1 : bx1;
+	by1 = by1 >= TB_QUAD_H ? TB_QUAD_H - 1 : by1;
+	s->x = bx0;
+	s->y = by0;
+	s->w = bx1 - bx0 + 1;
+	s->h = by1 - by0 + 1;
+}
+
+void tb_emit_polyline(tb_cmdbuf *cb, uint32_t flags, uint32_t style,
+		      uint32_t filter, const tb_line_seg *segs, uint32_t n)
+{
+	uint32_t len = TB_POLYLINE_WORDS(n);
+	uint32_t *w = words(cb, len);
+	w[0] = TB_HDR(TB_OP_POLYLINE, flags, len);
+	w[1] = n;
+	w[2] = style;
+	w[3] = filter;
+	w += 4;
+	for (uint32_t k = 0; k < n; k++) {
+		const tb_line_seg *s = &segs[k];
+		emit_rect(w, s->x, s->y, s->w, s->h);
+		w += 4;
+		const tb_linfn *f[7] = { &s->d, &s->p0, &s->p1, &s->r, &s->g,
+					 &s->b, &s->z };
+		for (int i = 0; i < 7; i++)
+			w = emit_linfn(w, f[i]);
+	}
 }

@@ -58,6 +58,7 @@ static bool decode(struct iop *c)
 	case TB_OP_VIDEO: return iop_decode_video(c);
 	case TB_OP_TABLE_LOAD: return iop_decode_table_load(c);
 	case TB_OP_PATTERN: return iop_decode_pattern(c);
+	case TB_OP_POLYLINE: return iop_decode_polyline(c);
 	}
 	if (c->in.op < TB_OP_COUNT)
 		return iop_fail(c, TB_ERR_OPCODE, "%s is not implemented on "
@@ -96,6 +97,7 @@ static void execute(struct iop *c, struct tb_exec *e)
 		tables_register(b, in);
 		break;
 	case TB_OP_PATTERN: impl->pattern(e); break;
+	case TB_OP_POLYLINE: impl->polyline(e); break;
 	}
 }
 

@@ -11,7 +11,8 @@
 
 static bool is_3d(const struct tb_instr *in)
 {
-	if (in->op == TB_OP_TRIANGLE || in->op == TB_OP_QUAD)
+	if (in->op == TB_OP_TRIANGLE || in->op == TB_OP_QUAD ||
+	    in->op == TB_OP_POLYLINE)
 		return true;
 	return (in->op == TB_OP_DMA_WRITE || in->op == TB_OP_DMA_READ) &&
 	       (in->u.dma.format == TB_DMA_3D_VIRTUAL ||
@@ -76,6 +77,7 @@ static void quads_used(const struct tb_instr *in, const struct tb_pl *pl,
 	case TB_OP_FILL_RECT: case TB_OP_SPANS: case TB_OP_LINE:
 	case TB_OP_BITMAP: case TB_OP_DMA_WRITE:
 	case TB_OP_TRIANGLE: case TB_OP_QUAD: case TB_OP_PATTERN:
+	case TB_OP_POLYLINE:
 		*dst = true;
 		*z = pl->ztest || pl->we_z;
 		break;
@@ -160,6 +162,10 @@ static void written_rows(const struct tb_instr *in, int *y, int *h)
 	case TB_OP_LINE:
 		*y = in->u.line.ymin;
 		*h = in->u.line.ymax - in->u.line.ymin + 1;
+		return;
+	case TB_OP_POLYLINE:
+		*y = in->u.polyline.ymin;
+		*h = in->u.polyline.ymax - in->u.polyline.ymin + 1;
 		return;
 	case TB_OP_TRIANGLE: case TB_OP_QUAD: r = &in->u.poly.bbox; break;
 	case TB_OP_BITMAP: r = &in->u.bitmap.rect; break;

@@ -92,7 +92,8 @@ bool iop_decode_pattern(struct iop *c)
 	return true;
 }
 
-/* The tables an instruction reads, in the order of e->tab. */
+/* The tables an instruction reads, in the order of e->tab; a kind of
+ * TB_TABLE_KIND_COUNT leaves that place unbound. */
 static int tables_used(const struct tb_instr *in, uint32_t kind[],
 		       uint32_t slot[])
 {
@@ -101,6 +102,16 @@ static int tables_used(const struct tb_instr *in, uint32_t kind[],
 		kind[0] = TB_TABLE_PATTERN;
 		slot[0] = in->u.pattern.slot;
 		return 1;
+	case TB_OP_POLYLINE: {
+		uint32_t f = in->flags;
+		kind[0] = (f & (TB_POLYLINE_AA | TB_POLYLINE_DEPTHCUE))
+				  ? TB_TABLE_DEPTHCUE : TB_TABLE_KIND_COUNT;
+		slot[0] = 0;
+		kind[1] = (f & TB_POLYLINE_STYLE) ? TB_TABLE_PATTERN
+						  : TB_TABLE_KIND_COUNT;
+		slot[1] = in->u.polyline.style & 0xff;
+		return 2;
+	}
 	case TB_OP_TRIANGLE:
 	case TB_OP_QUAD: {
 		uint32_t m = in->u.poly.mode;
@@ -133,6 +144,8 @@ bool iop_bind_tables(struct iop *c, struct tb_exec *e)
 	int n = tables_used(&c->in, kind, slot);
 	tb_board *b = c->b;
 	for (int k = 0; k < n; k++) {
+		if (kind[k] == TB_TABLE_KIND_COUNT)
+			continue;
 		const struct tb_table_geom *g = table_geom(kind[k], slot[k]);
 		const struct tb_table_ent *t = &b->tables.ent[kind[k]][slot[k]];
 		if (!t->loaded)

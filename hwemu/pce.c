@@ -65,6 +65,9 @@ static const struct {
 				  8 },
 	[TB_PCE_DRAW_LOOKUP2D] = { "draw_lookup2d", STAGE_DRAW_COMPUTE, 40, 0,
 				   4 },
+	[TB_PCE_DRAW_DEPTHCUE] = { "draw_depthcue", STAGE_DRAW_COMPUTE, 8, 0,
+				   3 },
+	[TB_PCE_DRAW_AALINE] = { "draw_aaline", STAGE_DRAW_COMPUTE, 16, 0, 4 },
 };
 
 const char *tb_pce_name(enum tb_pce pce)
@@ -201,6 +204,20 @@ void pce_chain_for(const tb_board *b, const struct tb_instr *in,
 		}
 		chain_add(c, TB_PCE_MEMOP_WRITE);
 		break;
+	case TB_OP_POLYLINE:
+		chain_add(c, TB_PCE_ADJUST_ID);
+		chain_add(c, TB_PCE_SCAN_STAIRCASE);
+		chain_add(c, TB_PCE_DRAW_SHADED);
+		if (in->flags & TB_POLYLINE_AA)
+			chain_add(c, TB_PCE_DRAW_AALINE);
+		else if (in->flags & TB_POLYLINE_DEPTHCUE)
+			chain_add(c, TB_PCE_DRAW_DEPTHCUE);
+		if (in->flags & TB_POLYLINE_STYLE)
+			chain_add(c, TB_PCE_PATTERN_TILE);
+		if (pl->ztest)
+			chain_add(c, TB_PCE_MEMOP_ZTEST);
+		chain_add(c, memop_for(pl));
+		break;
 	case TB_OP_PATTERN:
 		chain_add(c, TB_PCE_ADJUST_ID);
 		chain_add(c, TB_PCE_SCAN_BIDIRECT);
@@ -217,10 +234,12 @@ void pce_chain_for(const tb_board *b, const struct tb_instr *in,
 void pce_begin(struct tb_exec *e)
 {
 	tb_stats *st = &e->b->stats;
+	/* a POLYLINE runs its chain once per segment */
+	uint64_t times = e->in->op == TB_OP_POLYLINE ? e->in->u.polyline.n : 1;
 	for (int k = 0; k < e->chain.n; k++)
-		st->pce_runs[e->chain.pce[k]]++;
+		st->pce_runs[e->chain.pce[k]] += times;
 	for (int i = 0; i < TB_NUM_IPES; i++)
-		st->ipe_cycles[i] += e->chain.setup;
+		st->ipe_cycles[i] += e->chain.setup * times;
 }
 
 void pce_account_pixel(struct tb_exec *e, int x, int y, bool drawn,

@@ -334,6 +334,43 @@ static void ref_pattern(struct tb_exec *e)
 	ref_walk(e, &e->in->u.pattern.rect, 1, 1, true, pattern_px, NULL);
 }
 
+/* POLYLINE: segment by segment (each is broadcast like an instruction),
+ * every IPE visits its own pixels of each scan line's band. */
+static void ref_polyline(struct tb_exec *e)
+{
+	const struct tb_instr *in = e->in;
+	for (uint32_t k = 0; k < in->u.polyline.n; k++) {
+		struct line_seg s;
+		line_seg_read(in->u.polyline.seg + k * TB_POLYLINE_SEG_WORDS,
+			      &s);
+		const tb_rect *bb = &s.bbox;
+		if (bb->w <= 0 || bb->h <= 0)
+			continue;
+		int y1 = bb->y + bb->h - 1;
+		for (int j = 0; j < TB_IPE_ROWS; j++) {
+			int ys = scan_align(bb->y, y1, TB_IPE_ROWS, j, 1);
+			for (int y = ys; y <= y1; y += TB_IPE_ROWS) {
+				int x0, x1;
+				if (!line_row_span(e, &s, y, &x0, &x1))
+					continue;
+				for (int i = 0; i < TB_IPE_COLS; i++) {
+					int xs = scan_align(x0, x1, TB_IPE_COLS,
+							    i, 1);
+					for (int x = xs; x <= x1;
+					     x += TB_IPE_COLS) {
+						uint32_t c, z;
+						bool d = line_pixel(e, &s, x, y,
+								    &c, &z);
+						bool w = d && pl_pixel(&e->pl, x,
+								       y, c, 0, z);
+						pce_account_pixel(e, x, y, d, w);
+					}
+				}
+			}
+		}
+	}
+}
+
 const struct tb_render_impl tb_render_ref = {
 	.name = "reference",
 	.fill = ref_fill,
@@ -346,4 +383,5 @@ const struct tb_render_impl tb_render_ref = {
 	.dma_read = ref_dma_read,
 	.table_load = ref_table_load,
 	.pattern = ref_pattern,
+	.polyline = ref_polyline,
 };

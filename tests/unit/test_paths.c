@@ -214,7 +214,38 @@ static const char *rand_table_load(tb_cmdbuf *cb, struct pair *p)
 static const char *rand_instr(tb_cmdbuf *cb, struct pair *p)
 {
 	int x, y, w, h;
-	switch (rr(0, 13)) {
+	switch (rr(0, 14)) {
+	case 14: {
+		uint32_t flags = (uint32_t)rr(0, 2) |
+				 (rr(0, 1) ? TB_POLYLINE_DEPTHCUE : 0) |
+				 (rr(0, 1) ? TB_POLYLINE_AA : 0) |
+				 (rr(0, 1) ? TB_POLYLINE_AA_ALPHA : 0) |
+				 (rr(0, 2) ? 0 : TB_POLYLINE_STYLE);
+		uint32_t filter = (uint32_t)rr(1 << 15, 3 << 16);
+		uint32_t style = TB_POLYLINE_STYLE_WORD(rr(0, 7), rr(0, 31),
+							rr(1, 32));
+		tb_line_seg seg[4];
+		uint32_t n = (uint32_t)rr(1, 4);
+		int x0, y0, x1, y1;
+		rand_point(&x0, &y0);
+		for (uint32_t k = 0; k < n; k++) {
+			int c0[3], c1[3];
+			for (int c = 0; c < 3; c++) {
+				c0[c] = rr(0, 255);
+				c1[c] = rr(0, 255);
+			}
+			x1 = x0 + rr(-25, 25);
+			y1 = y0 + rr(-25, 25);
+			x1 = x1 < RX ? RX : x1 >= RX + RW ? RX + RW - 1 : x1;
+			y1 = y1 < RY ? RY : y1 >= RY + RH ? RY + RH - 1 : y1;
+			tb_line_setup(&seg[k], x0, y0, x1, y1,
+				      4 + filter / 65536.0, c0, c1, rnd(), rnd());
+			x0 = x1;
+			y0 = y1;
+		}
+		tb_emit_polyline(cb, flags, style, filter, seg, n);
+		return "POLYLINE";
+	}
 	case 12:
 		return rand_table_load(cb, p);
 	case 13:
@@ -436,6 +467,7 @@ static void test_random_packets_agree(void **state)
 		{ TB_TABLE_INVERSE, 0, 300, 0, 64 },
 		{ TB_TABLE_LOOKUP2D, 0, 400, 0, 256 },
 		{ TB_TABLE_TEXTURE, 0, 700, 0, 256 },
+		{ TB_TABLE_DEPTHCUE, 0, 0, 700, 256 },
 	};
 	for (size_t k = 0; k < sizeof(tl) / sizeof(tl[0]); k++) {
 		uint32_t *d, n = (uint32_t)(tl[k].w * tl[k].w);
@@ -444,7 +476,9 @@ static void test_random_packets_agree(void **state)
 			d[i] = tl[k].kind == TB_TABLE_INVERSE
 				? (i ? (1u << 24) / i : 0)
 				: tl[k].kind == TB_TABLE_LOOKUP2D
-				? rnd() & 0xffffff : rnd();
+				? rnd() & 0xffffff
+				: tl[k].kind == TB_TABLE_DEPTHCUE
+				? (rr(0, 3) ? rnd() & 0xff : 0) : rnd();
 		tb_emit_table_load(&cb, tl[k].kind, tl[k].slot, p.quad[3],
 				   tl[k].x, tl[k].y, off);
 	}
@@ -476,7 +510,7 @@ static void test_random_packets_agree(void **state)
 		TB_OP_SPANS, TB_OP_LINE, TB_OP_TRIANGLE, TB_OP_QUAD,
 		TB_OP_BITMAP, TB_OP_COPY_AREA, TB_OP_DMA_WRITE, TB_OP_DMA_READ,
 		TB_OP_CLEAR, TB_OP_FENCE, TB_OP_VIDEO, TB_OP_TABLE_LOAD,
-		TB_OP_PATTERN };
+		TB_OP_PATTERN, TB_OP_POLYLINE };
 	for (size_t k = 0; k < sizeof(needed) / sizeof(needed[0]); k++)
 		if (ops[needed[k]] < 50)
 			fail_msg("only %llu %s packets were exercised",
@@ -484,7 +518,8 @@ static void test_random_packets_agree(void **state)
 				 tb_opcode_name((uint32_t)needed[k]));
 	/* the ISA 2 modes and PCEs were reached too */
 	static const int pces[] = { TB_PCE_DRAW_PSEUDO, TB_PCE_DRAW_TEXTURE,
-		TB_PCE_DRAW_LOOKUP2D, TB_PCE_PATTERN_TILE, TB_PCE_TABLE_GEN };
+		TB_PCE_DRAW_LOOKUP2D, TB_PCE_PATTERN_TILE, TB_PCE_TABLE_GEN,
+		TB_PCE_DRAW_DEPTHCUE, TB_PCE_DRAW_AALINE };
 	for (size_t k = 0; k < sizeof(pces) / sizeof(pces[0]); k++)
 		if (st.pce_runs[pces[k]] < (pces[k] == TB_PCE_TABLE_GEN ? 2 : 50))
 			fail_msg("only %llu %s PCE runs were exercised",

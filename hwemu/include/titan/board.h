@@ -161,6 +161,8 @@ enum tb_pce {
 	TB_PCE_DRAW_PSEUDO,        /* draw_compute: 12-bit pseudo colour */
 	TB_PCE_DRAW_TEXTURE,       /* draw_compute: perspective texel */
 	TB_PCE_DRAW_LOOKUP2D,      /* draw_compute: 2D lookup table */
+	TB_PCE_DRAW_DEPTHCUE,      /* draw_compute: depth-cue table scaling */
+	TB_PCE_DRAW_AALINE,        /* draw_compute: AA filter + endpoints */
 	TB_PCE_COUNT
 };
 

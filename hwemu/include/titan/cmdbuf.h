@@ -75,6 +75,23 @@ void tb_emit_wid_select(tb_cmdbuf *cb, int wid, int table);
 void tb_emit_post_copy(tb_cmdbuf *cb, int sx, int sy, int dx, int dy, int w,
 		       int h);
 
+/* ISA version 2: one POLYLINE segment as the host sets it up (§4.1):
+ * bounding box, normalised distance function, perpendicular endpoint
+ * functions, colour and depth along the line. */
+typedef struct tb_line_seg {
+	int x, y, w, h;
+	tb_linfn d, p0, p1, r, g, b, z;
+} tb_line_seg;
+/* The segment between pixel centres (x0, y0) and (x1, y1), both drawn,
+ * colours rgb0 -> rgb1 (0..255) and depths z0 -> z1 along it; the box is
+ * the endpoints' extent grown by 'grow' pixels (half the width, plus the
+ * filter radius for AA), cut to the quadrant. */
+void tb_line_setup(tb_line_seg *s, int x0, int y0, int x1, int y1,
+		   double grow, const int rgb0[3], const int rgb1[3],
+		   uint32_t z0, uint32_t z1);
+void tb_emit_polyline(tb_cmdbuf *cb, uint32_t flags, uint32_t style,
+		      uint32_t filter, const tb_line_seg *segs, uint32_t n);
+
 /* Host-side setup helpers (the "pipeline code" of §5): the edge function
  * through two points, positive on the left of p0->p1 in screen space
  * (y down), and the linear function interpolating v0..v2 (already scaled

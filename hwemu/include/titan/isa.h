@@ -282,4 +282,29 @@ enum tb_pattern_style {
 };
 #define TB_PATTERN_WORDS 8
 
+/* TB_OP_POLYLINE (ISA 2; §4.1, §4.4): depth-cued, wide, styled and
+ * anti-aliased line segments; words after header:
+ *   n                   segments
+ *   style               0, or slot | offset << 8 | repeat << 16 with
+ *                       flag STYLE (pattern array 0..7, 0..31, 1..32)
+ *   filter              AA filter radius in pixels, 16.16 (0..4 << 16)
+ *   n * segment:        x, y, w, h (bounding box, extended by the filter
+ *                       for AA), then the linear functions
+ *     d                 the normalised edge function: distance to the
+ *                       centre line in pixels, 16.16 (A^2 + B^2 = 2^32)
+ *     p0, p1            the perpendicular edge functions through the two
+ *                       endpoints, positive towards the segment, 16.16
+ *     r, g, b, z        colour (8.16) and depth (32.16) along the line
+ * flags: width code bits 0-1 (0: 1 pixel, 1: 2, 2: 4), DEPTHCUE, AA,
+ * AA_ALPHA (the intensity also written to bits 24-31), STYLE. */
+#define TB_POLYLINE_WIDTH(code) ((uint32_t)(code) & 3u)
+#define TB_POLYLINE_DEPTHCUE 0x04u
+#define TB_POLYLINE_AA 0x08u
+#define TB_POLYLINE_AA_ALPHA 0x10u
+#define TB_POLYLINE_STYLE 0x20u
+#define TB_POLYLINE_SEG_WORDS (4 + 7 * TB_LINFN_WORDS)
+#define TB_POLYLINE_WORDS(n) (4 + (n) * TB_POLYLINE_SEG_WORDS)
+#define TB_POLYLINE_STYLE_WORD(slot, offset, repeat) \
+	((uint32_t)(slot) | (uint32_t)(offset) << 8 | (uint32_t)(repeat) << 16)
+
 #endif

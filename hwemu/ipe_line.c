@@ -1,0 +1,153 @@
+/*
+ * Lines by the normalised edge function (§4.1, §4.4, Figure 10): the
+ * distance function d = (A x + B y + C) / sqrt(A^2 + B^2) is the
+ * perpendicular distance to the centre line, compared at each scan step
+ * with the line width (1, 2 or 4 pixels, scaled by the major axis so that
+ * every major-axis step gets that many pixels); two perpendicular edge
+ * functions p0, p1 through the endpoints bound the segment. Colour and z
+ * are interpolated along the line; depth cueing and anti-aliasing scale
+ * the colour by one table in pixel memory indexed by z's high byte and the
+ * distance to the centre line (1/16 pixel) as the low byte. In an AA
+ * line's endpoint regions (a perpendicular function negative) the index
+ * is a radial distance approximation, max + min/4 + min/8 of the two
+ * distances. Line style reads row 0 of a pattern array at the position
+ * along the line. Approximates: the scan visits the band |d| <= reach of
+ * each scan line (what the staircase walks across the width); the paper
+ * does not give its exact endpoint rule or index scales.
+ */
+#include "board_priv.h"
+
+static int64_t rd64(const uint32_t *w)
+{
+	return (int64_t)((uint64_t)w[0] | (uint64_t)w[1] << 32);
+}
+
+void line_seg_read(const uint32_t *w, struct line_seg *s)
+{
+	s->bbox = (tb_rect){ (int32_t)w[0], (int32_t)w[1], (int32_t)w[2],
+			     (int32_t)w[3] };
+	tb_linfn *f[7] = { &s->d, &s->p0, &s->p1, &s->r, &s->g, &s->b,
+			   &s->z };
+	for (int k = 0; k < 7; k++) {
+		const uint32_t *p = w + 4 + k * TB_LINFN_WORDS;
+		f[k]->a = rd64(p);
+		f[k]->b = rd64(p + 2);
+		f[k]->c = rd64(p + 4);
+	}
+}
+
+static int64_t div_floor(int64_t n, int64_t d) /* d > 0 */
+{
+	int64_t q = n / d;
+	return (n % d != 0 && n < 0) ? q - 1 : q;
+}
+
+/* narrows [*l, *h] to the x with lo <= a x + k <= hi */
+static void clip(int64_t *l, int64_t *h, int64_t a, int64_t k, int64_t lo,
+		 int64_t hi)
+{
+	if (a == 0) {
+		if (k < lo || k > hi)
+			*h = *l - 1;
+		return;
+	}
+	if (a < 0) {
+		int64_t t = lo;
+		a = -a;
+		k = -k;
+		lo = -hi;
+		hi = -t;
+	}
+	int64_t x0 = -div_floor(-(lo - k), a), x1 = div_floor(hi - k, a);
+	if (x0 > *l)
+		*l = x0;
+	if (x1 < *h)
+		*h = x1;
+}
+
+static int64_t mag(int64_t v)
+{
+	return v < 0 ? -v : v;
+}
+
+/* half the line width in distance units: W / 2 times the major axis's
+ * share of the normal (16.16), so a major-axis step has W pixels */
+static int64_t half_width(const struct tb_exec *e, const struct line_seg *s)
+{
+	int64_t w = (int64_t)1 << TB_POLYLINE_WIDTH(e->in->flags);
+	int64_t m = mag(s->d.a) > mag(s->d.b) ? mag(s->d.a) : mag(s->d.b);
+	return w * m / 2;
+}
+
+bool line_row_span(const struct tb_exec *e, const struct line_seg *s, int y,
+		   int *x0, int *x1)
+{
+	const tb_rect *bb = &s->bbox;
+	if (bb->w <= 0 || y < bb->y || y >= bb->y + bb->h)
+		return false;
+	int64_t l = bb->x, h = bb->x + bb->w - 1;
+	bool aa = (e->in->flags & TB_POLYLINE_AA) != 0;
+	int64_t reach = aa ? e->in->u.polyline.filter : half_width(e, s);
+	int64_t margin = aa ? e->in->u.polyline.filter : 0;
+	/* aliased: -T <= d < T; AA: |d| <= F */
+	clip(&l, &h, s->d.a, s->d.b * y + s->d.c, -reach,
+	     aa ? reach : reach - 1);
+	clip(&l, &h, s->p0.a, s->p0.b * y + s->p0.c, -margin, INT64_MAX / 4);
+	clip(&l, &h, s->p1.a, s->p1.b * y + s->p1.c, -margin, INT64_MAX / 4);
+	if (l > h)
+		return false;
+	*x0 = (int)l;
+	*x1 = (int)h;
+	return true;
+}
+
+static uint32_t scale(uint32_t c, uint32_t i)
+{
+	return (c * i + 127) / 255;
+}
+
+bool line_pixel(const struct tb_exec *e, const struct line_seg *s, int x,
+		int y, uint32_t *colour, uint32_t *z)
+{
+	uint32_t flags = e->in->flags;
+	int64_t d = interp_eval(&s->d, x, y);
+	int64_t p0 = interp_eval(&s->p0, x, y), p1 = interp_eval(&s->p1, x, y);
+	*z = interp_depth(interp_eval(&s->z, x, y));
+	if (flags & TB_POLYLINE_STYLE) {
+		uint32_t st = e->in->u.polyline.style;
+		uint32_t along = p0 > 0 ? (uint32_t)(p0 >> 16) : 0;
+		uint32_t k = (along + (st >> 8 & 0xff)) % (st >> 16 & 0xff);
+		if (table_at(&e->tab[1], k) == 0)
+			return false;
+	}
+	uint32_t r = interp_color(interp_eval(&s->r, x, y));
+	uint32_t g = interp_color(interp_eval(&s->g, x, y));
+	uint32_t b = interp_color(interp_eval(&s->b, x, y));
+	uint32_t alpha = 0;
+	if (flags & (TB_POLYLINE_AA | TB_POLYLINE_DEPTHCUE)) {
+		uint32_t hi = (flags & TB_POLYLINE_DEPTHCUE) ? *z >> 24 : 0;
+		uint32_t lo = 0;
+		if (flags & TB_POLYLINE_AA) {
+			int64_t dist = mag(d);
+			int64_t end = p0 < p1 ? p0 : p1;
+			if (end < 0) { /* endpoint region */
+				int64_t a = dist, c = -end;
+				int64_t mx = a > c ? a : c, mn = a > c ? c : a;
+				dist = mx + (mn >> 2) + (mn >> 3);
+			}
+			int64_t idx = dist >> 12;
+			lo = idx > 255 ? 255 : (uint32_t)idx;
+		}
+		uint32_t in = table_at(&e->tab[0], hi << 8 | lo) & 0xff;
+		if (in == 0 && (flags & TB_POLYLINE_AA))
+			return false; /* outside the filter */
+		r = scale(r, in);
+		g = scale(g, in);
+		b = scale(b, in);
+		alpha = in;
+	}
+	*colour = r << 16 | g << 8 | b;
+	if (flags & TB_POLYLINE_AA_ALPHA)
+		*colour |= alpha << 24;
+	return true;
+}
