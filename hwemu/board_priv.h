@@ -127,6 +127,13 @@ struct tb_instr {
 			uint32_t slot, ox, oy, rx, ry;
 		} pattern;
 		struct {
+			tb_rect bbox;
+			uint64_t k;
+			tb_linfn s, zc, nl, nh;
+			uint32_t zr, colour, slots;
+			int32_t nlz, nhz;
+		} sphere;
+		struct {
 			const uint32_t *seg; /* first segment's words */
 			uint32_t n, style, filter;
 			int ymin, ymax;
@@ -167,6 +174,13 @@ bool line_row_span(const struct tb_exec *e, const struct line_seg *s, int y,
  * and depth. */
 bool line_pixel(const struct tb_exec *e, const struct line_seg *s, int x,
 		int y, uint32_t *colour, uint32_t *z);
+
+/* ---- spheres (ipe_sphere.c, §4.3) ---- */
+
+/* The draw_compute of one sphere pixel: whether it is inside, its colour
+ * and depth (tables in e->tab: XY2, SQRT, diffuse, specular). */
+bool sphere_pixel(const struct tb_exec *e, int x, int y, uint32_t *colour,
+		  uint32_t *z);
 
 /* ---- patterning (pattern.c, §2.2 attribute scan, §4.4) ---- */
 
@@ -419,6 +433,7 @@ struct tb_render_impl {
 	void (*table_load)(struct tb_exec *e); /* into pl.dst */
 	void (*pattern)(struct tb_exec *e);
 	void (*polyline)(struct tb_exec *e);
+	void (*sphere)(struct tb_exec *e);
 };
 
 extern const struct tb_render_impl tb_render_fast;

@@ -406,3 +406,61 @@ void tb_emit_polyline(tb_cmdbuf *cb, uint32_t flags, uint32_t style,
 			w = emit_linfn(w, f[i]);
 	}
 }
+
+void tb_sphere_setup(tb_sphere *sp, double cx, double cy, double r,
+		     uint32_t zc, uint32_t zr, const double l[3],
+		     const double h[3], uint32_t colour, int diffuse,
+		     int specular)
+{
+	/* h^2 = K (r^2 - (x - cx)^2 - (y - cy)^2), K = 2^24 / r^2, and
+	 * (x - cx)^2 + (y - cy)^2 = Q - 2 cx x - 2 cy y + cx^2 + cy^2 */
+	double K = 16777216.0 / (r * r);
+	sp->k = (uint64_t)llround(K * 65536.0);
+	sp->s.a = llround(K * 2 * cx);
+	sp->s.b = llround(K * 2 * cy);
+	sp->s.c = llround(K * (r * r - cx * cx - cy * cy));
+	sp->zc = (tb_linfn){ 0, 0, (int64_t)zc << 16 };
+	sp->zr = zr;
+	/* index 4095 * N.v: the linear part in (index << 16) units and the
+	 * N_z part's factor (N_z is 0.16) */
+	const double *v[2] = { l, h };
+	tb_linfn *f[2] = { &sp->nl, &sp->nh };
+	int32_t *fz[2] = { &sp->nlz, &sp->nhz };
+	for (int k = 0; k < 2; k++) {
+		double sc = 4095.0 * 65536.0 / r;
+		f[k]->a = llround(sc * v[k][0]);
+		f[k]->b = llround(sc * v[k][1]);
+		f[k]->c = llround(-sc * (v[k][0] * cx + v[k][1] * cy));
+		*fz[k] = (int32_t)lround(4095.0 * v[k][2]);
+	}
+	sp->colour = colour;
+	sp->slots = (uint32_t)diffuse | (uint32_t)specular << 4;
+	int x0 = (int)floor(cx - r), x1 = (int)ceil(cx + r);
+	int y0 = (int)floor(cy - r), y1 = (int)ceil(cy + r);
+	x0 = x0 < 0 ? 0 : x0;
+	y0 = y0 < 0 ? 0 : y0;
+	x1 = x1 >= TB_QUAD_W ? TB_QUAD_W - 1 : x1;
+	y1 = y1 >= TB_QUAD_H ? TB_QUAD_H - 1 : y1;
+	sp->x = x0;
+	sp->y = y0;
+	sp->w = x1 - x0 + 1;
+	sp->h = y1 - y0 + 1;
+}
+
+void tb_emit_sphere(tb_cmdbuf *cb, uint32_t flags, const tb_sphere *sp)
+{
+	uint32_t *w = words(cb, TB_SPHERE_WORDS);
+	w[0] = TB_HDR(TB_OP_SPHERE, flags, TB_SPHERE_WORDS);
+	emit_rect(w + 1, sp->x, sp->y, sp->w, sp->h);
+	w[5] = (uint32_t)sp->k;
+	w[6] = (uint32_t)(sp->k >> 32);
+	uint32_t *p = emit_linfn(w + 7, &sp->s);
+	p = emit_linfn(p, &sp->zc);
+	*p++ = sp->zr;
+	p = emit_linfn(p, &sp->nl);
+	*p++ = (uint32_t)sp->nlz;
+	p = emit_linfn(p, &sp->nh);
+	*p++ = (uint32_t)sp->nhz;
+	*p++ = sp->colour;
+	*p = sp->slots;
+}

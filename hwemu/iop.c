@@ -59,6 +59,7 @@ static bool decode(struct iop *c)
 	case TB_OP_TABLE_LOAD: return iop_decode_table_load(c);
 	case TB_OP_PATTERN: return iop_decode_pattern(c);
 	case TB_OP_POLYLINE: return iop_decode_polyline(c);
+	case TB_OP_SPHERE: return iop_decode_sphere(c);
 	}
 	if (c->in.op < TB_OP_COUNT)
 		return iop_fail(c, TB_ERR_OPCODE, "%s is not implemented on "
@@ -98,6 +99,7 @@ static void execute(struct iop *c, struct tb_exec *e)
 		break;
 	case TB_OP_PATTERN: impl->pattern(e); break;
 	case TB_OP_POLYLINE: impl->polyline(e); break;
+	case TB_OP_SPHERE: impl->sphere(e); break;
 	}
 }
 

@@ -12,7 +12,7 @@
 static bool is_3d(const struct tb_instr *in)
 {
 	if (in->op == TB_OP_TRIANGLE || in->op == TB_OP_QUAD ||
-	    in->op == TB_OP_POLYLINE)
+	    in->op == TB_OP_POLYLINE || in->op == TB_OP_SPHERE)
 		return true;
 	return (in->op == TB_OP_DMA_WRITE || in->op == TB_OP_DMA_READ) &&
 	       (in->u.dma.format == TB_DMA_3D_VIRTUAL ||
@@ -77,7 +77,7 @@ static void quads_used(const struct tb_instr *in, const struct tb_pl *pl,
 	case TB_OP_FILL_RECT: case TB_OP_SPANS: case TB_OP_LINE:
 	case TB_OP_BITMAP: case TB_OP_DMA_WRITE:
 	case TB_OP_TRIANGLE: case TB_OP_QUAD: case TB_OP_PATTERN:
-	case TB_OP_POLYLINE:
+	case TB_OP_POLYLINE: case TB_OP_SPHERE:
 		*dst = true;
 		*z = pl->ztest || pl->we_z;
 		break;
@@ -171,6 +171,7 @@ static void written_rows(const struct tb_instr *in, int *y, int *h)
 	case TB_OP_BITMAP: r = &in->u.bitmap.rect; break;
 	case TB_OP_COPY_AREA: r = &in->u.copy.dst; break;
 	case TB_OP_PATTERN: r = &in->u.pattern.rect; break;
+	case TB_OP_SPHERE: r = &in->u.sphere.bbox; break;
 	case TB_OP_TABLE_LOAD: r = &in->u.table.fp; break;
 	case TB_OP_DMA_WRITE:
 		if (in->u.dma.format == TB_DMA_3D_PHYSICAL) {

@@ -94,10 +94,24 @@ bool iop_decode_pattern(struct iop *c)
 
 /* The tables an instruction reads, in the order of e->tab; a kind of
  * TB_TABLE_KIND_COUNT leaves that place unbound. */
-static int tables_used(const struct tb_instr *in, uint32_t kind[],
-		       uint32_t slot[])
+static int tables_used(const struct tb_instr *in, const struct tb_pl *pl,
+		       uint32_t kind[], uint32_t slot[])
 {
 	switch (in->op) {
+	case TB_OP_SPHERE: {
+		uint32_t f = in->flags, none = TB_TABLE_KIND_COUNT;
+		bool shaded = (f & TB_SPHERE_SHADED) != 0;
+		kind[0] = TB_TABLE_XY2;
+		kind[1] = shaded || pl->ztest || pl->we_z ? TB_TABLE_SQRT
+							  : none;
+		kind[2] = shaded ? TB_TABLE_SHADING : none;
+		kind[3] = shaded && (f & TB_SPHERE_SPECULAR) ? TB_TABLE_SHADING
+							     : none;
+		slot[0] = slot[1] = 0;
+		slot[2] = in->u.sphere.slots & 15;
+		slot[3] = in->u.sphere.slots >> 4 & 15;
+		return 4;
+	}
 	case TB_OP_PATTERN:
 		kind[0] = TB_TABLE_PATTERN;
 		slot[0] = in->u.pattern.slot;
@@ -141,9 +155,10 @@ static int tables_used(const struct tb_instr *in, uint32_t kind[],
 bool iop_bind_tables(struct iop *c, struct tb_exec *e)
 {
 	uint32_t kind[TB_EXEC_TABLES], slot[TB_EXEC_TABLES];
-	int n = tables_used(&c->in, kind, slot);
+	int n = tables_used(&c->in, &e->pl, kind, slot);
 	tb_board *b = c->b;
 	for (int k = 0; k < n; k++) {
+		e->tab[k].base = NULL;
 		if (kind[k] == TB_TABLE_KIND_COUNT)
 			continue;
 		const struct tb_table_geom *g = table_geom(kind[k], slot[k]);

@@ -68,6 +68,7 @@ static const struct {
 	[TB_PCE_DRAW_DEPTHCUE] = { "draw_depthcue", STAGE_DRAW_COMPUTE, 8, 0,
 				   3 },
 	[TB_PCE_DRAW_AALINE] = { "draw_aaline", STAGE_DRAW_COMPUTE, 16, 0, 4 },
+	[TB_PCE_DRAW_SPHERE] = { "draw_sphere", STAGE_DRAW_COMPUTE, 48, 0, 8 },
 };
 
 const char *tb_pce_name(enum tb_pce pce)
@@ -214,6 +215,18 @@ void pce_chain_for(const tb_board *b, const struct tb_instr *in,
 			chain_add(c, TB_PCE_DRAW_DEPTHCUE);
 		if (in->flags & TB_POLYLINE_STYLE)
 			chain_add(c, TB_PCE_PATTERN_TILE);
+		if (pl->ztest)
+			chain_add(c, TB_PCE_MEMOP_ZTEST);
+		chain_add(c, memop_for(pl));
+		break;
+	case TB_OP_SPHERE:
+		chain_add(c, TB_PCE_ADJUST_ID);
+		chain_add(c, TB_PCE_SCAN_BIDIRECT);
+		chain_add(c, TB_PCE_ATTR_SCAN); /* x^2 + y^2 read: in/out */
+		if (in->flags & TB_SPHERE_SHADED)
+			chain_add(c, TB_PCE_DRAW_SPHERE);
+		else
+			chain_add(c, TB_PCE_DRAW_FLAT);
 		if (pl->ztest)
 			chain_add(c, TB_PCE_MEMOP_ZTEST);
 		chain_add(c, memop_for(pl));

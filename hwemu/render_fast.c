@@ -516,6 +516,30 @@ static void fast_polyline(struct tb_exec *e)
 	pce_acc_flush(e, &acc);
 }
 
+/* SPHERE: every bounding-box pixel evaluated a row at a time (the disc's
+ * rows are not cut analytically: the in/out test is the x^2 + y^2 table). */
+static void fast_sphere(struct tb_exec *e)
+{
+	const tb_rect *r = &e->in->u.sphere.bbox;
+	struct pce_acc acc;
+	memset(&acc, 0, sizeof(acc));
+	pce_account_rows(e, r->x, r->y, r->w, r->h, false);
+	for (int y = r->y; y < r->y + r->h; y++) {
+		int j = (y & 3) * TB_IPE_COLS, col = r->x % TB_IPE_COLS;
+		for (int x = r->x; x < r->x + r->w; x++) {
+			uint32_t c, z;
+			if (sphere_pixel(e, x, y, &c, &z)) {
+				acc.drawn[j + col]++;
+				if (pl_pixel(&e->pl, x, y, c, 0, z))
+					acc.written[j + col]++;
+			}
+			if (++col == TB_IPE_COLS)
+				col = 0;
+		}
+	}
+	pce_acc_flush(e, &acc);
+}
+
 const struct tb_render_impl tb_render_fast = {
 	.name = "fast",
 	.fill = fast_fill,
@@ -529,4 +553,5 @@ const struct tb_render_impl tb_render_fast = {
 	.table_load = fast_table_load,
 	.pattern = fast_pattern,
 	.polyline = fast_polyline,
+	.sphere = fast_sphere,
 };

@@ -371,6 +371,20 @@ static void ref_polyline(struct tb_exec *e)
 	}
 }
 
+static void sphere_px(struct tb_exec *e, int x, int y, void *ctx)
+{
+	(void)ctx;
+	uint32_t c, z;
+	bool d = sphere_pixel(e, x, y, &c, &z);
+	bool w = d && pl_pixel(&e->pl, x, y, c, 0, z);
+	pce_account_pixel(e, x, y, d, w);
+}
+
+static void ref_sphere(struct tb_exec *e)
+{
+	ref_walk(e, &e->in->u.sphere.bbox, 1, 1, true, sphere_px, NULL);
+}
+
 const struct tb_render_impl tb_render_ref = {
 	.name = "reference",
 	.fill = ref_fill,
@@ -384,4 +398,5 @@ const struct tb_render_impl tb_render_ref = {
 	.table_load = ref_table_load,
 	.pattern = ref_pattern,
 	.polyline = ref_polyline,
+	.sphere = ref_sphere,
 };

@@ -52,8 +52,8 @@ static void test_bad_opcode(void **state)
 	check_bad(unknown, 1, TB_ERR_OPCODE, "packet 2 (UNKNOWN) at offset "
 		  "0x8: unknown opcode 0x2a", 0);
 	const uint32_t sphere[] = { TB_HDR(TB_OP_SPHERE, 0, 1) };
-	check_bad(sphere, 1, TB_ERR_OPCODE, "packet 2 (SPHERE) at offset 0x8: "
-		  "SPHERE is not implemented on this board revision", 0);
+	check_bad(sphere, 1, TB_ERR_LENGTH, "packet 2 (SPHERE) at offset 0x8: "
+		  "length 1, SPHERE takes 36 words", 0);
 	const uint32_t diag[] = { TB_HDR(TB_OP_DIAG, 0, 1) };
 	check_bad(diag, 1, TB_ERR_OPCODE, "packet 2 (DIAG) at offset "
 		  "0x8: DIAG is not implemented on this board revision", 0);

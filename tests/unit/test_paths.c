@@ -214,7 +214,18 @@ static const char *rand_table_load(tb_cmdbuf *cb, struct pair *p)
 static const char *rand_instr(tb_cmdbuf *cb, struct pair *p)
 {
 	int x, y, w, h;
-	switch (rr(0, 14)) {
+	switch (rr(0, 15)) {
+	case 15: {
+		tb_sphere sp;
+		double l[3] = { 0.2, -0.3, 0.93 }, hv[3] = { -0.1, 0.1, 0.99 };
+		double r = rr(10, 300) / 10.0;
+		double cx = rr(RX + 31, RX + RW - 32) + rr(0, 15) / 16.0;
+		double cy = rr(RY + 31, RY + RH - 32) + rr(0, 15) / 16.0;
+		tb_sphere_setup(&sp, cx, cy, r, rnd() >> 1, rnd() >> 4, l, hv,
+				rnd(), rr(0, 15), rr(0, 15));
+		tb_emit_sphere(cb, (uint32_t)rr(0, 3), &sp);
+		return "SPHERE";
+	}
 	case 14: {
 		uint32_t flags = (uint32_t)rr(0, 2) |
 				 (rr(0, 1) ? TB_POLYLINE_DEPTHCUE : 0) |
@@ -451,7 +462,10 @@ static void test_random_packets_agree(void **state)
 	}
 	tb_emit_reg(&cb, TB_REG_DST_QUAD, (uint32_t)p.quad[0]);
 	tb_emit_reg(&cb, TB_REG_WRITE_EN, TB_WE_DATA);
-	/* every pattern array loaded, so that any PATTERN packet is valid */
+	/* x^2 + y^2 over the table quadrant first (the tables below overwrite
+	 * parts of it, the same on both boards), then every pattern array,
+	 * so that any PATTERN packet is valid */
+	tb_emit_table_load(&cb, TB_TABLE_XY2, 0, p.quad[3], 0, 0, 0);
 	for (uint32_t k = 0; k < 8; k++) {
 		uint32_t *d;
 		uint32_t off = tb_data_alloc(&cb, 4096, (void **)&d);
@@ -468,6 +482,7 @@ static void test_random_packets_agree(void **state)
 		{ TB_TABLE_LOOKUP2D, 0, 400, 0, 256 },
 		{ TB_TABLE_TEXTURE, 0, 700, 0, 256 },
 		{ TB_TABLE_DEPTHCUE, 0, 0, 700, 256 },
+		{ TB_TABLE_SQRT, 0, 300, 64, 64 },
 	};
 	for (size_t k = 0; k < sizeof(tl) / sizeof(tl[0]); k++) {
 		uint32_t *d, n = (uint32_t)(tl[k].w * tl[k].w);
@@ -478,20 +493,24 @@ static void test_random_packets_agree(void **state)
 				: tl[k].kind == TB_TABLE_LOOKUP2D
 				? rnd() & 0xffffff
 				: tl[k].kind == TB_TABLE_DEPTHCUE
-				? (rr(0, 3) ? rnd() & 0xff : 0) : rnd();
+				? (rr(0, 3) ? rnd() & 0xff : 0)
+				: tl[k].kind == TB_TABLE_SQRT ? rnd() & 0xffff
+				: rnd();
 		tb_emit_table_load(&cb, tl[k].kind, tl[k].slot, p.quad[3],
 				   tl[k].x, tl[k].y, off);
 	}
-	for (uint32_t k = 0; k < 16 + 7; k++) {
+	for (uint32_t k = 0; k < 16 + 7 + 16; k++) {
 		uint32_t *d;
 		uint32_t off = tb_data_alloc(&cb, 4096 * 4, (void **)&d);
 		for (uint32_t i = 0; i < 4096; i++)
-			d[i] = rnd() & (k < 16 ? 0xffffffu : ~0u);
+			d[i] = rnd() & (k < 16 ? 0xffffffu
+					: k < 23 ? ~0u : 0xffffu);
 		tb_emit_table_load(&cb, k < 16 ? TB_TABLE_PSEUDO
-					       : TB_TABLE_TEXTURE,
-				   k < 16 ? k : k - 15, p.quad[3],
-				   64 * (int)(k % 16), 400 + 64 * (int)(k / 16),
-				   off);
+				   : k < 23 ? TB_TABLE_TEXTURE
+					    : TB_TABLE_SHADING,
+				   k < 16 ? k : k < 23 ? k - 15 : k - 23,
+				   p.quad[3], 64 * (int)(k % 16),
+				   400 + 64 * (int)(k / 16), off);
 	}
 	submit_both(&p, &cb, 0, "setup");
 	compare(&p, 0, "setup");
@@ -510,7 +529,7 @@ static void test_random_packets_agree(void **state)
 		TB_OP_SPANS, TB_OP_LINE, TB_OP_TRIANGLE, TB_OP_QUAD,
 		TB_OP_BITMAP, TB_OP_COPY_AREA, TB_OP_DMA_WRITE, TB_OP_DMA_READ,
 		TB_OP_CLEAR, TB_OP_FENCE, TB_OP_VIDEO, TB_OP_TABLE_LOAD,
-		TB_OP_PATTERN, TB_OP_POLYLINE };
+		TB_OP_PATTERN, TB_OP_POLYLINE, TB_OP_SPHERE };
 	for (size_t k = 0; k < sizeof(needed) / sizeof(needed[0]); k++)
 		if (ops[needed[k]] < 50)
 			fail_msg("only %llu %s packets were exercised",
@@ -519,7 +538,7 @@ static void test_random_packets_agree(void **state)
 	/* the ISA 2 modes and PCEs were reached too */
 	static const int pces[] = { TB_PCE_DRAW_PSEUDO, TB_PCE_DRAW_TEXTURE,
 		TB_PCE_DRAW_LOOKUP2D, TB_PCE_PATTERN_TILE, TB_PCE_TABLE_GEN,
-		TB_PCE_DRAW_DEPTHCUE, TB_PCE_DRAW_AALINE };
+		TB_PCE_DRAW_DEPTHCUE, TB_PCE_DRAW_AALINE, TB_PCE_DRAW_SPHERE };
 	for (size_t k = 0; k < sizeof(pces) / sizeof(pces[0]); k++)
 		if (st.pce_runs[pces[k]] < (pces[k] == TB_PCE_TABLE_GEN ? 2 : 50))
 			fail_msg("only %llu %s PCE runs were exercised",

@@ -163,6 +163,7 @@ enum tb_pce {
 	TB_PCE_DRAW_LOOKUP2D,      /* draw_compute: 2D lookup table */
 	TB_PCE_DRAW_DEPTHCUE,      /* draw_compute: depth-cue table scaling */
 	TB_PCE_DRAW_AALINE,        /* draw_compute: AA filter + endpoints */
+	TB_PCE_DRAW_SPHERE,        /* draw_compute: x^2+y^2, sqrt, shading */
 	TB_PCE_COUNT
 };
 

@@ -92,6 +92,25 @@ void tb_line_setup(tb_line_seg *s, int x0, int y0, int x1, int y1,
 void tb_emit_polyline(tb_cmdbuf *cb, uint32_t flags, uint32_t style,
 		      uint32_t filter, const tb_line_seg *segs, uint32_t n);
 
+/* ISA version 2: a SPHERE packet's fields (§4.3) and the host's setup of
+ * a sphere of centre (cx, cy), radius r >= 1 pixel, centre depth zc and
+ * depth radius zr (z = zc - N_z zr), unit light and half-way vectors l, h
+ * (the terms are N.l and N.h with N = ((x - cx) / r, (y - cy) / r, N_z)),
+ * diffuse and specular shading tables 0..15; the box is the disc's. */
+typedef struct tb_sphere {
+	int x, y, w, h;
+	uint64_t k;
+	tb_linfn s, zc, nl, nh;
+	uint32_t zr;
+	int32_t nlz, nhz;
+	uint32_t colour, slots;
+} tb_sphere;
+void tb_sphere_setup(tb_sphere *sp, double cx, double cy, double r,
+		     uint32_t zc, uint32_t zr, const double l[3],
+		     const double h[3], uint32_t colour, int diffuse,
+		     int specular);
+void tb_emit_sphere(tb_cmdbuf *cb, uint32_t flags, const tb_sphere *sp);
+
 /* Host-side setup helpers (the "pipeline code" of §5): the edge function
  * through two points, positive on the left of p0->p1 in screen space
  * (y down), and the linear function interpolating v0..v2 (already scaled

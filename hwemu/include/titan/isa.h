@@ -304,6 +304,28 @@ enum tb_pattern_style {
 #define TB_POLYLINE_STYLE 0x20u
 #define TB_POLYLINE_SEG_WORDS (4 + 7 * TB_LINFN_WORDS)
 #define TB_POLYLINE_WORDS(n) (4 + (n) * TB_POLYLINE_SEG_WORDS)
+/* TB_OP_SPHERE (ISA 2; §4.3, after Fuchs et al.): words after header:
+ *   x, y, w, h      bounding box
+ *   k (2 words)     uint64, 16 fractional bits: the MAC's scale of the
+ *                   x^2 + y^2 table value Q
+ *   s               linear function (frac 0): s - (k * Q >> 16) =
+ *                   h^2 = 4096 * 2^12 * (1 - r^2 / R^2) inside
+ *   zc              linear function (32.16): the depth of the centre plane
+ *   zr              depth radius: z = zc - (N_z * zr >> 16)
+ *   nl, nlz         diffuse term: idx = (nl + nlz * N_z) >> 16 (nl a
+ *                   linear function, nlz int32)
+ *   nh, nhz         specular term, the same way
+ *   colour          base colour (x8r8g8b8)
+ *   slots           diffuse shading table | specular table << 4
+ * A pixel is in the sphere when s - (k * Q >> 16) >= 0 (Q the XY2 table at
+ * its address); with SHADED or a depth test N_z = SQRT[clamp(h2 >> 12,
+ * 0, 4095)] (16-bit, the square-root table); the colour is
+ * c * SH[diffuse][idx_d] >> 16 (+ 255 * SH[specular][idx_s] >> 16 with
+ * SPECULAR), clamped; without SHADED the base colour (a filled circle). */
+#define TB_SPHERE_SHADED 0x01u
+#define TB_SPHERE_SPECULAR 0x02u
+#define TB_SPHERE_WORDS 36
+
 #define TB_POLYLINE_STYLE_WORD(slot, offset, repeat) \
 	((uint32_t)(slot) | (uint32_t)(offset) << 8 | (uint32_t)(repeat) << 16)
 
