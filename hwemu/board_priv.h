@@ -127,6 +127,10 @@ struct tb_instr {
 			uint32_t slot, ox, oy, rx, ry;
 		} pattern;
 		struct {
+			tb_rect rect;
+			uint32_t src, a0, a1, arg;
+		} compute;
+		struct {
 			tb_rect bbox;
 			uint64_t k;
 			tb_linfn s, zc, nl, nh;
@@ -175,6 +179,27 @@ bool line_row_span(const struct tb_exec *e, const struct line_seg *s, int y,
 bool line_pixel(const struct tb_exec *e, const struct line_seg *s, int x,
 		int y, uint32_t *colour, uint32_t *z);
 
+/* ---- compute phases (compute.c, compositing.c, ipe_mac.c,
+ * multipass.c; §2.4, §4.5, §4.7-§4.10) ---- */
+
+/* One pixel of a COMPUTE packet: reads its source and destination words
+ * and writes the result through the pixel logic; returns true when
+ * written. */
+bool compute_pixel(struct tb_exec *e, int x, int y);
+/* Around a COMPUTE on either path: the SRC_QUAD source is read in full
+ * first (like an area copy), so any overlap with what the phase writes
+ * gives the same result in any scan order. */
+void compute_prepare(struct tb_exec *e);
+void compute_finish(struct tb_exec *e);
+uint32_t pd_composite(unsigned op, uint32_t s, uint32_t d);
+uint32_t px_multiply(uint32_t s, uint32_t d);
+uint32_t px_add(uint32_t s, uint32_t d);
+uint32_t px_max(uint32_t s, uint32_t d);
+/* The MAC: 16-bit channels acc (r:g, b:a words) += coef * s. */
+void mac_accumulate(uint32_t *rg, uint32_t *ba, uint32_t coef, uint32_t s);
+uint32_t mac_normalise(uint32_t rg, uint32_t ba);
+uint32_t pass_attenuate(uint32_t d, uint32_t factor);
+
 /* ---- spheres (ipe_sphere.c, §4.3) ---- */
 
 /* The draw_compute of one sphere pixel: whether it is inside, its colour
@@ -205,6 +230,10 @@ struct tb_pl {
 	bool ztest;
 	unsigned zfunc;
 	uint32_t zconst; /* z written where no z array is given (CLEAR) */
+	/* ISA 2 draw-phase operators (§4.7-§4.10): enum tb_pass_op, and
+	 * for PEEL the buildup depth plane */
+	unsigned pass;
+	const uint32_t *zpeel;
 };
 
 uint32_t pl_rop(unsigned rop, uint32_t s, uint32_t d);
@@ -225,7 +254,7 @@ static inline void pl_put(const struct tb_pl *pl, size_t i, uint32_t s)
 }
 static inline bool pl_simple(const struct tb_pl *pl)
 {
-	return !pl->clip_dst && !pl->clip_src && !pl->ztest;
+	return !pl->clip_dst && !pl->clip_src && !pl->ztest && !pl->pass;
 }
 bool pl_zpass(unsigned zfunc, uint32_t znew, uint32_t zold);
 /* Full pixel logic for one pixel; returns true when it was written. */
@@ -295,7 +324,9 @@ struct tb_exec {
 	size_t ndata;
 	struct tb_pce_chain chain;
 	struct tb_table_view tab[TB_EXEC_TABLES]; /* as the op lists them */
-	uint32_t *buildup; /* BUILDUP_QUAD data plane when bound */
+	uint32_t *buildup;  /* BUILDUP_QUAD data plane when bound */
+	uint32_t *buildup2; /* BUILDUP2_QUAD data plane when bound */
+	uint32_t *csrc;     /* COMPUTE: the source rectangle, read first */
 };
 
 void pce_chain_for(const tb_board *b, const struct tb_instr *in,
@@ -434,6 +465,7 @@ struct tb_render_impl {
 	void (*pattern)(struct tb_exec *e);
 	void (*polyline)(struct tb_exec *e);
 	void (*sphere)(struct tb_exec *e);
+	void (*compute)(struct tb_exec *e);
 };
 
 extern const struct tb_render_impl tb_render_fast;

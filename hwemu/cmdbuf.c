@@ -265,6 +265,19 @@ void tb_emit_pattern(tb_cmdbuf *cb, enum tb_pattern_style style, int x,
 	w[7] = rx | ry << 16;
 }
 
+void tb_emit_compute(tb_cmdbuf *cb, enum tb_compute_op op, int x, int y,
+		     int wd, int h, enum tb_compute_src src, uint32_t a0,
+		     uint32_t a1, uint32_t arg)
+{
+	uint32_t *w = words(cb, TB_COMPUTE_WORDS);
+	w[0] = TB_HDR(TB_OP_COMPUTE, op, TB_COMPUTE_WORDS);
+	emit_rect(w + 1, x, y, wd, h);
+	w[5] = src;
+	w[6] = a0;
+	w[7] = a1;
+	w[8] = arg;
+}
+
 void tb_emit_fence(tb_cmdbuf *cb, uint32_t seq)
 {
 	uint32_t *w = words(cb, TB_FENCE_WORDS);

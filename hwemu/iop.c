@@ -60,6 +60,7 @@ static bool decode(struct iop *c)
 	case TB_OP_PATTERN: return iop_decode_pattern(c);
 	case TB_OP_POLYLINE: return iop_decode_polyline(c);
 	case TB_OP_SPHERE: return iop_decode_sphere(c);
+	case TB_OP_COMPUTE: return iop_decode_compute(c);
 	}
 	if (c->in.op < TB_OP_COUNT)
 		return iop_fail(c, TB_ERR_OPCODE, "%s is not implemented on "
@@ -100,6 +101,11 @@ static void execute(struct iop *c, struct tb_exec *e)
 	case TB_OP_PATTERN: impl->pattern(e); break;
 	case TB_OP_POLYLINE: impl->polyline(e); break;
 	case TB_OP_SPHERE: impl->sphere(e); break;
+	case TB_OP_COMPUTE:
+		compute_prepare(e);
+		impl->compute(e);
+		compute_finish(e);
+		break;
 	}
 }
 

@@ -12,7 +12,7 @@
 static const char *const reg_names[TB_REG_COUNT] = {
 	"FG", "BG", "PLANEMASK", "ROP", "ZFUNC", "CLIP_MODE", "WINDOW_ID",
 	"SRC_ID", "WRITE_EN", "DST_QUAD", "SRC_QUAD", "Z_QUAD", "TAG",
-	"CLEAR_Z"
+	"CLEAR_Z", "BUILDUP_QUAD", "BUILDUP2_QUAD"
 };
 
 const char *iop_reg_name(uint32_t r)

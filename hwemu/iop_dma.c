@@ -95,6 +95,12 @@ void iop_account_data(struct iop *c, const struct tb_exec *e)
 		iop_rows(b, fp->y, fp->h, (uint64_t)fp->w);
 		st->dma_bytes_in += (uint64_t)fp->w * (uint64_t)fp->h * 4;
 	}
+	if (in->op == TB_OP_COMPUTE && in->u.compute.src == TB_SRC_DATA &&
+	    iop_compute_reads_source(in)) {
+		const tb_rect *cr = &in->u.compute.rect;
+		iop_rows(b, cr->y, cr->h, (uint64_t)cr->w);
+		st->dma_bytes_in += (uint64_t)cr->w * (uint64_t)cr->h * 4;
+	}
 	if (in->op != TB_OP_DMA_WRITE && in->op != TB_OP_DMA_READ)
 		return;
 	const tb_rect *r = &in->u.dma.rect;

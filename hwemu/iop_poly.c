@@ -39,6 +39,9 @@ static bool mode_ok(struct iop *c, uint32_t mode)
 	if (mode & ~TB_POLY_MODE_MASK)
 		return iop_fail(c, TB_ERR_PARAM, "unknown polygon mode bits "
 				"0x%x", mode & ~TB_POLY_MODE_MASK);
+	if (TB_POLY_MODE_PASS_OF(mode) >= TB_PASS_COUNT)
+		return iop_fail(c, TB_ERR_PARAM, "unknown draw-phase operator "
+				"%u", TB_POLY_MODE_PASS_OF(mode));
 	return true;
 }
 

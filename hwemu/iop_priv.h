@@ -67,6 +67,8 @@ void iop_rows(tb_board *b, int y, int h, uint64_t words);
 
 bool iop_decode_polyline(struct iop *c); /* iop_polyline.c */
 bool iop_decode_sphere(struct iop *c); /* iop_sphere.c */
+bool iop_decode_compute(struct iop *c); /* iop_compute.c */
+bool iop_compute_reads_source(const struct tb_instr *in);
 bool iop_decode_table_load(struct iop *c); /* iop_tables.c */
 bool iop_decode_pattern(struct iop *c);
 /* Checks that every table the instruction reads is loaded, pages its

@@ -47,6 +47,18 @@ void iop_setup_pl(const tb_board *b, const struct tb_instr *in,
 	} else if (is_3d(in) && in->op != TB_OP_DMA_READ) {
 		we_z = (we & TB_WE_Z) != 0;
 		ztest = reg[TB_REG_ZFUNC] != TB_Z_ALWAYS;
+	} else if (in->op == TB_OP_COMPUTE) {
+		rop = TB_ROP_COPY; /* the operation replaces the raster op */
+	}
+	unsigned pass = 0;
+	if ((in->op == TB_OP_TRIANGLE || in->op == TB_OP_QUAD) &&
+	    TB_POLY_MODE_PASS_OF(in->u.poly.mode) != TB_PASS_NONE) {
+		pass = TB_POLY_MODE_PASS_OF(in->u.poly.mode);
+		if (pass != TB_PASS_PEEL) {
+			/* the pass writes only its count or flag */
+			we_data = true;
+			we_tag = we_z = false;
+		}
 	}
 	*pl = (struct tb_pl){
 		.rop = rop,
@@ -65,15 +77,26 @@ void iop_setup_pl(const tb_board *b, const struct tb_instr *in,
 		.ztest = ztest,
 		.zfunc = reg[TB_REG_ZFUNC],
 		.zconst = zconst,
+		.pass = pass,
 	};
 }
 
-/* Which quadrant registers the instruction reads. */
-static void quads_used(const struct tb_instr *in, const struct tb_pl *pl,
-		       bool *dst, bool *src, bool *z)
+/* Which quadrant registers the instruction reads (the buildup ones in
+ * buildup_quads). */
+static void quads_used(const tb_board *b, const struct tb_instr *in,
+		       const struct tb_pl *pl, bool *dst, bool *src, bool *z)
 {
 	*dst = *src = *z = false;
 	switch (in->op) {
+	case TB_OP_COMPUTE:
+		*dst = in->flags != TB_COMPUTE_MAC;
+		*src = in->u.compute.src == TB_SRC_QUAD &&
+		       iop_compute_reads_source(in);
+		/* CSG clears the depth of removed pixels with WRITE_EN Z */
+		*z = (in->flags == TB_COMPUTE_CSG_RETAIN ||
+		      in->flags == TB_COMPUTE_CSG_REMOVE) &&
+		     (b->reg[TB_REG_WRITE_EN] & TB_WE_Z) != 0;
+		break;
 	case TB_OP_FILL_RECT: case TB_OP_SPANS: case TB_OP_LINE:
 	case TB_OP_BITMAP: case TB_OP_DMA_WRITE:
 	case TB_OP_TRIANGLE: case TB_OP_QUAD: case TB_OP_PATTERN:
@@ -98,11 +121,52 @@ static void quads_used(const struct tb_instr *in, const struct tb_pl *pl,
 	}
 }
 
+/* BUILDUP_QUAD (MAC, normalise, the PEEL pass's depth) and
+ * BUILDUP2_QUAD (MAC, normalise). */
+static void buildup_used(const struct tb_instr *in, bool *bu, bool *bu2)
+{
+	*bu = *bu2 = false;
+	if (in->op == TB_OP_COMPUTE && (in->flags == TB_COMPUTE_MAC ||
+					in->flags == TB_COMPUTE_NORMALISE))
+		*bu = *bu2 = true;
+	if ((in->op == TB_OP_TRIANGLE || in->op == TB_OP_QUAD) &&
+	    TB_POLY_MODE_PASS_OF(in->u.poly.mode) == TB_PASS_PEEL)
+		*bu = true;
+}
+
+static bool bind_buildup(struct iop *c, struct tb_exec *e)
+{
+	tb_board *b = c->b;
+	bool bu, bu2;
+	buildup_used(&c->in, &bu, &bu2);
+	if ((bu && !iop_check_quad(c, TB_REG_BUILDUP_QUAD)) ||
+	    (bu2 && !iop_check_quad(c, TB_REG_BUILDUP2_QUAD)))
+		return false;
+	uint32_t q1 = b->reg[TB_REG_BUILDUP_QUAD];
+	uint32_t q2 = b->reg[TB_REG_BUILDUP2_QUAD];
+	if (bu2 && q1 == q2)
+		return iop_fail(c, TB_ERR_QUADRANT, "BUILDUP2_QUAD %u is also "
+				"BUILDUP_QUAD", q2);
+	char why[96];
+	if (bu) {
+		if (!pixmem_page_in(b, (int)q1, why, sizeof(why)))
+			return iop_fail(c, TB_ERR_QUADRANT, "%s", why);
+		e->buildup = pixmem_plane(&b->pm, (int)q1).data;
+		e->pl.zpeel = e->buildup;
+	}
+	if (bu2) {
+		if (!pixmem_page_in(b, (int)q2, why, sizeof(why)))
+			return iop_fail(c, TB_ERR_QUADRANT, "%s", why);
+		e->buildup2 = pixmem_plane(&b->pm, (int)q2).data;
+	}
+	return true;
+}
+
 bool iop_bind_quads(struct iop *c, struct tb_exec *e)
 {
 	tb_board *b = c->b;
 	bool dst, src, z;
-	quads_used(&c->in, &e->pl, &dst, &src, &z);
+	quads_used(b, &c->in, &e->pl, &dst, &src, &z);
 	if ((dst && !iop_check_quad(c, TB_REG_DST_QUAD)) ||
 	    (src && !iop_check_quad(c, TB_REG_SRC_QUAD)) ||
 	    (z && !iop_check_quad(c, TB_REG_Z_QUAD)))
@@ -143,7 +207,7 @@ bool iop_bind_quads(struct iop *c, struct tb_exec *e)
 		e->pl.dst = p.data;
 		e->pl.dtag = p.tags;
 	}
-	return iop_bind_tables(c, e);
+	return bind_buildup(c, e) && iop_bind_tables(c, e);
 }
 
 /* Rows of the destination (and z) quadrant the instruction may write,
@@ -172,6 +236,7 @@ static void written_rows(const struct tb_instr *in, int *y, int *h)
 	case TB_OP_COPY_AREA: r = &in->u.copy.dst; break;
 	case TB_OP_PATTERN: r = &in->u.pattern.rect; break;
 	case TB_OP_SPHERE: r = &in->u.sphere.bbox; break;
+	case TB_OP_COMPUTE: r = &in->u.compute.rect; break;
 	case TB_OP_TABLE_LOAD: r = &in->u.table.fp; break;
 	case TB_OP_DMA_WRITE:
 		if (in->u.dma.format == TB_DMA_3D_PHYSICAL) {
@@ -199,4 +264,8 @@ void iop_damage(tb_board *b, const struct tb_instr *in,
 				     : (int)b->reg[TB_REG_DST_QUAD], y, h);
 	if (pl->z && pl->we_z)
 		video_damage(b, (int)b->reg[TB_REG_Z_QUAD], y, h);
+	if (in->op == TB_OP_COMPUTE && in->flags == TB_COMPUTE_MAC) {
+		video_damage(b, (int)b->reg[TB_REG_BUILDUP_QUAD], y, h);
+		video_damage(b, (int)b->reg[TB_REG_BUILDUP2_QUAD], y, h);
+	}
 }

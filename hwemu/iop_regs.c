@@ -21,6 +21,8 @@ static bool reg_value_ok(struct iop *c, uint32_t r, uint32_t v)
 	case TB_REG_DST_QUAD:
 	case TB_REG_SRC_QUAD:
 	case TB_REG_Z_QUAD:
+	case TB_REG_BUILDUP_QUAD:
+	case TB_REG_BUILDUP2_QUAD:
 		if (pixmem_valid(&c->b->pm, (int)v))
 			return true;
 		return iop_fail(c, TB_ERR_QUADRANT, "%s value %u is not an "

@@ -69,6 +69,8 @@ static const struct {
 				   3 },
 	[TB_PCE_DRAW_AALINE] = { "draw_aaline", STAGE_DRAW_COMPUTE, 16, 0, 4 },
 	[TB_PCE_DRAW_SPHERE] = { "draw_sphere", STAGE_DRAW_COMPUTE, 48, 0, 8 },
+	[TB_PCE_COMPUTE_MAC] = { "compute_mac", STAGE_DRAW_COMPUTE, 8, 0, 10 },
+	[TB_PCE_COMPUTE_PASS] = { "compute_pass", STAGE_DRAW_COMPUTE, 4, 0, 1 },
 };
 
 const char *tb_pce_name(enum tb_pce pce)
@@ -153,9 +155,14 @@ void pce_chain_for(const tb_board *b, const struct tb_instr *in,
 		chain_add(c, TB_PCE_ADJUST_ID);
 		chain_add(c, TB_PCE_SCAN_BIDIRECT);
 		chain_add(c, poly_draw_pce(in));
+		if (pl->pass)
+			chain_add(c, TB_PCE_COMPUTE_PASS);
 		if (pl->ztest)
 			chain_add(c, TB_PCE_MEMOP_ZTEST);
-		chain_add(c, memop_for(pl));
+		if (pl->pass == TB_PASS_PEEL) /* the buildup depth too */
+			chain_add(c, TB_PCE_MEMOP_ZTEST);
+		chain_add(c, pl->pass && pl->pass != TB_PASS_PEEL
+				     ? TB_PCE_MEMOP_RMW : memop_for(pl));
 		break;
 	case TB_OP_BITMAP:
 		chain_add(c, TB_PCE_ADJUST_ID);
@@ -218,6 +225,27 @@ void pce_chain_for(const tb_board *b, const struct tb_instr *in,
 		if (pl->ztest)
 			chain_add(c, TB_PCE_MEMOP_ZTEST);
 		chain_add(c, memop_for(pl));
+		break;
+	case TB_OP_COMPUTE:
+		chain_add(c, TB_PCE_ADJUST_ID);
+		chain_add(c, TB_PCE_SCAN_LINE);
+		if (in->u.compute.src == TB_SRC_DATA)
+			chain_add(c, TB_PCE_DRAW_DMA);
+		else if (in->u.compute.src == TB_SRC_QUAD)
+			chain_add(c, TB_PCE_DRAW_COPY);
+		else
+			chain_add(c, TB_PCE_DRAW_FLAT);
+		if (in->flags == TB_COMPUTE_MAC ||
+		    in->flags == TB_COMPUTE_NORMALISE) {
+			chain_add(c, TB_PCE_COMPUTE_MAC);
+			if (in->flags == TB_COMPUTE_NORMALISE)
+				chain_add(c, memop_for(pl));
+		} else {
+			chain_add(c, in->flags >= TB_COMPUTE_ATTENUATE
+					     ? TB_PCE_COMPUTE_PASS
+					     : TB_PCE_COMPOSITE);
+			chain_add(c, TB_PCE_MEMOP_RMW); /* reads d */
+		}
 		break;
 	case TB_OP_SPHERE:
 		chain_add(c, TB_PCE_ADJUST_ID);

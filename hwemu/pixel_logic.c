@@ -4,8 +4,10 @@
  * window Id, §4.4), visibility test, plane mask and the 16 boolean raster
  * ops, in that order. pl_pixel is the one-pixel definition the reference
  * path uses; pl_row is the same logic for a run of pixels, with loops
- * specialised per raster op for the fast path. The arithmetic ops (add,
- * multiply, max, MAC) come with the compute instructions of later issues.
+ * specialised per raster op for the fast path. ISA 2 adds the draw-phase
+ * operators of the multi-pass algorithms (§4.7 two-depth visibility,
+ * §4.9 depth-count increment / decrement, §4.10 CSG flags); the
+ * arithmetic of the compute phases is in compositing.c and ipe_mac.c.
  */
 #include <string.h>
 
@@ -48,6 +50,26 @@ bool pl_zpass(unsigned zfunc, uint32_t znew, uint32_t zold)
 	return false;
 }
 
+/* The multi-pass draw-phase operators (§4.7, §4.9, §4.10) on a pixel
+ * that passed the clip mask and the visibility test. */
+static bool pl_pass(const struct tb_pl *pl, size_t i)
+{
+	uint32_t d = pl->dst[i];
+	switch (pl->pass) {
+	case TB_PASS_COUNT_INC:
+		pl->dst[i] = (d & 0xffffffu) | ((d + 0x1000000u) & 0xff000000u);
+		return true;
+	case TB_PASS_COUNT_DEC:
+		pl->dst[i] = (d & 0xffffffu) | ((d - 0x1000000u) & 0xff000000u);
+		return true;
+	case TB_PASS_CSG_TOGGLE:
+		pl->dst[i] = d ^ 0x1000000u;
+		return true;
+	default: /* TB_PASS_PEEL: behind the previous layer, then a write */
+		return false;
+	}
+}
+
 bool pl_pixel(const struct tb_pl *pl, int x, int y, uint32_t s, uint8_t stag,
 	      uint32_t z)
 {
@@ -58,6 +80,12 @@ bool pl_pixel(const struct tb_pl *pl, int x, int y, uint32_t s, uint8_t stag,
 		return false;
 	if (pl->ztest && !pl_zpass(pl->zfunc, z, pl->z[i]))
 		return false;
+	if (pl->pass == TB_PASS_PEEL) {
+		if (!(z > pl->zpeel[i]))
+			return false;
+	} else if (pl->pass) {
+		return pl_pass(pl, i);
+	}
 	if (!pl->any_write)
 		return false;
 	if (pl->we_data) {
@@ -131,7 +159,7 @@ void pl_row(const struct tb_pl *pl, int x, int y, int n, const uint32_t *s,
 	if (n <= 0)
 		return;
 	size_t base = (size_t)y * TB_QUAD_W + (size_t)x;
-	if (pl->clip_dst || pl->clip_src || pl->ztest) {
+	if (pl->clip_dst || pl->clip_src || pl->ztest || pl->pass) {
 		int col = x % TB_IPE_COLS;
 		for (int k = 0; k < n; k++) {
 			uint32_t sv = s ? s[k] : sconst;

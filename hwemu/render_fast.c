@@ -158,7 +158,7 @@ static void fast_polygon(struct tb_exec *e)
 	const struct tb_pl *pl = &e->pl;
 	bool general = shade_general(in);
 	bool flat = interp_is_flat(in) && !general;
-	bool need_z = pl->ztest || pl->we_z;
+	bool need_z = pl->ztest || pl->we_z || pl->pass == TB_PASS_PEEL;
 	uint32_t flat_colour = pack_rgb(interp_color(in->u.poly.r.c),
 					interp_color(in->u.poly.g.c),
 					interp_color(in->u.poly.b.c));
@@ -540,6 +540,25 @@ static void fast_sphere(struct tb_exec *e)
 	pce_acc_flush(e, &acc);
 }
 
+/* COMPUTE: the kernel over the rectangle a scan line at a time. */
+static void fast_compute(struct tb_exec *e)
+{
+	const tb_rect *r = &e->in->u.compute.rect;
+	struct pce_acc acc;
+	memset(&acc, 0, sizeof(acc));
+	pce_account_rows(e, r->x, r->y, r->w, r->h, true);
+	for (int y = r->y; y < r->y + r->h; y++) {
+		int j = (y & 3) * TB_IPE_COLS, col = r->x % TB_IPE_COLS;
+		for (int x = r->x; x < r->x + r->w; x++) {
+			if (compute_pixel(e, x, y))
+				acc.written[j + col]++;
+			if (++col == TB_IPE_COLS)
+				col = 0;
+		}
+	}
+	pce_acc_flush(e, &acc);
+}
+
 const struct tb_render_impl tb_render_fast = {
 	.name = "fast",
 	.fill = fast_fill,
@@ -554,4 +573,5 @@ const struct tb_render_impl tb_render_fast = {
 	.pattern = fast_pattern,
 	.polyline = fast_polyline,
 	.sphere = fast_sphere,
+	.compute = fast_compute,
 };

@@ -385,6 +385,18 @@ static void ref_sphere(struct tb_exec *e)
 	ref_walk(e, &e->in->u.sphere.bbox, 1, 1, true, sphere_px, NULL);
 }
 
+static void compute_px(struct tb_exec *e, int x, int y, void *ctx)
+{
+	(void)ctx;
+	bool w = compute_pixel(e, x, y);
+	pce_account_pixel(e, x, y, true, w);
+}
+
+static void ref_compute(struct tb_exec *e)
+{
+	ref_walk(e, &e->in->u.compute.rect, 1, 1, false, compute_px, NULL);
+}
+
 const struct tb_render_impl tb_render_ref = {
 	.name = "reference",
 	.fill = ref_fill,
@@ -399,4 +411,5 @@ const struct tb_render_impl tb_render_ref = {
 	.pattern = ref_pattern,
 	.polyline = ref_polyline,
 	.sphere = ref_sphere,
+	.compute = ref_compute,
 };

@@ -162,11 +162,16 @@ static void test_bad_modes(void **state)
 	tu_open(&t, TB_PATH_FAST, false);
 	tb_linfn e[4];
 	rect_edges(e);
-	tb_emit_polygon_ext(&t.cb, 0xf, 0x4000, X0, Y0, 5, 5, e, 4, NULL,
+	tb_emit_polygon_ext(&t.cb, 0xf, 0x0800, X0, Y0, 5, 5, e, 4, NULL,
 			    NULL, NULL, NULL, NULL);
 	tb_status st = tu_run_fail(&t, TB_ERR_PARAM);
 	assert_string_equal(st.message, "packet 0 (QUAD) at offset 0x0: "
-			    "unknown polygon mode bits 0x4000");
+			    "unknown polygon mode bits 0x800");
+	tb_emit_polygon_ext(&t.cb, 0xf, TB_POLY_MODE_PASS(7), X0, Y0, 5, 5, e,
+			    4, NULL, NULL, NULL, NULL, NULL);
+	st = tu_run_fail(&t, TB_ERR_PARAM);
+	assert_string_equal(st.message, "packet 0 (QUAD) at offset 0x0: "
+			    "unknown draw-phase operator 7");
 	tb_emit_polygon_ext(&t.cb, 0xf, TB_SHADE_PSEUDO |
 			    TB_POLY_MODE_PSEUDO_TABLE(9), X0, Y0, 5, 5, e, 4,
 			    NULL, NULL, NULL, NULL, NULL);

@@ -214,7 +214,29 @@ static const char *rand_table_load(tb_cmdbuf *cb, struct pair *p)
 static const char *rand_instr(tb_cmdbuf *cb, struct pair *p)
 {
 	int x, y, w, h;
-	switch (rr(0, 15)) {
+	switch (rr(0, 16)) {
+	case 16: {
+		rand_rect(&x, &y, &w, &h, 50, 30);
+		uint32_t op = (uint32_t)rr(0, TB_COMPUTE_OP_COUNT - 1);
+		uint32_t src = (uint32_t)rr(0, 2), a0 = 0, a1 = 0, arg = 0;
+		if (src == TB_SRC_QUAD) {
+			a0 = (uint32_t)rr(RX, RX + RW - w);
+			a1 = (uint32_t)rr(RY, RY + RH - h);
+		} else if (src == TB_SRC_DATA) {
+			uint32_t *d;
+			a1 = 4u * (uint32_t)w + 4u * (uint32_t)rr(0, 3);
+			a0 = tb_data_alloc(cb, (size_t)a1 * (size_t)h + 4,
+					   (void **)&d);
+			for (size_t k = 0; k < ((size_t)a1 * h + 4) / 4; k++)
+				d[k] = rnd();
+		}
+		arg = op == TB_COMPUTE_COMPOSITE ? (uint32_t)rr(0, 12)
+		    : op == TB_COMPUTE_MAC ? rnd() & 0xffff
+		    : op == TB_COMPUTE_ATTENUATE ? (uint32_t)rr(0, 255) : 0;
+		tb_emit_compute(cb, (enum tb_compute_op)op, x, y, w, h,
+				(enum tb_compute_src)src, a0, a1, arg);
+		return "COMPUTE";
+	}
 	case 15: {
 		tb_sphere sp;
 		double l[3] = { 0.2, -0.3, 0.93 }, hv[3] = { -0.1, 0.1, 0.99 };
@@ -320,7 +342,8 @@ static const char *rand_instr(tb_cmdbuf *cb, struct pair *p)
 		uint32_t mode = (uint32_t)rr(0, 3) |
 				TB_POLY_MODE_PSEUDO_TABLE(rr(0, 15)) |
 				TB_POLY_MODE_TEXTURE_SLOT(rr(0, 7)) |
-				(rr(0, 1) ? TB_POLY_MODE_ALPHA : 0);
+				(rr(0, 1) ? TB_POLY_MODE_ALPHA : 0) |
+				TB_POLY_MODE_PASS(rr(0, 2) ? 0 : rr(1, 4));
 		int64_t attr[5][3];
 		for (int k = 0; k < 3; k++) {
 			attr[0][k] = rnd() % (1u << 28);
@@ -451,6 +474,8 @@ static void test_random_packets_agree(void **state)
 	tb_emit_reg(&cb, TB_REG_DST_QUAD, (uint32_t)p.quad[0]);
 	tb_emit_reg(&cb, TB_REG_SRC_QUAD, (uint32_t)p.quad[0]);
 	tb_emit_reg(&cb, TB_REG_Z_QUAD, (uint32_t)p.quad[1]);
+	tb_emit_reg(&cb, TB_REG_BUILDUP_QUAD, (uint32_t)p.quad[2]);
+	tb_emit_reg(&cb, TB_REG_BUILDUP2_QUAD, (uint32_t)p.quad[3]);
 	/* some window Ids in both rgba quadrants' tag planes */
 	tb_emit_reg(&cb, TB_REG_WRITE_EN, TB_WE_TAG);
 	for (int k = 0; k < 40; k++) {
@@ -529,7 +554,7 @@ static void test_random_packets_agree(void **state)
 		TB_OP_SPANS, TB_OP_LINE, TB_OP_TRIANGLE, TB_OP_QUAD,
 		TB_OP_BITMAP, TB_OP_COPY_AREA, TB_OP_DMA_WRITE, TB_OP_DMA_READ,
 		TB_OP_CLEAR, TB_OP_FENCE, TB_OP_VIDEO, TB_OP_TABLE_LOAD,
-		TB_OP_PATTERN, TB_OP_POLYLINE, TB_OP_SPHERE };
+		TB_OP_PATTERN, TB_OP_POLYLINE, TB_OP_SPHERE, TB_OP_COMPUTE };
 	for (size_t k = 0; k < sizeof(needed) / sizeof(needed[0]); k++)
 		if (ops[needed[k]] < 50)
 			fail_msg("only %llu %s packets were exercised",
@@ -538,7 +563,8 @@ static void test_random_packets_agree(void **state)
 	/* the ISA 2 modes and PCEs were reached too */
 	static const int pces[] = { TB_PCE_DRAW_PSEUDO, TB_PCE_DRAW_TEXTURE,
 		TB_PCE_DRAW_LOOKUP2D, TB_PCE_PATTERN_TILE, TB_PCE_TABLE_GEN,
-		TB_PCE_DRAW_DEPTHCUE, TB_PCE_DRAW_AALINE, TB_PCE_DRAW_SPHERE };
+		TB_PCE_DRAW_DEPTHCUE, TB_PCE_DRAW_AALINE, TB_PCE_DRAW_SPHERE,
+		TB_PCE_COMPUTE_MAC, TB_PCE_COMPUTE_PASS, TB_PCE_COMPOSITE };
 	for (size_t k = 0; k < sizeof(pces) / sizeof(pces[0]); k++)
 		if (st.pce_runs[pces[k]] < (pces[k] == TB_PCE_TABLE_GEN ? 2 : 50))
 			fail_msg("only %llu %s PCE runs were exercised",

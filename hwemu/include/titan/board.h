@@ -164,6 +164,8 @@ enum tb_pce {
 	TB_PCE_DRAW_DEPTHCUE,      /* draw_compute: depth-cue table scaling */
 	TB_PCE_DRAW_AALINE,        /* draw_compute: AA filter + endpoints */
 	TB_PCE_DRAW_SPHERE,        /* draw_compute: x^2+y^2, sqrt, shading */
+	TB_PCE_COMPUTE_MAC,        /* draw_compute: 16-bit MAC accumulate */
+	TB_PCE_COMPUTE_PASS,       /* draw_compute: depth count, CSG flags */
 	TB_PCE_COUNT
 };
 

@@ -62,6 +62,10 @@ void tb_emit_dma(tb_cmdbuf *cb, enum tb_opcode op, enum tb_dma_format fmt,
 		 int x, int y, int w, int h, uint32_t offset, uint32_t stride);
 void tb_emit_clear(tb_cmdbuf *cb, uint32_t flags, int x, int y, int w, int h);
 void tb_emit_fence(tb_cmdbuf *cb, uint32_t seq);
+/* ISA version 2: a compute phase over a rectangle (titan/isa.h). */
+void tb_emit_compute(tb_cmdbuf *cb, enum tb_compute_op op, int x, int y,
+		     int w, int h, enum tb_compute_src src, uint32_t a0,
+		     uint32_t a1, uint32_t arg);
 /* ISA version 2: a table's entries at offset in the data buffer (0 for
  * the generated TB_TABLE_XY2) into quadrant quad at x, y. */
 void tb_emit_table_load(tb_cmdbuf *cb, enum tb_table_kind kind,

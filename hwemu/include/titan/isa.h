@@ -79,7 +79,8 @@ enum tb_reg {
 	TB_REG_CLEAR_Z = 13,   /* depth written by TB_OP_CLEAR */
 	/* ISA version 2 */
 	TB_REG_BUILDUP_QUAD = 14, /* image buildup quadrant (§3.2, §4.7) */
-	TB_REG_COUNT = 15
+	TB_REG_BUILDUP2_QUAD = 15, /* its second word: MAC channels b, a */
+	TB_REG_COUNT = 16
 };
 
 /* X11 GC function numbering. */
@@ -179,7 +180,25 @@ enum tb_shade_mode {
 #define TB_POLY_MODE_PSEUDO_TABLE(t) ((uint32_t)(t) << 4)  /* 0..15 */
 #define TB_POLY_MODE_TEXTURE_SLOT(t) ((uint32_t)(t) << 8)  /* 0..7 */
 #define TB_POLY_MODE_ALPHA 0x1000u
-#define TB_POLY_MODE_MASK 0x17f3u
+/* bits 13-15: the multi-pass draw-phase operator (§4.7, §4.9, §4.10),
+ * applied where the pixel passes the clip mask and visibility test:
+ *   COUNT_INC / COUNT_DEC  the depth count (bits 24-31, a signed 8-bit
+ *                          count) + 1 / - 1; nothing else is written
+ *   CSG_TOGGLE             the CSG flag (bit 24) inverted; nothing else
+ *   PEEL                   also requires z > the BUILDUP_QUAD word (the
+ *                          depth of the layer found by the previous draw
+ *                          phase); then written as usual */
+enum tb_pass_op {
+	TB_PASS_NONE = 0,
+	TB_PASS_COUNT_INC = 1,
+	TB_PASS_COUNT_DEC = 2,
+	TB_PASS_CSG_TOGGLE = 3,
+	TB_PASS_PEEL = 4,
+	TB_PASS_COUNT = 5
+};
+#define TB_POLY_MODE_PASS(op) ((uint32_t)(op) << 13)
+#define TB_POLY_MODE_PASS_OF(m) (((m) >> 13) & 7u)
+#define TB_POLY_MODE_MASK 0xf7f3u
 #define TB_INV_FRAC 24 /* inverse table entry i holds 2^24 / i */
 
 /* TB_OP_BITMAP: words after header:
@@ -304,6 +323,45 @@ enum tb_pattern_style {
 #define TB_POLYLINE_STYLE 0x20u
 #define TB_POLYLINE_SEG_WORDS (4 + 7 * TB_LINFN_WORDS)
 #define TB_POLYLINE_WORDS(n) (4 + (n) * TB_POLYLINE_SEG_WORDS)
+/* TB_OP_COMPUTE (ISA 2; §2.4 compute phases, §4.5, §4.7-§4.10): an
+ * operation over every pixel of a rectangle of DST_QUAD (through the clip
+ * mask and plane mask); flags = operation; words after header:
+ *   x, y, w, h      the rectangle (the active bounding box)
+ *   src             source: TB_SRC_QUAD (SRC_QUAD at sx, sy), TB_SRC_DATA
+ *                   (2D unpacked rows in the data buffer), TB_SRC_FG
+ *   a0, a1          SRC_QUAD: sx, sy; DATA: offset, stride (bytes)
+ *   arg             the operation's argument (below)
+ * Channels are the four bytes of a pixel, alpha in bits 24-31. */
+enum tb_compute_op {
+	TB_COMPUTE_COMPOSITE = 0, /* Porter-Duff: arg = enum tb_pd_op */
+	TB_COMPUTE_MULTIPLY = 1,  /* d = s * d / 255 (shaded texture) */
+	TB_COMPUTE_ADD = 2,       /* d = min(255, s + d) (buildup add) */
+	TB_COMPUTE_MAX = 3,       /* d = max(s, d) (ambient threshold) */
+	TB_COMPUTE_MAC = 4,       /* buildup += arg (16-bit coefficient,
+				   * 65535 = 1) * s: 16-bit channels r:g in
+				   * BUILDUP_QUAD, b:a in BUILDUP2_QUAD */
+	TB_COMPUTE_NORMALISE = 5, /* d = the buildup's 16-bit channels >> 8,
+				   * rounded */
+	TB_COMPUTE_ATTENUATE = 6, /* where the depth count (bits 24-31,
+				   * signed) > 0: r, g, b *= arg / 255 */
+	TB_COMPUTE_CSG_RETAIN = 7, /* pixels whose CSG flag (bit 24) is
+				    * clear become BG (and CLEAR_Z in Z_QUAD
+				    * with WRITE_EN Z); flags cleared */
+	TB_COMPUTE_CSG_REMOVE = 8, /* the same for set flags */
+	TB_COMPUTE_OP_COUNT = 9
+};
+enum tb_compute_src {
+	TB_SRC_QUAD = 0, TB_SRC_DATA = 1, TB_SRC_FG = 2, TB_SRC_COUNT = 3
+};
+/* Porter-Duff operators on premultiplied 8-bit channels:
+ * result = min(255, (s * Fs + d * Fd + 127) / 255) per channel. */
+enum tb_pd_op {
+	TB_PD_CLEAR = 0, TB_PD_SRC, TB_PD_DST, TB_PD_OVER, TB_PD_OVER_REVERSE,
+	TB_PD_IN, TB_PD_IN_REVERSE, TB_PD_OUT, TB_PD_OUT_REVERSE, TB_PD_ATOP,
+	TB_PD_ATOP_REVERSE, TB_PD_XOR, TB_PD_PLUS, TB_PD_COUNT
+};
+#define TB_COMPUTE_WORDS 9
+
 /* TB_OP_SPHERE (ISA 2; §4.3, after Fuchs et al.): words after header:
  *   x, y, w, h      bounding box
  *   k (2 words)     uint64, 16 fractional bits: the MAC's scale of the
