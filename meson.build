@@ -21,6 +21,8 @@ subdir('hwemu')
 subdir('bench')
 subdir('tests/unit')
 subdir('tests/diff')
+# issue 8: the TITAN-3D client library (its pipeline tests need no server)
+subdir('libtitan3d')
 
 # The X server (issue 3): Xtitan, its TITAN-3D extension and its tools, when
 # the xorg-server subproject is there (option 'server', scripts/unpack-xserver).

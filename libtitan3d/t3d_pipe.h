@@ -1,0 +1,204 @@
+/*
+ * The host pipeline of §5 as the library's private stages, in the order a
+ * vertex meets them: transformation (t3d_matrix.c), shading (t3d_light.c),
+ * clip test and clipping (t3d_clip.c), perspective divide, viewport
+ * scaling, integer conversion and engine setup (t3d_setup.c), packing
+ * into packets (t3d_pack.c). None of these stages knows X; the protocol is
+ * t3d_wire.c and the API t3d_api.c. The unit tests call these directly.
+ */
+#ifndef T3D_PIPE_H
+#define T3D_PIPE_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "titan/cmdbuf.h"
+#include "titan/isa.h"
+
+/* ---- t3d_matrix.c: 4x4 matrices, column-major (m[col * 4 + row]) ---- */
+
+#define T3D_STACK_DEPTH 32
+
+void t3d_mat_identity(double m[16]);
+/* out = a * b (out may alias a or b) */
+void t3d_mat_mul(double out[16], const double a[16], const double b[16]);
+void t3d_mat_translation(double m[16], double x, double y, double z);
+/* rotation by deg degrees about the axis (x, y, z), right-handed */
+bool t3d_mat_rotation(double m[16], double deg, double x, double y, double z);
+void t3d_mat_scaling(double m[16], double x, double y, double z);
+bool t3d_mat_frustum(double m[16], double l, double r, double b, double t,
+		     double n, double f);
+bool t3d_mat_perspective(double m[16], double fovy_deg, double aspect,
+			 double n, double f);
+bool t3d_mat_ortho(double m[16], double l, double r, double b, double t,
+		   double n, double f);
+bool t3d_mat_look_at(double m[16], const double eye[3],
+		     const double center[3], const double up[3]);
+/* out = m * in for a homogeneous point */
+void t3d_mat_apply(const double m[16], const double in[4], double out[4]);
+/* the inverse transpose of m's upper 3x3 (row-major n[row * 3 + col]),
+ * which carries normals into eye space; false when m is singular */
+bool t3d_mat_normal_matrix(const double m[16], double n[9]);
+
+typedef struct t3d_mstack {
+	double m[T3D_STACK_DEPTH][16];
+	int top; /* index of the current matrix */
+} t3d_mstack;
+
+void t3d_mstack_init(t3d_mstack *s);
+double *t3d_mstack_top(t3d_mstack *s);
+bool t3d_mstack_push(t3d_mstack *s); /* false when full */
+bool t3d_mstack_pop(t3d_mstack *s);  /* false when at the bottom */
+
+/* ---- t3d_light.c: diffuse + specular shading at a vertex ---- */
+
+#define T3D_MAX_LIGHTS 8
+
+typedef struct t3d_lightsrc {
+	bool on;
+	bool point;         /* point light at pos, else directional */
+	double pos[3];      /* eye space: position, or direction to light */
+	double diffuse[3];  /* 0..1 per channel */
+	double specular[3];
+	double atten[3];    /* constant, linear, quadratic (point lights) */
+} t3d_lightsrc;
+
+typedef struct t3d_material {
+	double ambient[3], diffuse[3], specular[3], emission[3];
+	double shininess;   /* Blinn-Phong exponent, 0..128 */
+} t3d_material;
+
+typedef struct t3d_lighting {
+	t3d_lightsrc light[T3D_MAX_LIGHTS];
+	double ambient[3];  /* scene ambient */
+	bool two_side;      /* flip normals that face away from the viewer */
+} t3d_lighting;
+
+void t3d_lighting_init(t3d_lighting *l, t3d_material *m);
+/* The colour (0..1 per channel, clamped) of a vertex at eye-space
+ * position p with eye-space normal n (need not be unit length). */
+void t3d_light_vertex(const t3d_lighting *l, const t3d_material *m,
+		      const double p[3], const double n[3], double rgb[3]);
+
+/* ---- t3d_clip.c: the view volume -w <= x, y, z <= w ---- */
+
+typedef struct t3d_cvert {
+	double clip[4]; /* clip coordinates */
+	double rgb[3];  /* 0..1 */
+} t3d_cvert;
+
+#define T3D_CLIP_MAX_VERTS 16 /* a quad clipped by six planes: 10 */
+
+/* bit k set when the point is outside plane k: -x, +x, -y, +y, -z (near),
+ * +z (far) */
+unsigned t3d_clip_code(const double c[4]);
+/* Sutherland-Hodgman against the planes in codes; in has n <= 4 vertices,
+ * out room for T3D_CLIP_MAX_VERTS; returns the output count (0: gone). */
+int t3d_clip_polygon(const t3d_cvert *in, int n, t3d_cvert *out);
+/* clips the segment in place; false when nothing is left */
+bool t3d_clip_line(t3d_cvert *a, t3d_cvert *b);
+
+/* ---- t3d_setup.c: divide, viewport, integer conversion, setup ---- */
+
+#define T3D_SUBPIXEL_BITS 4
+#define T3D_SUBPIXEL (1 << T3D_SUBPIXEL_BITS)
+#define T3D_Z_MAX 4294967295.0 /* the board's 32-bit z */
+
+typedef struct t3d_viewport {
+	double x, y, w, h; /* window-relative, y down */
+	int win_w, win_h;  /* the window's size: bounding boxes stay inside */
+} t3d_viewport;
+
+/* A vertex in window space: pixel centres are at integer coordinates
+ * (the board evaluates its functions there); x, y in 1/T3D_SUBPIXEL
+ * pixel, z 0 (near) .. T3D_Z_MAX (far), colour 0..255. */
+typedef struct t3d_svert {
+	int32_t x, y;
+	double z;
+	double rgb[3];
+} t3d_svert;
+
+/* Perspective divide and viewport scaling of a clipped vertex (w > 0). */
+void t3d_project(const t3d_viewport *vp, const t3d_cvert *c, t3d_svert *s);
+
+/* One TRIANGLE or QUAD packet's contents. */
+typedef struct t3d_poly_setup {
+	int x, y, w, h;   /* bounding box, window-relative */
+	int nedges;       /* 3 or 4 */
+	tb_linfn edge[4]; /* frac 0, positive inside */
+	uint32_t flags;   /* TB_POLY_ON_EDGE(k): the top-left rule */
+	tb_linfn r, g, b, z;
+} t3d_poly_setup;
+
+/* The edge function through two window-space points (1/T3D_SUBPIXEL
+ * pixel), in pixel units at integer pixel addresses, with
+ * tb_edge_through's sign: positive on the viewer's left of p0 -> p1. */
+tb_linfn t3d_edge_function(int32_t x0, int32_t y0, int32_t x1, int32_t y1);
+/* The linear function through three vertices with values val[k] * scale
+ * (e.g. 1 << 16 for the board's 8.16 colours): alpha, u, v, colour, z. */
+tb_linfn t3d_linear_function(const t3d_svert *v0, const t3d_svert *v1,
+			     const t3d_svert *v2, const double val[3],
+			     double scale);
+/* false when the triangle covers no pixel centre of the window or is
+ * degenerate; any winding */
+bool t3d_setup_triangle(const t3d_viewport *vp, const t3d_svert v[3],
+			t3d_poly_setup *out);
+/* a convex planar quad whose colours and depth are one plane; false when
+ * it is not (the caller draws two triangles) or covers nothing */
+bool t3d_setup_quad(const t3d_viewport *vp, const t3d_svert v[4],
+		    t3d_poly_setup *out);
+/* A POLYLINE segment between the pixel centres nearest a and b, colours
+ * and depth interpolated, box grown by 'grow' pixels and kept inside the
+ * window. */
+void t3d_setup_line(const t3d_viewport *vp, const t3d_svert *a,
+		    const t3d_svert *b, double grow, tb_line_seg *out);
+
+/* ---- t3d_pack.c: packets and batches ---- */
+
+/* The registers a context's drawing depends on, loaded at the start of
+ * every submitted buffer and whenever they change. */
+typedef struct t3d_hwstate {
+	uint32_t zfunc;    /* enum tb_zfunc */
+	uint32_t write_en; /* TB_WE_* */
+	uint32_t fg;
+	uint32_t bg;
+	uint32_t clear_z;
+	int dst_buffer;    /* enum titan3d_buffer numbers (proto/): WINDOW */
+	int z_buffer;      /* Z, or -1 without a depth buffer */
+} t3d_hwstate;
+
+typedef struct t3d_packer {
+	tb_cmdbuf cb;
+	t3d_hwstate want;   /* what the API asks for */
+	t3d_hwstate loaded; /* what this buffer has loaded */
+	bool fresh;         /* nothing loaded in this buffer yet */
+	tb_line_seg *segs;  /* POLYLINE segments waiting for one packet */
+	uint32_t nsegs, segs_cap, seg_flags, seg_filter;
+} t3d_packer;
+
+#define T3D_MAX_SEGS_PER_PACKET 256
+
+void t3d_pack_init(t3d_packer *p);
+void t3d_pack_fini(t3d_packer *p);
+/* the buffer was submitted: empty it, load every register again */
+void t3d_pack_reset(t3d_packer *p);
+void t3d_pack_state(t3d_packer *p);
+void t3d_pack_polygon(t3d_packer *p, const t3d_poly_setup *s);
+void t3d_pack_segment(t3d_packer *p, uint32_t flags, uint32_t filter,
+		      const tb_line_seg *s);
+void t3d_pack_end_segments(t3d_packer *p);
+void t3d_pack_clear(t3d_packer *p, bool color, bool depth, int x, int y,
+		    int w, int h);
+void t3d_pack_fence(t3d_packer *p, uint32_t seq);
+/* a table's entries into the TABLE buffer at (x, y) */
+void t3d_pack_table(t3d_packer *p, enum tb_table_kind kind, uint32_t slot,
+		    int quad, int x, int y, const uint32_t *entries,
+		    size_t n);
+/* bytes a submission of the buffer would carry */
+size_t t3d_pack_bytes(const t3d_packer *p);
+
+/* Evaluates a packed linear function at a pixel as the board does:
+ * (a x + b y + c) >> frac (floor). For tests and read-back checks. */
+int64_t t3d_linfn_eval(const tb_linfn *f, int x, int y, int frac);
+
+#endif

@@ -1,0 +1,232 @@
+/*
+ * Perspective divide, scaling, integer conversion and engine setup (§5's
+ * last pipeline tasks; §2.1: "the linear function representation ...
+ * reduces pipeline setup code"): clipped vertices become window-space
+ * points with T3D_SUBPIXEL_BITS fractional bits, then a primitive becomes
+ * what the board evaluates: a bounding box, edge functions positive inside
+ * (tb_edge_through's convention, top-left rule for pixels exactly on an
+ * edge) and linear functions for colour (8.16) and z (32.16). The
+ * functions are fitted in double and rounded to the board's integers, so
+ * a value at a pixel centre can differ from the exact interpolation by a
+ * rounding step; gradients are capped at 2^48 per pixel (an edge-on
+ * polygon's z) to respect the packet's bounds.
+ */
+#include <math.h>
+
+#include "t3d_pipe.h"
+
+#define COEF_CAP 281474976710656.0 /* 2^48 */
+
+void t3d_project(const t3d_viewport *vp, const t3d_cvert *c, t3d_svert *s)
+{
+	double w = c->clip[3] > 1e-300 ? c->clip[3] : 1e-300;
+	double xn = c->clip[0] / w, yn = c->clip[1] / w, zn = c->clip[2] / w;
+	/* pixel i covers [i - 1/2, i + 1/2): its centre is the integer */
+	double xw = vp->x + (xn + 1) * vp->w / 2 - 0.5;
+	double yw = vp->y + (1 - yn) * vp->h / 2 - 0.5;
+	double zw = (zn + 1) / 2 * T3D_Z_MAX;
+	double lim = 1 << 20;
+
+	xw = xw < -lim ? -lim : xw > lim ? lim : xw;
+	yw = yw < -lim ? -lim : yw > lim ? lim : yw;
+	s->x = (int32_t)lround(xw * T3D_SUBPIXEL);
+	s->y = (int32_t)lround(yw * T3D_SUBPIXEL);
+	s->z = zw < 0 ? 0 : zw > T3D_Z_MAX ? T3D_Z_MAX : zw;
+	for (int k = 0; k < 3; k++) {
+		double v = c->rgb[k];
+		s->rgb[k] = 255.0 * (v < 0 ? 0 : v > 1 ? 1 : v);
+	}
+}
+
+tb_linfn t3d_edge_function(int32_t x0, int32_t y0, int32_t x1, int32_t y1)
+{
+	/* f at pixel (x, y) = dy (S x - x0) - dx (S y - y0), S the subpixel
+	 * scale: tb_edge_through of the points scaled by S, times S */
+	int64_t dx = (int64_t)x1 - x0, dy = (int64_t)y1 - y0;
+	tb_linfn f = { dy * T3D_SUBPIXEL, -dx * T3D_SUBPIXEL,
+		       dx * y0 - dy * x0 };
+	return f;
+}
+
+static int64_t cap(double v)
+{
+	if (v > COEF_CAP)
+		v = COEF_CAP;
+	if (v < -COEF_CAP)
+		v = -COEF_CAP;
+	return llround(v);
+}
+
+tb_linfn t3d_linear_function(const t3d_svert *v0, const t3d_svert *v1,
+			     const t3d_svert *v2, const double val[3],
+			     double scale)
+{
+	const double s = 1.0 / T3D_SUBPIXEL;
+	double x0 = v0->x * s, y0 = v0->y * s;
+	double x10 = (v1->x - v0->x) * s, y10 = (v1->y - v0->y) * s;
+	double x20 = (v2->x - v0->x) * s, y20 = (v2->y - v0->y) * s;
+	double f0 = val[0] * scale, f10 = (val[1] - val[0]) * scale;
+	double f20 = (val[2] - val[0]) * scale;
+	double det = x10 * y20 - x20 * y10;
+	tb_linfn f = { 0, 0, llround(f0) };
+
+	if (det == 0)
+		return f;
+	f.a = cap((f10 * y20 - f20 * y10) / det);
+	f.b = cap((x10 * f20 - x20 * f10) / det);
+	f.c = llround(f0 - (double)f.a * x0 - (double)f.b * y0);
+	return f;
+}
+
+/* twice the signed area in subpixel units; > 0 when the points go
+ * clockwise on the y-down screen */
+static int64_t cross(const t3d_svert *a, const t3d_svert *b,
+		     const t3d_svert *c)
+{
+	return ((int64_t)b->x - a->x) * ((int64_t)c->y - a->y) -
+	       ((int64_t)c->x - a->x) * ((int64_t)b->y - a->y);
+}
+
+static int ceil_div(int64_t n, int64_t d)
+{
+	return (int)(n >= 0 ? (n + d - 1) / d : -((-n) / d));
+}
+
+static int floor_div(int64_t n, int64_t d)
+{
+	return (int)(n >= 0 ? n / d : -((-n + d - 1) / d));
+}
+
+/* the bounding box of the pixel centres inside the points' extent,
+ * cut to the window; false when empty */
+static bool bbox(const t3d_viewport *vp, const t3d_svert *v, int n,
+		 t3d_poly_setup *out)
+{
+	int32_t minx = v[0].x, maxx = v[0].x, miny = v[0].y, maxy = v[0].y;
+
+	for (int i = 1; i < n; i++) {
+		minx = v[i].x < minx ? v[i].x : minx;
+		maxx = v[i].x > maxx ? v[i].x : maxx;
+		miny = v[i].y < miny ? v[i].y : miny;
+		maxy = v[i].y > maxy ? v[i].y : maxy;
+	}
+	int x0 = ceil_div(minx, T3D_SUBPIXEL), x1 = floor_div(maxx, T3D_SUBPIXEL);
+	int y0 = ceil_div(miny, T3D_SUBPIXEL), y1 = floor_div(maxy, T3D_SUBPIXEL);
+	x0 = x0 < 0 ? 0 : x0;
+	y0 = y0 < 0 ? 0 : y0;
+	x1 = x1 >= vp->win_w ? vp->win_w - 1 : x1;
+	y1 = y1 >= vp->win_h ? vp->win_h - 1 : y1;
+	if (x1 < x0 || y1 < y0)
+		return false;
+	out->x = x0;
+	out->y = y0;
+	out->w = x1 - x0 + 1;
+	out->h = y1 - y0 + 1;
+	return true;
+}
+
+/* edges v[k] -> v[k+1], negated when the polygon winds the other way, and
+ * the top-left rule: 'on' pixels belong to edges whose inside lies to
+ * their right (A > 0) or, for horizontal edges, below (B > 0) */
+static void edges(const t3d_svert *v, int n, bool negate, t3d_poly_setup *out)
+{
+	out->nedges = n;
+	out->flags = 0;
+	for (int k = 0; k < n; k++) {
+		const t3d_svert *a = &v[k], *b = &v[(k + 1) % n];
+		tb_linfn e = t3d_edge_function(a->x, a->y, b->x, b->y);
+		if (negate) {
+			e.a = -e.a;
+			e.b = -e.b;
+			e.c = -e.c;
+		}
+		if (e.a > 0 || (e.a == 0 && e.b > 0))
+			out->flags |= TB_POLY_ON_EDGE(k);
+		out->edge[k] = e;
+	}
+}
+
+static void attributes(const t3d_svert *v0, const t3d_svert *v1,
+		       const t3d_svert *v2, t3d_poly_setup *out)
+{
+	tb_linfn *c[3] = { &out->r, &out->g, &out->b };
+
+	for (int k = 0; k < 3; k++) {
+		double val[3] = { v0->rgb[k], v1->rgb[k], v2->rgb[k] };
+		*c[k] = t3d_linear_function(v0, v1, v2, val, 1 << TB_COLOR_FRAC);
+		c[k]->c += 1 << (TB_COLOR_FRAC - 1); /* the board floors */
+	}
+	double z[3] = { v0->z, v1->z, v2->z };
+	out->z = t3d_linear_function(v0, v1, v2, z, 1 << TB_Z_FRAC);
+}
+
+bool t3d_setup_triangle(const t3d_viewport *vp, const t3d_svert v[3],
+			t3d_poly_setup *out)
+{
+	int64_t area = cross(&v[0], &v[1], &v[2]);
+
+	if (area == 0 || !bbox(vp, v, 3, out))
+		return false;
+	/* tb_edge_through is positive inside a counter-clockwise (on screen)
+	 * triangle, where area < 0 */
+	edges(v, 3, area > 0, out);
+	attributes(&v[0], &v[1], &v[2], out);
+	return true;
+}
+
+static bool fits(const tb_linfn *f, const t3d_svert *p, double want,
+		 double tol)
+{
+	double x = (double)p->x / T3D_SUBPIXEL, y = (double)p->y / T3D_SUBPIXEL;
+	return fabs((double)f->a * x + (double)f->b * y + (double)f->c -
+		    want) <= tol;
+}
+
+bool t3d_setup_quad(const t3d_viewport *vp, const t3d_svert v[4],
+		    t3d_poly_setup *out)
+{
+	int64_t c[4];
+
+	for (int k = 0; k < 4; k++)
+		c[k] = cross(&v[k], &v[(k + 1) % 4], &v[(k + 2) % 4]);
+	for (int k = 0; k < 4; k++)
+		if (c[k] == 0 || (c[k] > 0) != (c[0] > 0))
+			return false; /* not strictly convex */
+	if (!bbox(vp, v, 4, out))
+		return false;
+	edges(v, 4, c[0] > 0, out);
+	attributes(&v[0], &v[1], &v[2], out);
+	/* the fourth vertex must lie on the planes fitted through three:
+	 * within half a colour step and 2^-16 of the depth range */
+	const tb_linfn *ch[3] = { &out->r, &out->g, &out->b };
+	for (int k = 0; k < 3; k++)
+		if (!fits(ch[k], &v[3], v[3].rgb[k] * 65536.0 + 32768.0, 32768.0))
+			return false;
+	return fits(&out->z, &v[3], v[3].z * 65536.0, 65536.0 * 65536.0);
+}
+
+void t3d_setup_line(const t3d_viewport *vp, const t3d_svert *a,
+		    const t3d_svert *b, double grow, tb_line_seg *out)
+{
+	const t3d_svert *p[2] = { a, b };
+	int xy[2][2], rgb[2][3];
+	uint32_t z[2];
+
+	for (int i = 0; i < 2; i++) {
+		int x = floor_div((int64_t)p[i]->x + T3D_SUBPIXEL / 2, T3D_SUBPIXEL);
+		int y = floor_div((int64_t)p[i]->y + T3D_SUBPIXEL / 2, T3D_SUBPIXEL);
+		xy[i][0] = x < 0 ? 0 : x >= vp->win_w ? vp->win_w - 1 : x;
+		xy[i][1] = y < 0 ? 0 : y >= vp->win_h ? vp->win_h - 1 : y;
+		for (int k = 0; k < 3; k++)
+			rgb[i][k] = (int)lround(p[i]->rgb[k]);
+		z[i] = (uint32_t)llround(p[i]->z);
+	}
+	tb_line_setup(out, xy[0][0], xy[0][1], xy[1][0], xy[1][1], grow,
+		      rgb[0], rgb[1], z[0], z[1]);
+	/* the box inside the window, not just the quadrant */
+	int x1 = out->x + out->w - 1, y1 = out->y + out->h - 1;
+	x1 = x1 >= vp->win_w ? vp->win_w - 1 : x1;
+	y1 = y1 >= vp->win_h ? vp->win_h - 1 : y1;
+	out->w = x1 - out->x + 1;
+	out->h = y1 - out->y + 1;
+}

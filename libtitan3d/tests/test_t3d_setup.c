@@ -1,0 +1,275 @@
+/*
+ * t3d_setup.c (§5 perspective divide, scaling, integer conversion, engine
+ * setup) against independent computations: the viewport mapping, edge
+ * functions whose signs at pixel centres agree with an orientation
+ * predicate on the subpixel vertices, the top-left rule covering a split
+ * square exactly once, colours and z at sample pixels against barycentric
+ * interpolation in double, and quads accepted only when convex and planar.
+ */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdlib.h>
+#include <string.h>
+#include <cmocka.h>
+
+#include "t3d_pipe.h"
+
+static t3d_viewport vp640(void)
+{
+	t3d_viewport vp = { 0, 0, 640, 480, 640, 480 };
+	return vp;
+}
+
+static t3d_svert sv(double x, double y, double z, double r, double g,
+		    double b)
+{
+	t3d_svert v;
+	v.x = (int32_t)lround(x * T3D_SUBPIXEL);
+	v.y = (int32_t)lround(y * T3D_SUBPIXEL);
+	v.z = z;
+	v.rgb[0] = r;
+	v.rgb[1] = g;
+	v.rgb[2] = b;
+	return v;
+}
+
+static void test_project(void **state)
+{
+	t3d_viewport vp = vp640();
+	t3d_cvert c = { { 0, 0, 0, 2 }, { 0.5, 1, 2 } };
+	t3d_svert s;
+
+	(void)state;
+	t3d_project(&vp, &c, &s);
+	/* the NDC centre is the window's centre, between pixels 319/320 */
+	assert_int_equal(s.x, (int32_t)(319.5 * T3D_SUBPIXEL));
+	assert_int_equal(s.y, (int32_t)(239.5 * T3D_SUBPIXEL));
+	assert_true(fabs(s.z - T3D_Z_MAX / 2) < 1);
+	assert_true(fabs(s.rgb[0] - 127.5) < 1e-9);
+	assert_true(fabs(s.rgb[2] - 255) < 1e-9); /* clamped */
+	/* NDC (-1, 1) is the top-left corner of pixel (0, 0) */
+	t3d_cvert tl = { { -3, 3, -3, 3 }, { 0, 0, 0 } };
+	t3d_project(&vp, &tl, &s);
+	assert_int_equal(s.x, -T3D_SUBPIXEL / 2);
+	assert_int_equal(s.y, -T3D_SUBPIXEL / 2);
+	assert_true(s.z == 0);
+}
+
+static void test_edge_matches_tb(void **state)
+{
+	(void)state;
+	/* integer vertices: S * S times tb_edge_through's function */
+	int p[4][4] = { { 3, 4, 17, 9 }, { 0, 0, -5, 12 }, { 100, 7, 100, 70 },
+			{ 8, 8, 1, 8 } };
+	for (int i = 0; i < 4; i++) {
+		tb_linfn a = tb_edge_through(p[i][0], p[i][1], p[i][2], p[i][3]);
+		tb_linfn b = t3d_edge_function(p[i][0] * T3D_SUBPIXEL,
+					       p[i][1] * T3D_SUBPIXEL,
+					       p[i][2] * T3D_SUBPIXEL,
+					       p[i][3] * T3D_SUBPIXEL);
+		int64_t s2 = T3D_SUBPIXEL * T3D_SUBPIXEL;
+		assert_true(b.a == a.a * s2 && b.b == a.b * s2 &&
+			    b.c == a.c * s2);
+	}
+}
+
+/* orientation of (b - a) x (p - a) in subpixel units, the sign the edge
+ * function must have at pixel p for a counter-clockwise triangle */
+static int64_t orient(const t3d_svert *a, const t3d_svert *b, int64_t px,
+		      int64_t py)
+{
+	return ((int64_t)b->x - a->x) * (py - a->y) -
+	       (px - a->x) * ((int64_t)b->y - a->y);
+}
+
+static void test_edge_signs_random(void **state)
+{
+	t3d_viewport vp = vp640();
+
+	(void)state;
+	srand(7);
+	for (int t = 0; t < 300; t++) {
+		t3d_svert v[3];
+		for (int k = 0; k < 3; k++)
+			v[k] = sv((rand() % 8000) / 100.0 - 5,
+				  (rand() % 6000) / 100.0 - 5, 0, 0, 0, 0);
+		t3d_poly_setup s;
+		int64_t area = orient(&v[0], &v[1], v[2].x, v[2].y);
+		if (!t3d_setup_triangle(&vp, v, &s)) {
+			/* only when degenerate or covering no centre */
+			continue;
+		}
+		assert_int_equal(s.nedges, 3);
+		assert_true(area != 0);
+		for (int y = s.y; y < s.y + s.h; y++)
+			for (int x = s.x; x < s.x + s.w; x++)
+				for (int k = 0; k < 3; k++) {
+					int64_t o = orient(&v[k], &v[(k + 1) % 3],
+						(int64_t)x * T3D_SUBPIXEL,
+						(int64_t)y * T3D_SUBPIXEL);
+					int64_t f = t3d_linfn_eval(&s.edge[k], x, y, 0);
+					/* counter-clockwise on screen (area < 0):
+					 * f = -o, else the edges are negated */
+					assert_true(f == (area > 0 ? o : -o));
+				}
+		/* the box holds every centre inside and is inside the window */
+		assert_true(s.x >= 0 && s.y >= 0 && s.x + s.w <= 640 &&
+			    s.y + s.h <= 480);
+	}
+}
+
+static bool drawn(const t3d_poly_setup *s, int x, int y)
+{
+	if (x < s->x || y < s->y || x >= s->x + s->w || y >= s->y + s->h)
+		return false;
+	for (int k = 0; k < s->nedges; k++) {
+		int64_t f = t3d_linfn_eval(&s->edge[k], x, y, 0);
+		if (f < 0 || (f == 0 && !(s->flags & TB_POLY_ON_EDGE(k))))
+			return false;
+	}
+	return true;
+}
+
+static void test_top_left_rule(void **state)
+{
+	t3d_viewport vp = vp640();
+	/* the square with corners on pixel centres (10,10)..(18,18), split
+	 * along either diagonal, both windings: the board must draw every
+	 * centre of [10,18) x [10,18) once (the left and top edges belong to
+	 * the square, the right and bottom do not) */
+	double c[4][2] = { { 10, 10 }, { 18, 10 }, { 18, 18 }, { 10, 18 } };
+
+	(void)state;
+	for (int diag = 0; diag < 2; diag++)
+		for (int rev = 0; rev < 2; rev++) {
+			t3d_svert q[4];
+			for (int k = 0; k < 4; k++) {
+				int i = rev ? 3 - k : k;
+				i = (i + diag) % 4;
+				q[k] = sv(c[i][0], c[i][1], 0, 0, 0, 0);
+			}
+			t3d_svert t0[3] = { q[0], q[1], q[2] };
+			t3d_svert t1[3] = { q[0], q[2], q[3] };
+			t3d_poly_setup s0, s1;
+			assert_true(t3d_setup_triangle(&vp, t0, &s0));
+			assert_true(t3d_setup_triangle(&vp, t1, &s1));
+			for (int y = 5; y < 25; y++)
+				for (int x = 5; x < 25; x++) {
+					int n = drawn(&s0, x, y) + drawn(&s1, x, y);
+					int want = x >= 10 && x < 18 && y >= 10 &&
+						   y < 18;
+					if (n != want)
+						fail_msg("diag %d rev %d pixel %d,%d drawn "
+							 "%d times, want %d", diag, rev,
+							 x, y, n, want);
+				}
+		}
+}
+
+static void test_interpolation(void **state)
+{
+	t3d_viewport vp = vp640();
+	/* colours and depth at vertices with fractional positions */
+	t3d_svert v[3] = { sv(20.25, 30.5, 1e9, 10, 200, 0),
+			   sv(220.75, 60, 3e9, 250, 20, 128),
+			   sv(90, 250.125, 2e8, 60, 90, 255) };
+	t3d_poly_setup s;
+
+	(void)state;
+	assert_true(t3d_setup_triangle(&vp, v, &s));
+	double x0 = v[0].x / 16.0, y0 = v[0].y / 16.0;
+	double x1 = v[1].x / 16.0, y1 = v[1].y / 16.0;
+	double x2 = v[2].x / 16.0, y2 = v[2].y / 16.0;
+	double det = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
+	int samples = 0;
+	for (int y = s.y; y < s.y + s.h; y += 7)
+		for (int x = s.x; x < s.x + s.w; x += 5) {
+			if (!drawn(&s, x, y))
+				continue;
+			/* barycentric weights by Cramer's rule */
+			double b1 = ((x - x0) * (y2 - y0) - (x2 - x0) * (y - y0)) / det;
+			double b2 = ((x1 - x0) * (y - y0) - (x - x0) * (y1 - y0)) / det;
+			double b0 = 1 - b1 - b2;
+			const tb_linfn *fn[3] = { &s.r, &s.g, &s.b };
+			for (int k = 0; k < 3; k++) {
+				double want = b0 * v[0].rgb[k] + b1 * v[1].rgb[k] +
+					      b2 * v[2].rgb[k];
+				int64_t got = t3d_linfn_eval(fn[k], x, y, TB_COLOR_FRAC);
+				if (llabs(got - lround(want)) > 1)
+					fail_msg("pixel %d,%d channel %d: %lld, want "
+						 "%.2f", x, y, k, (long long)got, want);
+			}
+			double wz = b0 * v[0].z + b1 * v[1].z + b2 * v[2].z;
+			int64_t gz = t3d_linfn_eval(&s.z, x, y, TB_Z_FRAC);
+			assert_true(fabs((double)gz - wz) < 4);
+			samples++;
+		}
+	assert_true(samples > 100);
+}
+
+static void test_quads(void **state)
+{
+	t3d_viewport vp = vp640();
+	/* a parallelogram with affine colours: one QUAD packet */
+	t3d_svert p[4] = { sv(10, 10, 100, 0, 0, 0), sv(60, 20, 300, 50, 0, 0),
+			   sv(70, 70, 600, 50, 100, 0), sv(20, 60, 400, 0, 100, 0) };
+	t3d_poly_setup s;
+
+	(void)state;
+	assert_true(t3d_setup_quad(&vp, p, &s));
+	assert_int_equal(s.nedges, 4);
+	/* the centre is drawn with the average colour */
+	assert_true(drawn(&s, 40, 40));
+	assert_true(llabs(t3d_linfn_eval(&s.r, 40, 40, 16) - 25) <= 1);
+	assert_true(llabs(t3d_linfn_eval(&s.g, 40, 40, 16) - 50) <= 1);
+	/* a colour off the plane: two triangles instead */
+	p[3].rgb[2] = 90;
+	assert_false(t3d_setup_quad(&vp, p, &s));
+	p[3].rgb[2] = 0;
+	/* non-convex (a dart) */
+	t3d_svert d[4] = { sv(10, 10, 0, 0, 0, 0), sv(60, 35, 0, 0, 0, 0),
+			   sv(10, 60, 0, 0, 0, 0), sv(30, 35, 0, 0, 0, 0) };
+	assert_false(t3d_setup_quad(&vp, d, &s));
+	/* off the window: nothing to draw */
+	t3d_svert off[3] = { sv(-50, -50, 0, 0, 0, 0), sv(-10, -50, 0, 0, 0, 0),
+			     sv(-30, -10, 0, 0, 0, 0) };
+	assert_false(t3d_setup_triangle(&vp, off, &s));
+}
+
+static void test_line_setup(void **state)
+{
+	t3d_viewport vp = vp640();
+	t3d_svert a = sv(10.3, 20.4, 0, 0, 100, 255);
+	t3d_svert b = sv(639.4, 20.4, 65536.0 * 1000, 255, 100, 0);
+	tb_line_seg s;
+
+	(void)state;
+	t3d_setup_line(&vp, &a, &b, 2.5, &s);
+	/* endpoints round to the centres (10, 20) and (639, 20); the box is
+	 * grown by ceil(2.5) = 3 and cut at the window's last column */
+	assert_int_equal(s.x, 7);
+	assert_int_equal(s.y, 17);
+	assert_int_equal(s.x + s.w, 640);
+	assert_int_equal(s.h, 7);
+	/* d is the distance to the centre line, p0 the distance along */
+	assert_int_equal(t3d_linfn_eval(&s.d, 100, 23, 16), 3);
+	assert_int_equal(t3d_linfn_eval(&s.p0, 100, 23, 16), 90);
+	int64_t r = t3d_linfn_eval(&s.r, 10 + 629 / 2, 20, 16);
+	assert_true(llabs(r - 127) <= 1);
+}
+
+int main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_project),
+		cmocka_unit_test(test_edge_matches_tb),
+		cmocka_unit_test(test_edge_signs_random),
+		cmocka_unit_test(test_top_left_rule),
+		cmocka_unit_test(test_interpolation),
+		cmocka_unit_test(test_quads),
+		cmocka_unit_test(test_line_setup),
+	};
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
