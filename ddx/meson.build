@@ -14,6 +14,10 @@ xtitan_sources = files(
   'titan_screen.c',
   'titan_video.c',
   'ext3d/titan3d.c',
+  'ext3d/titan3d_context.c',
+  'ext3d/titan3d_query.c',
+  'ext3d/titan3d_reloc.c',
+  'ext3d/titan3d_submit.c',
   'ext3d/titan3d_swap.c',
 )
 # window and GC hooks the xlib_ops helper may add to this directory

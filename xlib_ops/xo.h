@@ -51,5 +51,15 @@ void xo_finish_access(xo_engine *eng);
 /* Window Ids (§4.4): the 4-bit tag of a window, or -1 when it has none.
  * The colormap code asks this to point a window's RAMDAC table select. */
 int xo_window_id(WindowPtr win);
+/* An Id for drawing into win from outside the GC path (TITAN-3D): win's
+ * own, a free one, or one taken from a window that needs it less (as core
+ * drawing takes them on demand); its tag writes are queued in eng->cb, so
+ * flush before submitting. -1 when win cannot get one: then clip box by
+ * box to its clipList. */
+int xo_wid_acquire(WindowPtr win);
+
+/* Forgets the registers xlib_ops last loaded: another submitter ran
+ * packets on the board since xlib_ops' last flush. */
+void xo_invalidate_regs(xo_engine *eng);
 
 #endif

@@ -96,7 +96,6 @@ Bool xo_in_engine(DrawablePtr d);
 /* ---- register cache and buffer (xo_engine.c) ---- */
 
 void xo_reg(xo_engine *eng, enum tb_reg reg, uint32_t value);
-void xo_invalidate_regs(xo_engine *eng);
 /* Flushes when the buffer has grown past the limits above (or always,
  * with XO_FLUSH_ALWAYS set in the environment: a debugging switch). */
 extern Bool xo_flush_always;

@@ -240,6 +240,24 @@ int xo_draw_id(DrawablePtr d, GCPtr gc)
 	return k;
 }
 
+int xo_wid_acquire(WindowPtr win)
+{
+	xo_engine *eng = xo_screen_engine(win->drawable.pScreen);
+	xo_wids *w = eng ? eng->xo_wids : NULL;
+	int k;
+
+	if (!w || !wants_id(win) || !RegionNotEmpty(&win->clipList))
+		return -1;
+	k = *wid_priv(win);
+	if (k <= 0)
+		k = try_assign(w, win, TRUE);
+	if (k <= 0)
+		return -1;
+	w->slot[k].last_use = ++w->clock;
+	xo_wid_sync(eng);
+	return k;
+}
+
 /* Board cost (docs/isa.md, IPE cycles) of an instruction: the setup every
  * IPE runs once, and the cycles per pixel of the primitive it owns. */
 static void op_cost(enum tb_opcode op, int64_t *setup, int64_t *per_pixel)

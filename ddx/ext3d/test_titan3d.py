@@ -2,11 +2,16 @@
 """TITAN-3D protocol test: starts Xtitan on a free display and talks raw X11
 to it in both byte orders (a little-endian and a byte-swapped client), to
 check every request's reply layout, the BadLength / BadValue / BadRequest
-errors for malformed requests, and that the server keeps serving afterwards.
+errors for malformed requests, and that the server keeps serving afterwards;
+then the 3D contexts of version 1.0: packets drawn in a window's
+coordinates land inside it and nowhere else, bad packets get BadPacket with
+their offset and a message, fences, read-back, per-context statistics, and
+a context that goes with its window.
 
 usage: test_titan3d.py path/to/Xtitan
 """
 import os
+import re
 import socket
 import struct
 import subprocess
@@ -14,8 +19,25 @@ import sys
 import time
 
 X_REPLY, X_ERROR = 1, 0
-BAD_REQUEST, BAD_VALUE, BAD_LENGTH = 1, 2, 16
-STAT_COUNT, OP_COUNT, PCE_COUNT, IPES, IOPS = 10, 20, 18, 20, 4
+BAD_REQUEST, BAD_VALUE, BAD_MATCH, BAD_LENGTH = 1, 2, 8, 16
+HERE = os.path.dirname(os.path.abspath(__file__))
+TITAN_H = os.path.join(HERE, '..', '..', 'hwemu', 'include', 'titan')
+
+
+def enum_count(header, enum, last):
+    """Entries of a C enum before its COUNT member: the layout the server
+    must report, read from the board's own headers."""
+    text = open(os.path.join(TITAN_H, header)).read()
+    body = text[text.index('enum %s {' % enum):]
+    body = body[:body.index('};')]
+    names = re.findall(r'^\s*(TB_[A-Z0-9_]+)', body, re.M)
+    return names.index(last)
+
+
+STAT_COUNT, IPES, IOPS = 10, 20, 4
+OP_COUNT = enum_count('isa.h', 'tb_opcode', 'TB_OP_COUNT')
+PCE_COUNT = enum_count('board.h', 'tb_pce', 'TB_PCE_COUNT')
+NUM_REQUESTS = 11
 
 failures = []
 
@@ -79,6 +101,7 @@ class Conn:
         nb = name.encode()
         self.request(98, 0, struct.pack(self.e + 'Hxx', len(nb)) + nb)
         kind, head, _ = self.reply()
+        self.first_error = head[11]
         return head[8], head[9]  # present, major opcode
 
     def sync(self):
@@ -115,8 +138,8 @@ def run_client(display, order, fresh):
 
     c.request(major, 0, struct.pack(e + 'HH', 0, 1))
     kind, head, _ = c.reply()
-    check(kind == 'reply' and c.u16(head, 8) == 0 and c.u16(head, 10) == 1,
-          '%s: QueryVersion reply 0.1' % tag)
+    check(kind == 'reply' and c.u16(head, 8) == 1 and c.u16(head, 10) == 0,
+          '%s: QueryVersion reply 1.0' % tag)
 
     kind, head, data, vals = stats(c, major)
     n = STAT_COUNT + OP_COUNT + PCE_COUNT + 2 * IPES + IOPS
@@ -169,7 +192,8 @@ def run_client(display, order, fresh):
          'GetMonitorImage past the last row'),
         (3, struct.pack(e + 'HHHxx', 0, 65535, 1), None, BAD_VALUE,
          'GetMonitorImage row 65535'),
-        (9, b'', None, BAD_REQUEST, 'minor opcode 9'),
+        (NUM_REQUESTS, b'', None, BAD_REQUEST,
+         'minor opcode %d' % NUM_REQUESTS),
     ]
     for minor, body, length, code, what in cases:
         c.request(major, minor, body, length)
@@ -180,7 +204,169 @@ def run_client(display, order, fresh):
     kind, head, _ = c.sync()
     check(kind == 'reply', '%s: connection alive after the bad requests' %
           tag)
+    contexts(c, major, tag)
     c.s.close()
+
+
+# ---- 3D contexts ----
+OP_LOAD_REG, OP_FILL_RECT, OP_TRIANGLE, OP_FENCE, OP_VIDEO = 1, 2, 5, 12, 13
+REG_FG, REG_CLIP_MODE, REG_WRITE_EN, REG_DST_QUAD = 0, 5, 8, 9
+WIN_X, WIN_Y, WIN_W, WIN_H = 50, 40, 100, 80
+BLUE, RED, GREEN = 0x0000ff, 0xff0000, 0x00ff00
+
+
+def hdr(op, flags, n):
+    return op | flags << 8 | n << 16
+
+
+def linfn(a, b, c):
+    return [v & 0xffffffff for x in (a, b, c) for v in (x, x >> 32)]
+
+
+def root_of(c):
+    vendor = c.u16(c.setup, 16)
+    nformats = c.setup[21]
+    off = 32 + (vendor + 3) // 4 * 4 + 8 * nformats
+    return c.u32(c.setup, off)
+
+
+def contexts(c, major, tag):
+    e = c.e
+    bad_packet = c.first_error + 1
+    bad_context = c.first_error + 0
+    base = c.u32(c.setup, 4)
+    win, ctx, ctx2 = base + 0x100, base + 0x101, base + 0x102
+    root = root_of(c)
+    # CreateWindow depth 24 (CopyFromParent) with a blue background, map it
+    c.request(1, 0, struct.pack(e + 'IIhhHHHHIII', win, root, WIN_X, WIN_Y,
+                                WIN_W, WIN_H, 0, 1, 0, 0x2, BLUE))
+    c.request(8, 0, struct.pack(e + 'I', win))
+    kind, head, _ = c.sync()
+    check(kind == 'reply', '%s: a window to draw 3D in' % tag)
+
+    def submit(context, words, data=b'', claim=None):
+        body = struct.pack(e + 'III', context,
+                           len(words) if claim is None else claim, len(data))
+        body += struct.pack(e + '%dI' % len(words), *words)
+        body += data + b'\0' * (-len(data) % 4)
+        c.request(major, 6, body)
+
+    def read(buf, x, y, w, h):
+        c.request(major, 9, struct.pack(e + 'IHxxhhHH', ctx, buf, x, y, w, h))
+        kind, head, data = c.reply()
+        if kind != 'reply':
+            return None
+        return [c.u32(data, 4 * k) for k in range(w * h)]
+
+    def next_error():
+        kind, head, _ = c.sync()
+        if kind == 'error':
+            err = (head[1], c.u32(head, 4))
+            c.reply()  # the GetInputFocus reply after it
+            return err
+        return None
+
+    c.request(major, 4, struct.pack(e + 'III', ctx, win, 0x2))  # Z buffer
+    check(next_error() is None, '%s: CreateContext with a Z buffer' % tag)
+
+    # a red rectangle partly outside the window: clipped to it
+    submit(ctx, [hdr(OP_LOAD_REG, 0, 3), REG_FG, RED,
+                 hdr(OP_FILL_RECT, 0, 5), 0xffffffe2, 0xffffffe2, 60, 60])
+    check(next_error() is None, '%s: Submit a FILL_RECT' % tag)
+    px = read(0, 0, 0, WIN_W, WIN_H)
+    ok = px is not None and px[0] & 0xffffff == RED and \
+        px[29 * WIN_W + 29] & 0xffffff == RED and \
+        px[30 * WIN_W + 30] & 0xffffff == BLUE
+    check(ok, '%s: the rectangle in window coordinates, clipped at the '
+          'window corner (ReadPixels)' % tag)
+    # core GetImage of the root around the window: nothing drawn outside
+    c.request(73, 2, struct.pack(e + 'IhhHHI', root, WIN_X - 10, WIN_Y - 10,
+                                 10, 10, 0xffffffff))
+    kind, head, data = c.reply()
+    order = '<' if c.setup[22] == 0 else '>'  # the image byte order
+    outside = set(struct.unpack(order + 'I', data[4 * k:4 * k + 4])[0] &
+                  0xffffff for k in range(100)) if kind == 'reply' else None
+    check(outside == {0xffffff}, '%s: no pixel outside the window '
+          '(root stays white: %s)' % (tag, outside))
+
+    # a triangle: x >= 10, y >= 10, x + y <= 60 in window coordinates
+    tri = [hdr(OP_TRIANGLE, 0x7, 47), 0, 0, WIN_W, WIN_H] + \
+        linfn(1, 0, -10) + linfn(0, 1, -10) + linfn(-1, -1, 60) + \
+        linfn(0, 0, 0) + linfn(0, 0, 255 << 16) + linfn(0, 0, 0) + \
+        linfn(0, 0, 0)
+    submit(ctx, tri + [hdr(OP_FENCE, 0, 2), 42])
+    check(next_error() is None, '%s: Submit a TRIANGLE and a FENCE' % tag)
+    px = read(0, 0, 0, WIN_W, WIN_H)
+    ok = px is not None and px[20 * WIN_W + 20] & 0xffffff == GREEN and \
+        px[10 * WIN_W + 50] & 0xffffff == GREEN and \
+        px[50 * WIN_W + 50] & 0xffffff == BLUE and \
+        px[9 * WIN_W + 40] & 0xffffff == BLUE
+    check(ok, '%s: the triangle\'s edge functions moved to the window' % tag)
+    c.request(major, 8, struct.pack(e + 'I', ctx))
+    kind, head, _ = c.reply()
+    check(kind == 'reply' and c.u32(head, 8) == 42,
+          '%s: QueryFence returns the FENCE value 42' % tag)
+    z = read(1, 0, 0, 4, 4)
+    check(z is not None and len(z) == 16, '%s: ReadPixels of the Z buffer' %
+          tag)
+
+    # refused packets: BadPacket with the packet's byte offset
+    for words, off, what in [
+            ([hdr(OP_FILL_RECT, 0, 5), 0, 0, 1, 1,
+              hdr(OP_VIDEO, 0, 5), 0, 0, 0, 0], 20, 'a VIDEO packet'),
+            ([hdr(OP_LOAD_REG, 0, 3), REG_CLIP_MODE, 0], 0,
+             'loading CLIP_MODE'),
+            ([hdr(OP_LOAD_REG, 0, 3), REG_WRITE_EN, 2], 0,
+             'enabling tag writes'),
+            ([hdr(OP_LOAD_REG, 0, 3), REG_DST_QUAD, 2], 0,
+             'a buffer the context lacks'),
+            ([hdr(OP_FILL_RECT, 0, 4), 0, 0, 1], 0, 'a short FILL_RECT'),
+            ([hdr(OP_FILL_RECT, 0, 9), 0, 0, 1, 1], 0,
+             'a length past the buffer'),
+            ([hdr(0x2a, 0, 1)], 0, 'opcode 0x2a')]:
+        submit(ctx, words)
+        err = next_error()
+        check(err == (bad_packet, off), '%s: %s -> BadPacket at offset %d '
+              '(got %s)' % (tag, what, off, err))
+    c.request(major, 10, struct.pack(e + 'I', ctx))
+    kind, head, data = c.reply()
+    ok = kind == 'reply' and c.u16(head, 8) == 8
+    if ok:
+        counters = [(c.u32(data, 8 * k) << 32) | c.u32(data, 8 * k + 4)
+                    for k in range(8)]
+        msg = data[64:64 + c.u16(head, 10)].decode(errors='replace')
+        ok = counters[0] == 9 and counters[3] == 7 and counters[2] > 0 and \
+            counters[4] > 0 and 'opcode 0x2a' in msg
+    check(ok, '%s: GetContextStatistics: 9 submits, 7 refused, pixels, '
+          'the last message' % tag)
+
+    # request-level errors
+    submit(ctx, [hdr(OP_FILL_RECT, 0, 5), 0, 0, 1, 1], claim=10)
+    err = next_error()
+    check(err is not None and err[0] == BAD_LENGTH,
+          '%s: Submit whose counts disagree with its length -> BadLength' %
+          tag)
+    submit(base + 0x1ff, [hdr(OP_FILL_RECT, 0, 5), 0, 0, 1, 1])
+    check(next_error() == (bad_context, base + 0x1ff),
+          '%s: Submit to no context -> BadContext' % tag)
+    c.request(major, 4, struct.pack(e + 'III', ctx2, root + 0x7777, 0))
+    err = next_error()
+    check(err is not None and err[0] == 3, '%s: CreateContext on no window '
+          '-> BadWindow' % tag)
+    c.request(major, 4, struct.pack(e + 'III', ctx2, win, 0x40))
+    err = next_error()
+    check(err is not None and err[0] == BAD_VALUE, '%s: CreateContext with '
+          'unknown buffers -> BadValue' % tag)
+    c.request(major, 9, struct.pack(e + 'IHxxhhHH', ctx, 0, 90, 0, 20, 1))
+    err = next_error()
+    check(err is not None and err[0] == BAD_MATCH, '%s: ReadPixels past the '
+          'window -> BadMatch' % tag)
+
+    # the context goes with its window
+    c.request(4, 0, struct.pack(e + 'I', win))  # DestroyWindow
+    submit(ctx, [hdr(OP_FILL_RECT, 0, 5), 0, 0, 1, 1])
+    check(next_error() == (bad_context, ctx), '%s: the context is gone with '
+          'its window' % tag)
 
 
 def free_display():

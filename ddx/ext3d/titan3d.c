@@ -26,7 +26,10 @@
 
 #include "titan3dproto.h"
 #include "titan3d_ext.h"
+#include "titan3d_ctx.h"
 #include "../titan.h"
+
+int t3d_error_base;
 
 #define STAT_WORDS (2 * (TITAN3D_STAT_COUNT + TB_OP_COUNT + TB_PCE_COUNT + \
 			 2 * TB_NUM_IPES + TB_NUM_IOPS))
@@ -230,6 +233,20 @@ ProcTitan3DDispatch(ClientPtr client)
 		return ProcTitan3DResetStatistics(client);
 	case X_Titan3DGetMonitorImage:
 		return ProcTitan3DGetMonitorImage(client);
+	case X_Titan3DCreateContext:
+		return ProcTitan3DCreateContext(client);
+	case X_Titan3DDestroyContext:
+		return ProcTitan3DDestroyContext(client);
+	case X_Titan3DSubmit:
+		return ProcTitan3DSubmit(client);
+	case X_Titan3DSubmitShm:
+		return ProcTitan3DSubmitShm(client);
+	case X_Titan3DQueryFence:
+		return ProcTitan3DQueryFence(client);
+	case X_Titan3DReadPixels:
+		return ProcTitan3DReadPixels(client);
+	case X_Titan3DGetContextStatistics:
+		return ProcTitan3DGetContextStatistics(client);
 	default:
 		return BadRequest;
 	}
@@ -238,9 +255,19 @@ ProcTitan3DDispatch(ClientPtr client)
 static void
 titan3d_add_extension(void)
 {
-	if (!AddExtension(TITAN3D_NAME, 0, 0, ProcTitan3DDispatch,
-			  SProcTitan3DDispatch, NULL, StandardMinorOpcode))
+	ExtensionEntry *ext = AddExtension(TITAN3D_NAME, 0, TITAN3D_NUM_ERRORS,
+					   ProcTitan3DDispatch,
+					   SProcTitan3DDispatch, NULL,
+					   StandardMinorOpcode);
+
+	if (!ext) {
 		ErrorF("Xtitan: cannot add the %s extension\n", TITAN3D_NAME);
+		return;
+	}
+	t3d_error_base = ext->errorBase;
+	if (!t3d_contexts_init())
+		ErrorF("Xtitan: %s: cannot create the context resource type\n",
+		       TITAN3D_NAME);
 }
 
 /* Puts TITAN-3D on the server's extension list, once: the list outlives

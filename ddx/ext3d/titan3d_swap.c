@@ -15,6 +15,7 @@
 
 #include "titan3dproto.h"
 #include "titan3d_ext.h"
+#include "titan3d_ctx.h"
 
 static int
 SProcTitan3DQueryVersion(ClientPtr client)
@@ -63,6 +64,99 @@ SProcTitan3DGetMonitorImage(ClientPtr client)
 	return ProcTitan3DGetMonitorImage(client);
 }
 
+static int
+SProcTitan3DCreateContext(ClientPtr client)
+{
+	REQUEST(xTitan3DCreateContextReq);
+
+	swaps(&stuff->length);
+	REQUEST_SIZE_MATCH(xTitan3DCreateContextReq);
+	swapl(&stuff->context);
+	swapl(&stuff->window);
+	swapl(&stuff->buffers);
+	return ProcTitan3DCreateContext(client);
+}
+
+static int
+SProcTitan3DDestroyContext(ClientPtr client)
+{
+	REQUEST(xTitan3DDestroyContextReq);
+
+	swaps(&stuff->length);
+	REQUEST_SIZE_MATCH(xTitan3DDestroyContextReq);
+	swapl(&stuff->context);
+	return ProcTitan3DDestroyContext(client);
+}
+
+/* The command words are swapped by ProcTitan3DSubmit (on
+ * client->swapped) once their count is checked against the length. */
+static int
+SProcTitan3DSubmit(ClientPtr client)
+{
+	REQUEST(xTitan3DSubmitReq);
+
+	swaps(&stuff->length);
+	REQUEST_AT_LEAST_SIZE(xTitan3DSubmitReq);
+	swapl(&stuff->context);
+	swapl(&stuff->numWords);
+	swapl(&stuff->numBytes);
+	return ProcTitan3DSubmit(client);
+}
+
+static int
+SProcTitan3DSubmitShm(ClientPtr client)
+{
+	REQUEST(xTitan3DSubmitShmReq);
+
+	swaps(&stuff->length);
+	REQUEST_SIZE_MATCH(xTitan3DSubmitShmReq);
+	swapl(&stuff->context);
+	swapl(&stuff->shmseg);
+	swapl(&stuff->cmdOffset);
+	swapl(&stuff->numWords);
+	swapl(&stuff->dataOffset);
+	swapl(&stuff->numBytes);
+	return ProcTitan3DSubmitShm(client);
+}
+
+static int
+SProcTitan3DQueryFence(ClientPtr client)
+{
+	REQUEST(xTitan3DQueryFenceReq);
+
+	swaps(&stuff->length);
+	REQUEST_SIZE_MATCH(xTitan3DQueryFenceReq);
+	swapl(&stuff->context);
+	return ProcTitan3DQueryFence(client);
+}
+
+static int
+SProcTitan3DReadPixels(ClientPtr client)
+{
+	REQUEST(xTitan3DReadPixelsReq);
+
+	swaps(&stuff->length);
+	REQUEST_SIZE_MATCH(xTitan3DReadPixelsReq);
+	swapl(&stuff->context);
+	swaps(&stuff->buffer);
+	swaps(&stuff->x);
+	swaps(&stuff->y);
+	swaps(&stuff->width);
+	swaps(&stuff->height);
+	return ProcTitan3DReadPixels(client);
+}
+
+static int
+SProcTitan3DGetContextStatistics(ClientPtr client)
+{
+	REQUEST(xTitan3DGetContextStatisticsReq);
+
+	swaps(&stuff->length);
+	REQUEST_SIZE_MATCH(xTitan3DGetContextStatisticsReq);
+	swapl(&stuff->context);
+	return ProcTitan3DGetContextStatistics(client);
+}
+
 int
 SProcTitan3DDispatch(ClientPtr client)
 {
@@ -77,6 +171,20 @@ SProcTitan3DDispatch(ClientPtr client)
 		return SProcTitan3DResetStatistics(client);
 	case X_Titan3DGetMonitorImage:
 		return SProcTitan3DGetMonitorImage(client);
+	case X_Titan3DCreateContext:
+		return SProcTitan3DCreateContext(client);
+	case X_Titan3DDestroyContext:
+		return SProcTitan3DDestroyContext(client);
+	case X_Titan3DSubmit:
+		return SProcTitan3DSubmit(client);
+	case X_Titan3DSubmitShm:
+		return SProcTitan3DSubmitShm(client);
+	case X_Titan3DQueryFence:
+		return SProcTitan3DQueryFence(client);
+	case X_Titan3DReadPixels:
+		return SProcTitan3DReadPixels(client);
+	case X_Titan3DGetContextStatistics:
+		return SProcTitan3DGetContextStatistics(client);
 	default:
 		return BadRequest;
 	}
