@@ -21,6 +21,7 @@ subdir('hwemu')
 subdir('bench')
 subdir('tests/unit')
 subdir('tests/diff')
+subdir('tests/fuzz')
 # issue 8: the TITAN-3D client library (its pipeline tests need no server)
 subdir('libtitan3d')
 
