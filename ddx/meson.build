@@ -18,6 +18,7 @@ xtitan_sources = files(
   'ext3d/titan3d_query.c',
   'ext3d/titan3d_reloc.c',
   'ext3d/titan3d_submit.c',
+  'ext3d/titan3d_tables.c',
   'ext3d/titan3d_swap.c',
 )
 # window and GC hooks the xlib_ops helper may add to this directory

@@ -144,7 +144,8 @@ typedef struct {
 /* Buffers a context owns beside its window's pixels (§3.2): each is a
  * quadrant of the board, allocated at CreateContext and paged to system
  * memory when the board runs out (§6). In packets, the quadrant registers
- * (DST_QUAD, SRC_QUAD, Z_QUAD, BUILDUP_QUAD) and TABLE_LOAD's quad word
+ * (DST_QUAD, SRC_QUAD, Z_QUAD, BUILDUP_QUAD, BUILDUP2_QUAD) and
+ * TABLE_LOAD's quad word
  * take these buffer numbers, never the board's quadrant numbers. The
  * board's table directory is shared: the server reloads a context's
  * tables when another context loaded tables since its last submission. */
@@ -155,7 +156,8 @@ enum titan3d_buffer {
 	TITAN3D_BUFFER_BUILDUP = 2, /* image buildup (§4.7-§4.10) */
 	TITAN3D_BUFFER_TABLE = 3,   /* tables (§4.1-§4.3): TABLE_LOAD's quad */
 	TITAN3D_BUFFER_TEXTURE = 4, /* texture tables (§4.6) */
-	TITAN3D_BUFFER_COUNT = 5
+	TITAN3D_BUFFER_BUILDUP2 = 5, /* the MAC's second 16-bit pair (§4.8) */
+	TITAN3D_BUFFER_COUNT = 6
 };
 #define TITAN3D_BUFFER_BIT(b) (1u << (b))
 

@@ -362,11 +362,52 @@ def contexts(c, major, tag):
     check(err is not None and err[0] == BAD_MATCH, '%s: ReadPixels past the '
           'window -> BadMatch' % tag)
 
+    # tables: a pattern array in the context's TABLE buffer, tiled in
+    # window coordinates; a second context on a second window loads another
+    # pattern into the same slot; the first one's must come back
+    win2, ctx3 = base + 0x103, base + 0x104
+    c.request(1, 0, struct.pack(e + 'IIhhHHHHIII', win2, root, 300, 200,
+                                64, 64, 0, 1, 0, 0x2, BLUE))
+    c.request(8, 0, struct.pack(e + 'I', win2))
+    c.request(major, 4, struct.pack(e + 'III', ctx2, win, 0x8))  # TABLE
+    c.request(major, 4, struct.pack(e + 'III', ctx3, win2, 0x8))
+    check(next_error() is None, '%s: contexts with TABLE buffers' % tag)
+
+    def pattern(ctxid, base_value):
+        entries = [base_value + (r << 8) + col for r in range(32)
+                   for col in range(32)]
+        data = struct.pack(e + '1024I', *entries)
+        submit(ctxid, [hdr(14, 8, 6), 0, 3, 0, 0, 0,       # TABLE_LOAD
+                       hdr(18, 0, 8), 0, 0, 64, 48, 0, 0,  # PATTERN, tiled
+                       32 | 32 << 16], data)
+
+    pattern(ctx2, 0x100000)
+    pattern(ctx3, 0x200000)
+    check(next_error() is None, '%s: TABLE_LOAD and PATTERN from two '
+          'contexts' % tag)
+    submit(ctx2, [hdr(18, 0, 8), 0, 0, 64, 48, 0, 0, 32 | 32 << 16])
+    check(next_error() is None, '%s: the first context tiles again' % tag)
+
+    def read_ctx(cid, x, y):
+        c.request(major, 9, struct.pack(e + 'IHxxhhHH', cid, 0, x, y, 1, 1))
+        kind, head, data = c.reply()
+        return c.u32(data, 0) & 0xffffff if kind == 'reply' else None
+
+    got = (read_ctx(ctx2, 5, 7), read_ctx(ctx2, 37, 40), read_ctx(ctx3, 5, 7))
+    check(got == (0x100705, 0x100805, 0x200705), '%s: each context tiles '
+          'its own pattern, anchored to its window (the directory reloaded '
+          'for the first): %s' % (tag, [hex(v) for v in got if v is not None]))
+    c.request(major, 5, struct.pack(e + 'I', ctx3))
+    c.request(4, 0, struct.pack(e + 'I', win2))
+
     # the context goes with its window
     c.request(4, 0, struct.pack(e + 'I', win))  # DestroyWindow
     submit(ctx, [hdr(OP_FILL_RECT, 0, 5), 0, 0, 1, 1])
     check(next_error() == (bad_context, ctx), '%s: the context is gone with '
           'its window' % tag)
+    submit(ctx2, [hdr(OP_FILL_RECT, 0, 5), 0, 0, 1, 1])
+    check(next_error() == (bad_context, ctx2), '%s: every context of the '
+          'window goes with it' % tag)
 
 
 def free_display():

@@ -62,6 +62,7 @@ context_delete(void *value, XID id)
 		}
 	/* packets of this context still queued would name freed quadrants */
 	titan_engine_flush(ctx->ts);
+	t3d_tables_free(ctx);
 	free_quads(ctx);
 	free(ctx);
 	return Success;
@@ -143,6 +144,7 @@ static const enum tb_quad_use buffer_use[TITAN3D_BUFFER_COUNT] = {
 	[TITAN3D_BUFFER_BUILDUP] = TB_QUAD_BUILDUP,
 	[TITAN3D_BUFFER_TABLE] = TB_QUAD_TABLE,
 	[TITAN3D_BUFFER_TEXTURE] = TB_QUAD_TEXTURE,
+	[TITAN3D_BUFFER_BUILDUP2] = TB_QUAD_BUILDUP,
 };
 
 int

@@ -13,6 +13,15 @@
 #include "titan3d_reloc.h"
 #include "../titan.h"
 
+/* A table the context loaded, kept to reload it (titan3d_tables.c). */
+typedef struct t3d_table {
+	bool loaded;
+	uint32_t quad;
+	int x, y;
+	uint8_t *data; /* its entries, host order */
+	size_t bytes;
+} t3d_table;
+
 typedef struct t3d_context {
 	XID id;
 	WindowPtr win;
@@ -24,6 +33,8 @@ typedef struct t3d_context {
 	uint64_t stat[TITAN3D_CTX_STAT_COUNT];
 	uint32_t last_error_offset;
 	char last_error[192];
+	bool has_tables;
+	t3d_table table[TB_TABLE_KIND_COUNT][TB_TABLE_SLOTS_MAX];
 	struct t3d_context *next; /* the screen's contexts */
 } t3d_context;
 
@@ -44,6 +55,13 @@ int t3d_context_lookup(ClientPtr client, XID id, t3d_context **out);
 int t3d_submit(ClientPtr client, t3d_context *ctx, const uint32_t *cmd,
 	       size_t ncmd, const void *data, size_t ndata, void *readback,
 	       bool shm);
+
+/* titan3d_tables.c: the board's table directory across contexts. Reloads
+ * ctx's tables when another context's are in the directory; records the
+ * TABLE_LOAD packets among the first nrun of out; frees them. */
+bool t3d_tables_restore(t3d_context *ctx);
+void t3d_tables_record(t3d_context *ctx, const tb_cmdbuf *out, uint32_t nrun);
+void t3d_tables_free(t3d_context *ctx);
 
 int ProcTitan3DCreateContext(ClientPtr client);
 int ProcTitan3DDestroyContext(ClientPtr client);

@@ -38,6 +38,24 @@ void t3d_regs_init(t3d_regs *r)
 	r->buf[0] = r->buf[1] = TITAN3D_BUFFER_WINDOW;
 	r->buf[2] = TITAN3D_BUFFER_Z;
 	r->buf[3] = TITAN3D_BUFFER_BUILDUP;
+	r->buf[4] = TITAN3D_BUFFER_BUILDUP2;
+}
+
+/* The quadrant registers, in t3d_regs.buf order. */
+static const enum tb_reg quad_regs[5] = {
+	TB_REG_DST_QUAD, TB_REG_SRC_QUAD, TB_REG_Z_QUAD, TB_REG_BUILDUP_QUAD,
+	TB_REG_BUILDUP2_QUAD
+};
+static const char *const quad_reg_names[5] = {
+	"DST_QUAD", "SRC_QUAD", "Z_QUAD", "BUILDUP_QUAD", "BUILDUP2_QUAD"
+};
+
+static int quad_reg_index(uint32_t reg)
+{
+	for (int k = 0; k < 5; k++)
+		if (quad_regs[k] == reg)
+			return k;
+	return -1;
 }
 
 void t3d_reloc_init(t3d_reloc *r)
@@ -262,13 +280,11 @@ static bool load_reg(walk *w, uint32_t reg, uint32_t v)
 	case TB_REG_DST_QUAD:
 	case TB_REG_SRC_QUAD:
 	case TB_REG_Z_QUAD:
-	case TB_REG_BUILDUP_QUAD: {
-		static const char *names[4] = { "DST_QUAD", "SRC_QUAD",
-						"Z_QUAD", "BUILDUP_QUAD" };
-		int k = reg == TB_REG_DST_QUAD ? 0 : reg == TB_REG_SRC_QUAD ? 1
-			: reg == TB_REG_Z_QUAD ? 2 : 3;
+	case TB_REG_BUILDUP_QUAD:
+	case TB_REG_BUILDUP2_QUAD: {
+		int k = quad_reg_index(reg);
 
-		if (!buffer_ok(w, v, names[k]))
+		if (!buffer_ok(w, v, quad_reg_names[k]))
 			return false;
 		if (k == 2 && v != TITAN3D_BUFFER_Z)
 			return refuse(w, "Z_QUAD must be the Z buffer (%u)",
@@ -297,10 +313,6 @@ static bool load_reg(walk *w, uint32_t reg, uint32_t v)
 static void emit_state(walk *w)
 {
 	const t3d_regs *r = w->regs;
-	static const enum tb_reg quad_regs[4] = {
-		TB_REG_DST_QUAD, TB_REG_SRC_QUAD, TB_REG_Z_QUAD,
-		TB_REG_BUILDUP_QUAD
-	};
 
 	emit_reg(w, TB_REG_FG, r->fg);
 	emit_reg(w, TB_REG_BG, r->bg);
@@ -309,7 +321,7 @@ static void emit_state(walk *w)
 	emit_reg(w, TB_REG_ZFUNC, r->zfunc);
 	emit_reg(w, TB_REG_WRITE_EN, r->write_en);
 	emit_reg(w, TB_REG_CLEAR_Z, r->clear_z);
-	for (int k = 0; k < 4; k++)
+	for (int k = 0; k < 5; k++)
 		if (w->t->quad[r->buf[k]] >= 0)
 			emit_reg(w, quad_regs[k],
 				 (uint32_t)w->t->quad[r->buf[k]]);
@@ -332,8 +344,7 @@ static bool op_load_reg(walk *w)
 	for (uint32_t i = 0; i < n; i++) {
 		uint32_t reg = w->p[1 + 2 * i], v = w->p[2 + 2 * i];
 
-		if (reg == TB_REG_DST_QUAD || reg == TB_REG_SRC_QUAD ||
-		    reg == TB_REG_Z_QUAD || reg == TB_REG_BUILDUP_QUAD)
+		if (quad_reg_index(reg) >= 0)
 			v = (uint32_t)w->t->quad[v];
 		emit_reg(w, (enum tb_reg)reg, v);
 	}
@@ -811,6 +822,220 @@ static bool op_fence(walk *w)
 	return true;
 }
 
+/* ---- ISA 2 ---- */
+
+static bool op_polyline(walk *w)
+{
+	const uint32_t *p = w->p;
+	uint32_t flags = TB_HDR_FLAGS(p[0]), n, *moved;
+	bool uses_z = w->regs->zfunc != TB_Z_ALWAYS ||
+		(w->regs->write_en & TB_WE_Z);
+
+	if (w->len < 4)
+		return refuse(w, "length %u: POLYLINE takes 4 + 46n words",
+			      w->len);
+	n = p[1];
+	if (n > (w->len - 4) / TB_POLYLINE_SEG_WORDS ||
+	    w->len != TB_POLYLINE_WORDS(n))
+		return refuse(w, "length %u does not hold %u segments", w->len,
+			      n);
+	if (!depth_ok(w, uses_z))
+		return false;
+	moved = malloc(((size_t)n + 1) * 7 * TB_LINFN_WORDS * sizeof(*moved));
+	if (!moved)
+		abort();
+	for (uint32_t i = 0; i < n; i++) {
+		const uint32_t *seg = p + 4 + i * TB_POLYLINE_SEG_WORDS;
+
+		if (!check_size(w, (int32_t)seg[2], (int32_t)seg[3]))
+			break;
+		for (int f = 0; f < 7; f++)
+			if (!move_linfn(w, seg + 4 + f * TB_LINFN_WORDS,
+					moved + (i * 7 + f) * TB_LINFN_WORDS, f))
+				break;
+		if (!w->ok)
+			break;
+	}
+	for (int k = 0; w->ok && k < nclips(w); k++) {
+		t3d_rect c = clip(w, k);
+		uint32_t kept = 0, *q = NULL;
+		size_t at = 0;
+
+		for (uint32_t i = 0; i < n; i++) {
+			const uint32_t *seg = p + 4 + i * TB_POLYLINE_SEG_WORDS;
+			int32_t out[4], dx, dy;
+			uint32_t *o;
+
+			if (!clip_rect(w, &c, (int32_t)seg[0], (int32_t)seg[1],
+				       (int32_t)seg[2], (int32_t)seg[3], out,
+				       &dx, &dy))
+				continue;
+			if (!q) {
+				q = emit(w, TB_OP_POLYLINE, flags, w->len);
+				at = (size_t)(q - w->r->out.cmd);
+				q[2] = p[2];
+				q[3] = p[3];
+			}
+			q = w->r->out.cmd + at;
+			o = q + 4 + kept * TB_POLYLINE_SEG_WORDS;
+			memcpy(o, out, sizeof(out));
+			memcpy(o + 4, moved + i * 7 * TB_LINFN_WORDS,
+			       7 * TB_LINFN_WORDS * sizeof(*o));
+			kept++;
+		}
+		if (q) {
+			q[0] = TB_HDR(TB_OP_POLYLINE, flags,
+				      TB_POLYLINE_WORDS(kept));
+			q[1] = kept;
+			w->r->out.ncmd = at + TB_POLYLINE_WORDS(kept);
+		}
+	}
+	free(moved);
+	return w->ok;
+}
+
+/*
+ * A sphere's s function is written against the x^2 + y^2 table at the
+ * client's (window) coordinates; the table holds X^2 + Y^2 of quadrant
+ * addresses, X = x + ox: x^2 + y^2 = Q - 2 ox X - 2 oy Y + ox^2 + oy^2, so
+ * s gains k (2 ox X + 2 oy Y - ox^2 - oy^2) >> 16. Exact for integer k;
+ * for a fractional k the split rounds differently from the IPEs' product
+ * by at most one unit of h^2 (2^-24 of the radius squared).
+ */
+static bool op_sphere(walk *w)
+{
+	const uint32_t *p = w->p;
+	uint32_t flags = TB_HDR_FLAGS(p[0]);
+	static const int fns[4] = { 7, 13, 20, 27 }; /* s, zc, nl, nh */
+	uint32_t moved[4][TB_LINFN_WORDS];
+	uint64_t k;
+	__int128 ox = w->t->ox, oy = w->t->oy;
+	int64_t sa, sb, sc;
+	bool uses_z = w->regs->zfunc != TB_Z_ALWAYS ||
+		(w->regs->write_en & TB_WE_Z);
+
+	if (!need(w, TB_SPHERE_WORDS) ||
+	    !check_size(w, (int32_t)p[3], (int32_t)p[4]) || !depth_ok(w, uses_z))
+		return false;
+	for (int f = 0; f < 4; f++)
+		if (!move_linfn(w, p + fns[f], moved[f], f))
+			return false;
+	k = (uint64_t)p[5] | (uint64_t)p[6] << 32;
+	if (k > (UINT64_C(1) << 48))
+		return refuse(w, "sphere scale k out of range");
+	sa = get64(moved[0]) + (int64_t)(((__int128)k * 2 * ox) >> 16);
+	sb = get64(moved[0] + 2) + (int64_t)(((__int128)k * 2 * oy) >> 16);
+	sc = get64(moved[0] + 4) -
+		(int64_t)(((__int128)k * (ox * ox + oy * oy)) >> 16);
+	put64(moved[0], sa);
+	put64(moved[0] + 2, sb);
+	put64(moved[0] + 4, sc);
+	for (int c = 0; c < nclips(w); c++) {
+		t3d_rect r = clip(w, c);
+		int32_t out[4], dx, dy;
+		uint32_t *q;
+
+		if (!clip_rect(w, &r, (int32_t)p[1], (int32_t)p[2],
+			       (int32_t)p[3], (int32_t)p[4], out, &dx, &dy))
+			continue;
+		q = emit(w, TB_OP_SPHERE, flags, TB_SPHERE_WORDS);
+		memcpy(q + 1, out, sizeof(out));
+		memcpy(q + 5, p + 5, (TB_SPHERE_WORDS - 5) * sizeof(*q));
+		for (int f = 0; f < 4; f++)
+			memcpy(q + fns[f], moved[f], sizeof(moved[f]));
+	}
+	return true;
+}
+
+static bool op_compute(walk *w)
+{
+	const uint32_t *p = w->p;
+	uint32_t flags = TB_HDR_FLAGS(p[0]), src = p[5];
+
+	if (!need(w, TB_COMPUTE_WORDS) ||
+	    !check_size(w, (int32_t)p[3], (int32_t)p[4]))
+		return false;
+	if (src >= TB_SRC_COUNT)
+		return refuse(w, "unknown source %u", src);
+	for (int k = 0; k < nclips(w); k++) {
+		t3d_rect c = clip(w, k);
+		int32_t out[4], dx, dy;
+		uint32_t *q;
+
+		if (!clip_rect(w, &c, (int32_t)p[1], (int32_t)p[2],
+			       (int32_t)p[3], (int32_t)p[4], out, &dx, &dy))
+			continue;
+		q = emit(w, TB_OP_COMPUTE, flags, TB_COMPUTE_WORDS);
+		memcpy(q + 1, out, sizeof(out));
+		q[5] = src;
+		q[6] = p[6];
+		q[7] = p[7];
+		q[8] = p[8];
+		if (src == TB_SRC_QUAD) {
+			q[6] = (uint32_t)((int32_t)p[6] + w->t->ox + dx);
+			q[7] = (uint32_t)((int32_t)p[7] + w->t->oy + dy);
+		} else if (src == TB_SRC_DATA) {
+			q[6] = p[6] + (uint32_t)dy * p[7] + (uint32_t)dx * 4;
+			for (int32_t row = 0; row < out[3]; row++)
+				swap_words(w, (uint64_t)q[6] +
+					   (uint64_t)row * p[7],
+					   (uint64_t)out[2] * 4);
+		}
+	}
+	return true;
+}
+
+/* Entries a table kind takes (isa.h, enum tb_table_kind): what a
+ * TABLE_LOAD reads from the data buffer. */
+static uint32_t table_entries(uint32_t kind, uint32_t slot)
+{
+	if (kind >= TB_TABLE_KIND_COUNT)
+		return 0;
+	switch (kind) {
+	case TB_TABLE_XY2: return 0; /* computed by the IPEs */
+	case TB_TABLE_DEPTHCUE:
+	case TB_TABLE_LOOKUP2D: return 65536;
+	case TB_TABLE_PATTERN: return 32 * 32;
+	case TB_TABLE_TEXTURE: return slot == 0 ? 256 * 256 : 64 * 64;
+	default: return 4096;
+	}
+}
+
+size_t t3d_table_bytes(uint32_t kind, uint32_t slot)
+{
+	return (size_t)table_entries(kind, slot) * 4;
+}
+
+static bool op_table_load(walk *w)
+{
+	const uint32_t *p = w->p;
+	uint32_t kind = TB_HDR_FLAGS(p[0]), b = p[2], *q;
+	uint64_t bytes;
+
+	if (!need(w, TB_TABLE_LOAD_WORDS))
+		return false;
+	if (kind >= TB_TABLE_KIND_COUNT)
+		return refuse(w, "unknown table kind %u", kind);
+	if (b != TITAN3D_BUFFER_TABLE && b != TITAN3D_BUFFER_TEXTURE)
+		return refuse(w, "tables go into the TABLE or TEXTURE buffer, not buffer %u",
+			      b);
+	if (!buffer_ok(w, b, "TABLE_LOAD"))
+		return false;
+	bytes = (uint64_t)table_entries(kind, p[1]) * 4;
+	if (bytes && (uint64_t)p[5] + bytes > w->nwords * 4)
+		return refuse(w, "the table's %llu bytes at offset %u lie past the %zu-byte data buffer",
+			      (unsigned long long)bytes, p[5], w->nwords * 4);
+	swap_words(w, p[5], bytes);
+	q = emit(w, TB_OP_TABLE_LOAD, kind, TB_TABLE_LOAD_WORDS);
+	q[1] = p[1];
+	q[2] = (uint32_t)w->t->quad[b];
+	q[3] = p[3];
+	q[4] = p[4];
+	q[5] = p[5];
+	w->r->tables_loaded = true;
+	return true;
+}
+
 static bool one_packet(walk *w)
 {
 	uint32_t op = TB_HDR_OP(w->p[0]);
@@ -830,6 +1055,10 @@ static bool one_packet(walk *w)
 	case TB_OP_DMA_WRITE:
 	case TB_OP_DMA_READ: return op_dma(w);
 	case TB_OP_FENCE: return op_fence(w);
+	case TB_OP_POLYLINE: return op_polyline(w);
+	case TB_OP_SPHERE: return op_sphere(w);
+	case TB_OP_COMPUTE: return op_compute(w);
+	case TB_OP_TABLE_LOAD: return op_table_load(w);
 	case TB_OP_VIDEO:
 		return refuse(w, "the RAMDACs and the display are the server's");
 	default:
@@ -852,6 +1081,7 @@ bool t3d_reloc_run(t3d_reloc *r, const t3d_target *t, t3d_regs *regs,
 	tb_cmdbuf_reset(&r->out);
 	r->nout = 0;
 	r->nreads = 0;
+	r->tables_loaded = false;
 	r->err[0] = '\0';
 	w.nwords = (ndata + 3) / 4;
 	if (ndata) {

@@ -18,7 +18,7 @@
  * before each of its buffers, since other clients share the board. */
 typedef struct t3d_regs {
 	uint32_t fg, bg, planemask, rop, zfunc, write_en, clear_z;
-	uint32_t buf[4]; /* DST, SRC, Z, BUILDUP: enum titan3d_buffer */
+	uint32_t buf[5]; /* DST, SRC, Z, BUILDUP, BUILDUP2: titan3d_buffer */
 } t3d_regs;
 
 void t3d_regs_init(t3d_regs *r);
@@ -51,6 +51,7 @@ typedef struct t3d_reloc {
 	size_t nout, out_cap;
 	t3d_span *reads;
 	size_t nreads, reads_cap;
+	bool tables_loaded; /* the buffer has TABLE_LOAD packets */
 	/* the first refused packet */
 	uint32_t err_offset;
 	char err[192];
@@ -67,6 +68,9 @@ void t3d_reloc_fini(t3d_reloc *r);
 bool t3d_reloc_run(t3d_reloc *r, const t3d_target *t, t3d_regs *regs,
 		   const uint32_t *cmd, size_t ncmd, const void *data,
 		   size_t ndata);
+
+/* Bytes of entries a TABLE_LOAD of kind and slot reads. */
+size_t t3d_table_bytes(uint32_t kind, uint32_t slot);
 
 /* The client byte offset of the output packet the board refused. */
 uint32_t t3d_reloc_client_offset(const t3d_reloc *r, uint32_t out_index);

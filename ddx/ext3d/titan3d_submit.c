@@ -157,6 +157,7 @@ t3d_submit(ClientPtr client, t3d_context *ctx, const uint32_t *cmd,
 	 * writes) runs first */
 	titan_engine_flush(ctx->ts);
 	tb_stats_get(board, &before);
+	t3d_tables_restore(ctx);
 	ran = tb_submit(board, r.out.cmd, r.out.ncmd, r.out.data, r.out.ndata,
 			&st);
 	tb_stats_get(board, &after);
@@ -164,6 +165,8 @@ t3d_submit(ClientPtr client, t3d_context *ctx, const uint32_t *cmd,
 	account(ctx, &before, &after, shm);
 
 	nrun = ran ? count_packets(r.out.cmd, r.out.ncmd) : st.packet_index;
+	if (r.tables_loaded)
+		t3d_tables_record(ctx, &r.out, nrun);
 	if (last_fence(r.out.cmd, r.out.ncmd, nrun, &fence))
 		ctx->last_fence = fence;
 	if (readback)
