@@ -1,10 +1,12 @@
 /*
  * Board benchmark (§5, Table 1): how fast the emulator runs the rows of
  * Table 1 on this host, beside what the cycle model says the real board
- * would have done (the largest per-IPE or per-IOP cycle count at
- * TB_IPE_CLOCK_HZ) and the paper's stand-alone figure. Not a test:
- * `build/bench/board_bench [scale]`; TITAN_PATH=reference times the
- * reference path instead.
+ * would have done (tb_stats_model_seconds, docs/cycle-model.md) and the
+ * paper's stand-alone figure. Not a test:
+ * `build/bench/board_bench [scale]`; `board_bench --table1 [scale]` prints
+ * only the Table 1 rows, one line each, for scripts:
+ *   table1 NAME host=RATE model=RATE paper=RATE
+ * TITAN_PATH=reference times the reference path instead.
  */
 #include <math.h>
 #include <stdio.h>
@@ -12,6 +14,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "table1.h"
 #include "titan/cmdbuf.h"
 
 static double now_s(void)
@@ -77,7 +80,7 @@ static void run(struct bench *bn, const char *name, const char *unit,
 	}
 	for (int j = 0; j < TB_NUM_IOPS; j++)
 		iop = s.iop_cycles[j] > iop ? s.iop_cycles[j] : iop;
-	double model = (ipe > iop ? ipe : iop) / TB_IPE_CLOCK_HZ;
+	double model = tb_stats_model_seconds(&s);
 	char pap[32] = "";
 	if (!isnan(paper))
 		snprintf(pap, sizeof(pap), " (paper %.3g)", paper);
@@ -92,11 +95,46 @@ static void run(struct bench *bn, const char *name, const char *unit,
 	       (unsigned long long)iop);
 }
 
+/* Table 1's rows (bench/table1.c); with 'quiet' the script lines only,
+ * else those and the §5 animation figures. */
+static int table1(double scale, bool quiet)
+{
+	struct t1_result r[T1_ROWS];
+	for (int k = 0; k < T1_ROWS; k++) {
+		int n = k >= T1_CLEAR ? (int)(10 * scale) + 1
+				      : (int)(100000 * scale) + 1;
+		if (!t1_run((enum t1_row)k, n, &r[k]))
+			return 1;
+		printf("table1 %s host=%.4g model=%.4g paper=%.4g\n", r[k].name,
+		       r[k].count / r[k].host_s, r[k].count / r[k].model_s,
+		       r[k].paper);
+	}
+	if (quiet)
+		return 0;
+	/* §5: a 1280 x 1024 frame at 15 frames/s is cleared and post-copied
+	 * each frame; the rest of the frame time draws */
+	double frame = 1.0 / 15, px = (double)TB_QUAD_W * TB_QUAD_H;
+	double clear = px / (r[T1_CLEAR].count / r[T1_CLEAR].model_s);
+	double copy = px / (r[T1_POSTCOPY].count / r[T1_POSTCOPY].model_s);
+	double eff = (frame - (clear + copy)) / frame;
+	double tris = r[T1_TRIANGLE].count / r[T1_TRIANGLE].model_s;
+	printf("§5 animation (model): clear %.2f ms + post copy %.2f ms of a "
+	       "%.1f ms frame: draw efficiency %.0f%% (paper 75%%), %.1fK "
+	       "100-pixel triangles per frame (paper about 10K)\n",
+	       clear * 1e3, copy * 1e3, frame * 1e3, eff * 100,
+	       eff * frame * tris / 1e3);
+	return 0;
+}
+
 int main(int argc, char **argv)
 {
+	if (argc > 1 && strcmp(argv[1], "--table1") == 0) {
+		double sc = argc > 2 ? atof(argv[2]) : 1.0;
+		return table1(sc > 0 ? sc : 1.0, true);
+	}
 	double scale = argc > 1 ? atof(argv[1]) : 1.0;
 	if (!(scale > 0)) {
-		fprintf(stderr, "usage: board_bench [scale > 0]\n");
+		fprintf(stderr, "usage: board_bench [--table1] [scale > 0]\n");
 		return 2;
 	}
 	struct bench bn;
@@ -239,10 +277,8 @@ int main(int argc, char **argv)
 				  256, 256);
 	}
 	run(&bn, "area copy 256x256", "copies", n, n * 65536.0, NAN);
-	printf("paper (Table 1, stand-alone): clear 150 MPixels/s, 100-pixel "
-	       "triangles 225 K/s, 10-pixel vectors 490 K/s; post-rendering "
-	       "copy 156 MPixels/s (§5)\n");
 	tb_cmdbuf_fini(&bn.cb);
 	tb_board_destroy(bn.b);
-	return 0;
+	printf("Table 1 (stand-alone column) and §5, rates per second:\n");
+	return table1(scale, false);
 }

@@ -169,7 +169,8 @@ struct line_seg {
 	tb_rect bbox;
 	tb_linfn d, p0, p1, r, g, b, z;
 };
-void line_seg_read(const uint32_t *w, struct line_seg *s);
+/* Segment words w of a packet with these flags (COMPACT or not). */
+void line_seg_read(const uint32_t *w, uint32_t flags, struct line_seg *s);
 /* The pixels of row y the segment's scan visits, [*x0, *x1]; false when
  * none (the band |d| <= reach, p0, p1 >= -margin, inside the bbox). */
 bool line_row_span(const struct tb_exec *e, const struct line_seg *s, int y,
@@ -327,12 +328,13 @@ struct tb_exec {
 	uint32_t *buildup;  /* BUILDUP_QUAD data plane when bound */
 	uint32_t *buildup2; /* BUILDUP2_QUAD data plane when bound */
 	uint32_t *csrc;     /* COMPUTE: the source rectangle, read first */
+	uint32_t words;     /* packet length: the IPEs parse every word */
 };
 
 void pce_chain_for(const tb_board *b, const struct tb_instr *in,
 		   const struct tb_pl *pl, struct tb_pce_chain *out);
 /* Runs the chain's per-instruction part: counts the PCE runs and charges
- * every IPE the setup cycles. */
+ * every IPE the setup cycles and one cycle per packet word parsed. */
 void pce_begin(struct tb_exec *e);
 /* The per-pixel part, two ways of counting the same model: */
 void pce_account_pixel(struct tb_exec *e, int x, int y, bool drawn,
@@ -355,6 +357,16 @@ struct pce_acc {
 void pce_acc_flush(struct tb_exec *e, const struct pce_acc *a);
 /* Services pending video refresh events (a PCE boundary). */
 void pce_service_refresh(tb_board *b);
+
+/* ---- the cycle model's clock (cycle_model.c) ---- */
+
+struct model_snap {
+	uint64_t ipe[TB_NUM_IPES], iop[TB_NUM_IOPS], dma;
+};
+/* Around one packet (words long; 0 for a refresh service): adds its
+ * time to stats.model_ps. */
+void model_begin(const tb_board *b, struct model_snap *s);
+void model_end(tb_board *b, const struct model_snap *s, uint32_t words);
 
 /* ---- scanning and interpolation (ipe_scan.c, ipe_interp.c) ---- */
 

@@ -399,10 +399,35 @@ void tb_line_setup(tb_line_seg *s, int x0, int y0, int x1, int y1,
 	s->h = by1 - by0 + 1;
 }
 
+static uint32_t *emit_compact_seg(uint32_t *w, const tb_line_seg *s,
+				  uint32_t k)
+{
+	w[0] = (uint32_t)s->x | (uint32_t)s->y << 16;
+	w[1] = (uint32_t)s->w | (uint32_t)s->h << 16;
+	w += 2;
+	const tb_linfn *f[6] = { &s->d, &s->p0, &s->p1, &s->r, &s->g, &s->b };
+	for (int i = 0; i < 6; i++) {
+		/* relative to the box's corner, as int32 */
+		int64_t c = f[i]->c + f[i]->a * s->x + f[i]->b * s->y;
+		if (f[i]->a != (int32_t)f[i]->a ||
+		    f[i]->b != (int32_t)f[i]->b || c != (int32_t)c) {
+			fprintf(stderr, "tb_emit_polyline: segment %u function "
+				"%d does not fit the compact layout\n", k, i);
+			abort();
+		}
+		w[0] = (uint32_t)(int32_t)f[i]->a;
+		w[1] = (uint32_t)(int32_t)f[i]->b;
+		w[2] = (uint32_t)(int32_t)c;
+		w += 3;
+	}
+	return emit_linfn(w, &s->z);
+}
+
 void tb_emit_polyline(tb_cmdbuf *cb, uint32_t flags, uint32_t style,
 		      uint32_t filter, const tb_line_seg *segs, uint32_t n)
 {
-	uint32_t len = TB_POLYLINE_WORDS(n);
+	bool compact = (flags & TB_POLYLINE_COMPACT) != 0;
+	uint32_t len = compact ? TB_POLYLINE_CWORDS(n) : TB_POLYLINE_WORDS(n);
 	uint32_t *w = words(cb, len);
 	w[0] = TB_HDR(TB_OP_POLYLINE, flags, len);
 	w[1] = n;
@@ -411,6 +436,10 @@ void tb_emit_polyline(tb_cmdbuf *cb, uint32_t flags, uint32_t style,
 	w += 4;
 	for (uint32_t k = 0; k < n; k++) {
 		const tb_line_seg *s = &segs[k];
+		if (compact) {
+			w = emit_compact_seg(w, s, k);
+			continue;
+		}
 		emit_rect(w, s->x, s->y, s->w, s->h);
 		w += 4;
 		const tb_linfn *f[7] = { &s->d, &s->p0, &s->p1, &s->r, &s->g,

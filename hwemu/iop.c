@@ -115,7 +115,8 @@ static bool run_packet(struct iop *c)
 	if (!decode(c))
 		return false;
 	struct tb_exec e = { .b = b, .in = &c->in, .data = c->data,
-			     .wdata = c->data, .ndata = c->ndata };
+			     .wdata = c->data, .ndata = c->ndata,
+			     .words = c->len };
 	iop_setup_pl(b, &c->in, &e.pl);
 	if (!iop_bind_quads(c, &e)) {
 		pixmem_release_busy(&b->pm);
@@ -123,8 +124,11 @@ static bool run_packet(struct iop *c)
 	}
 	pce_chain_for(b, &c->in, &e.pl, &e.chain);
 	iop_damage(b, &c->in, &e.pl);
+	struct model_snap ms;
+	model_begin(b, &ms);
 	iop_account_data(c, &e);
 	execute(c, &e);
+	model_end(b, &ms, c->len);
 	pixmem_release_busy(&b->pm);
 	b->stats.instructions[c->in.op]++;
 	b->stats.packets++;

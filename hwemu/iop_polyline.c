@@ -13,17 +13,19 @@
 static bool check_segment(struct iop *c, uint32_t k, const uint32_t *w)
 {
 	struct line_seg s;
-	line_seg_read(w, &s);
+	line_seg_read(w, c->in.flags, &s);
 	char what[40];
 	snprintf(what, sizeof(what), "segment %u bounding box", k);
 	tb_rect r;
-	if (!iop_check_rect(c, what, (int32_t)w[0], (int32_t)w[1],
-			    (int32_t)w[2], (int32_t)w[3], &r))
+	if (!iop_check_rect(c, what, s.bbox.x, s.bbox.y, s.bbox.w, s.bbox.h,
+			    &r))
 		return false;
+	/* COMPACT's int32 words are in range whatever they hold */
 	static const char *const names[7] = { "d", "p0", "p1", "r", "g", "b",
 					      "z" };
 	const tb_linfn *f[7] = { &s.d, &s.p0, &s.p1, &s.r, &s.g, &s.b, &s.z };
-	for (int i = 0; i < 7; i++) {
+	bool compact = (c->in.flags & TB_POLYLINE_COMPACT) != 0;
+	for (int i = compact ? 6 : 0; i < 7; i++) {
 		snprintf(what, sizeof(what), "segment %u %s", k, names[i]);
 		if (!iop_linfn_ok(c, f[i], what))
 			return false;
@@ -45,13 +47,12 @@ bool iop_decode_polyline(struct iop *c)
 {
 	if (c->len < 4)
 		return iop_check_len(c, 4);
-	uint32_t n = c->p[0];
-	if ((uint64_t)c->len != 4 + (uint64_t)n * TB_POLYLINE_SEG_WORDS)
+	uint32_t n = c->p[0], sw = TB_POLYLINE_SEG_WORDS_OF(c->in.flags);
+	if ((uint64_t)c->len != 4 + (uint64_t)n * sw)
 		return iop_fail(c, TB_ERR_LENGTH, "length %u, POLYLINE of %u "
 				"segments takes %llu words", c->len, n,
-				(unsigned long long)(4 + (uint64_t)n *
-						 TB_POLYLINE_SEG_WORDS));
-	if (!iop_check_flags(c, 0x3f))
+				(unsigned long long)(4 + (uint64_t)n * sw));
+	if (!iop_check_flags(c, 0x7f))
 		return false;
 	if (TB_POLYLINE_WIDTH(c->in.flags) == 3)
 		return iop_fail(c, TB_ERR_PARAM, "line width code 3 (codes 0, "
@@ -71,10 +72,12 @@ bool iop_decode_polyline(struct iop *c)
 				"range (0, 4 pixels]", filter);
 	int ymin = TB_QUAD_H, ymax = -1;
 	for (uint32_t k = 0; k < n; k++) {
-		const uint32_t *w = c->p + 3 + k * TB_POLYLINE_SEG_WORDS;
+		const uint32_t *w = c->p + 3 + k * sw;
 		if (!check_segment(c, k, w))
 			return false;
-		int32_t y = (int32_t)w[1], h = (int32_t)w[3];
+		struct line_seg s;
+		line_seg_read(w, c->in.flags, &s);
+		int y = s.bbox.y, h = s.bbox.h;
 		if (h > 0) {
 			ymin = y < ymin ? y : ymin;
 			ymax = y + h - 1 > ymax ? y + h - 1 : ymax;

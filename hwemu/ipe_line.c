@@ -22,7 +22,7 @@ static int64_t rd64(const uint32_t *w)
 	return (int64_t)((uint64_t)w[0] | (uint64_t)w[1] << 32);
 }
 
-void line_seg_read(const uint32_t *w, struct line_seg *s)
+static void read_full(const uint32_t *w, struct line_seg *s)
 {
 	s->bbox = (tb_rect){ (int32_t)w[0], (int32_t)w[1], (int32_t)w[2],
 			     (int32_t)w[3] };
@@ -34,6 +34,34 @@ void line_seg_read(const uint32_t *w, struct line_seg *s)
 		f[k]->b = rd64(p + 2);
 		f[k]->c = rd64(p + 4);
 	}
+}
+
+/* COMPACT: the box packed in two words, d..b as int32 triples relative to
+ * the box's corner, z in full */
+static void read_compact(const uint32_t *w, struct line_seg *s)
+{
+	s->bbox = (tb_rect){ (int)(w[0] & 0xffff), (int)(w[0] >> 16),
+			     (int)(w[1] & 0xffff), (int)(w[1] >> 16) };
+	tb_linfn *f[6] = { &s->d, &s->p0, &s->p1, &s->r, &s->g, &s->b };
+	for (int k = 0; k < 6; k++) {
+		const uint32_t *p = w + 2 + 3 * k;
+		f[k]->a = (int32_t)p[0];
+		f[k]->b = (int32_t)p[1];
+		f[k]->c = (int64_t)(int32_t)p[2] - f[k]->a * s->bbox.x -
+			  f[k]->b * s->bbox.y;
+	}
+	const uint32_t *p = w + 2 + 18;
+	s->z.a = rd64(p);
+	s->z.b = rd64(p + 2);
+	s->z.c = rd64(p + 4);
+}
+
+void line_seg_read(const uint32_t *w, uint32_t flags, struct line_seg *s)
+{
+	if (flags & TB_POLYLINE_COMPACT)
+		read_compact(w, s);
+	else
+		read_full(w, s);
 }
 
 static int64_t div_floor(int64_t n, int64_t d) /* d > 0 */

@@ -10,21 +10,17 @@
  * stages) and per pixel drawn (the later stages). Video refresh events are
  * serviced at PCE boundaries by the refresh PCE.
  *
- * How the costs were chosen, from the paper at TB_IPE_CLOCK_HZ = 40 MHz and
- * 20 IPEs (800 M IPE-cycles/s), Table 1 and §5:
- *   clear colour + depth: scan 1 + 2 flash writes of 2 = 5 cycles/pixel
- *     -> 160 MPixels/s (paper: 150);
- *   area copy: scan 1 + source read 2 + write 2 = 5 -> 160 MPixels/s
- *     (paper: 156; under clip mask the write is a read-modify-write of 4:
- *     7 -> 114 MPixels/s, paper: 100);
- *   100-pixel smooth-shaded z-buffered triangle: setup 20 + 24 + 40 + 2 + 2
- *     = 88 cycles, ~10-14 bbox pixels and 5-8 drawn pixels per IPE at
- *     1 + (2 + 4 + 2) -> ~170 cycles, ~235 K/s (paper: 225 K);
- *   10-pixel vector: setup 20 + 40 + 4 + 2 = 66, at most two pixels per IPE
- *     at 4 + 1 + 2 -> ~80 cycles, ~500 K/s (paper: 490 K).
- * Approximates: stage overlap inside an IPE and the two-deep instruction
- * queue are folded into these figures; an instruction's time on the board
- * is the largest per-IPE (or per-IOP) cycle count, not a simulated clock.
+ * How the costs were derived is docs/cycle-model.md: per memory
+ * mechanism (a page-mode write 2 cycles, a read 2, a read-modify-write 5
+ * with the bus turnaround, a table read outside page mode 4, a MAC
+ * multiply 1 per channel), one cycle per packet word each IPE parses in
+ * broadcast mode, and small fixed set-ups per PCE. The board's time for a
+ * packet (cycle_model.c) is the largest of the busiest IPE's cycles, the
+ * pixel buses' and the S_bus's transfer times, as the two-deep
+ * instruction queue overlaps them; bench/board_bench --table1 and
+ * tests/unit/test_model.c hold Table 1 within 10%.
+ * Approximates: stage overlap inside an IPE is folded into the per-pixel
+ * figures; there is no simulated clock, only counts.
  */
 #include "board_priv.h"
 
@@ -38,20 +34,20 @@ static const struct {
 	enum pce_stage stage;
 	uint16_t setup, per_scan, per_draw;
 } pce_info[TB_PCE_COUNT] = {
-	[TB_PCE_ADJUST_ID] = { "adjust_id", STAGE_ADJUST, 20, 0, 0 },
-	[TB_PCE_SCAN_STAIRCASE] = { "scan_staircase", STAGE_SCAN, 40, 4, 0 },
+	[TB_PCE_ADJUST_ID] = { "adjust_id", STAGE_ADJUST, 12, 0, 0 },
+	[TB_PCE_SCAN_STAIRCASE] = { "scan_staircase", STAGE_SCAN, 12, 4, 0 },
 	[TB_PCE_SCAN_BIDIRECT] = { "scan_bidirect", STAGE_SCAN, 24, 1, 0 },
 	[TB_PCE_SCAN_LINE] = { "scan_line", STAGE_SCAN, 8, 1, 0 },
 	[TB_PCE_ATTR_SCAN] = { "attr_scan", STAGE_ATTR_SCAN, 6, 1, 0 },
 	[TB_PCE_DRAW_FLAT] = { "draw_flat", STAGE_DRAW_COMPUTE, 4, 0, 1 },
-	[TB_PCE_DRAW_SHADED] = { "draw_shaded", STAGE_DRAW_COMPUTE, 40, 0, 2 },
+	[TB_PCE_DRAW_SHADED] = { "draw_shaded", STAGE_DRAW_COMPUTE, 8, 0, 2 },
 	[TB_PCE_DRAW_COPY] = { "draw_copy", STAGE_DRAW_COMPUTE, 4, 0, 2 },
 	[TB_PCE_DRAW_DMA] = { "draw_dma", STAGE_DRAW_COMPUTE, 4, 0, 2 },
 	[TB_PCE_COMPOSITE] = { "composite", STAGE_COMPOSITE, 8, 0, 4 },
 	[TB_PCE_PATTERN_STIPPLE] = { "pattern_stipple", STAGE_PATTERN, 6, 1,
 				     0 },
 	[TB_PCE_MEMOP_WRITE] = { "memop_write", STAGE_MEMOP, 2, 0, 2 },
-	[TB_PCE_MEMOP_RMW] = { "memop_rmw", STAGE_MEMOP, 2, 0, 4 },
+	[TB_PCE_MEMOP_RMW] = { "memop_rmw", STAGE_MEMOP, 2, 0, 5 },
 	[TB_PCE_MEMOP_ZTEST] = { "memop_ztest", STAGE_MEMOP, 2, 0, 4 },
 	[TB_PCE_MEMOP_READ] = { "memop_read", STAGE_MEMOP, 2, 0, 3 },
 	[TB_PCE_MEMOP_FLASH] = { "memop_flash", STAGE_MEMOP, 2, 0, 2 },
@@ -60,17 +56,18 @@ static const struct {
 	/* ISA version 2 */
 	[TB_PCE_TABLE_GEN] = { "table_gen", STAGE_DRAW_COMPUTE, 4, 0, 2 },
 	[TB_PCE_PATTERN_TILE] = { "pattern_tile", STAGE_PATTERN, 6, 2, 0 },
-	[TB_PCE_DRAW_PSEUDO] = { "draw_pseudo", STAGE_DRAW_COMPUTE, 40, 0, 4 },
-	[TB_PCE_DRAW_TEXTURE] = { "draw_texture", STAGE_DRAW_COMPUTE, 48, 0,
-				  8 },
-	[TB_PCE_DRAW_LOOKUP2D] = { "draw_lookup2d", STAGE_DRAW_COMPUTE, 40, 0,
-				   4 },
-	[TB_PCE_DRAW_DEPTHCUE] = { "draw_depthcue", STAGE_DRAW_COMPUTE, 8, 0,
-				   3 },
-	[TB_PCE_DRAW_AALINE] = { "draw_aaline", STAGE_DRAW_COMPUTE, 16, 0, 4 },
-	[TB_PCE_DRAW_SPHERE] = { "draw_sphere", STAGE_DRAW_COMPUTE, 48, 0, 8 },
+	[TB_PCE_DRAW_PSEUDO] = { "draw_pseudo", STAGE_DRAW_COMPUTE, 8, 0, 6 },
+	[TB_PCE_DRAW_TEXTURE] = { "draw_texture", STAGE_DRAW_COMPUTE, 8, 0,
+				  12 },
+	[TB_PCE_DRAW_LOOKUP2D] = { "draw_lookup2d", STAGE_DRAW_COMPUTE, 8, 0,
+				   6 },
+	[TB_PCE_DRAW_DEPTHCUE] = { "draw_depthcue", STAGE_DRAW_COMPUTE, 4, 0,
+				   7 },
+	[TB_PCE_DRAW_AALINE] = { "draw_aaline", STAGE_DRAW_COMPUTE, 40, 0, 10 },
+	[TB_PCE_DRAW_SPHERE] = { "draw_sphere", STAGE_DRAW_COMPUTE, 8, 0, 14 },
 	[TB_PCE_COMPUTE_MAC] = { "compute_mac", STAGE_DRAW_COMPUTE, 8, 0, 10 },
 	[TB_PCE_COMPUTE_PASS] = { "compute_pass", STAGE_DRAW_COMPUTE, 4, 0, 1 },
+	[TB_PCE_ATTR_TABLE] = { "attr_table", STAGE_ATTR_SCAN, 4, 4, 0 },
 };
 
 const char *tb_pce_name(enum tb_pce pce)
@@ -250,7 +247,7 @@ void pce_chain_for(const tb_board *b, const struct tb_instr *in,
 	case TB_OP_SPHERE:
 		chain_add(c, TB_PCE_ADJUST_ID);
 		chain_add(c, TB_PCE_SCAN_BIDIRECT);
-		chain_add(c, TB_PCE_ATTR_SCAN); /* x^2 + y^2 read: in/out */
+		chain_add(c, TB_PCE_ATTR_TABLE); /* x^2 + y^2 read: in/out */
 		if (in->flags & TB_SPHERE_SHADED)
 			chain_add(c, TB_PCE_DRAW_SPHERE);
 		else
@@ -279,8 +276,10 @@ void pce_begin(struct tb_exec *e)
 	uint64_t times = e->in->op == TB_OP_POLYLINE ? e->in->u.polyline.n : 1;
 	for (int k = 0; k < e->chain.n; k++)
 		st->pce_runs[e->chain.pce[k]] += times;
+	/* broadcast mode (§3.1): each IPE parses the packet's parameters
+	 * into its interpolators, a word a cycle */
 	for (int i = 0; i < TB_NUM_IPES; i++)
-		st->ipe_cycles[i] += e->chain.setup * times;
+		st->ipe_cycles[i] += e->chain.setup * times + e->words;
 }
 
 void pce_account_pixel(struct tb_exec *e, int x, int y, bool drawn,
@@ -384,16 +383,19 @@ void pce_service_refresh(tb_board *b)
 		return;
 	unsigned n = v->pending;
 	v->pending = 0;
+	struct model_snap ms;
+	model_begin(b, &ms);
 	v->frames += n;
 	b->stats.refresh_events += n;
 	b->stats.pce_runs[TB_PCE_VIDEO_REFRESH] += n;
 	for (int i = 0; i < TB_NUM_IPES; i++)
 		b->stats.ipe_cycles[i] +=
 			(uint64_t)n * pce_info[TB_PCE_VIDEO_REFRESH].setup;
-	if (!v->auto_post || !pixmem_valid(&b->pm, v->post_quad))
+	if (!v->auto_post || !pixmem_valid(&b->pm, v->post_quad) ||
+	    !pixmem_page_in(b, v->post_quad, NULL, 0)) {
+		model_end(b, &ms, 0);
 		return;
-	if (!pixmem_page_in(b, v->post_quad, NULL, 0))
-		return;
+	}
 	if (b->pm.lq[v->post_quad].access > 0)
 		video_damage_all(b); /* the host is writing it */
 	struct tb_plane src = pixmem_plane(&b->pm, v->post_quad);
@@ -401,4 +403,5 @@ void pce_service_refresh(tb_board *b)
 	 * buffer, so they are charged but not repeated */
 	video_auto_post(b, &src, n);
 	pixmem_release_busy(&b->pm);
+	model_end(b, &ms, 0);
 }

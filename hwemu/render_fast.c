@@ -493,8 +493,9 @@ static void fast_polyline(struct tb_exec *e)
 	memset(&acc, 0, sizeof(acc));
 	for (uint32_t k = 0; k < in->u.polyline.n; k++) {
 		struct line_seg s;
-		line_seg_read(in->u.polyline.seg + k * TB_POLYLINE_SEG_WORDS,
-			      &s);
+		line_seg_read(in->u.polyline.seg +
+				      k * TB_POLYLINE_SEG_WORDS_OF(in->flags),
+			      in->flags, &s);
 		for (int y = s.bbox.y; y < s.bbox.y + s.bbox.h; y++) {
 			int x0, x1;
 			if (!line_row_span(e, &s, y, &x0, &x1))

@@ -341,8 +341,9 @@ static void ref_polyline(struct tb_exec *e)
 	const struct tb_instr *in = e->in;
 	for (uint32_t k = 0; k < in->u.polyline.n; k++) {
 		struct line_seg s;
-		line_seg_read(in->u.polyline.seg + k * TB_POLYLINE_SEG_WORDS,
-			      &s);
+		line_seg_read(in->u.polyline.seg +
+				      k * TB_POLYLINE_SEG_WORDS_OF(in->flags),
+			      in->flags, &s);
 		const tb_rect *bb = &s.bbox;
 		if (bb->w <= 0 || bb->h <= 0)
 			continue;

@@ -13,3 +13,11 @@ foreach part : unit_parts
   )
   test(part, exe, suite : 'unit', timeout : 300)
 endforeach
+
+# The cycle model against the paper's Table 1 (the rows of bench/table1.c).
+test_model = executable('test_model',
+  'test_model.c', 'test_util.c', '../../bench/table1.c',
+  include_directories : [hwemu_priv_inc, include_directories('../../bench')],
+  dependencies : [hwemu_dep, cmocka_dep, m_dep],
+)
+test('model', test_model, suite : 'unit', timeout : 300)

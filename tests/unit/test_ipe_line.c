@@ -240,6 +240,41 @@ static void test_style(void **state)
 	}
 }
 
+/* the COMPACT layout carries the same segment: the same pixels */
+static void test_compact_layout(void **state)
+{
+	(void)state;
+	tu_env t[2];
+	for (int k = 0; k < 2; k++) {
+		tu_open(&t[k], TB_PATH_FAST, false);
+		load_depthcue(&t[k], cue);
+		for (int i = 0; i < 12; i++) {
+			tb_line_seg s;
+			int c0[3] = { 255, 20 * i, 0 }, c1[3] = { 0, 90, 255 };
+			tb_line_setup(&s, 600 + 37 * i % 50, 300 + 11 * i,
+				      640 - 13 * i, 400 - 7 * i, 3.5, c0, c1,
+				      77u << 24, 200u << 24);
+			tb_emit_polyline(&t[k].cb, TB_POLYLINE_DEPTHCUE |
+					 TB_POLYLINE_AA |
+					 (k ? TB_POLYLINE_COMPACT : 0), 0,
+					 3u << 15, &s, 1);
+		}
+		tu_run(&t[k]);
+	}
+	assert_int_equal(t[1].cb.ncmd, 0);
+	assert_memory_equal(tb_quadrant_data(t[0].b, t[0].rgba),
+			    tb_quadrant_data(t[1].b, t[1].rgba),
+			    (size_t)TB_QUAD_W * TB_QUAD_H * 4);
+	tb_stats s0, s1;
+	tb_stats_get(t[0].b, &s0);
+	tb_stats_get(t[1].b, &s1);
+	/* 46 - 26 words fewer per segment */
+	assert_int_equal(s0.cmd_words - s1.cmd_words, 12 * 20);
+	assert_true(s0.ipe_pixels[3] > 0);
+	for (int k = 0; k < 2; k++)
+		tu_close(&t[k]);
+}
+
 static void test_bad_polylines(void **state)
 {
 	(void)state;
@@ -291,6 +326,7 @@ int main(void)
 		cmocka_unit_test(test_depth_cue),
 		cmocka_unit_test(test_antialiased),
 		cmocka_unit_test(test_style),
+		cmocka_unit_test(test_compact_layout),
 		cmocka_unit_test(test_bad_polylines),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);

@@ -1,11 +1,12 @@
 /*
  * PCE control and the cycle model (§3.3, Figure 7): the chain each
  * instruction runs (counted PCE runs), and exact per-IPE and per-IOP cycle
- * counts from the per-PCE costs documented in hwemu/pce.c and docs/isa.md:
- * adjust_id 20; scan_bidirect 24 + 1/pixel; scan_line 8 + 1; scan_staircase
- * 40 + 4; draw_flat 4 + 1; draw_shaded 40 + 2; draw_copy 4 + 2; memop_write
- * 2 + 2; memop_rmw 2 + 4; memop_ztest 2 + 4; memop_flash 2 + 2; register 2;
- * video_refresh 40.
+ * counts from the per-PCE costs documented in hwemu/pce.c, docs/isa.md and
+ * docs/cycle-model.md: every IPE parses every packet word (1 cycle each);
+ * adjust_id 12; scan_bidirect 24 + 1/pixel; scan_line 8 + 1;
+ * scan_staircase 12 + 4; draw_flat 4 + 1; draw_shaded 8 + 2; draw_copy
+ * 4 + 2; memop_write 2 + 2; memop_rmw 2 + 5; memop_ztest 2 + 4;
+ * memop_flash 2 + 2; register 2; video_refresh 40.
  */
 #include <string.h>
 
@@ -36,7 +37,7 @@ static void test_fill_chain_and_cycles(void **state)
 		assert_int_equal(st.pce_runs[TB_PCE_MEMOP_RMW], 0);
 		for (int i = 0; i < TB_NUM_IPES; i++) {
 			assert_int_equal(st.ipe_cycles[i],
-					 20 + 24 + 4 + 2 + 4 * (1 + 1 + 2));
+					 5 + 12 + 24 + 4 + 2 + 4 * (1 + 1 + 2));
 			assert_int_equal(st.ipe_pixels[i], 4);
 		}
 		for (int j = 0; j < TB_NUM_IOPS; j++)
@@ -48,7 +49,8 @@ static void test_fill_chain_and_cycles(void **state)
 		assert_int_equal(st.pce_runs[TB_PCE_MEMOP_RMW], 1);
 		assert_int_equal(st.pce_runs[TB_PCE_REGISTER], 1);
 		assert_int_equal(st.ipe_cycles[7],
-				 2 + 20 + 24 + 4 + 2 + 4 * (1 + 1 + 4));
+				 3 + 2 + 5 + 12 + 24 + 4 + 2 +
+					 4 * (1 + 1 + 5));
 		tu_close(&t);
 	}
 }
@@ -67,7 +69,7 @@ static void test_uneven_rect(void **state)
 		for (int i = 0; i < 5; i++) {
 			int n = (i >= 3 ? 2 : 1) * (j == 1 ? 2 : 1);
 			assert_int_equal(st.ipe_cycles[j * 5 + i],
-					 20 + 24 + 2 + n * (1 + 2));
+					 5 + 12 + 24 + 2 + n * (1 + 2));
 		}
 	tu_close(&t);
 }
@@ -89,7 +91,7 @@ static void test_triangle_chain(void **state)
 	assert_int_equal(st.pce_runs[TB_PCE_DRAW_SHADED], 1);
 	assert_int_equal(st.pce_runs[TB_PCE_MEMOP_ZTEST], 1);
 	assert_int_equal(st.instructions[TB_OP_TRIANGLE], 1);
-	const int setup = 20 + 24 + 40 + 2 + 2;
+	const int setup = TB_POLY_WORDS(3) + 12 + 24 + 8 + 2 + 2;
 	for (int y = 0; y < 4; y++)
 		for (int x = 0; x < 5; x++) {
 			/* on or in: 3x + 4y <= 12 */
@@ -112,14 +114,15 @@ static void test_line_and_copy_chains(void **state)
 	assert_int_equal(st.pce_runs[TB_PCE_SCAN_STAIRCASE], 1);
 	for (int i = 0; i < 5; i++)
 		assert_int_equal(st.ipe_cycles[i],
-				 20 + 40 + 4 + 2 + 2 * (4 + 1 + 2));
-	assert_int_equal(st.ipe_cycles[5], 20 + 40 + 4 + 2);
+				 7 + 12 + 12 + 4 + 2 + 2 * (4 + 1 + 2));
+	assert_int_equal(st.ipe_cycles[5], 7 + 12 + 12 + 4 + 2);
 	tb_emit_copy_area(&t.cb, 0, 0, 100, 0, 5, 4);
 	st = run(&t);
 	assert_int_equal(st.pce_runs[TB_PCE_SCAN_LINE], 1);
 	assert_int_equal(st.pce_runs[TB_PCE_DRAW_COPY], 1);
 	for (int i = 0; i < TB_NUM_IPES; i++)
-		assert_int_equal(st.ipe_cycles[i], 20 + 8 + 4 + 2 + (1 + 2 + 2));
+		assert_int_equal(st.ipe_cycles[i],
+				 7 + 12 + 8 + 4 + 2 + (1 + 2 + 2));
 	/* DMA: the data words move on the IOP of each scan line */
 	uint32_t off = tb_data_alloc(&t.cb, 3 * 4 * 6, NULL);
 	tb_emit_dma(&t.cb, TB_OP_DMA_WRITE, TB_DMA_2D_UNPACKED, 0, 1, 3, 6, off,

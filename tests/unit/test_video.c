@@ -66,7 +66,7 @@ static void test_auto_post_copy(void **state)
 	tb_stats_get(t.b, &st);
 	/* the refresh plus one full-screen post copy (256 x 256 pixels per
 	 * IPE: scan_line 1 + draw_copy 2 + write 2) */
-	assert_int_equal(st.ipe_cycles[0], 40 + (20 + 8 + 4 + 2) +
+	assert_int_equal(st.ipe_cycles[0], 40 + (12 + 8 + 4 + 2) +
 			 256 * 256 * 5);
 	assert_int_equal(st.ipe_pixels[0], 256 * 256);
 	tb_video_set_auto_post(t.b, t.rgba, false);

@@ -166,6 +166,7 @@ enum tb_pce {
 	TB_PCE_DRAW_SPHERE,        /* draw_compute: x^2+y^2, sqrt, shading */
 	TB_PCE_COMPUTE_MAC,        /* draw_compute: 16-bit MAC accumulate */
 	TB_PCE_COMPUTE_PASS,       /* draw_compute: depth count, CSG flags */
+	TB_PCE_ATTR_TABLE,         /* attribute scan: a table word per pixel */
 	TB_PCE_COUNT
 };
 
@@ -182,6 +183,9 @@ typedef struct tb_stats {
 	uint64_t page_ins, page_outs;
 	uint64_t refresh_events;
 	uint64_t fallbacks;      /* tb_prepare_access calls */
+	/* ISA version 2: the cycle model (docs/cycle-model.md) */
+	uint64_t cmd_words;      /* command words read over the S_bus */
+	uint64_t model_ps;       /* the board's time for the work, in ps */
 } tb_stats;
 
 void tb_stats_get(const tb_board *board, tb_stats *out);
@@ -189,5 +193,14 @@ void tb_stats_reset(tb_board *board);
 const char *tb_pce_name(enum tb_pce pce);
 /* Cycle clock of the IPEs, for turning cycles into rates. */
 #define TB_IPE_CLOCK_HZ 40000000.0
+/* The buses of §3: the S_bus (system memory <-> IOPs) and the four pixel
+ * buses (IOP j -> IPE row j), 256 MBytes/s together. */
+#define TB_SBUS_BYTES_PER_S 128000000.0
+#define TB_PIXBUS_BYTES_PER_S 64000000.0
+/* The cycle model's time for the work counted in s, in seconds: per
+ * packet the largest of the IPEs' execution, the pixel buses' broadcast
+ * and data words and the S_bus's bytes (the two-deep instruction queue
+ * overlaps them), summed over packets (docs/cycle-model.md). */
+double tb_stats_model_seconds(const tb_stats *s);
 
 #endif

@@ -315,7 +315,12 @@ enum tb_pattern_style {
  *                       endpoints, positive towards the segment, 16.16
  *     r, g, b, z        colour (8.16) and depth (32.16) along the line
  * flags: width code bits 0-1 (0: 1 pixel, 1: 2, 2: 4), DEPTHCUE, AA,
- * AA_ALPHA (the intensity also written to bits 24-31), STYLE. */
+ * AA_ALPHA (the intensity also written to bits 24-31), STYLE, COMPACT.
+ * COMPACT segments (26 words, for vectors sent by the hundred thousand):
+ *     x | y << 16, w | h << 16   bounding box
+ *     d, p0, p1, r, g, b  A, B, C as three int32 words each, relative to
+ *                         the box's corner: A (x - bx) + B (y - by) + C
+ *     z                   as above (int64, 6 words) */
 #define TB_POLYLINE_WIDTH(code) ((uint32_t)(code) & 3u)
 #define TB_POLYLINE_DEPTHCUE 0x04u
 #define TB_POLYLINE_AA 0x08u
@@ -323,6 +328,13 @@ enum tb_pattern_style {
 #define TB_POLYLINE_STYLE 0x20u
 #define TB_POLYLINE_SEG_WORDS (4 + 7 * TB_LINFN_WORDS)
 #define TB_POLYLINE_WORDS(n) (4 + (n) * TB_POLYLINE_SEG_WORDS)
+#define TB_POLYLINE_COMPACT 0x40u
+#define TB_POLYLINE_CSEG_WORDS (2 + 6 * 3 + TB_LINFN_WORDS)
+#define TB_POLYLINE_CWORDS(n) (4 + (n) * TB_POLYLINE_CSEG_WORDS)
+/* words of one segment under the packet's flags */
+#define TB_POLYLINE_SEG_WORDS_OF(flags) \
+	(((flags) & TB_POLYLINE_COMPACT) ? TB_POLYLINE_CSEG_WORDS \
+					 : TB_POLYLINE_SEG_WORDS)
 /* TB_OP_COMPUTE (ISA 2; §2.4 compute phases, §4.5, §4.7-§4.10): an
  * operation over every pixel of a rectangle of DST_QUAD (through the clip
  * mask and plane mask); flags = operation; words after header:
