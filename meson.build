@@ -33,3 +33,5 @@ if xserver_found
   subdir('ddx')
   subdir('tools')
 endif
+# issue 8: libtitan3d's integration client and demos (libX11, libXext)
+subdir('tests/t3d')

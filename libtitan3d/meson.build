@@ -18,3 +18,36 @@ t3d_core_dep = declare_dependency(
 )
 
 subdir('tests')
+
+x11_t3d = dependency('x11', required : false)
+xext_t3d = dependency('xext', required : false)
+if x11_t3d.found() and xext_t3d.found()
+  t3d_map = meson.current_source_dir() / 'libtitan3d.map'
+  libtitan3d = shared_library('titan3d',
+    't3d_wire.c',
+    't3d_context.c',
+    't3d_api.c',
+    't3d_prim.c',
+    't3d_linetab.c',
+    link_whole : t3d_core,
+    include_directories : include_directories('../proto'),
+    dependencies : [hwemu_dep, m_dep, x11_t3d, xext_t3d],
+    link_args : ['-Wl,--version-script=' + t3d_map],
+    link_depends : t3d_map,
+    version : '1.0.0',
+    soversion : '1',
+    install : true,
+  )
+  install_headers('titan3d.h')
+  libtitan3d_dep = declare_dependency(
+    link_with : libtitan3d,
+    include_directories : include_directories('.'),
+    dependencies : [x11_t3d],
+  )
+  import('pkgconfig').generate(libtitan3d,
+    name : 'libtitan3d',
+    description : 'TITAN-3D client library: the Stardent 3000 host pipeline on Xtitan',
+    requires_private : ['x11', 'xext'],
+  )
+  install_man('../man/libtitan3d.3')
+endif

@@ -14,7 +14,7 @@
 
 #include "t3d_pipe.h"
 
-void t3d_lighting_init(t3d_lighting *l, t3d_material *m)
+void t3d_lighting_init(t3d_light_model *l, t3d_surface *m)
 {
 	memset(l, 0, sizeof(*l));
 	for (int i = 0; i < T3D_MAX_LIGHTS; i++) {
@@ -55,7 +55,7 @@ static double clamp01(double v)
 	return v < 0 ? 0 : v > 1 ? 1 : v;
 }
 
-void t3d_light_vertex(const t3d_lighting *l, const t3d_material *m,
+void t3d_light_vertex(const t3d_light_model *l, const t3d_surface *m,
 		      const double p[3], const double n_in[3], double rgb[3])
 {
 	double n[3] = { n_in[0], n_in[1], n_in[2] };

@@ -63,21 +63,21 @@ typedef struct t3d_lightsrc {
 	double atten[3];    /* constant, linear, quadratic (point lights) */
 } t3d_lightsrc;
 
-typedef struct t3d_material {
+typedef struct t3d_surface {
 	double ambient[3], diffuse[3], specular[3], emission[3];
 	double shininess;   /* Blinn-Phong exponent, 0..128 */
-} t3d_material;
+} t3d_surface;
 
-typedef struct t3d_lighting {
+typedef struct t3d_light_model {
 	t3d_lightsrc light[T3D_MAX_LIGHTS];
 	double ambient[3];  /* scene ambient */
 	bool two_side;      /* flip normals that face away from the viewer */
-} t3d_lighting;
+} t3d_light_model;
 
-void t3d_lighting_init(t3d_lighting *l, t3d_material *m);
+void t3d_lighting_init(t3d_light_model *l, t3d_surface *m);
 /* The colour (0..1 per channel, clamped) of a vertex at eye-space
  * position p with eye-space normal n (need not be unit length). */
-void t3d_light_vertex(const t3d_lighting *l, const t3d_material *m,
+void t3d_light_vertex(const t3d_light_model *l, const t3d_surface *m,
 		      const double p[3], const double n[3], double rgb[3]);
 
 /* ---- t3d_clip.c: the view volume -w <= x, y, z <= w ---- */
@@ -104,10 +104,10 @@ bool t3d_clip_line(t3d_cvert *a, t3d_cvert *b);
 #define T3D_SUBPIXEL (1 << T3D_SUBPIXEL_BITS)
 #define T3D_Z_MAX 4294967295.0 /* the board's 32-bit z */
 
-typedef struct t3d_viewport {
+typedef struct t3d_vport {
 	double x, y, w, h; /* window-relative, y down */
 	int win_w, win_h;  /* the window's size: bounding boxes stay inside */
-} t3d_viewport;
+} t3d_vport;
 
 /* A vertex in window space: pixel centres are at integer coordinates
  * (the board evaluates its functions there); x, y in 1/T3D_SUBPIXEL
@@ -119,7 +119,7 @@ typedef struct t3d_svert {
 } t3d_svert;
 
 /* Perspective divide and viewport scaling of a clipped vertex (w > 0). */
-void t3d_project(const t3d_viewport *vp, const t3d_cvert *c, t3d_svert *s);
+void t3d_project(const t3d_vport *vp, const t3d_cvert *c, t3d_svert *s);
 
 /* One TRIANGLE or QUAD packet's contents. */
 typedef struct t3d_poly_setup {
@@ -141,16 +141,16 @@ tb_linfn t3d_linear_function(const t3d_svert *v0, const t3d_svert *v1,
 			     double scale);
 /* false when the triangle covers no pixel centre of the window or is
  * degenerate; any winding */
-bool t3d_setup_triangle(const t3d_viewport *vp, const t3d_svert v[3],
+bool t3d_setup_triangle(const t3d_vport *vp, const t3d_svert v[3],
 			t3d_poly_setup *out);
 /* a convex planar quad whose colours and depth are one plane; false when
  * it is not (the caller draws two triangles) or covers nothing */
-bool t3d_setup_quad(const t3d_viewport *vp, const t3d_svert v[4],
+bool t3d_setup_quad(const t3d_vport *vp, const t3d_svert v[4],
 		    t3d_poly_setup *out);
 /* A POLYLINE segment between the pixel centres nearest a and b, colours
  * and depth interpolated, box grown by 'grow' pixels and kept inside the
  * window. */
-void t3d_setup_line(const t3d_viewport *vp, const t3d_svert *a,
+void t3d_setup_line(const t3d_vport *vp, const t3d_svert *a,
 		    const t3d_svert *b, double grow, tb_line_seg *out);
 
 /* ---- t3d_pack.c: packets and batches ---- */

@@ -17,7 +17,7 @@
 
 #define COEF_CAP 281474976710656.0 /* 2^48 */
 
-void t3d_project(const t3d_viewport *vp, const t3d_cvert *c, t3d_svert *s)
+void t3d_project(const t3d_vport *vp, const t3d_cvert *c, t3d_svert *s)
 {
 	double w = c->clip[3] > 1e-300 ? c->clip[3] : 1e-300;
 	double xn = c->clip[0] / w, yn = c->clip[1] / w, zn = c->clip[2] / w;
@@ -99,7 +99,7 @@ static int floor_div(int64_t n, int64_t d)
 
 /* the bounding box of the pixel centres inside the points' extent,
  * cut to the window; false when empty */
-static bool bbox(const t3d_viewport *vp, const t3d_svert *v, int n,
+static bool bbox(const t3d_vport *vp, const t3d_svert *v, int n,
 		 t3d_poly_setup *out)
 {
 	int32_t minx = v[0].x, maxx = v[0].x, miny = v[0].y, maxy = v[0].y;
@@ -160,7 +160,7 @@ static void attributes(const t3d_svert *v0, const t3d_svert *v1,
 	out->z = t3d_linear_function(v0, v1, v2, z, 1 << TB_Z_FRAC);
 }
 
-bool t3d_setup_triangle(const t3d_viewport *vp, const t3d_svert v[3],
+bool t3d_setup_triangle(const t3d_vport *vp, const t3d_svert v[3],
 			t3d_poly_setup *out)
 {
 	int64_t area = cross(&v[0], &v[1], &v[2]);
@@ -182,7 +182,7 @@ static bool fits(const tb_linfn *f, const t3d_svert *p, double want,
 		    want) <= tol;
 }
 
-bool t3d_setup_quad(const t3d_viewport *vp, const t3d_svert v[4],
+bool t3d_setup_quad(const t3d_vport *vp, const t3d_svert v[4],
 		    t3d_poly_setup *out)
 {
 	int64_t c[4];
@@ -205,7 +205,7 @@ bool t3d_setup_quad(const t3d_viewport *vp, const t3d_svert v[4],
 	return fits(&out->z, &v[3], v[3].z * 65536.0, 65536.0 * 65536.0);
 }
 
-void t3d_setup_line(const t3d_viewport *vp, const t3d_svert *a,
+void t3d_setup_line(const t3d_vport *vp, const t3d_svert *a,
 		    const t3d_svert *b, double grow, tb_line_seg *out)
 {
 	const t3d_svert *p[2] = { a, b };

@@ -14,7 +14,7 @@
 
 #define NEAR(a, b) assert_true(fabs((a) - (b)) < 1e-9)
 
-static void setup(t3d_lighting *l, t3d_material *m)
+static void setup(t3d_light_model *l, t3d_surface *m)
 {
 	t3d_lighting_init(l, m);
 	for (int k = 0; k < 3; k++) {
@@ -27,8 +27,8 @@ static void setup(t3d_lighting *l, t3d_material *m)
 
 static void test_ambient_only(void **state)
 {
-	t3d_lighting l;
-	t3d_material m;
+	t3d_light_model l;
+	t3d_surface m;
 	double p[3] = { 0, 0, -5 }, n[3] = { 0, 0, 1 }, c[3];
 
 	(void)state;
@@ -42,8 +42,8 @@ static void test_ambient_only(void **state)
 
 static void test_lambert(void **state)
 {
-	t3d_lighting l;
-	t3d_material m;
+	t3d_light_model l;
+	t3d_surface m;
 	double p[3] = { 0, 0, -5 }, c[3];
 
 	(void)state;
@@ -71,8 +71,8 @@ static void test_lambert(void **state)
 
 static void test_specular(void **state)
 {
-	t3d_lighting l;
-	t3d_material m;
+	t3d_light_model l;
+	t3d_surface m;
 	double p[3] = { 0, 0, -5 }, c[3];
 
 	(void)state;
@@ -102,8 +102,8 @@ static void test_specular(void **state)
 
 static void test_point_attenuation(void **state)
 {
-	t3d_lighting l;
-	t3d_material m;
+	t3d_light_model l;
+	t3d_surface m;
 	double p[3] = { 0, 0, -5 }, n[3] = { 0, 1, 0 }, c[3];
 
 	(void)state;
@@ -131,8 +131,8 @@ static void test_point_attenuation(void **state)
 
 static void test_two_side_and_clamp(void **state)
 {
-	t3d_lighting l;
-	t3d_material m;
+	t3d_light_model l;
+	t3d_surface m;
 	double p[3] = { 0, 0, -5 }, c[3];
 
 	(void)state;

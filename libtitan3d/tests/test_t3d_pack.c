@@ -20,7 +20,7 @@ typedef struct env {
 	tb_board *b;
 	int rgba, z;
 	t3d_packer p;
-	t3d_viewport vp;
+	t3d_vport vp;
 } env;
 
 static void open_env(env *e)
@@ -40,7 +40,7 @@ static void open_env(env *e)
 	e->p.want.z_buffer = e->z;
 	e->p.want.zfunc = TB_Z_LESS;
 	e->p.want.write_en = TB_WE_DATA | TB_WE_Z;
-	t3d_viewport vp = { 0, 0, 320, 240, 320, 240 };
+	t3d_vport vp = { 0, 0, 320, 240, 320, 240 };
 	e->vp = vp;
 }
 

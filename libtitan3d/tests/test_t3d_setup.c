@@ -16,9 +16,9 @@
 
 #include "t3d_pipe.h"
 
-static t3d_viewport vp640(void)
+static t3d_vport vp640(void)
 {
-	t3d_viewport vp = { 0, 0, 640, 480, 640, 480 };
+	t3d_vport vp = { 0, 0, 640, 480, 640, 480 };
 	return vp;
 }
 
@@ -37,7 +37,7 @@ static t3d_svert sv(double x, double y, double z, double r, double g,
 
 static void test_project(void **state)
 {
-	t3d_viewport vp = vp640();
+	t3d_vport vp = vp640();
 	t3d_cvert c = { { 0, 0, 0, 2 }, { 0.5, 1, 2 } };
 	t3d_svert s;
 
@@ -86,7 +86,7 @@ static int64_t orient(const t3d_svert *a, const t3d_svert *b, int64_t px,
 
 static void test_edge_signs_random(void **state)
 {
-	t3d_viewport vp = vp640();
+	t3d_vport vp = vp640();
 
 	(void)state;
 	srand(7);
@@ -134,7 +134,7 @@ static bool drawn(const t3d_poly_setup *s, int x, int y)
 
 static void test_top_left_rule(void **state)
 {
-	t3d_viewport vp = vp640();
+	t3d_vport vp = vp640();
 	/* the square with corners on pixel centres (10,10)..(18,18), split
 	 * along either diagonal, both windings: the board must draw every
 	 * centre of [10,18) x [10,18) once (the left and top edges belong to
@@ -170,7 +170,7 @@ static void test_top_left_rule(void **state)
 
 static void test_interpolation(void **state)
 {
-	t3d_viewport vp = vp640();
+	t3d_vport vp = vp640();
 	/* colours and depth at vertices with fractional positions */
 	t3d_svert v[3] = { sv(20.25, 30.5, 1e9, 10, 200, 0),
 			   sv(220.75, 60, 3e9, 250, 20, 128),
@@ -211,7 +211,7 @@ static void test_interpolation(void **state)
 
 static void test_quads(void **state)
 {
-	t3d_viewport vp = vp640();
+	t3d_vport vp = vp640();
 	/* a parallelogram with affine colours: one QUAD packet */
 	t3d_svert p[4] = { sv(10, 10, 100, 0, 0, 0), sv(60, 20, 300, 50, 0, 0),
 			   sv(70, 70, 600, 50, 100, 0), sv(20, 60, 400, 0, 100, 0) };
@@ -240,7 +240,7 @@ static void test_quads(void **state)
 
 static void test_line_setup(void **state)
 {
-	t3d_viewport vp = vp640();
+	t3d_vport vp = vp640();
 	t3d_svert a = sv(10.3, 20.4, 0, 0, 100, 255);
 	t3d_svert b = sv(639.4, 20.4, 65536.0 * 1000, 255, 100, 0);
 	tb_line_seg s;

@@ -1,0 +1,81 @@
+/*
+ * The library's connection and context records, shared by the API files
+ * (t3d_context.c: connection, errors, submission, read-back; t3d_api.c:
+ * state; t3d_prim.c: primitives; t3d_linetab.c: the line table).
+ */
+#ifndef T3D_CTX_H
+#define T3D_CTX_H
+
+#include "t3d_pipe.h"
+#include "t3d_wire.h"
+#include "titan3d.h"
+
+#define T3D_BATCH_BYTES (1u << 20) /* flush a buffer beyond this */
+#define T3D_OUTLINE_BIAS 1048576.0 /* 2^20 of the 2^32 depth range */
+
+struct t3d_conn {
+	Display *dpy;
+	t3d_wire w;
+	bool ok;
+	char msg[320];
+	t3d_context *contexts;
+};
+
+struct t3d_context {
+	t3d_conn *conn;
+	t3d_context *next;
+	XID xid;
+	Window win;
+	unsigned buffers;
+	int err;
+	char msg[512];
+
+	/* transformation */
+	t3d_mstack stack[2];
+	int mode;
+	double normal_m[9];
+	bool normal_dirty;
+	t3d_vport vp;
+
+	/* shading */
+	t3d_light_model light;
+	t3d_surface mat;
+	bool lighting;
+
+	/* current vertex attributes */
+	double color[3], normal[3];
+
+	/* primitive assembly */
+	bool in_begin;
+	int prim;
+	t3d_cvert v[4];
+	int nv;          /* vertices held in v */
+	long count;      /* vertices since t3d_begin */
+	t3d_cvert first; /* of a fan or a line loop */
+
+	/* modes */
+	unsigned poly_mode;
+	double outline_rgb[3];
+	int cull;
+	bool depth;
+	int line_width;
+	bool cue, aa;
+	double cue_front, cue_back, cue_far, aa_radius;
+	bool table_dirty;
+
+	t3d_packer pk;
+	uint32_t fence_seq;
+	uint64_t n_tri, n_quad, n_seg, n_clipped, n_culled;
+};
+
+/* records the first error of a context; returns code */
+int t3d_fail(t3d_context *ctx, int code, const char *fmt, ...)
+	__attribute__((format(printf, 3, 4)));
+/* sends the packed buffer when it has grown past T3D_BATCH_BYTES */
+int t3d_maybe_flush(t3d_context *ctx);
+/* window-space z of an eye distance d under the current projection */
+double t3d_window_z(t3d_context *ctx, double d);
+/* loads the depth-cue/filter table if its parameters changed */
+int t3d_linetab_load(t3d_context *ctx);
+
+#endif

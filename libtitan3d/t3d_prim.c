@@ -1,0 +1,285 @@
+/*
+ * Primitives through the host pipeline (§5): each vertex is transformed
+ * to eye space, shaded (t3d_light.c) and projected to clip space; the
+ * assembled triangles, quads and line segments are clip-tested, clipped
+ * (t3d_clip.c), divided and set up (t3d_setup.c) and packed (t3d_pack.c).
+ * Polygons are drawn in fill, outline or fill+outline mode (§4.2, Figure
+ * 9); outlines are POLYLINE segments along the polygon's own edges (not
+ * the diagonals a clipped polygon is split along), biased towards the
+ * viewer by T3D_OUTLINE_BIAS so that they win over their own fill. Quads
+ * go as one QUAD packet when unclipped, convex and planar in colour and
+ * depth, else as two triangles.
+ */
+#include <string.h>
+
+#include "t3d_ctx.h"
+
+int t3d_begin(t3d_context *ctx, enum t3d_prim prim)
+{
+	if (ctx->in_begin)
+		return t3d_fail(ctx, T3D_ESTATE, "t3d_begin inside t3d_begin");
+	if ((int)prim < T3D_TRIANGLES || prim > T3D_LINE_LOOP)
+		return t3d_fail(ctx, T3D_EARG, "primitive %d", (int)prim);
+	ctx->in_begin = true;
+	ctx->prim = prim;
+	ctx->nv = 0;
+	ctx->count = 0;
+	return T3D_OK;
+}
+
+void t3d_color3f(t3d_context *ctx, double r, double g, double b)
+{
+	ctx->color[0] = r;
+	ctx->color[1] = g;
+	ctx->color[2] = b;
+	/* the material's ambient and diffuse colour follow (glColorMaterial's
+	 * default) until t3d_material sets them */
+	memcpy(ctx->mat.ambient, ctx->color, sizeof(ctx->mat.ambient));
+	memcpy(ctx->mat.diffuse, ctx->color, sizeof(ctx->mat.diffuse));
+}
+
+void t3d_normal3f(t3d_context *ctx, double x, double y, double z)
+{
+	ctx->normal[0] = x;
+	ctx->normal[1] = y;
+	ctx->normal[2] = z;
+}
+
+/* ---- lines ---- */
+
+static uint32_t line_flags(const t3d_context *ctx)
+{
+	uint32_t f = ctx->line_width == 4 ? 2 : ctx->line_width == 2 ? 1 : 0;
+
+	if (ctx->cue)
+		f |= TB_POLYLINE_DEPTHCUE;
+	if (ctx->aa)
+		f |= TB_POLYLINE_AA;
+	return f;
+}
+
+static void segment(t3d_context *ctx, t3d_cvert a, t3d_cvert b, double bias,
+		    const double *rgb)
+{
+	if (!t3d_clip_line(&a, &b))
+		return;
+	t3d_svert s[2];
+	t3d_project(&ctx->vp, &a, &s[0]);
+	t3d_project(&ctx->vp, &b, &s[1]);
+	for (int i = 0; i < 2; i++) {
+		s[i].z = s[i].z > bias ? s[i].z - bias : 0;
+		if (rgb)
+			for (int k = 0; k < 3; k++)
+				s[i].rgb[k] = 255 * rgb[k];
+	}
+	if ((ctx->cue || ctx->aa) && t3d_linetab_load(ctx))
+		return;
+	double grow = ctx->line_width / 2.0 + (ctx->aa ? ctx->aa_radius : 0);
+	uint32_t filter = ctx->aa ? (uint32_t)(ctx->aa_radius * 65536) : 0;
+	tb_line_seg seg;
+	t3d_setup_line(&ctx->vp, &s[0], &s[1], grow, &seg);
+	t3d_pack_segment(&ctx->pk, line_flags(ctx), filter, &seg);
+	ctx->n_seg++;
+}
+
+/* ---- polygons ---- */
+
+static bool culled(const t3d_context *ctx, const t3d_svert *v, int n)
+{
+	if (ctx->cull == T3D_CULL_NONE)
+		return false;
+	/* twice the area on the y-down screen: > 0 is counter-clockwise in
+	 * the y-up view (OpenGL's front face) */
+	int64_t a = 0;
+	for (int i = 0; i < n; i++) {
+		const t3d_svert *p = &v[i], *q = &v[(i + 1) % n];
+		a += (int64_t)p->x * q->y - (int64_t)q->x * p->y;
+	}
+	return ctx->cull == T3D_CULL_BACK ? a <= 0 : a >= 0;
+}
+
+static void triangle(t3d_context *ctx, const t3d_svert *a,
+		     const t3d_svert *b, const t3d_svert *c)
+{
+	t3d_svert v[3] = { *a, *b, *c };
+	t3d_poly_setup s;
+
+	if (t3d_setup_triangle(&ctx->vp, v, &s)) {
+		t3d_pack_polygon(&ctx->pk, &s);
+		ctx->n_tri++;
+	}
+}
+
+static void fill(t3d_context *ctx, const t3d_cvert *in, int n)
+{
+	t3d_cvert clipped[T3D_CLIP_MAX_VERTS];
+	t3d_svert s[T3D_CLIP_MAX_VERTS];
+	unsigned codes = 0;
+
+	for (int i = 0; i < n; i++)
+		codes |= t3d_clip_code(in[i].clip);
+	const t3d_cvert *v = in;
+	if (codes) {
+		n = t3d_clip_polygon(in, n, clipped);
+		v = clipped;
+		ctx->n_clipped++;
+	}
+	if (n < 3)
+		return;
+	for (int i = 0; i < n; i++)
+		t3d_project(&ctx->vp, &v[i], &s[i]);
+	if (culled(ctx, s, n)) {
+		ctx->n_culled++;
+		return;
+	}
+	t3d_poly_setup q;
+	if (n == 4 && !codes && t3d_setup_quad(&ctx->vp, s, &q)) {
+		t3d_pack_polygon(&ctx->pk, &q);
+		ctx->n_quad++;
+		return;
+	}
+	for (int i = 1; i + 1 < n; i++)
+		triangle(ctx, &s[0], &s[i], &s[i + 1]);
+}
+
+static void polygon(t3d_context *ctx, const t3d_cvert *v, int n)
+{
+	if (ctx->poly_mode & T3D_FILL)
+		fill(ctx, v, n);
+	if (!(ctx->poly_mode & T3D_OUTLINE))
+		return;
+	if (ctx->cull != T3D_CULL_NONE) {
+		/* outlines of culled faces are culled too */
+		t3d_cvert c[T3D_CLIP_MAX_VERTS];
+		t3d_svert s[T3D_CLIP_MAX_VERTS];
+		int m = t3d_clip_polygon(v, n, c);
+		for (int i = 0; i < m; i++)
+			t3d_project(&ctx->vp, &c[i], &s[i]);
+		if (m < 3 || culled(ctx, s, m))
+			return;
+	}
+	bool both = ctx->poly_mode & T3D_FILL;
+	double bias = both && ctx->depth ? T3D_OUTLINE_BIAS : 0;
+	for (int i = 0; i < n; i++)
+		segment(ctx, v[i], v[(i + 1) % n], bias,
+			both ? ctx->outline_rgb : NULL);
+}
+
+/* ---- assembly ---- */
+
+static void shade(t3d_context *ctx, const double eye[4], double rgb[3])
+{
+	if (!ctx->lighting) {
+		memcpy(rgb, ctx->color, 3 * sizeof(double));
+		return;
+	}
+	if (ctx->normal_dirty) {
+		t3d_mat_normal_matrix(t3d_mstack_top(&ctx->stack[T3D_MODELVIEW]),
+				      ctx->normal_m);
+		ctx->normal_dirty = false;
+	}
+	const double *m = ctx->normal_m, *n = ctx->normal;
+	double ne[3], p[3];
+	for (int i = 0; i < 3; i++)
+		ne[i] = m[i * 3] * n[0] + m[i * 3 + 1] * n[1] + m[i * 3 + 2] * n[2];
+	double w = eye[3] != 0 ? eye[3] : 1;
+	for (int i = 0; i < 3; i++)
+		p[i] = eye[i] / w;
+	t3d_light_vertex(&ctx->light, &ctx->mat, p, ne, rgb);
+}
+
+static void assemble(t3d_context *ctx, const t3d_cvert *v)
+{
+	long i = ctx->count++;
+
+	switch (ctx->prim) {
+	case T3D_TRIANGLES:
+	case T3D_QUADS: {
+		int need = ctx->prim == T3D_TRIANGLES ? 3 : 4;
+		ctx->v[ctx->nv++] = *v;
+		if (ctx->nv == need) {
+			polygon(ctx, ctx->v, need);
+			ctx->nv = 0;
+		}
+		break;
+	}
+	case T3D_TRIANGLE_STRIP:
+		/* v[0], v[1]: the two vertices before this one; every
+		 * other triangle is reversed to keep the strip's winding */
+		if (i >= 2) {
+			t3d_cvert t[3] = { ctx->v[0], ctx->v[1], *v };
+			if (i & 1) {
+				t[0] = ctx->v[1];
+				t[1] = ctx->v[0];
+			}
+			polygon(ctx, t, 3);
+			ctx->v[0] = ctx->v[1];
+			ctx->v[1] = *v;
+		} else {
+			ctx->v[i] = *v;
+		}
+		break;
+	case T3D_TRIANGLE_FAN:
+		if (i == 0)
+			ctx->first = *v;
+		if (i >= 2) {
+			t3d_cvert t[3] = { ctx->first, ctx->v[0], *v };
+			polygon(ctx, t, 3);
+		}
+		ctx->v[0] = *v;
+		break;
+	case T3D_QUAD_STRIP:
+		ctx->v[ctx->nv++] = *v;
+		if (ctx->nv == 4) {
+			t3d_cvert q[4] = { ctx->v[0], ctx->v[1], ctx->v[3],
+					   ctx->v[2] };
+			polygon(ctx, q, 4);
+			ctx->v[0] = ctx->v[2];
+			ctx->v[1] = ctx->v[3];
+			ctx->nv = 2;
+		}
+		break;
+	case T3D_LINES:
+		ctx->v[ctx->nv++] = *v;
+		if (ctx->nv == 2) {
+			segment(ctx, ctx->v[0], ctx->v[1], 0, NULL);
+			ctx->nv = 0;
+		}
+		break;
+	default: /* strip, loop */
+		if (i == 0)
+			ctx->first = *v;
+		else
+			segment(ctx, ctx->v[0], *v, 0, NULL);
+		ctx->v[0] = *v;
+		break;
+	}
+}
+
+void t3d_vertex3f(t3d_context *ctx, double x, double y, double z)
+{
+	double obj[4] = { x, y, z, 1 }, eye[4];
+	t3d_cvert v;
+
+	if (!ctx->in_begin) {
+		t3d_fail(ctx, T3D_ESTATE, "t3d_vertex3f outside t3d_begin");
+		return;
+	}
+	t3d_mat_apply(t3d_mstack_top(&ctx->stack[T3D_MODELVIEW]), obj, eye);
+	shade(ctx, eye, v.rgb);
+	t3d_mat_apply(t3d_mstack_top(&ctx->stack[T3D_PROJECTION]), eye, v.clip);
+	assemble(ctx, &v);
+	t3d_maybe_flush(ctx);
+}
+
+int t3d_end(t3d_context *ctx)
+{
+	if (!ctx->in_begin)
+		return t3d_fail(ctx, T3D_ESTATE, "t3d_end without t3d_begin");
+	if (ctx->prim == T3D_LINE_LOOP && ctx->count >= 2)
+		segment(ctx, ctx->v[0], ctx->first, 0, NULL);
+	ctx->in_begin = false;
+	ctx->nv = 0;
+	t3d_maybe_flush(ctx);
+	return ctx->err;
+}

@@ -1,0 +1,189 @@
+/*
+ * libtitan3d: 3D drawing on Xtitan's emulated Stardent 3000 rendering
+ * board through the TITAN-3D extension. The library is the host pipeline
+ * of the paper's §5 (transformation, clip test, shading, perspective
+ * divide, scaling, integer conversion, engine setup); the board evaluates
+ * the edge and attribute functions it sets up (§2.1).
+ *
+ *   t3d_conn *c = t3d_open(dpy);
+ *   t3d_context *ctx = t3d_context_create(c, win, T3D_BUFFER_Z);
+ *   t3d_matrix_mode(ctx, T3D_PROJECTION);
+ *   t3d_perspective(ctx, 45, 4.0 / 3, 1, 100);
+ *   t3d_depth_test(ctx, true);
+ *   t3d_clear(ctx, T3D_CLEAR_COLOR | T3D_CLEAR_DEPTH, 0, 0, 0, 1);
+ *   t3d_begin(ctx, T3D_TRIANGLES);
+ *   t3d_color3f(ctx, 1, 0, 0); t3d_vertex3f(ctx, -1, -1, -5);
+ *   ...
+ *   t3d_end(ctx);
+ *   if (t3d_finish(ctx) != T3D_OK)
+ *           fprintf(stderr, "%s\n", t3d_error_message(ctx));
+ *
+ * Functions that can fail return T3D_OK (0) or a negative T3D_E* code and
+ * keep a message (t3d_error_message, t3d_conn_error); the first error of a
+ * context sticks until t3d_clear_error. Errors the X server reports for
+ * the library's requests are caught, never passed to the application's
+ * X error handler. One thread per Display, as with Xlib itself.
+ */
+#ifndef TITAN3D_H
+#define TITAN3D_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include <X11/Xlib.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+enum t3d_status {
+	T3D_OK = 0,
+	T3D_ENOEXT = -1,     /* the display has no (usable) TITAN-3D */
+	T3D_EXERROR = -2,    /* the server answered a request with an error */
+	T3D_EPACKET = -3,    /* the server refused a packet */
+	T3D_EARG = -4,       /* a bad argument */
+	T3D_ESTATE = -5,     /* call out of order (e.g. t3d_end without begin) */
+	T3D_ENOMEM = -6,
+	T3D_ETOOBIG = -7     /* a buffer larger than the server takes */
+};
+
+/* Buffers a context can own beside its window (proto's titan3d_buffer). */
+#define T3D_BUFFER_Z 0x2u       /* depth */
+#define T3D_BUFFER_BUILDUP 0x4u /* image buildup */
+#define T3D_BUFFER_TABLE 0x8u   /* tables: needed by depth-cued/AA lines */
+#define T3D_BUFFER_TEXTURE 0x10u
+
+typedef struct t3d_conn t3d_conn;
+typedef struct t3d_context t3d_context;
+
+/* The extension on a display: never NULL unless out of memory.
+ * t3d_conn_error is why t3d_open or the last t3d_context_create failed,
+ * NULL when the last of them succeeded. t3d_close destroys its contexts. */
+t3d_conn *t3d_open(Display *dpy);
+const char *t3d_conn_error(const t3d_conn *c);
+bool t3d_conn_uses_shm(const t3d_conn *c);
+void t3d_close(t3d_conn *c);
+
+/* A context drawing into an InputOutput window with the buffers asked
+ * for; NULL with the reason in t3d_conn_error. The viewport is the whole
+ * window; after a resize call t3d_window_size (and t3d_viewport). */
+t3d_context *t3d_context_create(t3d_conn *c, Window win, unsigned buffers);
+int t3d_window_size(t3d_context *ctx, int w, int h);
+void t3d_context_destroy(t3d_context *ctx); /* accepts NULL */
+const char *t3d_error_message(const t3d_context *ctx); /* "" when none */
+int t3d_error(const t3d_context *ctx);
+void t3d_clear_error(t3d_context *ctx);
+
+/* ---- transformation ---- */
+enum t3d_matrix_mode { T3D_MODELVIEW = 0, T3D_PROJECTION = 1 };
+int t3d_matrix_mode(t3d_context *ctx, enum t3d_matrix_mode mode);
+void t3d_load_identity(t3d_context *ctx);
+/* column-major 4x4, as glLoadMatrixd / glMultMatrixd */
+void t3d_load_matrix(t3d_context *ctx, const double m[16]);
+void t3d_mult_matrix(t3d_context *ctx, const double m[16]);
+int t3d_perspective(t3d_context *ctx, double fovy_deg, double aspect,
+		    double znear, double zfar);
+int t3d_frustum(t3d_context *ctx, double l, double r, double b, double t,
+		double n, double f);
+int t3d_ortho(t3d_context *ctx, double l, double r, double b, double t,
+	      double n, double f);
+int t3d_look_at(t3d_context *ctx, double ex, double ey, double ez,
+		double cx, double cy, double cz, double ux, double uy,
+		double uz);
+void t3d_translate(t3d_context *ctx, double x, double y, double z);
+int t3d_rotate(t3d_context *ctx, double deg, double x, double y, double z);
+void t3d_scale(t3d_context *ctx, double x, double y, double z);
+int t3d_push_matrix(t3d_context *ctx);
+int t3d_pop_matrix(t3d_context *ctx);
+/* window-relative, y down from the top-left corner */
+int t3d_viewport(t3d_context *ctx, int x, int y, int w, int h);
+
+/* ---- shading ---- */
+#define T3D_MAX_LIGHTS 8
+void t3d_lighting(t3d_context *ctx, bool on);
+/* position/direction in the current modelview's space (as glLightfv):
+ * directional lights shine from (x, y, z) towards the origin */
+int t3d_light_directional(t3d_context *ctx, int i, double x, double y,
+			  double z);
+int t3d_light_point(t3d_context *ctx, int i, double x, double y, double z,
+		    double constant, double linear, double quadratic);
+int t3d_light_color(t3d_context *ctx, int i, const double diffuse[3],
+		    const double specular[3]);
+int t3d_light_enable(t3d_context *ctx, int i, bool on);
+void t3d_ambient(t3d_context *ctx, double r, double g, double b);
+void t3d_two_side(t3d_context *ctx, bool on);
+void t3d_material(t3d_context *ctx, const double ambient[3],
+		  const double diffuse[3], const double specular[3],
+		  double shininess);
+/* t3d_color3f also sets the material's ambient and diffuse colour
+ * (glColorMaterial's default); a later t3d_material overrides them */
+
+/* ---- primitives ---- */
+enum t3d_prim {
+	T3D_TRIANGLES, T3D_TRIANGLE_STRIP, T3D_TRIANGLE_FAN,
+	T3D_QUADS, T3D_QUAD_STRIP,
+	T3D_LINES, T3D_LINE_STRIP, T3D_LINE_LOOP /* polylines */
+};
+int t3d_begin(t3d_context *ctx, enum t3d_prim prim);
+void t3d_color3f(t3d_context *ctx, double r, double g, double b);
+void t3d_normal3f(t3d_context *ctx, double x, double y, double z);
+void t3d_vertex3f(t3d_context *ctx, double x, double y, double z);
+int t3d_end(t3d_context *ctx);
+
+/* polygons: fill, outline or both (Figure 9); outlines are POLYLINE
+ * segments in the outline colour (fill+outline) or the vertex colours
+ * (outline only), drawn slightly in front of the fill */
+#define T3D_FILL 0x1u
+#define T3D_OUTLINE 0x2u
+int t3d_polygon_mode(t3d_context *ctx, unsigned mode);
+void t3d_outline_color(t3d_context *ctx, double r, double g, double b);
+enum t3d_cull { T3D_CULL_NONE, T3D_CULL_BACK, T3D_CULL_FRONT };
+void t3d_cull(t3d_context *ctx, enum t3d_cull cull);
+/* lines (§4.1, §4.4): width 1, 2 or 4 pixels. Depth cue (§4.1): the
+ * intensity falls linearly from 1 at eye distance 'front' to 'far' at
+ * 'back' (distances along the view direction under the projection in
+ * effect when called), through the board's depth-cue table. Anti-aliasing
+ * (Figure 10): a filter of 'radius' pixels (0.5 < radius <= 4) in the
+ * same table. Both need T3D_BUFFER_TABLE. */
+int t3d_line_width(t3d_context *ctx, int width);
+int t3d_depth_cue(t3d_context *ctx, bool on, double front, double back,
+		  double far);
+int t3d_line_antialias(t3d_context *ctx, bool on, double radius);
+
+/* ---- visibility, clear, completion ---- */
+int t3d_depth_test(t3d_context *ctx, bool on);
+#define T3D_CLEAR_COLOR 0x1u
+#define T3D_CLEAR_DEPTH 0x2u
+int t3d_clear(t3d_context *ctx, unsigned what, double r, double g, double b,
+	      double depth);
+/* sends what is batched and waits for the server to check it (one round
+ * trip: a refused packet is reported here, as T3D_EPACKET) */
+int t3d_flush(t3d_context *ctx);
+/* sends and waits until the board ran it (a FENCE and QueryFence);
+ * returns the first error of anything sent since the last finish */
+int t3d_finish(t3d_context *ctx);
+
+/* ---- read-back and statistics ---- */
+enum t3d_read_buffer { T3D_READ_COLOR = 0, T3D_READ_DEPTH = 1 };
+/* w * h words, row by row: pixels 0xAARRGGBB, or depth as stored;
+ * window-relative rectangle inside the window; finishes first */
+int t3d_read_pixels(t3d_context *ctx, enum t3d_read_buffer buf, int x,
+		    int y, int w, int h, uint32_t *out);
+
+typedef struct t3d_stats {
+	uint64_t submits, shm_submits, packets, errors, pixels, cycles;
+	uint64_t page_ins, page_outs;
+	uint32_t buffers;         /* TITAN3D_BUFFER_BIT set of the context */
+	uint32_t last_error_offset;
+	char last_error[256];     /* the last refused packet's message */
+	/* client side */
+	uint64_t triangles, quads, segments, clipped, culled;
+} t3d_stats;
+int t3d_stats_get(t3d_context *ctx, t3d_stats *out);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,5 @@
+# libtitan3d's integration client, run by tests/t3d/run on an Xtitan.
+if is_variable('libtitan3d_dep')
+  executable('t3d_check', 't3d_check.c',
+    dependencies : [libtitan3d_dep, m_dep])
+endif

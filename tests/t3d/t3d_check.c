@@ -1,0 +1,381 @@
+/*
+ * Integration checks of libtitan3d on a running Xtitan (tests/t3d/run):
+ * scenes drawn through the whole host pipeline (§5) into a window, read
+ * back with ReadPixels and XGetImage, and compared with values computed
+ * here independently: Gouraud colours at sample points by barycentric
+ * interpolation, depth order of overlapping triangles, a perspective
+ * square's silhouette from the pinhole formula, a lit quad's colour from
+ * the lighting equation, depth read-back, and caught X errors. Prints
+ * PASS/FAIL lines and "N passed, N failed"; exits 1 on any failure.
+ */
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <X11/Xlib.h>
+#include <X11/Xutil.h>
+
+#include "titan3d.h"
+
+#define W 320
+#define H 240
+
+static int passed, failed;
+
+static void result(bool ok, const char *fmt, ...)
+{
+	va_list ap;
+
+	printf("%s ", ok ? "PASS" : "FAIL");
+	va_start(ap, fmt);
+	vprintf(fmt, ap);
+	va_end(ap);
+	printf("\n");
+	if (ok)
+		passed++;
+	else
+		failed++;
+}
+
+static Window make_window(Display *dpy, int x, int y)
+{
+	XSetWindowAttributes a;
+	a.background_pixel = 0x203040;
+	a.event_mask = StructureNotifyMask | ExposureMask;
+	Window w = XCreateWindow(dpy, DefaultRootWindow(dpy), x, y, W, H, 0,
+				 24, InputOutput, CopyFromParent,
+				 CWBackPixel | CWEventMask, &a);
+	XMapWindow(dpy, w);
+	XEvent ev;
+	do
+		XNextEvent(dpy, &ev);
+	while (ev.type != MapNotify);
+	XSync(dpy, False);
+	return w;
+}
+
+static uint32_t pix[W * H];
+
+static int chan(uint32_t p, int k)
+{
+	return (int)(p >> (16 - 8 * k)) & 255;
+}
+
+/* window coordinates of a point under an ortho projection that maps
+ * x 0..W, y 0..H (y up) onto the window: x - 0.5, H - y - 0.5 */
+static void ortho_setup(t3d_context *c)
+{
+	t3d_matrix_mode(c, T3D_PROJECTION);
+	t3d_load_identity(c);
+	t3d_ortho(c, 0, W, 0, H, 0, 10);
+	t3d_matrix_mode(c, T3D_MODELVIEW);
+	t3d_load_identity(c);
+}
+
+static void check_gouraud(t3d_context *c)
+{
+	/* vertices in window pixel-centre coordinates (xw, yw) */
+	double v[3][2] = { { 20.5, 10.25 }, { 300.0, 100.5 }, { 80.75, 225.0 } };
+	double col[3][3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
+
+	ortho_setup(c);
+	t3d_depth_test(c, false);
+	t3d_clear(c, T3D_CLEAR_COLOR, 0, 0, 0, 1);
+	t3d_begin(c, T3D_TRIANGLES);
+	for (int i = 0; i < 3; i++) {
+		t3d_color3f(c, col[i][0], col[i][1], col[i][2]);
+		t3d_vertex3f(c, v[i][0] + 0.5, H - v[i][1] - 0.5, -1);
+	}
+	t3d_end(c);
+	int rc = t3d_read_pixels(c, T3D_READ_COLOR, 0, 0, W, H, pix);
+	result(rc == T3D_OK, "gouraud: drawn and read back (%s)",
+	       t3d_error_message(c));
+	double det = (v[1][0] - v[0][0]) * (v[2][1] - v[0][1]) -
+		     (v[2][0] - v[0][0]) * (v[1][1] - v[0][1]);
+	int bad = 0, in = 0, out = 0;
+	for (int y = 0; y < H; y += 4)
+		for (int x = 0; x < W; x += 4) {
+			double b1 = ((x - v[0][0]) * (v[2][1] - v[0][1]) -
+				     (v[2][0] - v[0][0]) * (y - v[0][1])) / det;
+			double b2 = ((v[1][0] - v[0][0]) * (y - v[0][1]) -
+				     (x - v[0][0]) * (v[1][1] - v[0][1])) / det;
+			double b0 = 1 - b1 - b2, m = 0.01;
+			uint32_t p = pix[y * W + x];
+			if (b0 > m && b1 > m && b2 > m) {
+				double b[3] = { b0, b1, b2 };
+				for (int k = 0; k < 3; k++)
+					if (abs(chan(p, k) - (int)lround(255 * b[k])) > 2) {
+						if (bad++ < 3)
+							printf("  pixel %d,%d %06x, want channel "
+							       "%d = %.1f\n", x, y, p & 0xffffff,
+							       k, 255 * b[k]);
+					}
+				in++;
+			} else if (b0 < -m || b1 < -m || b2 < -m) {
+				if ((p & 0xffffff) != 0 && bad++ < 3)
+					printf("  pixel %d,%d outside is %06x\n", x, y,
+					       p & 0xffffff);
+				out++;
+			}
+		}
+	result(bad == 0 && in > 500 && out > 500, "gouraud: %d interior samples "
+	       "within 2 of barycentric colours, %d outside samples clear "
+	       "(%d wrong)", in, out, bad);
+}
+
+static void tri(t3d_context *c, double r, double g, double b, double z,
+		const double v[3][2])
+{
+	t3d_color3f(c, r, g, b);
+	t3d_begin(c, T3D_TRIANGLES);
+	for (int i = 0; i < 3; i++)
+		t3d_vertex3f(c, v[i][0], v[i][1], z);
+	t3d_end(c);
+}
+
+static void check_depth_order(t3d_context *c)
+{
+	/* y up object coordinates of the ortho setup */
+	double a[3][2] = { { 40, 40 }, { 220, 60 }, { 100, 200 } };
+	double b[3][2] = { { 120, 30 }, { 290, 150 }, { 110, 210 } };
+	int px = 140, py = H - 100; /* in both, window coordinates */
+	uint32_t got[4];
+
+	ortho_setup(c);
+	for (int order = 0; order < 4; order++) {
+		bool depth = order < 2;
+		t3d_depth_test(c, depth);
+		t3d_clear(c, T3D_CLEAR_COLOR | T3D_CLEAR_DEPTH, 0, 0, 0, 1);
+		/* green at eye z -2 (near), red at -6 (far) */
+		if (order % 2 == 0) {
+			tri(c, 0, 1, 0, -2, a);
+			tri(c, 1, 0, 0, -6, b);
+		} else {
+			tri(c, 1, 0, 0, -6, b);
+			tri(c, 0, 1, 0, -2, a);
+		}
+		t3d_read_pixels(c, T3D_READ_COLOR, px, py, 1, 1, &got[order]);
+	}
+	result((got[0] & 0xffffff) == 0x00ff00 && (got[1] & 0xffffff) == 0x00ff00,
+	       "depth test: the near triangle wins in both orders (%06x %06x)",
+	       got[0] & 0xffffff, got[1] & 0xffffff);
+	result((got[2] & 0xffffff) == 0xff0000 && (got[3] & 0xffffff) == 0x00ff00,
+	       "depth test off: the later triangle wins (%06x %06x)",
+	       got[2] & 0xffffff, got[3] & 0xffffff);
+	/* the depth buffer holds the near triangle's window z:
+	 * ortho z -2 in 0..10 -> NDC 2*2/10 - 1 = -0.6 -> (1 - 0.6) / 2 */
+	uint32_t z;
+	t3d_depth_test(c, true);
+	t3d_clear(c, T3D_CLEAR_COLOR | T3D_CLEAR_DEPTH, 0, 0, 0, 1);
+	tri(c, 0, 1, 0, -2, a);
+	int rc = t3d_read_pixels(c, T3D_READ_DEPTH, px, py, 1, 1, &z);
+	double want = 0.2 * 4294967295.0;
+	result(rc == T3D_OK && fabs(z - want) < 65536, "depth read-back: %u, "
+	       "want %.0f", z, want);
+}
+
+static void check_perspective(t3d_context *c)
+{
+	/* a 2x2 square at eye z -5, fovy 60, aspect W/H: its half width on
+	 * screen is (1 / 5) / tan(30) * H / 2 pixels */
+	double f = 1 / tan(M_PI / 6), half_h = H / 2.0 * f / 5;
+	double cx = W / 2.0 - 0.5, cy = H / 2.0 - 0.5;
+	int bad = 0;
+
+	t3d_matrix_mode(c, T3D_PROJECTION);
+	t3d_load_identity(c);
+	t3d_perspective(c, 60, (double)W / H, 1, 20);
+	t3d_matrix_mode(c, T3D_MODELVIEW);
+	t3d_load_identity(c);
+	t3d_depth_test(c, true);
+	t3d_clear(c, T3D_CLEAR_COLOR | T3D_CLEAR_DEPTH, 0, 0, 0, 1);
+	t3d_color3f(c, 1, 1, 1);
+	t3d_begin(c, T3D_QUADS);
+	t3d_vertex3f(c, -1, -1, -5);
+	t3d_vertex3f(c, 1, -1, -5);
+	t3d_vertex3f(c, 1, 1, -5);
+	t3d_vertex3f(c, -1, 1, -5);
+	t3d_end(c);
+	t3d_read_pixels(c, T3D_READ_COLOR, 0, 0, W, H, pix);
+	for (int y = 0; y < H; y++)
+		for (int x = 0; x < W; x++) {
+			double dx = fabs(x - cx), dy = fabs(y - cy);
+			bool lit = (pix[y * W + x] & 0xffffff) == 0xffffff;
+			if (dx < half_h - 1 && dy < half_h - 1 && !lit)
+				bad++;
+			if ((dx > half_h + 1 || dy > half_h + 1) && lit)
+				bad++;
+		}
+	t3d_stats st;
+	t3d_stats_get(c, &st);
+	result(bad == 0, "perspective: the square's silhouette is %.2f pixels "
+	       "from the centre each way (%d pixels wrong, %llu QUAD packets)",
+	       half_h, bad, (unsigned long long)st.quads);
+}
+
+static void check_lighting(t3d_context *c)
+{
+	/* a quad facing the viewer, lit from 60 degrees off its normal by a
+	 * directional light: c = a_scene * m + m * cos 60 */
+	double m[3] = { 1, 0.5, 0.25 };
+	uint32_t p;
+
+	ortho_setup(c);
+	t3d_depth_test(c, false);
+	t3d_clear(c, T3D_CLEAR_COLOR, 0, 0, 0, 1);
+	t3d_lighting(c, true);
+	t3d_ambient(c, 0.2, 0.2, 0.2);
+	t3d_light_directional(c, 0, sin(M_PI / 3), 0, cos(M_PI / 3));
+	t3d_light_enable(c, 0, true);
+	t3d_color3f(c, m[0], m[1], m[2]);
+	t3d_normal3f(c, 0, 0, 1);
+	t3d_begin(c, T3D_QUADS);
+	t3d_vertex3f(c, 50, 50, -1);
+	t3d_vertex3f(c, 250, 50, -1);
+	t3d_vertex3f(c, 250, 200, -1);
+	t3d_vertex3f(c, 50, 200, -1);
+	t3d_end(c);
+	t3d_lighting(c, false);
+	t3d_read_pixels(c, T3D_READ_COLOR, 150, H - 120, 1, 1, &p);
+	bool ok = true;
+	for (int k = 0; k < 3; k++) {
+		double want = 255 * (0.2 * m[k] + m[k] * 0.5);
+		ok = ok && abs(chan(p, k) - (int)lround(want)) <= 1;
+	}
+	result(ok, "lighting: %06x, want %02x%02x%02x", p & 0xffffff,
+	       (int)lround(255 * 0.7), (int)lround(255 * 0.35),
+	       (int)lround(255 * 0.175));
+}
+
+static void check_clip_and_getimage(Display *dpy, Window win, t3d_context *c)
+{
+	/* a triangle far larger than the window: clipped by the library */
+	ortho_setup(c);
+	t3d_depth_test(c, false);
+	t3d_clear(c, T3D_CLEAR_COLOR, 0, 0, 0, 1);
+	double big[3][2] = { { -2000, -2000 }, { 5000, -100 }, { -100, 5000 } };
+	tri(c, 0, 0, 1, -1, big);
+	int rc = t3d_finish(c);
+	t3d_read_pixels(c, T3D_READ_COLOR, 0, 0, W, H, pix);
+	int blue = 0;
+	for (int i = 0; i < W * H; i++)
+		blue += (pix[i] & 0xffffff) == 0x0000ff;
+	t3d_stats st;
+	t3d_stats_get(c, &st);
+	result(rc == T3D_OK && blue == W * H && st.clipped > 0,
+	       "clipping: a triangle around the window covers all %d pixels "
+	       "(%d blue, %llu clipped)", W * H, blue,
+	       (unsigned long long)st.clipped);
+	XImage *im = XGetImage(dpy, win, 0, 0, W, H, AllPlanes, ZPixmap);
+	int diff = 0;
+	for (int y = 0; im && y < H; y++)
+		for (int x = 0; x < W; x++)
+			diff += (XGetPixel(im, x, y) & 0xffffff) !=
+				(pix[y * W + x] & 0xffffff);
+	result(im && diff == 0, "XGetImage agrees with ReadPixels (%d differ)",
+	       diff);
+	if (im)
+		XDestroyImage(im);
+}
+
+static void check_outline(t3d_context *c)
+{
+	/* fill + outline: the fill's colour inside, the outline colour on
+	 * the edges' pixels (the bottom edge lies on window row 200) */
+	uint32_t edge, inside;
+
+	ortho_setup(c);
+	t3d_depth_test(c, true);
+	t3d_clear(c, T3D_CLEAR_COLOR | T3D_CLEAR_DEPTH, 0, 0, 0, 1);
+	t3d_polygon_mode(c, T3D_FILL | T3D_OUTLINE);
+	t3d_outline_color(c, 1, 1, 0);
+	t3d_color3f(c, 0, 0, 1);
+	t3d_begin(c, T3D_QUADS);
+	t3d_vertex3f(c, 60.5, H - 200.5, -3);
+	t3d_vertex3f(c, 260.5, H - 200.5, -3);
+	t3d_vertex3f(c, 260.5, H - 40.5, -3);
+	t3d_vertex3f(c, 60.5, H - 40.5, -3);
+	t3d_end(c);
+	t3d_polygon_mode(c, T3D_FILL);
+	t3d_read_pixels(c, T3D_READ_COLOR, 150, 200, 1, 1, &edge);
+	t3d_read_pixels(c, T3D_READ_COLOR, 150, 120, 1, 1, &inside);
+	result((edge & 0xffffff) == 0xffff00 && (inside & 0xffffff) == 0x0000ff,
+	       "fill+outline: edge %06x, inside %06x", edge & 0xffffff,
+	       inside & 0xffffff);
+}
+
+static void check_errors(Display *dpy, t3d_conn *conn)
+{
+	/* a window that does not exist: an error message, no exit */
+	t3d_context *bad = t3d_context_create(conn, 0x7ffffff0, T3D_BUFFER_Z);
+	const char *m = t3d_conn_error(conn);
+	result(!bad && m && strstr(m, "CreateContext"), "CreateContext on no "
+	       "window fails with a message: %s", m ? m : "(none)");
+	/* the conn stays usable after that */
+	Window w2 = make_window(dpy, 400, 300);
+	t3d_context *c2 = t3d_context_create(conn, w2, T3D_BUFFER_Z);
+	result(c2 != NULL, "a context after the failure");
+	if (!c2)
+		return;
+	XDestroyWindow(dpy, w2);
+	XSync(dpy, False);
+	/* the context went with its window */
+	t3d_clear(c2, T3D_CLEAR_COLOR, 1, 0, 0, 1);
+	int rc = t3d_finish(c2);
+	result(rc != T3D_OK && strstr(t3d_error_message(c2), "BadContext"),
+	       "drawing after the window was destroyed: %d, %s", rc,
+	       t3d_error_message(c2));
+	t3d_context_destroy(c2);
+}
+
+int main(int argc, char **argv)
+{
+	const char *display = NULL;
+
+	for (int i = 1; i + 1 < argc; i++)
+		if (!strcmp(argv[i], "-display"))
+			display = argv[++i];
+	Display *dpy = XOpenDisplay(display);
+	if (!dpy) {
+		fprintf(stderr, "cannot open display\n");
+		return 2;
+	}
+	Window win = make_window(dpy, 30, 40);
+	t3d_conn *conn = t3d_open(dpy);
+	if (t3d_conn_error(conn)) {
+		printf("FAIL t3d_open: %s\n0 passed, 1 failed\n",
+		       t3d_conn_error(conn));
+		return 1;
+	}
+	t3d_context *c = t3d_context_create(conn, win, T3D_BUFFER_Z);
+	result(c != NULL, "context on a %dx%d window (%s, %s)", W, H,
+	       c ? "created" : t3d_conn_error(conn),
+	       t3d_conn_uses_shm(conn) ? "MIT-SHM" : "in-request");
+	if (!c)
+		return 1;
+	check_gouraud(c);
+	check_depth_order(c);
+	check_perspective(c);
+	check_lighting(c);
+	check_clip_and_getimage(dpy, win, c);
+	check_outline(c);
+	t3d_stats st;
+	int rc = t3d_stats_get(c, &st);
+	result(rc == T3D_OK && st.submits > 0 && st.errors == 0 &&
+	       (t3d_conn_uses_shm(conn) ? st.shm_submits == st.submits
+					: st.shm_submits == 0),
+	       "statistics: %llu submissions (%llu through MIT-SHM), %llu "
+	       "packets, %llu pixels, %llu board cycles, no errors",
+	       (unsigned long long)st.submits,
+	       (unsigned long long)st.shm_submits,
+	       (unsigned long long)st.packets, (unsigned long long)st.pixels,
+	       (unsigned long long)st.cycles);
+	check_errors(dpy, conn);
+	t3d_context_destroy(c);
+	t3d_close(conn);
+	XCloseDisplay(dpy);
+	printf("%d passed, %d failed\n", passed, failed);
+	return failed ? 1 : 0;
+}
