@@ -20,4 +20,8 @@ if fz_x11.found()
     'fzp_ext.c', dependencies : [fz_x11], install : false)
   executable('extremes', 'extremes.c', dependencies : [fz_x11],
     install : false)
+  # the soak test's clients (tests/soak/run), built here so that the
+  # top-level meson.build needs only subdir('tests/fuzz')
+  executable('soak_client', '../soak/soak_client.c',
+    dependencies : [fz_x11], install : false)
 endif
