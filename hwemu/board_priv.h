@@ -153,6 +153,8 @@ struct tb_exec;
  * from its attribute interpolators' raw values r, g, b, a. */
 uint32_t shade_pixel(const struct tb_exec *e, int64_t r, int64_t g,
 		     int64_t b, int64_t a);
+/* A drawable pixel on an edge (f == 0): ON_FG draws it in FG. */
+bool shade_on_edge(const struct tb_instr *in, int x, int y);
 /* Point-sampled perspective texel: U, V, Q raw interpolator values. */
 uint32_t texture_sample(const struct tb_exec *e, int64_t u, int64_t v,
 			int64_t q);

@@ -21,6 +21,14 @@ static uint32_t clamp(int64_t v, uint32_t max)
 	return v < 0 ? 0 : v > (int64_t)max ? max : (uint32_t)v;
 }
 
+bool shade_on_edge(const struct tb_instr *in, int x, int y)
+{
+	for (int k = 0; k < in->u.poly.nedges; k++)
+		if (interp_eval(&in->u.poly.edge[k], x, y) == 0)
+			return true;
+	return false;
+}
+
 uint32_t shade_pixel(const struct tb_exec *e, int64_t r, int64_t g,
 		     int64_t b, int64_t a)
 {
@@ -42,7 +50,7 @@ uint32_t shade_pixel(const struct tb_exec *e, int64_t r, int64_t g,
 		     interp_color(b);
 		break;
 	}
-	if (mode & TB_POLY_MODE_ALPHA)
+	if ((mode & TB_POLY_MODE_ALPHA) && !(mode & TB_POLY_MODE_UV_OUT))
 		px = (px & 0xffffffu) | interp_color(a) << 24;
 	return px;
 }

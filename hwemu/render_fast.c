@@ -176,8 +176,11 @@ static void fast_polygon(struct tb_exec *e)
 			int64_t g = interp_eval(&in->u.poly.g, x0, y);
 			int64_t b = interp_eval(&in->u.poly.b, x0, y);
 			int64_t a = interp_eval(&in->u.poly.a, x0, y);
+			bool on_fg = (in->u.poly.mode & TB_POLY_MODE_ON_FG) != 0;
 			for (int k = 0; k < n; k++) {
-				colour[k] = shade_pixel(e, r, g, b, a);
+				colour[k] = on_fg && shade_on_edge(in, x0 + k, y)
+						    ? e->b->reg[TB_REG_FG]
+						    : shade_pixel(e, r, g, b, a);
 				r += in->u.poly.r.a;
 				g += in->u.poly.g.a;
 				b += in->u.poly.b.a;

@@ -145,6 +145,12 @@ static void ref_polygon(struct tb_exec *e)
 							: interp_color(ip[RI_R].v) << 16 |
 							  interp_color(ip[RI_G].v) << 8 |
 							  interp_color(ip[RI_B].v);
+						bool on = false;
+						for (int k = 0; k < n; k++)
+							on = on || ev[k] == 0;
+						if (on && (in->u.poly.mode &
+							   TB_POLY_MODE_ON_FG))
+							c = e->b->reg[TB_REG_FG];
 						w = pl_pixel(&e->pl, x, y, c, 0,
 							     interp_depth(ip[RI_Z].v));
 					}

@@ -155,6 +155,36 @@ static void test_lookup2d_and_alpha(void **state)
 	}
 }
 
+/* §4.2: 'on' pixels in the foreground colour, 'in' pixels shaded */
+static void test_on_pixels_fg(void **state)
+{
+	(void)state;
+	for (int path = 0; path < 2; path++) {
+		tu_env t;
+		tu_open(&t, (enum tb_path)path, false);
+		tb_emit_reg(&t.cb, TB_REG_FG, 0xff00ff);
+		tb_linfn e[4];
+		rect_edges(e);
+		tb_linfn r = { 1 << 16, 0, 0 }, g = { 0, 1 << 16, 0 };
+		tb_emit_polygon_ext(&t.cb, 0xf, TB_SHADE_RGB | TB_POLY_MODE_ON_FG,
+				    X0, Y0, X1 - X0 + 1, Y1 - Y0 + 1, e, 4, &r,
+				    &g, NULL, NULL, NULL);
+		tu_run(&t);
+		for (int y = Y0; y <= Y1; y++)
+			for (int x = X0; x <= X1; x++) {
+				bool on = x == X0 || x == X1 || y == Y0 || y == Y1;
+				uint32_t want = on ? 0xff00ffu
+						   : (uint32_t)x << 16 |
+							     (uint32_t)y << 8;
+				if (tu_px(&t, t.rgba, x, y) != want)
+					fail_msg("ON_FG path %d pixel %d,%d %06x, "
+						 "want %06x", path, x, y,
+						 tu_px(&t, t.rgba, x, y), want);
+			}
+		tu_close(&t);
+	}
+}
+
 static void test_bad_modes(void **state)
 {
 	(void)state;
@@ -162,11 +192,11 @@ static void test_bad_modes(void **state)
 	tu_open(&t, TB_PATH_FAST, false);
 	tb_linfn e[4];
 	rect_edges(e);
-	tb_emit_polygon_ext(&t.cb, 0xf, 0x0800, X0, Y0, 5, 5, e, 4, NULL,
+	tb_emit_polygon_ext(&t.cb, 0xf, 0x0008, X0, Y0, 5, 5, e, 4, NULL,
 			    NULL, NULL, NULL, NULL);
 	tb_status st = tu_run_fail(&t, TB_ERR_PARAM);
 	assert_string_equal(st.message, "packet 0 (QUAD) at offset 0x0: "
-			    "unknown polygon mode bits 0x800");
+			    "unknown polygon mode bits 0x8");
 	tb_emit_polygon_ext(&t.cb, 0xf, TB_POLY_MODE_PASS(7), X0, Y0, 5, 5, e,
 			    4, NULL, NULL, NULL, NULL, NULL);
 	st = tu_run_fail(&t, TB_ERR_PARAM);
@@ -199,6 +229,7 @@ int main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_pseudo_colour),
 		cmocka_unit_test(test_lookup2d_and_alpha),
+		cmocka_unit_test(test_on_pixels_fg),
 		cmocka_unit_test(test_bad_modes),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);

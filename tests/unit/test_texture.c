@@ -135,6 +135,39 @@ static void test_multi_texture_wraps(void **state)
 	}
 }
 
+/* §4.6 summed-area mode: the board writes the divided u, v for the host */
+static void test_uv_out(void **state)
+{
+	(void)state;
+	for (int path = 0; path < 2; path++) {
+		tu_env t;
+		setup(&t, (enum tb_path)path, 0);
+		tb_linfn e[4];
+		rect_edges(e);
+		tb_linfn u = { 5150 << 12, 0, -(int64_t)X0 * (5150 << 12) };
+		tb_linfn v = { 0, 1200 << 12, -(int64_t)Y0 * (1200 << 12) };
+		tb_linfn q = { 15 << 12, 0, (int64_t)(1024 - 15 * X0) << 12 };
+		tb_emit_polygon_ext(&t.cb, 0xf, TB_SHADE_TEXTURE |
+				    TB_POLY_MODE_UV_OUT, X0, Y0, X1 - X0 + 1,
+				    Y1 - Y0 + 1, e, 4, &u, &v, &q, NULL, NULL);
+		tu_run(&t);
+		for (int y = Y0; y <= Y1; y += 3)
+			for (int x = X0; x <= X1; x += 2) {
+				uint32_t px = tu_px(&t, t.rgba, x, y);
+				double ue = u_idx(x) / q_idx(x);
+				double ve = v_idx(y) / q_idx(x);
+				double rel = 1 - q_idx(x) / 16777216.0;
+				double ub = px & 0xffff, vb = px >> 16;
+				if (ub > ue + 1e-9 || ub <= ue * rel - 1 ||
+				    vb > ve + 1e-9 || vb <= ve * rel - 1)
+					fail_msg("UV_OUT path %d pixel %d,%d is "
+						 "%.0f,%.0f, perspective %.2f,%.2f",
+						 path, x, y, ub, vb, ue, ve);
+			}
+		tu_close(&t);
+	}
+}
+
 static void test_texture_not_loaded(void **state)
 {
 	(void)state;
@@ -168,6 +201,7 @@ int main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_perspective_uv),
 		cmocka_unit_test(test_multi_texture_wraps),
+		cmocka_unit_test(test_uv_out),
 		cmocka_unit_test(test_texture_not_loaded),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);

@@ -180,6 +180,13 @@ enum tb_shade_mode {
 #define TB_POLY_MODE_PSEUDO_TABLE(t) ((uint32_t)(t) << 4)  /* 0..15 */
 #define TB_POLY_MODE_TEXTURE_SLOT(t) ((uint32_t)(t) << 8)  /* 0..7 */
 #define TB_POLY_MODE_ALPHA 0x1000u
+/* bit 2 ON_FG (§4.2): pixels 'on' an edge (f == 0 with its ON flag) are
+ * drawn in FG, the 'in' ones shaded; bit 11 UV_OUT (§4.6, summed-area
+ * texture): TEXTURE mode writes the perspective-divided u, v (U * INV[Q]
+ * >> 24, V * INV[Q] >> 24, each clamped to 0..65535) as u | v << 16
+ * instead of sampling, for the host to read back and filter */
+#define TB_POLY_MODE_ON_FG 0x4u
+#define TB_POLY_MODE_UV_OUT 0x800u
 /* bits 13-15: the multi-pass draw-phase operator (§4.7, §4.9, §4.10),
  * applied where the pixel passes the clip mask and visibility test:
  *   COUNT_INC / COUNT_DEC  the depth count (bits 24-31, a signed 8-bit
@@ -198,7 +205,7 @@ enum tb_pass_op {
 };
 #define TB_POLY_MODE_PASS(op) ((uint32_t)(op) << 13)
 #define TB_POLY_MODE_PASS_OF(m) (((m) >> 13) & 7u)
-#define TB_POLY_MODE_MASK 0xf7f3u
+#define TB_POLY_MODE_MASK 0xfff7u
 #define TB_INV_FRAC 24 /* inverse table entry i holds 2^24 / i */
 
 /* TB_OP_BITMAP: words after header:
