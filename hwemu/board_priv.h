@@ -237,6 +237,7 @@ struct tb_pl {
 	 * for PEEL the buildup depth plane */
 	unsigned pass;
 	const uint32_t *zpeel;
+	bool over; /* composite the source OVER the destination first */
 };
 
 uint32_t pl_rop(unsigned rop, uint32_t s, uint32_t d);
@@ -257,7 +258,8 @@ static inline void pl_put(const struct tb_pl *pl, size_t i, uint32_t s)
 }
 static inline bool pl_simple(const struct tb_pl *pl)
 {
-	return !pl->clip_dst && !pl->clip_src && !pl->ztest && !pl->pass;
+	return !pl->clip_dst && !pl->clip_src && !pl->ztest && !pl->pass &&
+	       !pl->over;
 }
 bool pl_zpass(unsigned zfunc, uint32_t znew, uint32_t zold);
 /* Full pixel logic for one pixel; returns true when it was written. */

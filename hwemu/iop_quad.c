@@ -78,6 +78,8 @@ void iop_setup_pl(const tb_board *b, const struct tb_instr *in,
 		.zfunc = reg[TB_REG_ZFUNC],
 		.zconst = zconst,
 		.pass = pass,
+		.over = (in->op == TB_OP_TRIANGLE || in->op == TB_OP_QUAD) &&
+			(in->u.poly.mode & TB_POLY_MODE_OVER) != 0,
 	};
 }
 

@@ -93,7 +93,7 @@ static enum tb_pce memop_for(const struct tb_pl *pl)
 	bool reads_dst = pl->rop != TB_ROP_CLEAR && pl->rop != TB_ROP_COPY &&
 			 pl->rop != TB_ROP_COPY_INVERTED &&
 			 pl->rop != TB_ROP_SET;
-	if (pl->clip_dst || pl->clip_src ||
+	if (pl->clip_dst || pl->clip_src || (pl->we_data && pl->over) ||
 	    (pl->we_data && (reads_dst || pl->pm != 0xffffffffu)))
 		return TB_PCE_MEMOP_RMW;
 	return TB_PCE_MEMOP_WRITE;
@@ -154,6 +154,8 @@ void pce_chain_for(const tb_board *b, const struct tb_instr *in,
 		chain_add(c, poly_draw_pce(in));
 		if (pl->pass)
 			chain_add(c, TB_PCE_COMPUTE_PASS);
+		if (pl->over)
+			chain_add(c, TB_PCE_COMPOSITE);
 		if (pl->ztest)
 			chain_add(c, TB_PCE_MEMOP_ZTEST);
 		if (pl->pass == TB_PASS_PEEL) /* the buildup depth too */

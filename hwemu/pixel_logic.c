@@ -90,6 +90,8 @@ bool pl_pixel(const struct tb_pl *pl, int x, int y, uint32_t s, uint8_t stag,
 		return false;
 	if (pl->we_data) {
 		uint32_t d = pl->dst[i];
+		if (pl->over) /* compositing stage (§4.5) */
+			s = pd_composite(TB_PD_OVER, s, d);
 		pl->dst[i] = (pl_rop(pl->rop, s, d) & pl->pm) | (d & ~pl->pm);
 	}
 	if (pl->we_tag)
@@ -159,7 +161,8 @@ void pl_row(const struct tb_pl *pl, int x, int y, int n, const uint32_t *s,
 	if (n <= 0)
 		return;
 	size_t base = (size_t)y * TB_QUAD_W + (size_t)x;
-	if (pl->clip_dst || pl->clip_src || pl->ztest || pl->pass) {
+	if (pl->clip_dst || pl->clip_src || pl->ztest || pl->pass ||
+	    pl->over) {
 		int col = x % TB_IPE_COLS;
 		for (int k = 0; k < n; k++) {
 			uint32_t sv = s ? s[k] : sconst;

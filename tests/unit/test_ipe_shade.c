@@ -185,6 +185,60 @@ static void test_on_pixels_fg(void **state)
 	}
 }
 
+/* §4.5 with an interpolated source: a shaded, alpha-interpolated quad
+ * composited OVER the destination under the visibility test */
+static void test_over_interpolated(void **state)
+{
+	(void)state;
+	for (int path = 0; path < 2; path++) {
+		tu_env t;
+		tu_open(&t, (enum tb_path)path, true);
+		tu_pattern(&t, t.rgba, 9);
+		tb_emit_reg(&t.cb, TB_REG_CLEAR_Z, 1000);
+		tb_emit_clear(&t.cb, TB_CLEAR_DEPTH, 0, 0, 200, 200);
+		tb_emit_reg(&t.cb, TB_REG_ZFUNC, TB_Z_LESS);
+		tu_run(&t);
+		uint32_t before[Y1 + 1][X1 + 1];
+		for (int y = Y0; y <= Y1; y++)
+			for (int x = X0; x <= X1; x++)
+				before[y][x] = tu_px(&t, t.rgba, x, y);
+		/* premultiplied: colour = alpha = 2 (x - X0), green 0; z =
+		 * 1000 (x - 99) passes the LESS test against 1000 left of
+		 * x 100 only */
+		tb_linfn e[4];
+		rect_edges(e);
+		tb_linfn r = { 2 << 16, 0, -(int64_t)(2 * X0) * 65536 };
+		tb_linfn a = r;
+		tb_linfn z = { 1000 << 16, 0, -(int64_t)(99 * 1000) * 65536 };
+		tb_emit_polygon_ext(&t.cb, 0xf, TB_SHADE_RGB | TB_POLY_MODE_ALPHA |
+				    TB_POLY_MODE_OVER, X0, Y0, X1 - X0 + 1,
+				    Y1 - Y0 + 1, e, 4, &r, NULL, NULL, &z, &a);
+		tu_run(&t);
+		for (int y = Y0; y <= Y1; y += 2)
+			for (int x = X0; x <= X1; x++) {
+				uint32_t d = before[y][x], got = tu_px(&t, t.rgba, x, y);
+				if (x >= 100) { /* behind: untouched */
+					assert_int_equal(got, d);
+					continue;
+				}
+				uint32_t sa = clampu(2 * (x - X0), 255);
+				uint32_t s = sa << 24 | sa << 16;
+				uint32_t want = 0;
+				for (int k = 0; k < 4; k++) {
+					uint32_t sc = s >> (8 * k) & 0xff;
+					uint32_t dc = d >> (8 * k) & 0xff;
+					uint32_t v = (sc * 255 + dc * (255 - sa) + 127) /
+						     255;
+					want |= (v > 255 ? 255 : v) << (8 * k);
+				}
+				if (got != want)
+					fail_msg("OVER path %d pixel %d,%d %08x, "
+						 "want %08x", path, x, y, got, want);
+			}
+		tu_close(&t);
+	}
+}
+
 static void test_bad_modes(void **state)
 {
 	(void)state;
@@ -192,11 +246,7 @@ static void test_bad_modes(void **state)
 	tu_open(&t, TB_PATH_FAST, false);
 	tb_linfn e[4];
 	rect_edges(e);
-	tb_emit_polygon_ext(&t.cb, 0xf, 0x0008, X0, Y0, 5, 5, e, 4, NULL,
-			    NULL, NULL, NULL, NULL);
-	tb_status st = tu_run_fail(&t, TB_ERR_PARAM);
-	assert_string_equal(st.message, "packet 0 (QUAD) at offset 0x0: "
-			    "unknown polygon mode bits 0x8");
+	tb_status st;
 	tb_emit_polygon_ext(&t.cb, 0xf, TB_POLY_MODE_PASS(7), X0, Y0, 5, 5, e,
 			    4, NULL, NULL, NULL, NULL, NULL);
 	st = tu_run_fail(&t, TB_ERR_PARAM);
@@ -230,6 +280,7 @@ int main(void)
 		cmocka_unit_test(test_pseudo_colour),
 		cmocka_unit_test(test_lookup2d_and_alpha),
 		cmocka_unit_test(test_on_pixels_fg),
+		cmocka_unit_test(test_over_interpolated),
 		cmocka_unit_test(test_bad_modes),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);

@@ -345,6 +345,7 @@ static const char *rand_instr(tb_cmdbuf *cb, struct pair *p)
 				TB_POLY_MODE_TEXTURE_SLOT(rr(0, 7)) |
 				(rr(0, 1) ? TB_POLY_MODE_ALPHA : 0) |
 				(rr(0, 2) ? 0 : TB_POLY_MODE_ON_FG) |
+				(rr(0, 2) ? 0 : TB_POLY_MODE_OVER) |
 				(rr(0, 3) ? 0 : TB_POLY_MODE_UV_OUT) |
 				TB_POLY_MODE_PASS(rr(0, 2) ? 0 : rr(1, 4));
 		int64_t attr[5][3];

@@ -186,6 +186,10 @@ enum tb_shade_mode {
  * >> 24, V * INV[Q] >> 24, each clamped to 0..65535) as u | v << 16
  * instead of sampling, for the host to read back and filter */
 #define TB_POLY_MODE_ON_FG 0x4u
+/* bit 3 OVER (§4.5, an interpolated source): the shaded pixel, with its
+ * alpha (ALPHA), is composited over the destination (Porter-Duff OVER)
+ * where it passes the clip mask and visibility test */
+#define TB_POLY_MODE_OVER 0x8u
 #define TB_POLY_MODE_UV_OUT 0x800u
 /* bits 13-15: the multi-pass draw-phase operator (§4.7, §4.9, §4.10),
  * applied where the pixel passes the clip mask and visibility test:
@@ -205,7 +209,7 @@ enum tb_pass_op {
 };
 #define TB_POLY_MODE_PASS(op) ((uint32_t)(op) << 13)
 #define TB_POLY_MODE_PASS_OF(m) (((m) >> 13) & 7u)
-#define TB_POLY_MODE_MASK 0xfff7u
+#define TB_POLY_MODE_MASK 0xffffu
 #define TB_INV_FRAC 24 /* inverse table entry i holds 2^24 / i */
 
 /* TB_OP_BITMAP: words after header:
