@@ -35,3 +35,4 @@ if xserver_found
 endif
 # issue 8: libtitan3d's integration client and demos (libX11, libXext)
 subdir('tests/t3d')
+subdir('demos')

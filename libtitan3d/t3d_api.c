@@ -154,16 +154,6 @@ int t3d_viewport(t3d_context *ctx, int x, int y, int w, int h)
 	return T3D_OK;
 }
 
-double t3d_window_z(t3d_context *ctx, double d)
-{
-	double eye[4] = { 0, 0, -d, 1 }, c[4];
-
-	t3d_mat_apply(t3d_mstack_top(&ctx->stack[T3D_PROJECTION]), eye, c);
-	double zn = c[3] != 0 ? c[2] / c[3] : c[2];
-	double z = (zn + 1) / 2 * T3D_Z_MAX;
-	return z < 0 ? 0 : z > T3D_Z_MAX ? T3D_Z_MAX : z;
-}
-
 /* ---- shading ---- */
 
 void t3d_lighting(t3d_context *ctx, bool on)
@@ -311,8 +301,13 @@ int t3d_depth_cue(t3d_context *ctx, bool on, double front, double back,
 		if (!(front > 0) || !(back > front) || far < 0 || far > 1)
 			return t3d_fail(ctx, T3D_EARG, "depth cue %g..%g to %g",
 					front, back, far);
-		ctx->cue_front = t3d_window_z(ctx, front);
-		ctx->cue_back = t3d_window_z(ctx, back);
+		const double *m = t3d_mstack_top(&ctx->stack[T3D_PROJECTION]);
+		ctx->cue_proj[0] = m[10];
+		ctx->cue_proj[1] = m[11];
+		ctx->cue_proj[2] = m[14];
+		ctx->cue_proj[3] = m[15];
+		ctx->cue_front = front;
+		ctx->cue_back = back;
 		ctx->cue_far = far;
 	}
 	if (on || on != ctx->cue)

@@ -61,6 +61,7 @@ struct t3d_context {
 	int line_width;
 	bool cue, aa;
 	double cue_front, cue_back, cue_far, aa_radius;
+	double cue_proj[4]; /* projection m10, m11, m14, m15 at t3d_depth_cue */
 	bool table_dirty;
 
 	t3d_packer pk;
@@ -73,8 +74,6 @@ int t3d_fail(t3d_context *ctx, int code, const char *fmt, ...)
 	__attribute__((format(printf, 3, 4)));
 /* sends the packed buffer when it has grown past T3D_BATCH_BYTES */
 int t3d_maybe_flush(t3d_context *ctx);
-/* window-space z of an eye distance d under the current projection */
-double t3d_window_z(t3d_context *ctx, double d);
 /* loads the depth-cue/filter table if its parameters changed */
 int t3d_linetab_load(t3d_context *ctx);
 

@@ -3,8 +3,10 @@
  * function ... and a filter function ... contained in a single table"):
  * 65536 8-bit entries indexed by z's high byte << 8 | the distance to the
  * line's centre in 1/16 pixel (docs/isa.md, POLYLINE). The depth cue is
- * linear in window z between the front and back planes the application
- * named; the filter is a cone: full intensity within half a pixel of the
+ * linear in eye distance between the front and back distances the
+ * application named: each z bucket's window z is taken back through the
+ * projection (for a perspective one, window z is not linear in distance);
+ * the filter is a cone: full intensity within half a pixel of the
  * centre, falling linearly to zero at the filter radius (an approximation
  * of the paper's unspecified "filter shape and size ... screen gamma").
  */
@@ -18,9 +20,15 @@
 
 static double cue(const t3d_context *ctx, int zhi)
 {
-	double z = (zhi + 0.5) * 16777216.0; /* the bucket's middle */
+	/* the bucket's middle in NDC, and the eye distance d of the point
+	 * (0, 0, -d) the projection sends there: zn (m15 - m11 d) =
+	 * m14 - m10 d */
+	double zn = (zhi + 0.5) / 128.0 - 1;
+	const double *m = ctx->cue_proj;
+	double den = m[0] - zn * m[1];
+	double d = den != 0 ? (m[2] - zn * m[3]) / den : ctx->cue_back;
 	double f = ctx->cue_front, b = ctx->cue_back;
-	double t = b > f ? (z - f) / (b - f) : 0;
+	double t = (d - f) / (b - f);
 
 	t = t < 0 ? 0 : t > 1 ? 1 : t;
 	return 1 - t * (1 - ctx->cue_far);

@@ -306,6 +306,62 @@ static void check_outline(t3d_context *c)
 	       inside & 0xffffff);
 }
 
+static void hline(t3d_context *c, double y, double z)
+{
+	t3d_begin(c, T3D_LINES);
+	t3d_vertex3f(c, 40.5, H - y - 0.5, z);
+	t3d_vertex3f(c, 280.5, H - y - 0.5, z);
+	t3d_end(c);
+}
+
+static void check_lines(Display *dpy, t3d_conn *conn)
+{
+	/* depth cue (§4.1) under an ortho projection: intensity 1 at eye
+	 * distance 2, 0.2 at 8, linear between; anti-aliasing with a 1.5
+	 * pixel cone: 1 on the centre row, 1/2 one row off, 0 two off */
+	Window w = make_window(dpy, 500, 40);
+	t3d_context *c = t3d_context_create(conn, w, T3D_BUFFER_Z |
+					    T3D_BUFFER_TABLE);
+	result(c != NULL, "a context with a table buffer (%s)",
+	       c ? "created" : t3d_conn_error(conn));
+	if (!c)
+		return;
+	ortho_setup(c);
+	t3d_depth_test(c, true);
+	t3d_clear(c, T3D_CLEAR_COLOR | T3D_CLEAR_DEPTH, 0, 0, 0, 1);
+	t3d_color3f(c, 1, 1, 1);
+	int rc = t3d_depth_cue(c, true, 2, 8, 0.2);
+	double d[3] = { 2, 5, 8 }, want[3] = { 1, 0.6, 0.2 };
+	for (int i = 0; i < 3; i++)
+		hline(c, 40 + 20 * i, -d[i]);
+	t3d_depth_cue(c, false, 0, 0, 0);
+	t3d_line_antialias(c, true, 1.5);
+	hline(c, 150, -1);
+	t3d_line_antialias(c, false, 0);
+	uint32_t col[3], aa[5];
+	for (int i = 0; i < 3 && rc == T3D_OK; i++)
+		rc = t3d_read_pixels(c, T3D_READ_COLOR, 160, 40 + 20 * i, 1, 1,
+				     &col[i]);
+	if (rc == T3D_OK)
+		rc = t3d_read_pixels(c, T3D_READ_COLOR, 160, 148, 1, 5, aa);
+	bool ok = rc == T3D_OK;
+	for (int i = 0; i < 3 && ok; i++)
+		ok = abs(chan(col[i], 1) - (int)lround(255 * want[i])) <= 4;
+	result(ok, "depth cue: intensities %d %d %d at distances 2 5 8, "
+	       "want %.0f %.0f %.0f (%s)", chan(col[0], 1), chan(col[1], 1),
+	       chan(col[2], 1), 255 * want[0], 255 * want[1], 255 * want[2],
+	       t3d_error_message(c));
+	int wa[5] = { 0, 128, 255, 128, 0 };
+	ok = rc == T3D_OK;
+	for (int i = 0; i < 5 && ok; i++)
+		ok = abs(chan(aa[i], 1) - wa[i]) <= 4;
+	result(ok, "anti-aliased line: rows 148..152 %d %d %d %d %d, want "
+	       "0 128 255 128 0", chan(aa[0], 1), chan(aa[1], 1),
+	       chan(aa[2], 1), chan(aa[3], 1), chan(aa[4], 1));
+	t3d_context_destroy(c);
+	XDestroyWindow(dpy, w);
+}
+
 static void check_errors(Display *dpy, t3d_conn *conn)
 {
 	/* a window that does not exist: an error message, no exit */
@@ -372,6 +428,7 @@ int main(int argc, char **argv)
 	       (unsigned long long)st.shm_submits,
 	       (unsigned long long)st.packets, (unsigned long long)st.pixels,
 	       (unsigned long long)st.cycles);
+	check_lines(dpy, conn);
 	check_errors(dpy, conn);
 	t3d_context_destroy(c);
 	t3d_close(conn);

@@ -1,0 +1,130 @@
+/*
+ * teapot: the Utah teapot in fill and in outline drawing mode, side by
+ * side, as in the paper's Figure 9 (§4.2: "fill only, outline only, and
+ * combined fill and outline"). The fill is Gouraud shaded from a
+ * directional light with a specular highlight (§5's shading on the host,
+ * linear colour functions on the board); the outline is POLYLINE segments
+ * along every patch quad's edges. --mode fill|outline|both draws one
+ * teapot in that mode instead; both is fill with black outlines.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "demo.h"
+#include "teapot.h"
+
+#define GRID 8
+
+static bezier_grid grids[TEAPOT_PATCHES];
+static int npatches;
+
+static void quads(t3d_context *c, bool normals)
+{
+	for (int p = 0; p < npatches; p++) {
+		const bezier_grid *g = &grids[p];
+		int n = g->n;
+		t3d_begin(c, T3D_QUADS);
+		for (int i = 0; i < n; i++)
+			for (int j = 0; j < n; j++) {
+				int idx[4] = { i * (n + 1) + j, (i + 1) * (n + 1) + j,
+					       (i + 1) * (n + 1) + j + 1,
+					       i * (n + 1) + j + 1 };
+				for (int k = 0; k < 4; k++) {
+					const double *v = g->pos[idx[k]];
+					if (normals) {
+						const double *nv = g->nrm[idx[k]];
+						t3d_normal3f(c, nv[0], nv[1], nv[2]);
+					}
+					t3d_vertex3f(c, v[0], v[1], v[2]);
+				}
+			}
+		t3d_end(c);
+	}
+}
+
+static void camera(t3d_context *c, int x, int w, int h, double angle)
+{
+	t3d_viewport(c, x, 0, w, h);
+	t3d_matrix_mode(c, T3D_PROJECTION);
+	t3d_load_identity(c);
+	t3d_perspective(c, 30, (double)w / h, 4, 30);
+	t3d_matrix_mode(c, T3D_MODELVIEW);
+	t3d_load_identity(c);
+	t3d_look_at(c, 0, -11, 5.5, 0, 0, 1.4, 0, 0, 1);
+	/* the light is fixed in the scene, the teapot turns */
+	t3d_light_directional(c, 0, -3, -4, 6);
+	t3d_rotate(c, angle, 0, 0, 1);
+}
+
+static void draw(t3d_context *c, unsigned mode, int x, int w, int h,
+		 double angle)
+{
+	static const double spec[3] = { 0.6, 0.6, 0.6 };
+
+	camera(c, x, w, h, angle);
+	t3d_polygon_mode(c, mode);
+	if (mode == T3D_OUTLINE) {
+		t3d_lighting(c, false);
+		t3d_color3f(c, 0.75, 0.85, 1.0);
+		quads(c, false);
+		return;
+	}
+	t3d_lighting(c, true);
+	t3d_color3f(c, 0.85, 0.3, 0.18);
+	t3d_material(c, NULL, NULL, spec, 40);
+	t3d_outline_color(c, 0, 0, 0);
+	quads(c, true);
+}
+
+int main(int argc, char **argv)
+{
+	demo d;
+	teapot_patch patches[TEAPOT_PATCHES];
+
+	if (!demo_open(&d, "teapot", argc, argv, 800, 400, T3D_BUFFER_Z))
+		return 1;
+	unsigned mode = 0; /* side by side */
+	for (int i = 1; i < d.argc; i++) {
+		if (!strcmp(d.argv[i], "--mode") && i + 1 < d.argc) {
+			const char *m = d.argv[++i];
+			mode = !strcmp(m, "fill") ? T3D_FILL :
+			       !strcmp(m, "outline") ? T3D_OUTLINE :
+			       !strcmp(m, "both") ? (T3D_FILL | T3D_OUTLINE) : 99;
+		} else {
+			mode = 99;
+		}
+		if (mode == 99) {
+			fprintf(stderr, "teapot: options: --mode fill|outline|both\n");
+			return 2;
+		}
+	}
+	npatches = teapot_patches(patches);
+	for (int p = 0; p < npatches; p++)
+		if (!bezier_tessellate(&patches[p], GRID, &grids[p])) {
+			fprintf(stderr, "teapot: out of memory\n");
+			return 1;
+		}
+	t3d_context *c = d.ctx;
+	t3d_depth_test(c, true);
+	t3d_ambient(c, 0.15, 0.15, 0.15);
+	t3d_light_enable(c, 0, true);
+	for (long f = 0; demo_next(&d, f); f++) {
+		double angle = 30 + 4.0 * (double)f;
+		t3d_clear(c, T3D_CLEAR_COLOR | T3D_CLEAR_DEPTH, 0.08, 0.09, 0.14, 1);
+		if (mode) {
+			draw(c, mode, 0, d.w, d.h, angle);
+		} else {
+			draw(c, T3D_FILL, 0, d.w / 2, d.h, angle);
+			draw(c, T3D_OUTLINE, d.w / 2, d.w - d.w / 2, d.h, angle);
+		}
+		if (t3d_finish(c) != T3D_OK) {
+			fprintf(stderr, "teapot: %s\n", t3d_error_message(c));
+			break;
+		}
+	}
+	for (int p = 0; p < npatches; p++)
+		bezier_free(&grids[p]);
+	return demo_close(&d);
+}
