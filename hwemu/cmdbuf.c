@@ -399,6 +399,41 @@ void tb_line_setup(tb_line_seg *s, int x0, int y0, int x1, int y1,
 	s->h = by1 - by0 + 1;
 }
 
+/* the normalised edge function through a -> b, positive on its left
+ * (tb_edge_through's side), 16.16 */
+static tb_linfn norm_edge(const int a[2], const int b[2])
+{
+	tb_linfn e = tb_edge_through(a[0], a[1], b[0], b[1]);
+	double n = sqrt((double)e.a * e.a + (double)e.b * e.b);
+	if (n == 0)
+		n = 1;
+	return lin_from(e.a / n, e.b / n, a[0], a[1], 65536.0, 0);
+}
+
+void tb_outline_setup(tb_line_seg *s, const int o[2], const int p[2],
+		      const int q[2], const int r[2], double grow,
+		      const int rgb[3], uint32_t z)
+{
+	s->d = norm_edge(p, q);
+	s->p0 = norm_edge(o, p);
+	s->p1 = norm_edge(q, r);
+	tb_linfn *c[3] = { &s->r, &s->g, &s->b };
+	for (int k = 0; k < 3; k++)
+		*c[k] = (tb_linfn){ 0, 0, (int64_t)rgb[k] << 16 };
+	s->z = (tb_linfn){ 0, 0, (int64_t)z << 16 };
+	int g = (int)ceil(grow);
+	int x0 = (p[0] < q[0] ? p[0] : q[0]) - g, x1 = (p[0] < q[0] ? q[0] : p[0]) + g;
+	int y0 = (p[1] < q[1] ? p[1] : q[1]) - g, y1 = (p[1] < q[1] ? q[1] : p[1]) + g;
+	x0 = x0 < 0 ? 0 : x0;
+	y0 = y0 < 0 ? 0 : y0;
+	x1 = x1 >= TB_QUAD_W ? TB_QUAD_W - 1 : x1;
+	y1 = y1 >= TB_QUAD_H ? TB_QUAD_H - 1 : y1;
+	s->x = x0;
+	s->y = y0;
+	s->w = x1 - x0 + 1;
+	s->h = y1 - y0 + 1;
+}
+
 static uint32_t *emit_compact_seg(uint32_t *w, const tb_line_seg *s,
 				  uint32_t k)
 {

@@ -52,7 +52,7 @@ bool iop_decode_polyline(struct iop *c)
 		return iop_fail(c, TB_ERR_LENGTH, "length %u, POLYLINE of %u "
 				"segments takes %llu words", c->len, n,
 				(unsigned long long)(4 + (uint64_t)n * sw));
-	if (!iop_check_flags(c, 0x7f))
+	if (!iop_check_flags(c, 0xff))
 		return false;
 	if (TB_POLYLINE_WIDTH(c->in.flags) == 3)
 		return iop_fail(c, TB_ERR_PARAM, "line width code 3 (codes 0, "

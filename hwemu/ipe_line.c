@@ -10,7 +10,9 @@
  * distance to the centre line (1/16 pixel) as the low byte. In an AA
  * line's endpoint regions (a perpendicular function negative) the index
  * is a radial distance approximation, max + min/4 + min/8 of the two
- * distances. Line style reads row 0 of a pattern array at the position
+ * distances; a polygon outline's corners (OUTLINE, Figure 11) take the
+ * min / max of the two edges' distances instead. Line style reads row 0
+ * of a pattern array at the position
  * along the line. Approximates: the scan visits the band |d| <= reach of
  * each scan line (what the staircase walks across the width); the paper
  * does not give its exact endpoint rule or index scales.
@@ -155,7 +157,20 @@ bool line_pixel(const struct tb_exec *e, const struct line_seg *s, int x,
 	if (flags & (TB_POLYLINE_AA | TB_POLYLINE_DEPTHCUE)) {
 		uint32_t hi = (flags & TB_POLYLINE_DEPTHCUE) ? *z >> 24 : 0;
 		uint32_t lo = 0;
-		if (flags & TB_POLYLINE_AA) {
+		if ((flags & TB_POLYLINE_AA) && (flags & TB_POLYLINE_OUTLINE)) {
+			/* Figure 11: the two edge functions of a corner */
+			int64_t q = p0 < p1 ? p0 : p1, dist;
+			if (d >= 0 && q >= 0)
+				dist = d < q ? d : q;
+			else if (d < 0 && q < 0)
+				dist = -d > -q ? -d : -q;
+			else if (d < 0)
+				dist = -d;
+			else
+				return false; /* the adjacent edge's pixel */
+			int64_t idx = dist >> 12;
+			lo = idx > 255 ? 255 : (uint32_t)idx;
+		} else if (flags & TB_POLYLINE_AA) {
 			int64_t dist = mag(d);
 			int64_t end = p0 < p1 ? p0 : p1;
 			if (end < 0) { /* endpoint region */

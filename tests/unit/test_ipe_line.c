@@ -275,6 +275,55 @@ static void test_compact_layout(void **state)
 		tu_close(&t[k]);
 }
 
+/* Figure 11: an AA square outline; near each corner the filter index is
+ * the min of the two edges' distances inside, the max outside, so the
+ * corners are neither brighter nor cut */
+static uint32_t cone2(uint32_t hi, uint32_t lo)
+{
+	(void)hi;
+	return lo >= 32 ? 0 : 255 * (32 - lo) / 32;
+}
+
+static void test_outline_corners(void **state)
+{
+	(void)state;
+	for (int path = 0; path < 2; path++) {
+		tu_env t;
+		tu_open(&t, (enum tb_path)path, false);
+		load_depthcue(&t, cone2);
+		int v[4][2] = { { 20, 20 }, { 20, 60 }, { 60, 60 }, { 60, 20 } };
+		tb_line_seg seg[4];
+		for (int k = 0; k < 4; k++)
+			tb_outline_setup(&seg[k], v[(k + 3) % 4], v[k],
+					 v[(k + 1) % 4], v[(k + 2) % 4], 3, white, 0);
+		/* the interior is positive for this winding */
+		assert_true(seg[0].d.a * 40 + seg[0].d.b * 40 + seg[0].d.c > 0);
+		tb_emit_polyline(&t.cb, TB_POLYLINE_AA | TB_POLYLINE_OUTLINE, 0,
+				 2u << 16, seg, 4);
+		tu_run(&t);
+		for (int y = 16; y <= 28; y++)
+			for (int x = 16; x <= 28; x++) {
+				/* signed distances to the top and left edges */
+				int dt = y - 20, dl = x - 20, dist;
+				if (dt >= 0 && dl >= 0)
+					dist = dt < dl ? dt : dl;
+				else if (dt < 0 && dl < 0)
+					dist = -dt > -dl ? -dt : -dl;
+				else
+					dist = dt < 0 ? -dt : -dl;
+				uint32_t in = cone2(0, (uint32_t)(16 * dist) > 255
+							 ? 255 : (uint32_t)(16 * dist));
+				uint32_t c = (255 * in + 127) / 255;
+				uint32_t got = tu_px(&t, t.rgba, x, y);
+				if (got != c * 0x010101u)
+					fail_msg("outline path %d pixel %d,%d is "
+						 "%06x, want grey %02x (distance %d)",
+						 path, x, y, got, c, dist);
+			}
+		tu_close(&t);
+	}
+}
+
 static void test_bad_polylines(void **state)
 {
 	(void)state;
@@ -327,6 +376,7 @@ int main(void)
 		cmocka_unit_test(test_antialiased),
 		cmocka_unit_test(test_style),
 		cmocka_unit_test(test_compact_layout),
+		cmocka_unit_test(test_outline_corners),
 		cmocka_unit_test(test_bad_polylines),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);

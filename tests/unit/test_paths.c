@@ -254,7 +254,8 @@ static const char *rand_instr(tb_cmdbuf *cb, struct pair *p)
 				 (rr(0, 1) ? TB_POLYLINE_AA : 0) |
 				 (rr(0, 1) ? TB_POLYLINE_AA_ALPHA : 0) |
 				 (rr(0, 2) ? 0 : TB_POLYLINE_STYLE) |
-				 (rr(0, 1) ? TB_POLYLINE_COMPACT : 0);
+				 (rr(0, 1) ? TB_POLYLINE_COMPACT : 0) |
+				 (rr(0, 3) ? 0 : TB_POLYLINE_OUTLINE);
 		uint32_t filter = (uint32_t)rr(1 << 15, 3 << 16);
 		uint32_t style = TB_POLYLINE_STYLE_WORD(rr(0, 7), rr(0, 31),
 							rr(1, 32));

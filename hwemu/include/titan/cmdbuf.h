@@ -93,6 +93,13 @@ typedef struct tb_line_seg {
 void tb_line_setup(tb_line_seg *s, int x0, int y0, int x1, int y1,
 		   double grow, const int rgb0[3], const int rgb1[3],
 		   uint32_t z0, uint32_t z1);
+/* A polygon edge for OUTLINE: the edge p -> q of a convex polygon whose
+ * previous vertex is o and next is r, interior on the left of p -> q as
+ * tb_edge_through has it (d positive inside, p0, p1 the adjacent edges o
+ * -> p and q -> r); the box grown by 'grow'. */
+void tb_outline_setup(tb_line_seg *s, const int o[2], const int p[2],
+		      const int q[2], const int r[2], double grow,
+		      const int rgb[3], uint32_t z);
 void tb_emit_polyline(tb_cmdbuf *cb, uint32_t flags, uint32_t style,
 		      uint32_t filter, const tb_line_seg *segs, uint32_t n);
 

@@ -340,6 +340,14 @@ enum tb_pattern_style {
 #define TB_POLYLINE_SEG_WORDS (4 + 7 * TB_LINFN_WORDS)
 #define TB_POLYLINE_WORDS(n) (4 + (n) * TB_POLYLINE_SEG_WORDS)
 #define TB_POLYLINE_COMPACT 0x40u
+/* OUTLINE (§4.2, Figure 11): the segment is a polygon edge; d is signed,
+ * positive inside the polygon, and p0, p1 are the two adjacent edges'
+ * normalised functions (positive inside) instead of perpendiculars. With
+ * AA, near a corner (p = min(p0, p1)) the filter index is min(d, p)
+ * where both are positive, max(-d, -p) where both are negative, |d|
+ * where only d is negative, and the pixel is left to the adjacent edge
+ * where only p is negative. */
+#define TB_POLYLINE_OUTLINE 0x80u
 #define TB_POLYLINE_CSEG_WORDS (2 + 6 * 3 + TB_LINFN_WORDS)
 #define TB_POLYLINE_CWORDS(n) (4 + (n) * TB_POLYLINE_CSEG_WORDS)
 /* words of one segment under the packet's flags */
