@@ -72,6 +72,23 @@ static void test_three_bounds(void **state)
 	tu_close(&t);
 }
 
+/* §4.11: a 128 x 128 hemi-cube face of packed Id pairs read back over
+ * the S_bus: the paper's 64 MCells/s */
+static void test_item_buffer_readback(void **state)
+{
+	(void)state;
+	tu_env t;
+	tu_open(&t, TB_PATH_FAST, false);
+	uint32_t off = tb_data_alloc(&t.cb, 128 * 128 * 4, NULL);
+	tb_emit_dma(&t.cb, TB_OP_DMA_READ, TB_DMA_2D_UNPACKED, 0, 0, 128, 128,
+		    off, 512);
+	tb_stats s = run(&t);
+	double cells = 2.0 * 128 * 128, rate = cells / tb_stats_model_seconds(&s);
+	print_message("hemi-cube read-back %.4g cells/s (paper 64M)\n", rate);
+	assert_true(fabs(rate / 64e6 - 1) < 0.01);
+	tu_close(&t);
+}
+
 static void test_table1_within_10_percent(void **state)
 {
 	(void)state;
@@ -94,6 +111,7 @@ int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_three_bounds),
+		cmocka_unit_test(test_item_buffer_readback),
 		cmocka_unit_test(test_table1_within_10_percent),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
