@@ -293,6 +293,82 @@ static void test_tables_page(void **state)
 	tu_close(&t);
 }
 
+/* §6: a sphere with its shading tables in a fifth quadrant needs rgba,
+ * z, x^2 + y^2, square root and shading quadrants at once: more than the
+ * 256K board's four draw quadrants (a named error, nothing drawn); the
+ * 1M board holds them (7 physical quadrants). Alternating with texture,
+ * whose tables live elsewhere, pages quadrants in and out between
+ * packets, and the statistics count it. */
+static void sphere_tables(tu_env *t, int xy, int sq, int sh)
+{
+	uint32_t *d;
+	tb_emit_table_load(&t->cb, TB_TABLE_XY2, 0, xy, 0, 0, 0);
+	uint32_t off = tb_data_alloc(&t->cb, 4096 * 4, (void **)&d);
+	for (uint32_t i = 0; i < 4096; i++)
+		d[i] = i * 16;
+	tb_emit_table_load(&t->cb, TB_TABLE_SQRT, 0, sq, 0, 0, off);
+	off = tb_data_alloc(&t->cb, 4096 * 4, (void **)&d);
+	for (uint32_t i = 0; i < 4096; i++)
+		d[i] = i * 16;
+	tb_emit_table_load(&t->cb, TB_TABLE_SHADING, 0, sh, 0, 0, off);
+	tu_run(t);
+}
+
+static void test_quadrant_pressure(void **state)
+{
+	(void)state;
+	double l[3] = { 0, 0, 1 };
+	tb_sphere sp;
+	tb_sphere_setup(&sp, 100, 100, 20, 1000, 100, l, l, 0xffffff, 0, 0);
+	for (int vram = 0; vram < 2; vram++) {
+		tb_config cfg;
+		char err[160];
+		tb_config_defaults(&cfg);
+		cfg.vram = vram ? TB_VRAM_1M : TB_VRAM_256K;
+		tu_env t;
+		t.b = tb_board_create(&cfg, err, sizeof(err));
+		assert_non_null(t.b);
+		t.rgba = tb_quadrant_alloc(t.b, TB_QUAD_RGBA, -1, err, sizeof(err));
+		t.z = tb_quadrant_alloc(t.b, TB_QUAD_Z, t.rgba, err, sizeof(err));
+		int xy = alloc_table_quad(&t), sq = alloc_table_quad(&t);
+		int sh = alloc_table_quad(&t);
+		tb_cmdbuf_init(&t.cb);
+		tb_emit_reg(&t.cb, TB_REG_DST_QUAD, (uint32_t)t.rgba);
+		tb_emit_reg(&t.cb, TB_REG_Z_QUAD, (uint32_t)t.z);
+		tb_emit_clear(&t.cb, TB_CLEAR_DEPTH, 0, 0, 200, 200);
+		tb_emit_reg(&t.cb, TB_REG_ZFUNC, TB_Z_LEQUAL);
+		tb_emit_reg(&t.cb, TB_REG_WRITE_EN, TB_WE_DATA | TB_WE_Z);
+		tu_run(&t);
+		sphere_tables(&t, xy, sq, sh);
+		tb_stats_reset(t.b);
+		tb_emit_sphere(&t.cb, TB_SPHERE_SHADED, &sp);
+		if (!vram) {
+			tb_status st = tu_run_fail(&t, TB_ERR_QUADRANT);
+			assert_non_null(strstr(st.message, "every physical quadrant "
+					       "is pinned or in use"));
+			assert_int_equal(tu_px(&t, t.rgba, 100, 100), 0);
+			/* with the shading table beside the square root the
+			 * sphere fits in four */
+			uint32_t *d;
+			uint32_t off = tb_data_alloc(&t.cb, 4096 * 4, (void **)&d);
+			for (uint32_t i = 0; i < 4096; i++)
+				d[i] = i * 16;
+			tb_emit_table_load(&t.cb, TB_TABLE_SHADING, 0, sq, 64, 0,
+					   off);
+			tb_emit_sphere(&t.cb, TB_SPHERE_SHADED, &sp);
+		}
+		tu_run(&t);
+		assert_true(tu_px(&t, t.rgba, 100, 100) != 0);
+		tb_stats s;
+		tb_stats_get(t.b, &s);
+		if (vram) /* seven physical quadrants: no paging needed */
+			assert_int_equal(s.page_outs, 0);
+		else
+			assert_true(s.page_ins > 0 && s.page_outs > 0);
+		tu_close(&t);
+	}
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -301,6 +377,7 @@ int main(void)
 		cmocka_unit_test(test_pattern_styles),
 		cmocka_unit_test(test_bad_tables),
 		cmocka_unit_test(test_tables_page),
+		cmocka_unit_test(test_quadrant_pressure),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
