@@ -8,11 +8,13 @@
  * the liveness check: a fresh connection must complete a round trip.
  *
  *   fuzz_proto -display D [-time SEC] [-batches N] [-seed S] [-log FILE]
- *   fuzz_proto -display D -replay SEED -order B|l [-trace]
+ *   fuzz_proto -display D -replay SEED -order B|l [-upto N] [-trace]
  *
  * The log has one line per batch ("batch K conn C order B seed S"); a
  * batch replays from its seed and order; with -trace one request at a
- * time, each timed and followed by a round trip. Exit 0; 3 when the server died
+ * time, each timed and followed by a round trip; -upto N sends only the
+ * batch's first N requests that way and prints the last one's bytes (to
+ * bisect which request a server log line follows). Exit 0; 3 when the server died
  * (crash), 4 when it stopped answering (hang), 2 on a usage or connection
  * error. The last line gives the counts.
  */
@@ -137,7 +139,7 @@ static int batch(fzp_conn *c, uint64_t seed, counts *n)
 
 /* The batch one request at a time, each followed by a round trip: the
  * time each took, and the one after which the server stops answering. */
-static void trace(fzp_conn *c, uint64_t seed)
+static void trace(fzp_conn *c, uint64_t seed, int upto)
 {
 	counts n = { 0 };
 	size_t len, starts[FZP_MAX_STARTS + 1];
@@ -157,6 +159,8 @@ static void trace(fzp_conn *c, uint64_t seed)
 	memcpy(copy, c->out, len);
 	c->nout = 0;
 	c->nstarts = 0;
+	if (upto > 0 && upto < nreq)
+		nreq = upto;
 	for (int i = 0; i < nreq; i++) {
 		const uint8_t *q = copy + starts[i];
 		double t = now_s();
@@ -172,6 +176,11 @@ static void trace(fzp_conn *c, uint64_t seed)
 		       starts[i + 1] - starts[i],
 		       r == 1 ? "answered" : r == 0 ? "NO ANSWER" : "connection closed",
 		       now_s() - t);
+		if (upto > 0 && i == nreq - 1) { /* the request, as sent */
+			for (size_t k = starts[i]; k < starts[i + 1]; k++)
+				printf("%02x%s", copy[k], (k - starts[i]) % 16 == 15 ||
+				       k + 1 == starts[i + 1] ? "\n" : " ");
+		}
 		if (r != 1)
 			break;
 	}
@@ -202,8 +211,18 @@ static int run(const char *display, double time_s, unsigned long max_batches,
 		int in_step;
 
 		if (c.fd < 0) {
-			if (!connect_fresh(&c, display, (int)(bseed >> 63))) {
+			/* the first connection after a slip may be dropped */
+			int tries = 0;
+
+			while (!connect_fresh(&c, display, (int)(bseed >> 63)) &&
+			       ++tries < 3)
+				usleep(200000);
+			if (tries == 3) {
 				rc = liveness(display, &n);
+				if (!rc)
+					fprintf(stderr, "fuzz_proto: the server answers "
+						"but three connections failed\n");
+				rc = rc ? rc : 2;
 				break;
 			}
 			n.conns++;
@@ -242,7 +261,8 @@ static int run(const char *display, double time_s, unsigned long max_batches,
 	return rc;
 }
 
-static int replay(const char *display, uint64_t seed, int msb, int stepwise)
+static int replay(const char *display, uint64_t seed, int msb, int stepwise,
+		  int upto)
 {
 	fzp_conn c;
 	counts n = { 0 };
@@ -250,8 +270,8 @@ static int replay(const char *display, uint64_t seed, int msb, int stepwise)
 
 	if (!connect_fresh(&c, display, msb))
 		return 2;
-	if (stepwise)
-		trace(&c, seed);
+	if (stepwise || upto > 0)
+		trace(&c, seed, upto);
 	else
 		ok = batch(&c, seed, &n);
 	fzp_close(&c);
@@ -267,7 +287,8 @@ static int usage(void)
 {
 	fprintf(stderr, "usage: fuzz_proto -display D [-time SEC] [-batches N] "
 		"[-seed S] [-log FILE]\n"
-		"       fuzz_proto -display D -replay SEED -order B|l [-trace]\n");
+		"       fuzz_proto -display D -replay SEED -order B|l [-upto N] "
+		"[-trace]\n");
 	return 2;
 }
 
@@ -277,7 +298,7 @@ int main(int argc, char **argv)
 	const char *replay_seed = NULL;
 	int stepwise = 0;
 	double time_s = 30;
-	unsigned long batches = 0;
+	unsigned long batches = 0, upto = 0;
 	uint64_t seed = 1;
 	FILE *log = stdout;
 	int rc;
@@ -308,6 +329,8 @@ int main(int argc, char **argv)
 			batches = strtoul(v, &end, 0);
 		else if (!strcmp(a, "-seed"))
 			seed = strtoull(v, &end, 0);
+		else if (!strcmp(a, "-upto"))
+			upto = strtoul(v, &end, 0);
 		else
 			return usage();
 		if (end && (*end || end == v || errno)) {
@@ -320,7 +343,7 @@ int main(int argc, char **argv)
 		return usage();
 	if (replay_seed)
 		return replay(display, strtoull(replay_seed, NULL, 0),
-			      order[0] == 'B', stepwise);
+			      order[0] == 'B', stepwise, (int)upto);
 	if (time_s <= 0 && !batches) {
 		fprintf(stderr, "fuzz_proto: give -time or -batches a bound\n");
 		return 2;
