@@ -400,6 +400,28 @@ def contexts(c, major, tag):
     c.request(major, 5, struct.pack(e + 'I', ctx3))
     c.request(4, 0, struct.pack(e + 'I', win2))
 
+    # a window Composite redirected to a pixmap is not in pixel memory
+    present, comp = c.query_extension('Composite')
+    c.first_error = bad_context  # query_extension overwrote it
+    if present:
+        win3, ctx4 = base + 0x105, base + 0x106
+        c.request(1, 0, struct.pack(e + 'IIhhHHHHIII', win3, root, 400, 10,
+                                    40, 40, 0, 1, 0, 0x2, BLUE))
+        c.request(comp, 0, struct.pack(e + 'II', 0, 4))  # QueryVersion
+        c.reply()
+        c.request(comp, 1, struct.pack(e + 'IBxxx', win3, 1))  # Manual
+        c.request(8, 0, struct.pack(e + 'I', win3))
+        c.request(major, 4, struct.pack(e + 'III', ctx4, win3, 0))
+        check(next_error() is None, '%s: a context on a redirected window'
+              % tag)
+        submit(ctx4, [hdr(OP_FILL_RECT, 0, 5), 0, 0, 4, 4])
+        err = next_error()
+        check(err is not None and err[0] == BAD_MATCH, '%s: Submit to a '
+              'redirected window -> BadMatch (got %s)' % (tag, err))
+        c.request(4, 0, struct.pack(e + 'I', win3))
+    else:
+        check(False, '%s: the Composite extension is there' % tag)
+
     # the context goes with its window
     c.request(4, 0, struct.pack(e + 'I', win))  # DestroyWindow
     submit(ctx, [hdr(OP_FILL_RECT, 0, 5), 0, 0, 1, 1])

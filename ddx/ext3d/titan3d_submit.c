@@ -137,6 +137,7 @@ t3d_submit(ClientPtr client, t3d_context *ctx, const uint32_t *cmd,
 	   bool shm)
 {
 	tb_board *board = ctx->ts->board;
+	ScreenPtr screen = ctx->win->drawable.pScreen;
 	t3d_target t;
 	t3d_reloc r;
 	t3d_rect *boxes = NULL;
@@ -146,6 +147,12 @@ t3d_submit(ClientPtr client, t3d_context *ctx, const uint32_t *cmd,
 	uint32_t fence, nrun;
 	int rc = Success;
 
+	/* a window Composite redirected to a pixmap is not in pixel memory */
+	if ((*screen->GetWindowPixmap)(ctx->win) !=
+	    (*screen->GetScreenPixmap)(screen)) {
+		client->errorValue = ctx->win->drawable.id;
+		return BadMatch;
+	}
 	if (!window_target(ctx, &t, &boxes))
 		return BadAlloc;
 	t.swapped = client->swapped;
