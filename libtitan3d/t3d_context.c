@@ -144,6 +144,12 @@ t3d_context *t3d_context_create(t3d_conn *c, Window win, unsigned buffers)
 	defaults(ctx);
 	t3d_vport vp = { 0, 0, w, h, (int)w, (int)h };
 	ctx->vp = vp;
+	XWindowAttributes wa;
+	if (XGetWindowAttributes(c->dpy, win, &wa) && wa.screen)
+		t3d_table_layout(ctx, WidthOfScreen(wa.screen),
+				 HeightOfScreen(wa.screen));
+	else
+		t3d_table_layout(ctx, TB_QUAD_W, TB_QUAD_H);
 	ctx->next = c->contexts;
 	c->contexts = ctx;
 	c->msg[0] = 0;
@@ -286,6 +292,7 @@ int t3d_stats_get(t3d_context *ctx, t3d_stats *out)
 	out->triangles = ctx->n_tri;
 	out->quads = ctx->n_quad;
 	out->segments = ctx->n_seg;
+	out->spheres = ctx->n_sphere;
 	out->clipped = ctx->n_clipped;
 	out->culled = ctx->n_culled;
 	return T3D_OK;

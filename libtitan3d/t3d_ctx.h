@@ -63,10 +63,15 @@ struct t3d_context {
 	double cue_front, cue_back, cue_far, aa_radius;
 	double cue_proj[4]; /* projection m10, m11, m14, m15 at t3d_depth_cue */
 	bool table_dirty;
+	/* where tables sit in the TABLE quadrant (t3d_sphere.c) */
+	bool sphere_room;
+	int sph_x, sph_y, sph_dx, sph_dy, cue_x, cue_y;
+	bool xy2_loaded, sqrt_loaded, shade_loaded;
+	double shade_key[4];
 
 	t3d_packer pk;
 	uint32_t fence_seq;
-	uint64_t n_tri, n_quad, n_seg, n_clipped, n_culled;
+	uint64_t n_tri, n_quad, n_seg, n_sphere, n_clipped, n_culled;
 };
 
 /* records the first error of a context; returns code */
@@ -76,5 +81,7 @@ int t3d_fail(t3d_context *ctx, int code, const char *fmt, ...)
 int t3d_maybe_flush(t3d_context *ctx);
 /* loads the depth-cue/filter table if its parameters changed */
 int t3d_linetab_load(t3d_context *ctx);
+/* places the tables in the TABLE quadrant for a screen of this size */
+void t3d_table_layout(t3d_context *ctx, int screen_w, int screen_h);
 
 #endif

@@ -47,6 +47,9 @@ int t3d_linetab_load(t3d_context *ctx)
 {
 	if (!ctx->table_dirty)
 		return T3D_OK;
+	if (ctx->xy2_loaded && !ctx->sphere_room)
+		return t3d_fail(ctx, T3D_ESTATE, "the line table has no room "
+				"beside the spheres' x^2+y^2 table");
 	uint32_t *tab = malloc(TAB_N * sizeof(uint32_t));
 	if (!tab)
 		return t3d_fail(ctx, T3D_ENOMEM, "out of memory (line table)");
@@ -55,8 +58,8 @@ int t3d_linetab_load(t3d_context *ctx)
 		for (int d = 0; d < 256; d++)
 			tab[zhi << 8 | d] = (uint32_t)lround(255 * c * filter(ctx, d));
 	}
-	t3d_pack_table(&ctx->pk, TB_TABLE_DEPTHCUE, 0, TITAN3D_BUFFER_TABLE, 0,
-		       0, tab, TAB_N);
+	t3d_pack_table(&ctx->pk, TB_TABLE_DEPTHCUE, 0, TITAN3D_BUFFER_TABLE,
+		       ctx->cue_x, ctx->cue_y, tab, TAB_N);
 	free(tab);
 	ctx->table_dirty = false;
 	return T3D_OK;

@@ -151,6 +151,16 @@ int t3d_depth_cue(t3d_context *ctx, bool on, double front, double back,
 		  double far);
 int t3d_line_antialias(t3d_context *ctx, bool on, double radius);
 
+/* Spheres (§4.3): a shaded sphere of the current colour at (x, y, z) in
+ * the modelview's space, lit by the first enabled light (diffuse and the
+ * material's specular highlight), or a flat disc with lighting off. Needs
+ * T3D_BUFFER_TABLE and a screen smaller than the board's 1280 x 1024
+ * quadrant (the x^2+y^2 table fills the table buffer; the square-root and
+ * shading tables go beside the screen). Spheres crossing the near plane
+ * are not drawn. */
+int t3d_sphere(t3d_context *ctx, double x, double y, double z,
+	       double radius);
+
 /* ---- visibility, clear, completion ---- */
 int t3d_depth_test(t3d_context *ctx, bool on);
 #define T3D_CLEAR_COLOR 0x1u
@@ -178,7 +188,7 @@ typedef struct t3d_stats {
 	uint32_t last_error_offset;
 	char last_error[256];     /* the last refused packet's message */
 	/* client side */
-	uint64_t triangles, quads, segments, clipped, culled;
+	uint64_t triangles, quads, segments, spheres, clipped, culled;
 } t3d_stats;
 int t3d_stats_get(t3d_context *ctx, t3d_stats *out);
 

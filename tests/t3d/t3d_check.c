@@ -362,6 +362,91 @@ static void check_lines(Display *dpy, t3d_conn *conn)
 	XDestroyWindow(dpy, w);
 }
 
+static void check_spheres(Display *dpy, t3d_conn *conn)
+{
+	/* ortho: one object unit is one pixel, so a sphere of radius 50 at
+	 * window pixel (160, 120) is the disc of radius 50 there */
+	Window w = make_window(dpy, 500, 320);
+	t3d_context *c = t3d_context_create(conn, w, T3D_BUFFER_Z |
+					    T3D_BUFFER_TABLE);
+	if (!c) {
+		result(false, "sphere context: %s", t3d_conn_error(conn));
+		return;
+	}
+	t3d_matrix_mode(c, T3D_PROJECTION);
+	t3d_ortho(c, 0, W, 0, H, 0, 200);
+	t3d_matrix_mode(c, T3D_MODELVIEW);
+	t3d_depth_test(c, true);
+	t3d_clear(c, T3D_CLEAR_COLOR | T3D_CLEAR_DEPTH, 0, 0, 0, 1);
+	double ox = 160.5, oy = H - 120 - 0.5, R = 50;
+	t3d_color3f(c, 1, 0.5, 0);
+	int rc = t3d_sphere(c, ox, oy, -100, R);
+	if (rc == T3D_OK)
+		rc = t3d_read_pixels(c, T3D_READ_COLOR, 0, 0, W, H, pix);
+	int bad = 0;
+	for (int y = 0; y < H && rc == T3D_OK; y++)
+		for (int x = 0; x < W; x++) {
+			double d = hypot(x - 160.0, y - 120.0);
+			bool on = (pix[y * W + x] & 0xffffff) == 0xff8000;
+			bad += (d < R - 1 && !on) || (d > R + 1 && on);
+		}
+	result(rc == T3D_OK && bad == 0, "flat sphere: the disc of radius %.0f "
+	       "(%d pixels wrong; %s)", R, bad, t3d_error_message(c));
+	/* lit from the viewer: brightest at the centre, diffuse falling as
+	 * N_z = sqrt(1 - (r/R)^2); colour c (0.2 + 0.8 N_z) per channel with
+	 * the default ambient 0.2 and no specular */
+	t3d_lighting(c, true);
+	t3d_light_directional(c, 0, 0, 0, 1);
+	t3d_light_enable(c, 0, true);
+	t3d_light_color(c, 0, (const double[3]){ 0.8, 0.8, 0.8 }, NULL);
+	t3d_color3f(c, 1, 0.5, 0);
+	t3d_clear(c, T3D_CLEAR_COLOR | T3D_CLEAR_DEPTH, 0, 0, 0, 1);
+	rc = t3d_sphere(c, ox, oy, -100, R);
+	uint32_t p[3], z[2];
+	double rr[3] = { 0, 30, 45 };
+	for (int i = 0; i < 3 && rc == T3D_OK; i++)
+		rc = t3d_read_pixels(c, T3D_READ_COLOR, 160 + (int)rr[i], 120, 1,
+				     1, &p[i]);
+	bool ok = rc == T3D_OK;
+	int got[3] = { 0, 0, 0 }, want[3] = { 0, 0, 0 };
+	for (int i = 0; i < 3 && ok; i++) {
+		double nz = sqrt(1 - (rr[i] / R) * (rr[i] / R));
+		got[i] = chan(p[i], 0);
+		want[i] = (int)lround(255 * (0.2 + 0.8 * nz));
+		ok = abs(got[i] - want[i]) <= 3;
+	}
+	result(ok, "lit sphere: red %d %d %d at r = 0, 30, 45, want %d %d %d",
+	       got[0], got[1], got[2], want[0], want[1], want[2]);
+	/* depth: z = zc - N_z zr, so the centre (window z 1/4) is nearer
+	 * than a point 45 from it (1/2 - 0.436 / 4); a triangle at eye z
+	 * -20, in front of the sphere, hides its left part */
+	if (rc == T3D_OK)
+		rc = t3d_read_pixels(c, T3D_READ_DEPTH, 160, 120, 1, 1, &z[0]);
+	if (rc == T3D_OK)
+		rc = t3d_read_pixels(c, T3D_READ_DEPTH, 205, 120, 1, 1, &z[1]);
+	t3d_lighting(c, false);
+	double tr[3][2] = { { 0, 0 }, { 150, 0 }, { 150, 240 } };
+	tri(c, 0, 0, 1, -20, tr);
+	uint32_t left, right;
+	if (rc == T3D_OK)
+		rc = t3d_read_pixels(c, T3D_READ_COLOR, 140, 120, 1, 1, &left);
+	if (rc == T3D_OK)
+		rc = t3d_read_pixels(c, T3D_READ_COLOR, 180, 120, 1, 1, &right);
+	double zw0 = 0.25 * 4294967295.0, zw1 = (0.5 - 0.25 * sqrt(1 - 0.81)) *
+					       4294967295.0;
+	result(rc == T3D_OK && fabs(z[0] - zw0) < 2e7 && fabs(z[1] - zw1) < 2e7 && (left & 0xffffff) == 0x0000ff &&
+	       chan(right, 0) > 100, "sphere depth: centre %u nearer than the "
+	       "rim %u (want %.0f, %.0f); a nearer triangle hides it (%06x), "
+	       "the sphere shows beside it (%06x)", z[0], z[1], zw0, zw1,
+	       left & 0xffffff, right & 0xffffff);
+	t3d_stats st;
+	t3d_stats_get(c, &st);
+	result(st.spheres == 2 && st.errors == 0, "%llu SPHERE packets, no "
+	       "errors", (unsigned long long)st.spheres);
+	t3d_context_destroy(c);
+	XDestroyWindow(dpy, w);
+}
+
 static void check_errors(Display *dpy, t3d_conn *conn)
 {
 	/* a window that does not exist: an error message, no exit */
@@ -429,6 +514,7 @@ int main(int argc, char **argv)
 	       (unsigned long long)st.packets, (unsigned long long)st.pixels,
 	       (unsigned long long)st.cycles);
 	check_lines(dpy, conn);
+	check_spheres(dpy, conn);
 	check_errors(dpy, conn);
 	t3d_context_destroy(c);
 	t3d_close(conn);
