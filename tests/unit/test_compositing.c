@@ -59,9 +59,10 @@ enum { W = 24, H = 9, DX = 300, DY = 40, SX = 100, SY = 200 };
 
 static void fill_both(tu_env *t, uint32_t *src_data)
 {
-	uint32_t *s, *d;
-	uint32_t so = tb_data_alloc(&t->cb, W * H * 4, (void **)&s);
-	uint32_t dof = tb_data_alloc(&t->cb, W * H * 4, (void **)&d);
+	/* one block: a pointer from tb_data_alloc lasts until the next one */
+	uint32_t *s;
+	uint32_t so = tb_data_alloc(&t->cb, 2 * W * H * 4, (void **)&s);
+	uint32_t *d = s + W * H, dof = so + W * H * 4;
 	for (int i = 0; i < W * H; i++) {
 		s[i] = premul(7 * (uint32_t)i + 1);
 		d[i] = premul(7 * (uint32_t)i + 3);

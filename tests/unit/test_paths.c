@@ -355,7 +355,7 @@ static const char *rand_instr(tb_cmdbuf *cb, struct pair *p)
 			attr[1][k] = rnd() % (1u << 28);
 			attr[2][k] = rnd() % (1u << 24);
 			attr[3][k] = (int64_t)z[k] << 16;
-			attr[4][k] = (int64_t)rr(-20, 280) << 16;
+			attr[4][k] = (int64_t)rr(-20, 280) * 65536;
 		}
 		tu_emit_poly_ext(cb, n, (const int (*)[2])v, on, mode, attr);
 		return n == 3 ? "TRIANGLE ext" : "QUAD ext";

@@ -202,8 +202,8 @@ void tu_emit_poly(tb_cmdbuf *cb, int n, const int v[][2], uint32_t flags,
 	for (int a = 0; a < 4; a++) {
 		int64_t val[3];
 		for (int k = 0; k < 3; k++)
-			val[k] = a < 3 ? (int64_t)rgb[k][a] << 16
-				       : (int64_t)z[k] << 16;
+			val[k] = a < 3 ? (int64_t)rgb[k][a] * 65536
+				       : (int64_t)z[k] * 65536;
 		attr[a] = plane3(v, val);
 	}
 	tb_emit_polygon(cb, flags, box[0], box[1], box[2], box[3], e, n,
