@@ -3,8 +3,8 @@
  * the test cheap, so most primitives pass it whole): outcodes against the
  * six planes of the view volume -w <= x, y, z <= w in clip coordinates,
  * then Sutherland-Hodgman for the polygons that cross a plane and
- * parametric clipping for lines. Colours are interpolated linearly in clip
- * space at the new vertices, as OpenGL does.
+ * parametric clipping for lines. Colours and texture coordinates are
+ * interpolated linearly in clip space at the new vertices, as OpenGL does.
  */
 #include <string.h>
 
@@ -40,6 +40,9 @@ static void lerp(t3d_cvert *out, const t3d_cvert *a, const t3d_cvert *b,
 		out->clip[k] = a->clip[k] + t * (b->clip[k] - a->clip[k]);
 	for (int k = 0; k < 3; k++)
 		out->rgb[k] = a->rgb[k] + t * (b->rgb[k] - a->rgb[k]);
+	/* linear in clip space is perspective-correct after the divide */
+	for (int k = 0; k < 2; k++)
+		out->uv[k] = a->uv[k] + t * (b->uv[k] - a->uv[k]);
 }
 
 static int clip_plane(const t3d_cvert *in, int n, t3d_cvert *out, int k)

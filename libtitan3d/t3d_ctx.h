@@ -68,6 +68,12 @@ struct t3d_context {
 	int sph_x, sph_y, sph_dx, sph_dy, cue_x, cue_y;
 	bool xy2_loaded, sqrt_loaded, shade_loaded;
 	double shade_key[4];
+	int inv_x, inv_y;
+	/* texture (t3d_texture.c) */
+	double texcoord[2];
+	int tex_slot;          /* enabled slot, -1: off */
+	bool tex_loaded[8];
+	bool inv_loaded;
 
 	t3d_packer pk;
 	uint32_t fence_seq;
@@ -81,6 +87,8 @@ int t3d_fail(t3d_context *ctx, int code, const char *fmt, ...)
 int t3d_maybe_flush(t3d_context *ctx);
 /* loads the depth-cue/filter table if its parameters changed */
 int t3d_linetab_load(t3d_context *ctx);
+/* loads the inverse table if it is not (or no longer) in place */
+int t3d_texture_ready(t3d_context *ctx);
 /* places the tables in the TABLE quadrant for a screen of this size */
 void t3d_table_layout(t3d_context *ctx, int screen_w, int screen_h);
 

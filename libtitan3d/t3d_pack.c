@@ -78,6 +78,16 @@ void t3d_pack_polygon(t3d_packer *p, const t3d_poly_setup *s)
 			s->nedges, &s->r, &s->g, &s->b, &s->z);
 }
 
+void t3d_pack_polygon_ext(t3d_packer *p, const t3d_poly_setup *s,
+			  uint32_t mode)
+{
+	t3d_pack_end_segments(p);
+	t3d_pack_state(p);
+	tb_emit_polygon_ext(&p->cb, s->flags, mode, s->x, s->y, s->w, s->h,
+			    s->edge, s->nedges, &s->r, &s->g, &s->b, &s->z,
+			    NULL);
+}
+
 void t3d_pack_end_segments(t3d_packer *p)
 {
 	if (!p->nsegs)

@@ -85,6 +85,7 @@ void t3d_light_vertex(const t3d_light_model *l, const t3d_surface *m,
 typedef struct t3d_cvert {
 	double clip[4]; /* clip coordinates */
 	double rgb[3];  /* 0..1 */
+	double uv[2];   /* texture coordinates in texels */
 } t3d_cvert;
 
 #define T3D_CLIP_MAX_VERTS 16 /* a quad clipped by six planes: 10 */
@@ -116,6 +117,8 @@ typedef struct t3d_svert {
 	int32_t x, y;
 	double z;
 	double rgb[3];
+	double w;      /* clip w: 1/w is linear in screen space */
+	double uv[2];  /* texels */
 } t3d_svert;
 
 /* Perspective divide and viewport scaling of a clipped vertex (w > 0). */
@@ -143,6 +146,13 @@ tb_linfn t3d_linear_function(const t3d_svert *v0, const t3d_svert *v1,
  * degenerate; any winding */
 bool t3d_setup_triangle(const t3d_vport *vp, const t3d_svert v[3],
 			t3d_poly_setup *out);
+/* A textured triangle (§4.6): edges as t3d_setup_triangle, and r, g, b
+ * the board's U = u q, V = v q and Q = q, linear in screen space with
+ * q = 1/w scaled so that Q >> 12 <= 4095 and U >> 12, V >> 12 < 2^20 (u,
+ * v >= 0 in texels). false as t3d_setup_triangle, or when u or v is
+ * negative. */
+bool t3d_setup_texture(const t3d_vport *vp, const t3d_svert v[3],
+		       t3d_poly_setup *out);
 /* a convex planar quad whose colours and depth are one plane; false when
  * it is not (the caller draws two triangles) or covers nothing */
 bool t3d_setup_quad(const t3d_vport *vp, const t3d_svert v[4],
@@ -184,6 +194,9 @@ void t3d_pack_fini(t3d_packer *p);
 void t3d_pack_reset(t3d_packer *p);
 void t3d_pack_state(t3d_packer *p);
 void t3d_pack_polygon(t3d_packer *p, const t3d_poly_setup *s);
+/* the ISA 2 layout with a mode word (TB_POLY_EXT), alpha zero */
+void t3d_pack_polygon_ext(t3d_packer *p, const t3d_poly_setup *s,
+			  uint32_t mode);
 void t3d_pack_segment(t3d_packer *p, uint32_t flags, uint32_t filter,
 		      const tb_line_seg *s);
 void t3d_pack_end_segments(t3d_packer *p);

@@ -8,7 +8,8 @@
  * the diagonals a clipped polygon is split along), biased towards the
  * viewer by T3D_OUTLINE_BIAS so that they win over their own fill. Quads
  * go as one QUAD packet when unclipped, convex and planar in colour and
- * depth, else as two triangles.
+ * depth, else as two triangles. With a texture enabled the triangles are
+ * the ISA 2 layout in TEXTURE mode (the texel is the pixel: no lighting).
  */
 #include <string.h>
 
@@ -104,6 +105,17 @@ static void triangle(t3d_context *ctx, const t3d_svert *a,
 	t3d_svert v[3] = { *a, *b, *c };
 	t3d_poly_setup s;
 
+	if (ctx->tex_slot >= 0) {
+		if (t3d_texture_ready(ctx))
+			return;
+		if (t3d_setup_texture(&ctx->vp, v, &s)) {
+			t3d_pack_polygon_ext(&ctx->pk, &s,
+				TB_SHADE_TEXTURE |
+				TB_POLY_MODE_TEXTURE_SLOT(ctx->tex_slot));
+			ctx->n_tri++;
+		}
+		return;
+	}
 	if (t3d_setup_triangle(&ctx->vp, v, &s)) {
 		t3d_pack_polygon(&ctx->pk, &s);
 		ctx->n_tri++;
@@ -133,7 +145,8 @@ static void fill(t3d_context *ctx, const t3d_cvert *in, int n)
 		return;
 	}
 	t3d_poly_setup q;
-	if (n == 4 && !codes && t3d_setup_quad(&ctx->vp, s, &q)) {
+	if (n == 4 && !codes && ctx->tex_slot < 0 &&
+	    t3d_setup_quad(&ctx->vp, s, &q)) {
 		t3d_pack_polygon(&ctx->pk, &q);
 		ctx->n_quad++;
 		return;
@@ -267,6 +280,9 @@ void t3d_vertex3f(t3d_context *ctx, double x, double y, double z)
 	}
 	t3d_mat_apply(t3d_mstack_top(&ctx->stack[T3D_MODELVIEW]), obj, eye);
 	shade(ctx, eye, v.rgb);
+	double size = ctx->tex_slot == 0 ? 256 : 64;
+	v.uv[0] = ctx->texcoord[0] * size;
+	v.uv[1] = ctx->texcoord[1] * size;
 	t3d_mat_apply(t3d_mstack_top(&ctx->stack[T3D_PROJECTION]), eye, v.clip);
 	assemble(ctx, &v);
 	t3d_maybe_flush(ctx);

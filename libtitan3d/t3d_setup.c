@@ -36,6 +36,9 @@ void t3d_project(const t3d_vport *vp, const t3d_cvert *c, t3d_svert *s)
 		double v = c->rgb[k];
 		s->rgb[k] = 255.0 * (v < 0 ? 0 : v > 1 ? 1 : v);
 	}
+	s->w = w;
+	s->uv[0] = c->uv[0];
+	s->uv[1] = c->uv[1];
 }
 
 tb_linfn t3d_edge_function(int32_t x0, int32_t y0, int32_t x1, int32_t y1)
@@ -171,6 +174,37 @@ bool t3d_setup_triangle(const t3d_vport *vp, const t3d_svert v[3],
 	 * triangle, where area < 0 */
 	edges(v, 3, area > 0, out);
 	attributes(&v[0], &v[1], &v[2], out);
+	return true;
+}
+
+bool t3d_setup_texture(const t3d_vport *vp, const t3d_svert v[3],
+		       t3d_poly_setup *out)
+{
+	double iw[3], m = 0, umax = 1;
+
+	if (!t3d_setup_triangle(vp, v, out))
+		return false;
+	for (int i = 0; i < 3; i++) {
+		if (v[i].uv[0] < 0 || v[i].uv[1] < 0 || !(v[i].w > 0))
+			return false;
+		iw[i] = 1 / v[i].w;
+		m = iw[i] > m ? iw[i] : m;
+		for (int k = 0; k < 2; k++)
+			umax = v[i].uv[k] > umax ? v[i].uv[k] : umax;
+	}
+	/* the largest Q the inverse table resolves, or less so that U, V
+	 * stay inside the board's 20 bits */
+	double qmax = 4095.0 * 4096.0, ulim = 1048575.0 * 4096.0 / umax;
+	qmax = (qmax < ulim ? qmax : ulim) * 0.999;
+	double q[3], uq[3], vq[3];
+	for (int i = 0; i < 3; i++) {
+		q[i] = qmax * iw[i] / m;
+		uq[i] = v[i].uv[0] * q[i];
+		vq[i] = v[i].uv[1] * q[i];
+	}
+	out->r = t3d_linear_function(&v[0], &v[1], &v[2], uq, 1);
+	out->g = t3d_linear_function(&v[0], &v[1], &v[2], vq, 1);
+	out->b = t3d_linear_function(&v[0], &v[1], &v[2], q, 1);
 	return true;
 }
 

@@ -13,7 +13,7 @@
  *
  * Table room: the x^2 + y^2 table fills the context's TABLE quadrant (it
  * is indexed by screen address), so the square-root and shading tables
- * (and the line table) go where no window pixel can be: beside a screen
+ * (and the line and inverse tables) go where no window pixel can be: beside a screen
  * smaller than the board's 1280 x 1024 quadrant. On a full-size screen a
  * context has no room for them and t3d_sphere says so.
  */
@@ -36,6 +36,8 @@ void t3d_table_layout(t3d_context *ctx, int screen_w, int screen_h)
 		ctx->sph_dy = 64;
 		ctx->cue_x = TB_QUAD_W - 64 - 256;
 		ctx->cue_y = 0;
+		ctx->inv_x = ctx->sph_x;
+		ctx->inv_y = 3 * 64;
 	} else if (screen_h <= TB_QUAD_H - 256) {
 		ctx->sph_x = 0;
 		ctx->sph_y = TB_QUAD_H - 64;
@@ -43,10 +45,14 @@ void t3d_table_layout(t3d_context *ctx, int screen_w, int screen_h)
 		ctx->sph_dy = 0;
 		ctx->cue_x = 256;
 		ctx->cue_y = TB_QUAD_H - 256;
+		ctx->inv_x = 3 * 64;
+		ctx->inv_y = ctx->sph_y;
 	} else {
-		/* no room beside the x^2 + y^2 table: lines only */
+		/* no room beside the x^2 + y^2 table: no spheres */
 		ctx->sphere_room = false;
 		ctx->cue_x = ctx->cue_y = 0;
+		ctx->inv_x = 256;
+		ctx->inv_y = 0;
 	}
 }
 
@@ -78,6 +84,7 @@ static int load_tables(t3d_context *ctx, const t3d_lightsrc *ls)
 		ctx->sqrt_loaded = false;
 		ctx->shade_loaded = false;
 		ctx->table_dirty = true;
+		ctx->inv_loaded = false;
 	}
 	uint32_t *t = malloc(TAB * sizeof(uint32_t));
 	if (!t)
@@ -144,6 +151,8 @@ int t3d_sphere(t3d_context *ctx, double x, double y, double z, double radius)
 		     mv[8] * (mv[1] * mv[6] - mv[5] * mv[2]);
 	double R = radius * cbrt(fabs(det));
 	t3d_cvert c, f;
+	memset(&c, 0, sizeof(c));
+	memset(&f, 0, sizeof(f));
 	t3d_mat_apply(pr, eye, c.clip);
 	double front[4] = { eye[0], eye[1], eye[2] + R, 1 };
 	t3d_mat_apply(pr, front, f.clip);

@@ -161,6 +161,17 @@ int t3d_line_antialias(t3d_context *ctx, bool on, double radius);
 int t3d_sphere(t3d_context *ctx, double x, double y, double z,
 	       double radius);
 
+/* Texture (§4.6, point sampled, perspective-correct): an image of 32-bit
+ * texels (0xAARRGGBB, row by row) into slot 0 (256 x 256) or 1-7 (64 x
+ * 64); t3d_texture(ctx, slot) maps it onto the following polygons (-1:
+ * off), t3d_texcoord2f gives each vertex's (s, t) in image units (0..1
+ * across the image, >= 0, wrapping). The texel is the pixel: lighting
+ * and vertex colours do not apply. Needs T3D_BUFFER_TEXTURE and
+ * T3D_BUFFER_TABLE. */
+int t3d_texture_image(t3d_context *ctx, int slot, const uint32_t *texels);
+int t3d_texture(t3d_context *ctx, int slot);
+void t3d_texcoord2f(t3d_context *ctx, double s, double t);
+
 /* ---- visibility, clear, completion ---- */
 int t3d_depth_test(t3d_context *ctx, bool on);
 #define T3D_CLEAR_COLOR 0x1u

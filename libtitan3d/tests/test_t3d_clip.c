@@ -24,6 +24,8 @@ static t3d_cvert vert(double x, double y, double z, double w, double r)
 	v.rgb[0] = r;
 	v.rgb[1] = 1 - r;
 	v.rgb[2] = 0.5;
+	v.uv[0] = 10 * r;
+	v.uv[1] = 0;
 	return v;
 }
 

@@ -38,7 +38,7 @@ static t3d_svert sv(double x, double y, double z, double r, double g,
 static void test_project(void **state)
 {
 	t3d_vport vp = vp640();
-	t3d_cvert c = { { 0, 0, 0, 2 }, { 0.5, 1, 2 } };
+	t3d_cvert c = { { 0, 0, 0, 2 }, { 0.5, 1, 2 }, { 0, 0 } };
 	t3d_svert s;
 
 	(void)state;
@@ -50,7 +50,7 @@ static void test_project(void **state)
 	assert_true(fabs(s.rgb[0] - 127.5) < 1e-9);
 	assert_true(fabs(s.rgb[2] - 255) < 1e-9); /* clamped */
 	/* NDC (-1, 1) is the top-left corner of pixel (0, 0) */
-	t3d_cvert tl = { { -3, 3, -3, 3 }, { 0, 0, 0 } };
+	t3d_cvert tl = { { -3, 3, -3, 3 }, { 0, 0, 0 }, { 0, 0 } };
 	t3d_project(&vp, &tl, &s);
 	assert_int_equal(s.x, -T3D_SUBPIXEL / 2);
 	assert_int_equal(s.y, -T3D_SUBPIXEL / 2);
@@ -238,6 +238,72 @@ static void test_quads(void **state)
 	assert_false(t3d_setup_triangle(&vp, off, &s));
 }
 
+/* the board's texture arithmetic (docs/isa.md, TB_POLY_EXT TEXTURE) */
+static int64_t board_texel(int64_t U, int64_t Q)
+{
+	int64_t q = Q >> 12, u = U >> 12;
+	q = q < 1 ? 1 : q > 4095 ? 4095 : q;
+	u = u < 0 ? 0 : u > (1 << 20) - 1 ? (1 << 20) - 1 : u;
+	return (u * ((1 << 24) / q)) >> 24;
+}
+
+static void test_texture_perspective(void **state)
+{
+	t3d_vport vp = vp640();
+	/* a triangle whose vertices lie at depths w = 1, 3 and 6: the
+	 * texture coordinate at a pixel is the screen-space interpolation of
+	 * u/w over that of 1/w, not of u */
+	t3d_svert v[3] = { sv(30, 40, 0, 0, 0, 0), sv(600, 80, 0, 0, 0, 0),
+			   sv(200, 460, 0, 0, 0, 0) };
+	double w[3] = { 1, 3, 6 }, uv[3][2] = { { 0, 0 }, { 255, 20 },
+						 { 40, 250 } };
+	t3d_poly_setup s;
+
+	(void)state;
+	for (int i = 0; i < 3; i++) {
+		v[i].w = w[i];
+		v[i].uv[0] = uv[i][0];
+		v[i].uv[1] = uv[i][1];
+	}
+	assert_true(t3d_setup_texture(&vp, v, &s));
+	double x0 = 30, y0 = 40, x1 = 600, y1 = 80, x2 = 200, y2 = 460;
+	double det = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
+	int n = 0, far_from_affine = 0;
+	for (int y = s.y; y < s.y + s.h; y += 9)
+		for (int x = s.x; x < s.x + s.w; x += 7) {
+			if (!drawn(&s, x, y))
+				continue;
+			double b1 = ((x - x0) * (y2 - y0) - (x2 - x0) * (y - y0)) / det;
+			double b2 = ((x1 - x0) * (y - y0) - (x - x0) * (y1 - y0)) / det;
+			double b[3] = { 1 - b1 - b2, b1, b2 }, num[2] = { 0, 0 }, den = 0;
+			for (int i = 0; i < 3; i++) {
+				den += b[i] / w[i];
+				for (int k = 0; k < 2; k++)
+					num[k] += b[i] * uv[i][k] / w[i];
+			}
+			int64_t U = t3d_linfn_eval(&s.r, x, y, 0);
+			int64_t V = t3d_linfn_eval(&s.g, x, y, 0);
+			int64_t Q = t3d_linfn_eval(&s.b, x, y, 0);
+			double want[2] = { num[0] / den, num[1] / den };
+			int64_t got[2] = { board_texel(U, Q), board_texel(V, Q) };
+			for (int k = 0; k < 2; k++)
+				if (fabs((double)got[k] - want[k]) > 1.5)
+					fail_msg("pixel %d,%d: texel %c %lld, want %.2f",
+						 x, y, "uv"[k], (long long)got[k],
+						 want[k]);
+			double affine = b[0] * uv[0][0] + b[1] * uv[1][0] +
+					b[2] * uv[2][0];
+			far_from_affine += fabs(affine - want[0]) > 10;
+			n++;
+		}
+	/* the check is about perspective: most samples are far from what
+	 * an affine mapping would give */
+	assert_true(n > 500 && far_from_affine > n / 2);
+	/* negative coordinates cannot be sent */
+	v[1].uv[0] = -1;
+	assert_false(t3d_setup_texture(&vp, v, &s));
+}
+
 static void test_line_setup(void **state)
 {
 	t3d_vport vp = vp640();
@@ -269,6 +335,7 @@ int main(void)
 		cmocka_unit_test(test_top_left_rule),
 		cmocka_unit_test(test_interpolation),
 		cmocka_unit_test(test_quads),
+		cmocka_unit_test(test_texture_perspective),
 		cmocka_unit_test(test_line_setup),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);

@@ -447,6 +447,70 @@ static void check_spheres(Display *dpy, t3d_conn *conn)
 	XDestroyWindow(dpy, w);
 }
 
+static void check_texture(Display *dpy, t3d_conn *conn)
+{
+	/* a square receding in perspective, texel (u, v) = u | v << 8: each
+	 * pixel shows which texel it sampled; the ray through the pixel's
+	 * centre meets the square's plane at the texture coordinates
+	 * computed here */
+	Window w = make_window(dpy, 40, 320);
+	t3d_context *c = t3d_context_create(conn, w, T3D_BUFFER_Z |
+					    T3D_BUFFER_TABLE | T3D_BUFFER_TEXTURE);
+	if (!c) {
+		result(false, "texture context: %s", t3d_conn_error(conn));
+		return;
+	}
+	uint32_t *tex = malloc(256 * 256 * sizeof(uint32_t));
+	for (int v = 0; v < 256; v++)
+		for (int u = 0; u < 256; u++)
+			tex[v * 256 + u] = (uint32_t)(u | v << 8);
+	double aspect = (double)W / H, k = tan(M_PI / 6);
+	t3d_matrix_mode(c, T3D_PROJECTION);
+	t3d_perspective(c, 60, aspect, 1, 20);
+	t3d_matrix_mode(c, T3D_MODELVIEW);
+	t3d_depth_test(c, true);
+	t3d_clear(c, T3D_CLEAR_COLOR | T3D_CLEAR_DEPTH, 0, 0, 0, 1);
+	int rc = t3d_texture_image(c, 0, tex);
+	free(tex);
+	if (rc == T3D_OK)
+		rc = t3d_texture(c, 0);
+	/* P(s, t) = (-1 + 2 s, -1 + 2 t, -2 - 4 t) */
+	double st[4][2] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
+	t3d_begin(c, T3D_QUADS);
+	for (int i = 0; i < 4; i++) {
+		double s = st[i][0] * 0.999, t = st[i][1] * 0.999;
+		t3d_texcoord2f(c, s, t);
+		t3d_vertex3f(c, -1 + 2 * s, -1 + 2 * t, -2 - 4 * t);
+	}
+	t3d_end(c);
+	t3d_texture(c, -1);
+	if (rc == T3D_OK)
+		rc = t3d_read_pixels(c, T3D_READ_COLOR, 0, 0, W, H, pix);
+	int n = 0, bad = 0;
+	for (int y = 0; y < H && rc == T3D_OK; y += 5)
+		for (int x = 0; x < W; x += 5) {
+			double xn = (x + 0.5) / W * 2 - 1, yn = 1 - (y + 0.5) / H * 2;
+			double t = (1 + 2 * yn * k) / (2 - 4 * yn * k);
+			double s = (xn * aspect * k * (2 + 4 * t) + 1) / 2;
+			if (t < 0.01 || t > 0.98 || s < 0.01 || s > 0.98)
+				continue;
+			int u = (int)(pix[y * W + x] & 255);
+			int v = (int)((pix[y * W + x] >> 8) & 255);
+			if (fabs(u - s * 256 * 0.999) > 2.5 ||
+			    fabs(v - t * 256 * 0.999) > 2.5) {
+				if (bad++ < 3)
+					printf("  pixel %d,%d texel %d,%d, want %.1f,%.1f\n",
+					       x, y, u, v, s * 255.7, t * 255.7);
+			}
+			n++;
+		}
+	result(rc == T3D_OK && n > 300 && bad == 0, "texture: %d samples "
+	       "read the perspective-correct texel (%d wrong; %s)", n, bad,
+	       t3d_error_message(c));
+	t3d_context_destroy(c);
+	XDestroyWindow(dpy, w);
+}
+
 static void check_errors(Display *dpy, t3d_conn *conn)
 {
 	/* a window that does not exist: an error message, no exit */
@@ -515,6 +579,7 @@ int main(int argc, char **argv)
 	       (unsigned long long)st.cycles);
 	check_lines(dpy, conn);
 	check_spheres(dpy, conn);
+	check_texture(dpy, conn);
 	check_errors(dpy, conn);
 	t3d_context_destroy(c);
 	t3d_close(conn);
