@@ -1,0 +1,159 @@
+#!/usr/bin/env python3
+"""Checks the demos' screenshots (tests/t3d/run) against values computed
+here, independently of libtitan3d: background colours where nothing is
+drawn, the teapot's fill and outline halves, the molecule's atoms at the
+screen positions its camera projects them to (this file's own pinhole
+projection), the wireframe's depth cue (nearer lines brighter), the
+texture scene's sky and floor. Prints PASS/FAIL lines; exit 1 on failure.
+
+usage: check_demos.py DIR   (DIR holds teapot.png, molecule.png, ...)"""
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from pngread import load  # noqa: E402
+
+failed = 0
+
+
+def result(ok, text):
+    global failed
+    print(("PASS " if ok else "FAIL ") + text)
+    failed += 0 if ok else 1
+
+
+def px(img, x, y):
+    w, h, rows = img
+    r = rows[y]
+    return r[3 * x], r[3 * x + 1], r[3 * x + 2]
+
+
+def c8(v):
+    return int(math.floor(v * 255 + 0.5))
+
+
+def teapot(img):
+    w, h, _ = img
+    bg = (c8(0.08), c8(0.09), c8(0.14))
+    corners = [px(img, x, y) for x, y in ((0, 0), (w - 1, 0), (0, h - 1), (w - 1, h - 1))]
+    result(all(c == bg for c in corners), "teapot: the corners are the clear colour %s: %s" % (bg, corners))
+    red = [0, 0]
+    light = [0, 0]
+    for y in range(0, h, 2):
+        for x in range(0, w, 2):
+            r, g, b = px(img, x, y)
+            half = 0 if x < w // 2 else 1
+            red[half] += r > g + 60 and r > b + 60
+            light[half] += b > 180 and b > r + 25 and g > 150
+    n = (w // 2) * h // 4
+    result(red[0] > n * 0.08 and red[1] == 0,
+           "teapot: the shaded red fill is in the left half only (%d, %d samples)" % tuple(red))
+    result(light[1] > n * 0.01 and light[0] == 0,
+           "teapot: the light outline is in the right half only (%d, %d samples)" % tuple(light))
+
+
+def mat_mul(a, b):
+    return [[sum(a[i][k] * b[k][j] for k in range(4)) for j in range(4)] for i in range(4)]
+
+
+def rot(deg, x, y, z):
+    n = math.sqrt(x * x + y * y + z * z)
+    x, y, z = x / n, y / n, z / n
+    a = math.radians(deg)
+    c, s, t = math.cos(a), math.sin(a), 1 - math.cos(a)
+    return [[t * x * x + c, t * x * y - s * z, t * x * z + s * y, 0],
+            [t * x * y + s * z, t * y * y + c, t * y * z - s * x, 0],
+            [t * x * z - s * y, t * y * z + s * x, t * z * z + c, 0],
+            [0, 0, 0, 1]]
+
+
+def molecule(img, frames):
+    """demos/molecule.c's scene: translate (0,0,-10), rotate -55 about x,
+    rotate 15 + 2.5 f about z; fovy 40 on 640x480; atoms on rings of
+    radius 1.4 (carbon, r 0.55) and 2.5 (hydrogen, r 0.33)."""
+    w, h, _ = img
+    f = frames - 1
+    m = mat_mul(rot(-55, 1, 0, 0), rot(15 + 2.5 * f, 0, 0, 1))
+    m[2][3] = -10
+    fy = 1 / math.tan(math.radians(20))
+    bg = (c8(0.05), c8(0.05), c8(0.1))
+    ok_in = ok_out = 0
+    atoms = []
+    for i in range(12):
+        a = 2 * math.pi * (i % 6) / 6
+        rr = 1.4 if i < 6 else 2.5
+        p = (rr * math.cos(a), rr * math.sin(a), 0, 1)
+        e = [sum(m[r][k] * p[k] for k in range(4)) for r in range(4)]
+        d = -e[2]
+        sx = (e[0] / d * fy / (w / h) + 1) * w / 2 - 0.5
+        sy = (1 - e[1] / d * fy) * h / 2 - 0.5
+        rad = (0.55 if i < 6 else 0.33) * fy * h / 2 / d
+        atoms.append((sx, sy, rad))
+    for sx, sy, rad in atoms:
+        c = px(img, int(round(sx)), int(round(sy)))
+        ok_in += c != bg and sum(c) > 150
+    # outside every atom by 3 pixels, away from the bonds: background
+    samples = 0
+    for sx, sy, rad in atoms[6:]:
+        for ang in range(0, 360, 30):
+            x = sx + (rad + 3) * math.cos(math.radians(ang))
+            y = sy + (rad + 3) * math.sin(math.radians(ang))
+            if any(math.hypot(x - ax, y - ay) < ar + 2 for ax, ay, ar in atoms):
+                continue
+            xi, yi = int(round(x)), int(round(y))
+            c = px(img, xi, yi)
+            # a bond may pass: grey (0.6, 0.6, 0.65) and its AA-free line
+            bond = abs(c[0] - c8(0.6)) < 8 and abs(c[2] - c8(0.65)) < 8
+            samples += 1
+            ok_out += c == bg or bond
+    result(ok_in == 12, "molecule: all 12 atoms drawn at their projected centres (%d)" % ok_in)
+    result(samples > 40 and ok_out == samples,
+           "molecule: background 3 pixels outside the hydrogens' silhouettes (%d of %d)" % (ok_out, samples))
+
+
+def wireframe(img, img_nocue):
+    """nearer lines brighter: the torus' lower part (nearer the viewer
+    after the -60 degree tilt) is brighter than its upper part with depth
+    cue, and about as bright without it"""
+    w, h, _ = img
+
+    def band(im, y0, y1):
+        v = sorted(px(im, x, y)[1] for x in range(w) for y in range(y0, y1))
+        v = [g for g in v if g > 40]
+        return sum(v[-200:]) / max(1, len(v[-200:]))
+    top, bot = band(img, 60, 160), band(img, 360, 460)
+    ntop, nbot = band(img_nocue, 60, 160), band(img_nocue, 360, 460)
+    result(bot > top * 1.15 and abs(nbot - ntop) < 0.1 * nbot,
+           "wireframe: depth cue brightens near lines (near %.0f, far %.0f; without cue %.0f, %.0f)"
+           % (bot, top, nbot, ntop))
+
+
+def texture(img):
+    w, h, _ = img
+    sky = (c8(0.45), c8(0.6), c8(0.85))
+    top = [px(img, x, 5) for x in range(0, w, 16)]
+    result(all(c == sky for c in top), "texture: the sky is the clear colour %s" % (sky,))
+    floor = [px(img, x, h - 5) for x in range(0, w, 16)]
+    result(sum(c != sky for c in floor) == len(floor), "texture: the floor covers the bottom row")
+    # the floor's squares shrink with distance: count colour changes
+    # along a row near the bottom and one near the horizon
+    def changes(y):
+        row = [px(img, x, y) for x in range(w)]
+        return sum(1 for a, b in zip(row, row[1:]) if a != b)
+    near, far = changes(h - 10), changes(int(h * 0.5))
+    result(far > near, "texture: more texel changes per row near the horizon (%d) than near the viewer (%d)" % (far, near))
+
+
+def main():
+    d = sys.argv[1]
+    frames = int(sys.argv[2]) if len(sys.argv) > 2 else 3
+    teapot(load(os.path.join(d, "teapot.png")))
+    molecule(load(os.path.join(d, "molecule.png")), frames)
+    wireframe(load(os.path.join(d, "wireframe.png")), load(os.path.join(d, "wireframe-nocue.png")))
+    texture(load(os.path.join(d, "texture.png")))
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
