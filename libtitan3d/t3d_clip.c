@@ -43,6 +43,7 @@ static void lerp(t3d_cvert *out, const t3d_cvert *a, const t3d_cvert *b,
 	/* linear in clip space is perspective-correct after the divide */
 	for (int k = 0; k < 2; k++)
 		out->uv[k] = a->uv[k] + t * (b->uv[k] - a->uv[k]);
+	out->alpha = a->alpha + t * (b->alpha - a->alpha);
 }
 
 static int clip_plane(const t3d_cvert *in, int n, t3d_cvert *out, int k)

@@ -69,6 +69,9 @@ struct t3d_context {
 	bool xy2_loaded, sqrt_loaded, shade_loaded;
 	double shade_key[4];
 	int inv_x, inv_y;
+	/* compositing (t3d_composite.c) */
+	double alpha;
+	bool blend;
 	/* texture (t3d_texture.c) */
 	double texcoord[2];
 	int tex_slot;          /* enabled slot, -1: off */

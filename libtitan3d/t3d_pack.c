@@ -85,7 +85,7 @@ void t3d_pack_polygon_ext(t3d_packer *p, const t3d_poly_setup *s,
 	t3d_pack_state(p);
 	tb_emit_polygon_ext(&p->cb, s->flags, mode, s->x, s->y, s->w, s->h,
 			    s->edge, s->nedges, &s->r, &s->g, &s->b, &s->z,
-			    NULL);
+			    &s->a);
 }
 
 void t3d_pack_end_segments(t3d_packer *p)

@@ -86,6 +86,7 @@ typedef struct t3d_cvert {
 	double clip[4]; /* clip coordinates */
 	double rgb[3];  /* 0..1 */
 	double uv[2];   /* texture coordinates in texels */
+	double alpha;   /* 0..1 (transmission, §2.3) */
 } t3d_cvert;
 
 #define T3D_CLIP_MAX_VERTS 16 /* a quad clipped by six planes: 10 */
@@ -119,6 +120,7 @@ typedef struct t3d_svert {
 	double rgb[3];
 	double w;      /* clip w: 1/w is linear in screen space */
 	double uv[2];  /* texels */
+	double alpha;  /* 0..255 */
 } t3d_svert;
 
 /* Perspective divide and viewport scaling of a clipped vertex (w > 0). */
@@ -131,6 +133,7 @@ typedef struct t3d_poly_setup {
 	tb_linfn edge[4]; /* frac 0, positive inside */
 	uint32_t flags;   /* TB_POLY_ON_EDGE(k): the top-left rule */
 	tb_linfn r, g, b, z;
+	tb_linfn a;       /* alpha, ISA 2 layout only */
 } t3d_poly_setup;
 
 /* The edge function through two window-space points (1/T3D_SUBPIXEL
@@ -153,6 +156,9 @@ bool t3d_setup_triangle(const t3d_vport *vp, const t3d_svert v[3],
  * negative. */
 bool t3d_setup_texture(const t3d_vport *vp, const t3d_svert v[3],
 		       t3d_poly_setup *out);
+/* The alpha function (8.16, like a colour) of a set-up polygon, and its
+ * colours premultiplied by alpha, for the OVER mode (§4.5). */
+void t3d_setup_alpha(const t3d_svert v[3], t3d_poly_setup *out);
 /* a convex planar quad whose colours and depth are one plane; false when
  * it is not (the caller draws two triangles) or covers nothing */
 bool t3d_setup_quad(const t3d_vport *vp, const t3d_svert v[4],
@@ -194,7 +200,7 @@ void t3d_pack_fini(t3d_packer *p);
 void t3d_pack_reset(t3d_packer *p);
 void t3d_pack_state(t3d_packer *p);
 void t3d_pack_polygon(t3d_packer *p, const t3d_poly_setup *s);
-/* the ISA 2 layout with a mode word (TB_POLY_EXT), alpha zero */
+/* the ISA 2 layout with a mode word (TB_POLY_EXT) and s->a */
 void t3d_pack_polygon_ext(t3d_packer *p, const t3d_poly_setup *s,
 			  uint32_t mode);
 void t3d_pack_segment(t3d_packer *p, uint32_t flags, uint32_t filter,

@@ -9,7 +9,9 @@
  * viewer by T3D_OUTLINE_BIAS so that they win over their own fill. Quads
  * go as one QUAD packet when unclipped, convex and planar in colour and
  * depth, else as two triangles. With a texture enabled the triangles are
- * the ISA 2 layout in TEXTURE mode (the texel is the pixel: no lighting).
+ * the ISA 2 layout in TEXTURE mode (the texel is the pixel: no lighting);
+ * with blending on, in OVER mode (§4.5: the shaded, premultiplied colour
+ * composited over the window's pixels with the interpolated alpha).
  */
 #include <string.h>
 
@@ -116,10 +118,16 @@ static void triangle(t3d_context *ctx, const t3d_svert *a,
 		}
 		return;
 	}
-	if (t3d_setup_triangle(&ctx->vp, v, &s)) {
+	if (!t3d_setup_triangle(&ctx->vp, v, &s))
+		return;
+	if (ctx->blend) {
+		t3d_setup_alpha(v, &s);
+		t3d_pack_polygon_ext(&ctx->pk, &s, TB_SHADE_RGB |
+				     TB_POLY_MODE_OVER | TB_POLY_MODE_ALPHA);
+	} else {
 		t3d_pack_polygon(&ctx->pk, &s);
-		ctx->n_tri++;
 	}
+	ctx->n_tri++;
 }
 
 static void fill(t3d_context *ctx, const t3d_cvert *in, int n)
@@ -145,7 +153,7 @@ static void fill(t3d_context *ctx, const t3d_cvert *in, int n)
 		return;
 	}
 	t3d_poly_setup q;
-	if (n == 4 && !codes && ctx->tex_slot < 0 &&
+	if (n == 4 && !codes && ctx->tex_slot < 0 && !ctx->blend &&
 	    t3d_setup_quad(&ctx->vp, s, &q)) {
 		t3d_pack_polygon(&ctx->pk, &q);
 		ctx->n_quad++;
@@ -280,6 +288,7 @@ void t3d_vertex3f(t3d_context *ctx, double x, double y, double z)
 	}
 	t3d_mat_apply(t3d_mstack_top(&ctx->stack[T3D_MODELVIEW]), obj, eye);
 	shade(ctx, eye, v.rgb);
+	v.alpha = ctx->alpha;
 	double size = ctx->tex_slot == 0 ? 256 : 64;
 	v.uv[0] = ctx->texcoord[0] * size;
 	v.uv[1] = ctx->texcoord[1] * size;

@@ -39,6 +39,7 @@ void t3d_project(const t3d_vport *vp, const t3d_cvert *c, t3d_svert *s)
 	s->w = w;
 	s->uv[0] = c->uv[0];
 	s->uv[1] = c->uv[1];
+	s->alpha = 255.0 * (c->alpha < 0 ? 0 : c->alpha > 1 ? 1 : c->alpha);
 }
 
 tb_linfn t3d_edge_function(int32_t x0, int32_t y0, int32_t x1, int32_t y1)
@@ -161,6 +162,7 @@ static void attributes(const t3d_svert *v0, const t3d_svert *v1,
 	}
 	double z[3] = { v0->z, v1->z, v2->z };
 	out->z = t3d_linear_function(v0, v1, v2, z, 1 << TB_Z_FRAC);
+	out->a = (tb_linfn){ 0, 0, 0 }; /* t3d_setup_alpha sets it */
 }
 
 bool t3d_setup_triangle(const t3d_vport *vp, const t3d_svert v[3],
@@ -206,6 +208,24 @@ bool t3d_setup_texture(const t3d_vport *vp, const t3d_svert v[3],
 	out->g = t3d_linear_function(&v[0], &v[1], &v[2], vq, 1);
 	out->b = t3d_linear_function(&v[0], &v[1], &v[2], q, 1);
 	return true;
+}
+
+void t3d_setup_alpha(const t3d_svert v[3], t3d_poly_setup *out)
+{
+	double a[3] = { v[0].alpha, v[1].alpha, v[2].alpha };
+	tb_linfn *c[3] = { &out->r, &out->g, &out->b };
+
+	out->a = t3d_linear_function(&v[0], &v[1], &v[2], a, 1 << TB_COLOR_FRAC);
+	out->a.c += 1 << (TB_COLOR_FRAC - 1);
+	/* premultiplied colours: c * alpha / 255 at each vertex */
+	for (int k = 0; k < 3; k++) {
+		double val[3];
+		for (int i = 0; i < 3; i++)
+			val[i] = v[i].rgb[k] * v[i].alpha / 255.0;
+		*c[k] = t3d_linear_function(&v[0], &v[1], &v[2], val,
+					    1 << TB_COLOR_FRAC);
+		c[k]->c += 1 << (TB_COLOR_FRAC - 1);
+	}
 }
 
 static bool fits(const tb_linfn *f, const t3d_svert *p, double want,

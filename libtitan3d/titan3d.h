@@ -172,6 +172,22 @@ int t3d_texture_image(t3d_context *ctx, int slot, const uint32_t *texels);
 int t3d_texture(t3d_context *ctx, int slot);
 void t3d_texcoord2f(t3d_context *ctx, double s, double t);
 
+/* Compositing (§4.5). t3d_blend: polygons that follow are composited
+ * over the window's pixels (Porter-Duff OVER on premultiplied colours)
+ * with the alpha of their vertices (t3d_alpha, 0..1, default 1), written
+ * to the pixels' alpha byte too. t3d_composite_image: a w x h image of
+ * premultiplied 0xAARRGGBB pixels from system memory composited with a
+ * Porter-Duff operator onto the window at (x, y) (a compute phase, §2.4). */
+enum t3d_composite_op {
+	T3D_OP_CLEAR, T3D_OP_SRC, T3D_OP_DST, T3D_OP_OVER, T3D_OP_OVER_REVERSE,
+	T3D_OP_IN, T3D_OP_IN_REVERSE, T3D_OP_OUT, T3D_OP_OUT_REVERSE,
+	T3D_OP_ATOP, T3D_OP_ATOP_REVERSE, T3D_OP_XOR, T3D_OP_PLUS
+};
+void t3d_alpha(t3d_context *ctx, double a);
+void t3d_blend(t3d_context *ctx, bool on);
+int t3d_composite_image(t3d_context *ctx, int x, int y, int w, int h,
+			const uint32_t *premultiplied, enum t3d_composite_op op);
+
 /* ---- visibility, clear, completion ---- */
 int t3d_depth_test(t3d_context *ctx, bool on);
 #define T3D_CLEAR_COLOR 0x1u

@@ -38,7 +38,7 @@ static t3d_svert sv(double x, double y, double z, double r, double g,
 static void test_project(void **state)
 {
 	t3d_vport vp = vp640();
-	t3d_cvert c = { { 0, 0, 0, 2 }, { 0.5, 1, 2 }, { 0, 0 } };
+	t3d_cvert c = { { 0, 0, 0, 2 }, { 0.5, 1, 2 }, { 0, 0 }, 1 };
 	t3d_svert s;
 
 	(void)state;
@@ -50,7 +50,7 @@ static void test_project(void **state)
 	assert_true(fabs(s.rgb[0] - 127.5) < 1e-9);
 	assert_true(fabs(s.rgb[2] - 255) < 1e-9); /* clamped */
 	/* NDC (-1, 1) is the top-left corner of pixel (0, 0) */
-	t3d_cvert tl = { { -3, 3, -3, 3 }, { 0, 0, 0 }, { 0, 0 } };
+	t3d_cvert tl = { { -3, 3, -3, 3 }, { 0, 0, 0 }, { 0, 0 }, 1 };
 	t3d_project(&vp, &tl, &s);
 	assert_int_equal(s.x, -T3D_SUBPIXEL / 2);
 	assert_int_equal(s.y, -T3D_SUBPIXEL / 2);

@@ -511,6 +511,53 @@ static void check_texture(Display *dpy, t3d_conn *conn)
 	XDestroyWindow(dpy, w);
 }
 
+/* Porter-Duff OVER on the board's 8-bit premultiplied channels */
+static int over(int s, int sa, int d)
+{
+	int v = (s * 255 + d * (255 - sa) + 127) / 255;
+	return v > 255 ? 255 : v;
+}
+
+static void check_compositing(t3d_context *c)
+{
+	uint32_t p[2];
+
+	/* a half-transparent red triangle over the blue clear colour */
+	ortho_setup(c);
+	t3d_depth_test(c, false);
+	t3d_clear(c, T3D_CLEAR_COLOR, 0, 0, 1, 1);
+	t3d_blend(c, true);
+	t3d_alpha(c, 0.5);
+	double v[3][2] = { { 10, 10 }, { 300, 10 }, { 10, 230 } };
+	tri(c, 1, 0, 0, -1, v);
+	t3d_blend(c, false);
+	t3d_alpha(c, 1);
+	/* a 4 x 4 image of premultiplied (a 0x40, r 0x40, g 0x20) composited
+	 * at (200, 150) over the blue, OVER */
+	uint32_t img[16];
+	for (int i = 0; i < 16; i++)
+		img[i] = 0x40402000u;
+	int rc = t3d_composite_image(c, 200, 150, 4, 4, img, T3D_OP_OVER);
+	if (rc == T3D_OK)
+		rc = t3d_read_pixels(c, T3D_READ_COLOR, 50, H - 50, 1, 1, &p[0]);
+	if (rc == T3D_OK)
+		rc = t3d_read_pixels(c, T3D_READ_COLOR, 202, 152, 1, 1, &p[1]);
+	/* alpha 0.5 is 128 on the board: premultiplied red 128 */
+	int want0[3] = { over(128, 128, 0), over(0, 128, 0), over(0, 128, 255) };
+	int want1[3] = { over(0x40, 0x40, 0), over(0x20, 0x40, 0),
+			 over(0, 0x40, 255) };
+	bool ok0 = rc == T3D_OK, ok1 = rc == T3D_OK;
+	for (int k = 0; k < 3; k++) {
+		ok0 = ok0 && abs(chan(p[0], k) - want0[k]) <= 1;
+		ok1 = ok1 && abs(chan(p[1], k) - want1[k]) <= 1;
+	}
+	result(ok0, "blend: a red triangle of alpha 0.5 over blue is %06x, "
+	       "want %02x%02x%02x (%s)", p[0] & 0xffffff, want0[0], want0[1],
+	       want0[2], t3d_error_message(c));
+	result(ok1, "composite: an image OVER blue is %06x, want %02x%02x%02x",
+	       p[1] & 0xffffff, want1[0], want1[1], want1[2]);
+}
+
 static void check_errors(Display *dpy, t3d_conn *conn)
 {
 	/* a window that does not exist: an error message, no exit */
@@ -566,6 +613,7 @@ int main(int argc, char **argv)
 	check_lighting(c);
 	check_clip_and_getimage(dpy, win, c);
 	check_outline(c);
+	check_compositing(c);
 	t3d_stats st;
 	int rc = t3d_stats_get(c, &st);
 	result(rc == T3D_OK && st.submits > 0 && st.errors == 0 &&
