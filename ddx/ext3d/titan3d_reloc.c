@@ -824,6 +824,74 @@ static bool op_fence(walk *w)
 
 /* ---- ISA 2 ---- */
 
+/*
+ * COMPACT segments: the box as x | y << 16 (window-relative, int16 each
+ * from TITAN-3D clients) and w | h << 16, six int32 functions relative to
+ * the box's corner (a clip that moves the corner by dx, dy adds
+ * A dx + B dy to C), z an absolute int64 function.
+ */
+static bool op_polyline_compact(walk *w)
+{
+	const uint32_t *p = w->p;
+	uint32_t flags = TB_HDR_FLAGS(p[0]), n = w->len >= 4 ? p[1] : 0;
+
+	if (w->len < 4 || n > (w->len - 4) / TB_POLYLINE_CSEG_WORDS ||
+	    w->len != TB_POLYLINE_CWORDS(n))
+		return refuse(w, "length %u: a COMPACT POLYLINE of %u segments takes %u words",
+			      w->len, n, 4 + n * TB_POLYLINE_CSEG_WORDS);
+	for (int k = 0; k < nclips(w); k++) {
+		t3d_rect c = clip(w, k);
+		uint32_t kept = 0, *q = NULL;
+		size_t at = 0;
+
+		for (uint32_t i = 0; i < n; i++) {
+			const uint32_t *seg = p + 4 + i * TB_POLYLINE_CSEG_WORDS;
+			int32_t out[4], dx, dy;
+			uint32_t *o, zfn[TB_LINFN_WORDS];
+
+			if (!clip_rect(w, &c, (int16_t)(seg[0] & 0xffff),
+				       (int16_t)(seg[0] >> 16),
+				       (int32_t)(seg[1] & 0xffff),
+				       (int32_t)(seg[1] >> 16), out, &dx, &dy))
+				continue;
+			if (!move_linfn(w, seg + 2 + 18, zfn, 6))
+				return false;
+			if (!q) {
+				q = emit(w, TB_OP_POLYLINE, flags, w->len);
+				at = (size_t)(q - w->r->out.cmd);
+				q[2] = p[2];
+				q[3] = p[3];
+			}
+			q = w->r->out.cmd + at;
+			o = q + 4 + kept * TB_POLYLINE_CSEG_WORDS;
+			o[0] = (uint32_t)out[0] | (uint32_t)out[1] << 16;
+			o[1] = (uint32_t)out[2] | (uint32_t)out[3] << 16;
+			for (int f = 0; f < 6; f++) {
+				int64_t A = (int32_t)seg[2 + 3 * f];
+				int64_t B = (int32_t)seg[3 + 3 * f];
+				int64_t C = (int32_t)seg[4 + 3 * f] + A * dx +
+					B * dy;
+
+				if (C > INT32_MAX || C < INT32_MIN)
+					return refuse(w, "segment %u: function %d overflows 32 bits when clipped",
+						      i, f);
+				o[2 + 3 * f] = (uint32_t)A;
+				o[3 + 3 * f] = (uint32_t)B;
+				o[4 + 3 * f] = (uint32_t)(int32_t)C;
+			}
+			memcpy(o + 2 + 18, zfn, sizeof(zfn));
+			kept++;
+		}
+		if (q) {
+			q[0] = TB_HDR(TB_OP_POLYLINE, flags,
+				      TB_POLYLINE_CWORDS(kept));
+			q[1] = kept;
+			w->r->out.ncmd = at + TB_POLYLINE_CWORDS(kept);
+		}
+	}
+	return true;
+}
+
 static bool op_polyline(walk *w)
 {
 	const uint32_t *p = w->p;
@@ -831,6 +899,10 @@ static bool op_polyline(walk *w)
 	bool uses_z = w->regs->zfunc != TB_Z_ALWAYS ||
 		(w->regs->write_en & TB_WE_Z);
 
+	if (!depth_ok(w, uses_z))
+		return false;
+	if (flags & TB_POLYLINE_COMPACT)
+		return op_polyline_compact(w);
 	if (w->len < 4)
 		return refuse(w, "length %u: POLYLINE takes 4 + 46n words",
 			      w->len);
@@ -839,8 +911,6 @@ static bool op_polyline(walk *w)
 	    w->len != TB_POLYLINE_WORDS(n))
 		return refuse(w, "length %u does not hold %u segments", w->len,
 			      n);
-	if (!depth_ok(w, uses_z))
-		return false;
 	moved = malloc(((size_t)n + 1) * 7 * TB_LINFN_WORDS * sizeof(*moved));
 	if (!moved)
 		abort();

@@ -33,6 +33,8 @@
 #include <X11/Xlib.h>
 #include <X11/Xutil.h>
 #include <X11/cursorfont.h>
+
+#include "xopen.h"
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -208,7 +210,7 @@ main(int argc, char **argv)
 		fprintf(stderr, "usage: cmapclient DISPLAY warp|install N ORDER [hold-ms]|cursors K|draw K|churn K\n");
 		return 2;
 	}
-	dpy = XOpenDisplay(argv[1]);
+	dpy = xopen_retry(argv[1]);
 	if (!dpy) {
 		fprintf(stderr, "cmapclient: cannot open display %s\n", argv[1]);
 		return 1;

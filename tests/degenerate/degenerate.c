@@ -18,6 +18,8 @@
 #define _POSIX_C_SOURCE 200809L
 #include <X11/Xlib.h>
 #include <X11/Xutil.h>
+
+#include "xopen.h"
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -102,7 +104,7 @@ open_side(struct side *s, const char *name)
 {
 	int scr;
 
-	s->dpy = XOpenDisplay(name);
+	s->dpy = xopen_retry(name);
 	if (!s->dpy) {
 		fprintf(stderr, "degenerate: cannot open display %s\n", name);
 		exit(1);

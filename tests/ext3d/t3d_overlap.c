@@ -21,6 +21,8 @@
 #include <X11/Xlib.h>
 #include <X11/Xlibint.h>
 #include <X11/Xutil.h>
+
+#include "xopen.h"
 #include <signal.h>
 #include <stdbool.h>
 #include <stdio.h>
@@ -100,7 +102,7 @@ static void
 random_packet(buf *b, int c, int w, int h)
 {
 	uint32_t col = palette(c, (int)rnd(PALETTE)), *p;
-	int kind = (int)rnd(12);
+	int kind = (int)rnd(13);
 
 	if (b->n > 4000 - 100)
 		return;
@@ -250,6 +252,40 @@ random_packet(buf *b, int c, int w, int h)
 			break;
 		}
 		break;
+	case 10: {
+		/* a COMPACT POLYLINE of horizontal segments (docs/isa.md): d the
+		 * distance to y = yc, p0 / p1 through the endpoints, flat colour,
+		 * all relative to the box's corner */
+		int n = 1 + (int)rnd(4);
+		uint32_t flags = TB_POLYLINE_COMPACT | TB_POLYLINE_WIDTH(rnd(3));
+
+		p = put(b, (int)TB_POLYLINE_CWORDS(n));
+		p[0] = TB_HDR(TB_OP_POLYLINE, flags, TB_POLYLINE_CWORDS(n));
+		p[1] = (uint32_t)n;
+		p[2] = 0;
+		p[3] = 0;
+		for (int i = 0; i < n; i++) {
+			uint32_t *sg = p + 4 + i * TB_POLYLINE_CSEG_WORDS;
+			int x0 = coord(w), x1 = x0 + 1 + (int)rnd((uint32_t)w);
+			int yc = coord(h), bx = x0, by = yc - 3;
+			int32_t fn[6][3] = {
+				{ 0, 1 << 16, (by - yc) * 65536 },
+				{ 1 << 16, 0, (bx - x0) * 65536 },
+				{ -(1 << 16), 0, (x1 - bx) * 65536 },
+				{ 0, 0, (int32_t)((col >> 16) & 255) << 16 },
+				{ 0, 0, (int32_t)((col >> 8) & 255) << 16 },
+				{ 0, 0, (int32_t)(col & 255) << 16 },
+			};
+
+			sg[0] = (uint32_t)(bx & 0xffff) | (uint32_t)(by & 0xffff) << 16;
+			sg[1] = (uint32_t)(x1 - x0 + 1) | 7u << 16;
+			for (int f = 0; f < 6; f++)
+				for (int k = 0; k < 3; k++)
+					sg[2 + 3 * f + k] = (uint32_t)fn[f][k];
+			put_linfn(sg + 20, 0, 0, 0);
+		}
+		break;
+	}
 	default: {
 		/* spans three windows wide, starting left of the window */
 		int n = 4;
@@ -332,7 +368,7 @@ run_client(const char *name, int c, geom g, int nbuf, unsigned seed,
 	   Window *out_win, int report_fd)
 
 {
-	Display *dpy = XOpenDisplay(name);
+	Display *dpy = xopen_retry(name);
 	XSetWindowAttributes a = { 0 };
 	int first_event;
 	Window win;
@@ -369,6 +405,8 @@ run_client(const char *name, int c, geom g, int nbuf, unsigned seed,
 	}
 	XSync(dpy, False);
 	free(b);
+	fprintf(stderr, "t3d_overlap: client %d: %d buffers, %d ended by a refused packet\n",
+		c, nbuf, refused);
 	/* done; stay until the controller has checked the screen */
 	(void)!write(report_fd, "d", 1);
 	pause();
@@ -406,7 +444,7 @@ main(int argc, char **argv)
 		fprintf(stderr, "usage: t3d_overlap DISPLAY [-clients 2..8] [-buffers N] [-seed S]\n");
 		return 2;
 	}
-	dpy = XOpenDisplay(name);
+	dpy = xopen_retry(name);
 	if (!dpy) {
 		fprintf(stderr, "t3d_overlap: cannot open %s\n", name);
 		return 1;
