@@ -68,7 +68,9 @@ struct t3d_context {
 	int sph_x, sph_y, sph_dx, sph_dy, cue_x, cue_y;
 	bool xy2_loaded, sqrt_loaded, shade_loaded;
 	double shade_key[4];
-	int inv_x, inv_y;
+	int inv_x, inv_y, lut_x, lut_y;
+	bool lookup2d, lut_loaded;
+	uint32_t *lut;         /* the application's table, for reloads */
 	/* compositing (t3d_composite.c) */
 	double alpha;
 	bool blend;
@@ -90,6 +92,8 @@ int t3d_fail(t3d_context *ctx, int code, const char *fmt, ...)
 int t3d_maybe_flush(t3d_context *ctx);
 /* loads the depth-cue/filter table if its parameters changed */
 int t3d_linetab_load(t3d_context *ctx);
+/* loads the 2D lookup table again if the x^2+y^2 table overwrote it */
+int t3d_lookup2d_ready(t3d_context *ctx);
 /* loads the inverse table if it is not (or no longer) in place */
 int t3d_texture_ready(t3d_context *ctx);
 /* places the tables in the TABLE quadrant for a screen of this size */

@@ -120,6 +120,21 @@ static void triangle(t3d_context *ctx, const t3d_svert *a,
 	}
 	if (!t3d_setup_triangle(&ctx->vp, v, &s))
 		return;
+	if (ctx->lookup2d) {
+		if (t3d_lookup2d_ready(ctx))
+			return;
+		/* the two attributes in the r and g interpolators (8.16) */
+		tb_linfn *f[2] = { &s.r, &s.g };
+		for (int k = 0; k < 2; k++) {
+			double val[3] = { v[0].uv[k], v[1].uv[k], v[2].uv[k] };
+			*f[k] = t3d_linear_function(&v[0], &v[1], &v[2], val,
+						    1 << TB_COLOR_FRAC);
+			f[k]->c += 1 << (TB_COLOR_FRAC - 1);
+		}
+		t3d_pack_polygon_ext(&ctx->pk, &s, TB_SHADE_LOOKUP2D);
+		ctx->n_tri++;
+		return;
+	}
 	if (ctx->blend) {
 		t3d_setup_alpha(v, &s);
 		t3d_pack_polygon_ext(&ctx->pk, &s, TB_SHADE_RGB |
@@ -154,6 +169,7 @@ static void fill(t3d_context *ctx, const t3d_cvert *in, int n)
 	}
 	t3d_poly_setup q;
 	if (n == 4 && !codes && ctx->tex_slot < 0 && !ctx->blend &&
+	    !ctx->lookup2d &&
 	    t3d_setup_quad(&ctx->vp, s, &q)) {
 		t3d_pack_polygon(&ctx->pk, &q);
 		ctx->n_quad++;
@@ -289,7 +305,7 @@ void t3d_vertex3f(t3d_context *ctx, double x, double y, double z)
 	t3d_mat_apply(t3d_mstack_top(&ctx->stack[T3D_MODELVIEW]), obj, eye);
 	shade(ctx, eye, v.rgb);
 	v.alpha = ctx->alpha;
-	double size = ctx->tex_slot == 0 ? 256 : 64;
+	double size = ctx->lookup2d ? 255 : ctx->tex_slot == 0 ? 256 : 64;
 	v.uv[0] = ctx->texcoord[0] * size;
 	v.uv[1] = ctx->texcoord[1] * size;
 	t3d_mat_apply(t3d_mstack_top(&ctx->stack[T3D_PROJECTION]), eye, v.clip);

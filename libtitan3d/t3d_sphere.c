@@ -13,7 +13,7 @@
  *
  * Table room: the x^2 + y^2 table fills the context's TABLE quadrant (it
  * is indexed by screen address), so the square-root and shading tables
- * (and the line and inverse tables) go where no window pixel can be: beside a screen
+ * (and the line, inverse and 2D lookup tables) go where no window pixel can be: beside a screen
  * smaller than the board's 1280 x 1024 quadrant. On a full-size screen a
  * context has no room for them and t3d_sphere says so.
  */
@@ -38,6 +38,8 @@ void t3d_table_layout(t3d_context *ctx, int screen_w, int screen_h)
 		ctx->cue_y = 0;
 		ctx->inv_x = ctx->sph_x;
 		ctx->inv_y = 3 * 64;
+		ctx->lut_x = ctx->cue_x;
+		ctx->lut_y = 256;
 	} else if (screen_h <= TB_QUAD_H - 256) {
 		ctx->sph_x = 0;
 		ctx->sph_y = TB_QUAD_H - 64;
@@ -47,12 +49,16 @@ void t3d_table_layout(t3d_context *ctx, int screen_w, int screen_h)
 		ctx->cue_y = TB_QUAD_H - 256;
 		ctx->inv_x = 3 * 64;
 		ctx->inv_y = ctx->sph_y;
+		ctx->lut_x = 512;
+		ctx->lut_y = TB_QUAD_H - 256;
 	} else {
 		/* no room beside the x^2 + y^2 table: no spheres */
 		ctx->sphere_room = false;
 		ctx->cue_x = ctx->cue_y = 0;
 		ctx->inv_x = 256;
 		ctx->inv_y = 0;
+		ctx->lut_x = 0;
+		ctx->lut_y = 256;
 	}
 }
 
@@ -85,6 +91,7 @@ static int load_tables(t3d_context *ctx, const t3d_lightsrc *ls)
 		ctx->shade_loaded = false;
 		ctx->table_dirty = true;
 		ctx->inv_loaded = false;
+		ctx->lut_loaded = false;
 	}
 	uint32_t *t = malloc(TAB * sizeof(uint32_t));
 	if (!t)

@@ -8,6 +8,10 @@
  * makes the mapping perspective-correct). Approximates what the board
  * does: no filtering, q resolved to 12 bits; texture coordinates must be
  * >= 0 (the board clamps U, V at 0) and the image wraps.
+ * Also the 2D lookup mode (§4.6: "texture coordinates have a broader
+ * application sense ... generic scene attributes"): two attributes per
+ * vertex, 0..1 each, interpolated linearly (8.16) and combined into an
+ * index of the 64K x 24 colour table.
  */
 #include <stdlib.h>
 #include <string.h>
@@ -74,6 +78,47 @@ int t3d_texture(t3d_context *ctx, int slot)
 		return t3d_fail(ctx, T3D_ESTATE, "texture slot %d has no image",
 				slot);
 	ctx->tex_slot = slot;
+	return T3D_OK;
+}
+
+int t3d_lookup2d_table(t3d_context *ctx, const uint32_t *rgb)
+{
+	if (!(ctx->buffers & T3D_BUFFER_TABLE))
+		return t3d_fail(ctx, T3D_ESTATE, "the 2D lookup table needs a "
+				"context with T3D_BUFFER_TABLE");
+	if (!rgb || ctx->in_begin)
+		return t3d_fail(ctx, T3D_EARG, "t3d_lookup2d_table: no table or "
+				"inside t3d_begin");
+	for (int i = 0; i < 65536; i++)
+		if (rgb[i] > 0xffffffu)
+			return t3d_fail(ctx, T3D_EARG, "2D lookup entry %d is "
+					"0x%x: 24 bits", i, rgb[i]);
+	if (!ctx->lut && !(ctx->lut = malloc(65536 * sizeof(uint32_t))))
+		return t3d_fail(ctx, T3D_ENOMEM, "out of memory (2D lookup)");
+	memcpy(ctx->lut, rgb, 65536 * sizeof(uint32_t));
+	ctx->lut_loaded = false;
+	t3d_lookup2d_ready(ctx);
+	return t3d_maybe_flush(ctx);
+}
+
+int t3d_lookup2d_ready(t3d_context *ctx)
+{
+	if (ctx->lut_loaded)
+		return T3D_OK;
+	if (!ctx->lut)
+		return t3d_fail(ctx, T3D_ESTATE, "no 2D lookup table");
+	t3d_pack_table(&ctx->pk, TB_TABLE_LOOKUP2D, 0, TITAN3D_BUFFER_TABLE,
+		       ctx->lut_x, ctx->lut_y, ctx->lut, 65536);
+	ctx->lut_loaded = true;
+	return T3D_OK;
+}
+
+int t3d_lookup2d(t3d_context *ctx, bool on)
+{
+	if (on && !ctx->lut)
+		return t3d_fail(ctx, T3D_ESTATE, "t3d_lookup2d: no table loaded "
+				"(t3d_lookup2d_table)");
+	ctx->lookup2d = on;
 	return T3D_OK;
 }
 

@@ -171,6 +171,12 @@ int t3d_sphere(t3d_context *ctx, double x, double y, double z,
 int t3d_texture_image(t3d_context *ctx, int slot, const uint32_t *texels);
 int t3d_texture(t3d_context *ctx, int slot);
 void t3d_texcoord2f(t3d_context *ctx, double s, double t);
+/* 2D lookup (§4.6): with t3d_lookup2d on, each vertex's t3d_texcoord2f
+ * (s, t), 0..1, are two scene attributes interpolated across the polygon
+ * and looked up in a 256 x 256 colour table (entry t * 255 << 8 | s *
+ * 255, 0xRRGGBB) loaded with t3d_lookup2d_table; needs T3D_BUFFER_TABLE. */
+int t3d_lookup2d_table(t3d_context *ctx, const uint32_t *rgb);
+int t3d_lookup2d(t3d_context *ctx, bool on);
 
 /* Compositing (§4.5). t3d_blend: polygons that follow are composited
  * over the window's pixels (Porter-Duff OVER on premultiplied colours)

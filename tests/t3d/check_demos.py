@@ -145,6 +145,33 @@ def texture(img):
     result(far > near, "texture: more texel changes per row near the horizon (%d) than near the viewer (%d)" % (far, near))
 
 
+def lookup2d(img, frames):
+    """demos/lookup2d.c's plate: its hot spot (0.6, -0.4) projects, by
+    this file's own camera (translate 0,0,-5.5, rotate -55 about x, then
+    10 + 1.5 f about z, fovy 40), to a pixel that must show the table's
+    hottest colour (red); the corners show the clear colour"""
+    w, h, _ = img
+    f = frames - 1
+    ph = 0.15 * f
+    x, y = 0.6, -0.4
+    z = 0.25 * math.sin(3 * x + ph) * math.cos(2.5 * y)
+    m = mat_mul(rot(-55, 1, 0, 0), rot(10 + 1.5 * f, 0, 0, 1))
+    m[2][3] = -5.5
+    e = [sum(m[r][k] * p for k, p in enumerate((x, y, z, 1))) for r in range(4)]
+    fy = 1 / math.tan(math.radians(20))
+    d = -e[2]
+    sx = int(round((e[0] / d * fy / (w / h) + 1) * w / 2 - 0.5))
+    sy = int(round((1 - e[1] / d * fy) * h / 2 - 0.5))
+    r, g, b = px(img, sx, sy)
+    result(r > 200 and g < 90 and b < 60, "lookup2d: the hot spot at pixel %d,%d is red (%d, %d, %d)" % (sx, sy, r, g, b))
+    bg = (c8(0.1),) * 3
+    result(px(img, 0, 0) == bg and px(img, w - 1, 0) == bg, "lookup2d: the top corners are the clear colour")
+    # isotherms: black pixels inside the plate, between coloured ones
+    black = sum(1 for yy in range(h // 4, 3 * h // 4, 3) for xx in range(w // 4, 3 * w // 4, 3)
+                if px(img, xx, yy) == (0, 0, 0))
+    result(black > 50, "lookup2d: isotherm pixels (black) on the plate (%d samples)" % black)
+
+
 def main():
     d = sys.argv[1]
     frames = int(sys.argv[2]) if len(sys.argv) > 2 else 3
@@ -152,6 +179,7 @@ def main():
     molecule(load(os.path.join(d, "molecule.png")), frames)
     wireframe(load(os.path.join(d, "wireframe.png")), load(os.path.join(d, "wireframe-nocue.png")))
     texture(load(os.path.join(d, "texture.png")))
+    lookup2d(load(os.path.join(d, "lookup2d.png")), frames)
     return 1 if failed else 0
 
 

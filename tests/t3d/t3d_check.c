@@ -558,6 +558,62 @@ static void check_compositing(t3d_context *c)
 	       p[1] & 0xffffff, want1[0], want1[1], want1[2]);
 }
 
+static void check_lookup2d(Display *dpy, t3d_conn *conn)
+{
+	/* a table whose entry is its own index: each pixel shows the two
+	 * interpolated attributes, compared with barycentric interpolation */
+	Window w = make_window(dpy, 380, 320);
+	t3d_context *c = t3d_context_create(conn, w, T3D_BUFFER_TABLE);
+	if (!c) {
+		result(false, "lookup2d context: %s", t3d_conn_error(conn));
+		return;
+	}
+	uint32_t *lut = malloc(65536 * sizeof(uint32_t));
+	for (uint32_t i = 0; i < 65536; i++)
+		lut[i] = i;
+	ortho_setup(c);
+	t3d_clear(c, T3D_CLEAR_COLOR, 0, 0, 0, 1);
+	int rc = t3d_lookup2d_table(c, lut);
+	free(lut);
+	if (rc == T3D_OK)
+		rc = t3d_lookup2d(c, true);
+	double v[3][2] = { { 20.5, 10.5 }, { 300.5, 60.5 }, { 90.5, 230.5 } };
+	double st[3][2] = { { 0, 0.1 }, { 1, 0.3 }, { 0.2, 1 } };
+	t3d_begin(c, T3D_TRIANGLES);
+	for (int i = 0; i < 3; i++) {
+		t3d_texcoord2f(c, st[i][0], st[i][1]);
+		t3d_vertex3f(c, v[i][0] + 0.5, H - v[i][1] - 0.5, -1);
+	}
+	t3d_end(c);
+	t3d_lookup2d(c, false);
+	if (rc == T3D_OK)
+		rc = t3d_read_pixels(c, T3D_READ_COLOR, 0, 0, W, H, pix);
+	double det = (v[1][0] - v[0][0]) * (v[2][1] - v[0][1]) -
+		     (v[2][0] - v[0][0]) * (v[1][1] - v[0][1]);
+	int n = 0, bad = 0;
+	for (int y = 0; y < H && rc == T3D_OK; y += 5)
+		for (int x = 0; x < W; x += 5) {
+			double b1 = ((x - v[0][0]) * (v[2][1] - v[0][1]) -
+				     (v[2][0] - v[0][0]) * (y - v[0][1])) / det;
+			double b2 = ((v[1][0] - v[0][0]) * (y - v[0][1]) -
+				     (x - v[0][0]) * (v[1][1] - v[0][1])) / det;
+			double b0 = 1 - b1 - b2;
+			if (b0 < 0.01 || b1 < 0.01 || b2 < 0.01)
+				continue;
+			double s = 255 * (b0 * st[0][0] + b1 * st[1][0] + b2 * st[2][0]);
+			double t = 255 * (b0 * st[0][1] + b1 * st[1][1] + b2 * st[2][1]);
+			uint32_t p = pix[y * W + x];
+			bad += fabs((double)(p & 255) - s) > 1 ||
+			       fabs((double)((p >> 8) & 255) - t) > 1;
+			n++;
+		}
+	result(rc == T3D_OK && n > 300 && bad == 0, "2D lookup: %d samples "
+	       "index the table at the interpolated attributes (%d wrong; %s)",
+	       n, bad, t3d_error_message(c));
+	t3d_context_destroy(c);
+	XDestroyWindow(dpy, w);
+}
+
 static void check_errors(Display *dpy, t3d_conn *conn)
 {
 	/* a window that does not exist: an error message, no exit */
@@ -628,6 +684,7 @@ int main(int argc, char **argv)
 	check_lines(dpy, conn);
 	check_spheres(dpy, conn);
 	check_texture(dpy, conn);
+	check_lookup2d(dpy, conn);
 	check_errors(dpy, conn);
 	t3d_context_destroy(c);
 	t3d_close(conn);
