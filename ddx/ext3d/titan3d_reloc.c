@@ -88,6 +88,7 @@ typedef struct walk {
 	bool ok;
 	uint8_t *swapped; /* per data word: already in host order */
 	size_t nwords;
+	size_t ndata;     /* the client's bytes (DMA_READ writes only those) */
 } walk;
 
 static bool refuse(walk *w, const char *fmt, ...)
@@ -769,6 +770,10 @@ static bool op_dma(walk *w)
 		for (int32_t row = 0; row < out[3]; row++) {
 			uint64_t at = (uint64_t)q[5] + (uint64_t)row * stride;
 
+			if (read && at + rowbytes > w->ndata)
+				return refuse(w, "DMA_READ row %d at offset %llu runs past the %zu-byte data buffer",
+					      row, (unsigned long long)at,
+					      w->ndata);
 			if (read)
 				record_read(w, (uint32_t)at, rowbytes);
 			else if (bpp >= 4)
@@ -1154,6 +1159,7 @@ bool t3d_reloc_run(t3d_reloc *r, const t3d_target *t, t3d_regs *regs,
 	r->tables_loaded = false;
 	r->err[0] = '\0';
 	w.nwords = (ndata + 3) / 4;
+	w.ndata = ndata;
 	if (ndata) {
 		void *where;
 

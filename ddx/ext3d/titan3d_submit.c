@@ -176,11 +176,12 @@ t3d_submit(ClientPtr client, t3d_context *ctx, const uint32_t *cmd,
 		t3d_tables_record(ctx, &r.out, nrun);
 	if (last_fence(r.out.cmd, r.out.ncmd, nrun, &fence))
 		ctx->last_fence = fence;
-	if (readback)
+	if (readback) /* the checker kept every read inside ndata */
 		for (size_t i = 0; i < r.nreads; i++)
-			memcpy((uint8_t *)readback + r.reads[i].offset,
-			       r.out.data + r.reads[i].offset,
-			       r.reads[i].bytes);
+			if ((size_t)r.reads[i].offset + r.reads[i].bytes <= ndata)
+				memcpy((uint8_t *)readback + r.reads[i].offset,
+				       r.out.data + r.reads[i].offset,
+				       r.reads[i].bytes);
 	if (ctx->win->viewable && RegionNotEmpty(&ctx->win->clipList))
 		DamageDamageRegion(&ctx->win->drawable, &ctx->win->clipList);
 
