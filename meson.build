@@ -36,3 +36,5 @@ endif
 # issue 8: libtitan3d's integration client and demos (libX11, libXext)
 subdir('tests/t3d')
 subdir('demos')
+# issue 8: the 3D benchmark clients (scripts/bench --3d), after libtitan3d
+subdir('bench/t3d')
