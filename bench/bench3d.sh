@@ -1,0 +1,117 @@
+# bench3d.sh: the --3d mode of scripts/bench (sourced by it; issue 8).
+# Runs bench/t3d_bench on Xtitan, bench/gl_bench on the stock Xvfb with
+# Mesa llvmpipe and bench/board_bench --table1, then prints the table (or,
+# with --table1, one line per row) and writes the PNG plot (bench_plot).
+# Uses scripts/bench's ROOT BUILD SERVER REFERENCE SERVER_ARGS
+# REFERENCE_ARGS BUILD_IT TABLE1 MS PLOT.
+
+bench_3d() {
+  local geometry="-screen 0 1280x768x24"
+  local bin=$BUILD/bench/t3d t3d gl board load out_t3d out_gl out_bb
+  if [ -z "$SERVER" ]; then
+    SERVER=$BUILD/ddx/Xtitan
+    if [ "$BUILD_IT" = 1 ]; then
+      echo "== building (scripts/build) ==" >&2
+      BUILD=$BUILD "$ROOT/scripts/build" >&2 ||
+        echo "scripts/bench: the build failed; benchmarking what is built" >&2
+    fi
+  fi
+  t3d=$bin/t3d_bench gl=$bin/gl_bench board=$BUILD/bench/board_bench
+  for s in "$REFERENCE" "$SERVER" "$t3d"; do
+    [ -x "$s" ] || { echo "scripts/bench: $s not found or not executable" >&2; return 2; }
+  done
+  [ -n "$PLOT" ] || PLOT=$BUILD/bench-3d.png
+
+  # shellcheck source=tests/diff/servers.sh
+  . "$ROOT/tests/diff/servers.sh"
+  export LIBGL_ALWAYS_SOFTWARE=1
+  start_server xtitan "$SERVER" "$geometry $SERVER_ARGS" || return 2
+  local dsrv=$STARTED_DISPLAY psrv=$STARTED_PID dref="" pref=""
+  if [ -x "$gl" ]; then
+    start_server xvfb "$REFERENCE" "$geometry +extension GLX $REFERENCE_ARGS" || return 2
+    dref=$STARTED_DISPLAY pref=$STARTED_PID
+  else
+    echo "scripts/bench: no $gl (built only with dependency('gl')): mesa=-" >&2
+  fi
+  load=$(cut -d' ' -f1-3 /proc/loadavg)
+
+  echo "== t3d_bench on Xtitan $dsrv ==" >&2
+  out_t3d=$("$t3d" -display "$dsrv" --ms "$MS") || {
+    echo "$out_t3d" >&2
+    echo "scripts/bench: t3d_bench failed" >&2
+    return 1
+  }
+  server_alive "$psrv" || { echo "scripts/bench: Xtitan died" >&2; return 1; }
+  out_gl=""
+  if [ -n "$dref" ]; then
+    echo "== gl_bench on Xvfb $dref ==" >&2
+    out_gl=$("$gl" -display "$dref" --ms "$MS") ||
+      echo "scripts/bench: gl_bench failed: mesa=-" >&2
+  fi
+  out_bb=""
+  if [ -x "$board" ]; then
+    echo "== board_bench --table1 ==" >&2
+    out_bb=$("$board" --table1 2>/dev/null) || out_bb=""
+  fi
+  stop_server "$psrv"
+  [ -z "$pref" ] || stop_server "$pref"
+
+  # one line per row: name system standalone model paper mesa unit bb_model
+  # (the t3d lines' order; mesa the faster of immediate and arrays)
+  local rows
+  rows=$(awk -v glout="$out_gl" -v bbout="$out_bb" '
+    function field(line, key,   n, i, a, kv) {
+      n = split(line, a, " ")
+      for (i = 1; i <= n; i++) { split(a[i], kv, "="); if (kv[1] == key) return kv[2] }
+      return ""
+    }
+    BEGIN {
+      n = split(glout, g, "\n")
+      for (i = 1; i <= n; i++) if (g[i] ~ /^gl /) {
+        split(g[i], w, " "); im = field(g[i], "immediate"); ar = field(g[i], "arrays")
+        mesa[w[2]] = (im + 0 > ar + 0) ? im : ar
+      }
+      n = split(bbout, b, "\n")
+      for (i = 1; i <= n; i++) if (b[i] ~ /^table1 /) { split(b[i], w, " "); bb[w[2]] = field(b[i], "model") }
+    }
+    /^t3d / {
+      name = $2
+      printf "%s %s %s %s %s %s %s %s\n", name, field($0, "system"), field($0, "standalone"),
+        field($0, "model"), field($0, "paper"), (name in mesa) ? mesa[name] : "-",
+        field($0, "unit"), (name in bb) ? bb[name] : "-"
+    }' <<<"$out_t3d")
+
+  if [ "$TABLE1" = 1 ]; then
+    awk '{ printf "table1 %s system=%s standalone=%s model=%s paper=%s mesa=%s\n", $1, $2, $3, $4, $5, $6 }' <<<"$rows"
+  else
+    echo "Table 1 through TITAN-3D; load average before the run: $load; $(nproc) cores"
+    grep '^#' <<<"$out_t3d" | sed 's/^# /t3d_bench: /'
+    grep '^#' <<<"$out_gl" | sed 's/^# /gl_bench: /'
+    echo "system: through libtitan3d (transform, light, clip, set up); standalone: prebuilt packets"
+    echo "resubmitted; model: the cycle model's rate (board cycles / 40 MHz) for the standalone packets;"
+    echo "paper: Table 1 standalone column; mesa: llvmpipe, the faster of immediate mode and vertex arrays;"
+    echo "bb_model: bench/board_bench --table1's model on its own workload. Rates per second."
+    printf '%-9s %11s %11s %11s %11s %11s %9s %9s %11s  %s\n' row system standalone model paper mesa \
+      "stand/pap" "sys/mesa" bb_model unit
+    awk '{
+      sp = ($5 > 0) ? sprintf("%.2f", $3 / $5) : "-"
+      om = ($6 != "-" && $6 > 0) ? sprintf("%.3g", $2 / $6) : "-"
+      printf "%-9s %11.4g %11.4g %11.4g %11.4g %11s %9s %9s %11s  %s\n", $1, $2, $3, $4, $5,
+        ($6 == "-") ? "-" : sprintf("%.4g", $6), sp, om, ($8 == "-") ? "-" : sprintf("%.4g", $8), $7
+    }' <<<"$rows"
+    echo "targets: standalone >= 20x paper on every row; triangle system rate ahead of mesa"
+    awk '{ if ($3 < 20 * $5) printf "  %s: standalone %.2fx the paper (target 20x: short by %.1fx)\n", $1, $3 / $5, 20 * $5 / $3
+           else printf "  %s: standalone %.2fx the paper: met\n", $1, $3 / $5
+           if ($1 == "triangle" && $6 != "-") printf "  triangle vs mesa: system %.3gx mesa (%s)\n", $2 / $6, ($2 > $6) ? "met" : "missed" }' <<<"$rows"
+  fi
+  if [ -x "$bin/bench_plot" ]; then
+    if "$bin/bench_plot" "$PLOT" <<<"$rows"; then
+      echo "plot: $PLOT" >&2
+    else
+      echo "scripts/bench: bench_plot failed" >&2
+    fi
+  else
+    echo "scripts/bench: no $bin/bench_plot (libpng): no plot" >&2
+  fi
+  return 0
+}
