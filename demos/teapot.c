@@ -6,6 +6,7 @@
  * linear colour functions on the board); the outline is POLYLINE segments
  * along every patch quad's edges. --mode fill|outline|both draws one
  * teapot in that mode instead; both is fill with black outlines.
+ * --double draws each frame in the back buffer and swaps (an area copy).
  */
 #include <math.h>
 #include <stdio.h>
@@ -83,11 +84,17 @@ int main(int argc, char **argv)
 	demo d;
 	teapot_patch patches[TEAPOT_PATCHES];
 
-	if (!demo_open(&d, "teapot", argc, argv, 800, 400, T3D_BUFFER_Z))
+	bool dbl = false;
+	for (int i = 1; i < argc; i++)
+		dbl = dbl || !strcmp(argv[i], "--double");
+	if (!demo_open(&d, "teapot", argc, argv, 800, 400, T3D_BUFFER_Z |
+		       (dbl ? T3D_BUFFER_BUILDUP : 0)))
 		return 1;
 	unsigned mode = 0; /* side by side */
 	for (int i = 1; i < d.argc; i++) {
-		if (!strcmp(d.argv[i], "--mode") && i + 1 < d.argc) {
+		if (!strcmp(d.argv[i], "--double")) {
+			continue;
+		} else if (!strcmp(d.argv[i], "--mode") && i + 1 < d.argc) {
 			const char *m = d.argv[++i];
 			mode = !strcmp(m, "fill") ? T3D_FILL :
 			       !strcmp(m, "outline") ? T3D_OUTLINE :
@@ -96,7 +103,8 @@ int main(int argc, char **argv)
 			mode = 99;
 		}
 		if (mode == 99) {
-			fprintf(stderr, "teapot: options: --mode fill|outline|both\n");
+			fprintf(stderr, "teapot: options: --mode fill|outline|both "
+				"--double\n");
 			return 2;
 		}
 	}
@@ -107,6 +115,8 @@ int main(int argc, char **argv)
 			return 1;
 		}
 	t3d_context *c = d.ctx;
+	if (dbl)
+		t3d_draw_buffer(c, T3D_BACK);
 	t3d_depth_test(c, true);
 	t3d_ambient(c, 0.15, 0.15, 0.15);
 	t3d_light_enable(c, 0, true);
@@ -119,7 +129,7 @@ int main(int argc, char **argv)
 			draw(c, T3D_FILL, 0, d.w / 2, d.h, angle);
 			draw(c, T3D_OUTLINE, d.w / 2, d.w - d.w / 2, d.h, angle);
 		}
-		if (t3d_finish(c) != T3D_OK) {
+		if ((dbl ? t3d_swap(c) : t3d_finish(c)) != T3D_OK) {
 			fprintf(stderr, "teapot: %s\n", t3d_error_message(c));
 			break;
 		}

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "t3d_ctx.h"
+#include "titan3dproto.h"
 
 static double *cur(t3d_context *ctx)
 {
@@ -341,6 +342,34 @@ int t3d_depth_test(t3d_context *ctx, bool on)
 	ctx->pk.want.zfunc = on ? TB_Z_LEQUAL : TB_Z_ALWAYS;
 	ctx->pk.want.write_en = TB_WE_DATA | (on ? TB_WE_Z : 0);
 	return T3D_OK;
+}
+
+int t3d_draw_buffer(t3d_context *ctx, enum t3d_draw_buffer buf)
+{
+	if (buf == T3D_BACK && !(ctx->buffers & T3D_BUFFER_BUILDUP))
+		return t3d_fail(ctx, T3D_ESTATE, "a back buffer needs a context "
+				"with T3D_BUFFER_BUILDUP");
+	if (buf != T3D_BACK && buf != T3D_FRONT)
+		return t3d_fail(ctx, T3D_EARG, "draw buffer %d", (int)buf);
+	ctx->pk.want.dst_buffer = buf == T3D_BACK ? TITAN3D_BUFFER_BUILDUP :
+						   TITAN3D_BUFFER_WINDOW;
+	return T3D_OK;
+}
+
+int t3d_swap(t3d_context *ctx)
+{
+	if (!(ctx->buffers & T3D_BUFFER_BUILDUP))
+		return t3d_fail(ctx, T3D_ESTATE, "t3d_swap needs a context with "
+				"T3D_BUFFER_BUILDUP (the back buffer)");
+	if (ctx->in_begin)
+		return t3d_fail(ctx, T3D_ESTATE, "t3d_swap inside t3d_begin");
+	/* the server's VIDEO POST_COPY is not a client's to use: an area
+	 * copy from the back buffer into the window (§5's post rendering
+	 * area copy) */
+	t3d_pack_copy_to_window(&ctx->pk, TITAN3D_BUFFER_BUILDUP,
+				TITAN3D_BUFFER_WINDOW, 0, 0, ctx->vp.win_w,
+				ctx->vp.win_h);
+	return t3d_flush(ctx);
 }
 
 static uint32_t pixel(double r, double g, double b)

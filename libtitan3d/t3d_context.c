@@ -257,9 +257,11 @@ int t3d_read_pixels(t3d_context *ctx, enum t3d_read_buffer buf, int x,
 		    int y, int w, int h, uint32_t *out)
 {
 	int b = buf == T3D_READ_COLOR ? TITAN3D_BUFFER_WINDOW :
-		buf == T3D_READ_DEPTH ? TITAN3D_BUFFER_Z : -1;
+		buf == T3D_READ_DEPTH ? TITAN3D_BUFFER_Z :
+		buf == T3D_READ_BACK ? TITAN3D_BUFFER_BUILDUP : -1;
 
-	if (b < 0 || (b == TITAN3D_BUFFER_Z && !(ctx->buffers & T3D_BUFFER_Z)))
+	if (b < 0 || (b == TITAN3D_BUFFER_Z && !(ctx->buffers & T3D_BUFFER_Z)) ||
+	    (b == TITAN3D_BUFFER_BUILDUP && !(ctx->buffers & T3D_BUFFER_BUILDUP)))
 		return t3d_fail(ctx, T3D_EARG, "t3d_read_pixels: no such buffer");
 	if (x < 0 || y < 0 || w < 0 || h < 0 || x + w > ctx->vp.win_w ||
 	    y + h > ctx->vp.win_h || !out)

@@ -52,8 +52,9 @@ void t3d_pack_state(t3d_packer *p)
 {
 	t3d_hwstate *w = &p->want, *h = &p->loaded;
 
+	load(p, TB_REG_DST_QUAD, w->dst_buffer, &h->dst_buffer);
+	load(p, TB_REG_SRC_QUAD, w->src_buffer, &h->src_buffer);
 	if (p->fresh) {
-		tb_emit_reg(&p->cb, TB_REG_DST_QUAD, (uint32_t)w->dst_buffer);
 		tb_emit_reg(&p->cb, TB_REG_ROP, TB_ROP_COPY);
 		tb_emit_reg(&p->cb, TB_REG_PLANEMASK, 0xffffffffu);
 		if (w->z_buffer >= 0)
@@ -135,6 +136,25 @@ void t3d_pack_clear(t3d_packer *p, bool color, bool depth, int x, int y,
 		tb_emit_reg(&p->cb, TB_REG_WRITE_EN, p->loaded.write_en);
 	}
 	tb_emit_clear(&p->cb, flags, x, y, w, h);
+}
+
+void t3d_pack_copy_to_window(t3d_packer *p, uint32_t src, uint32_t window,
+			     int x, int y, int w, int h)
+{
+	uint32_t dst = p->want.dst_buffer, src0 = p->want.src_buffer;
+	uint32_t we = p->want.write_en, zf = p->want.zfunc;
+
+	t3d_pack_end_segments(p);
+	p->want.dst_buffer = window;
+	p->want.src_buffer = src;
+	p->want.write_en = TB_WE_DATA; /* a copy neither tests nor writes z */
+	p->want.zfunc = TB_Z_ALWAYS;
+	t3d_pack_state(p);
+	tb_emit_copy_area(&p->cb, x, y, x, y, w, h);
+	p->want.dst_buffer = dst;
+	p->want.src_buffer = src0;
+	p->want.write_en = we;
+	p->want.zfunc = zf;
 }
 
 void t3d_pack_fence(t3d_packer *p, uint32_t seq)

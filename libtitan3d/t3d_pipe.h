@@ -179,7 +179,8 @@ typedef struct t3d_hwstate {
 	uint32_t fg;
 	uint32_t bg;
 	uint32_t clear_z;
-	int dst_buffer;    /* enum titan3d_buffer numbers (proto/): WINDOW */
+	uint32_t dst_buffer; /* enum titan3d_buffer numbers (proto/): WINDOW, */
+	uint32_t src_buffer; /* or BUILDUP as the back buffer */
 	int z_buffer;      /* Z, or -1 without a depth buffer */
 } t3d_hwstate;
 
@@ -209,6 +210,10 @@ void t3d_pack_end_segments(t3d_packer *p);
 void t3d_pack_clear(t3d_packer *p, bool color, bool depth, int x, int y,
 		    int w, int h);
 void t3d_pack_fence(t3d_packer *p, uint32_t seq);
+/* the rectangle of buffer src copied to the same place in the window
+ * (the post rendering area copy of §5) */
+void t3d_pack_copy_to_window(t3d_packer *p, uint32_t src, uint32_t window,
+			     int x, int y, int w, int h);
 /* a table's entries into the TABLE buffer at (x, y) */
 void t3d_pack_table(t3d_packer *p, enum tb_table_kind kind, uint32_t slot,
 		    int quad, int x, int y, const uint32_t *entries,

@@ -207,8 +207,17 @@ int t3d_flush(t3d_context *ctx);
  * returns the first error of anything sent since the last finish */
 int t3d_finish(t3d_context *ctx);
 
+/* Double buffering: with T3D_BUFFER_BUILDUP, t3d_draw_buffer(T3D_BACK)
+ * draws into the buildup quadrant at the window's place and t3d_swap
+ * copies it into the window (an area copy, §5's post rendering copy: the
+ * video path's POST_COPY is the server's) and flushes. */
+enum t3d_draw_buffer { T3D_FRONT = 0, T3D_BACK = 1 };
+int t3d_draw_buffer(t3d_context *ctx, enum t3d_draw_buffer buf);
+int t3d_swap(t3d_context *ctx);
+
 /* ---- read-back and statistics ---- */
-enum t3d_read_buffer { T3D_READ_COLOR = 0, T3D_READ_DEPTH = 1 };
+enum t3d_read_buffer { T3D_READ_COLOR = 0, T3D_READ_DEPTH = 1,
+		       T3D_READ_BACK = 2 };
 /* w * h words, row by row: pixels 0xAARRGGBB, or depth as stored;
  * window-relative rectangle inside the window; finishes first */
 int t3d_read_pixels(t3d_context *ctx, enum t3d_read_buffer buf, int x,

@@ -176,6 +176,8 @@ def main():
     d = sys.argv[1]
     frames = int(sys.argv[2]) if len(sys.argv) > 2 else 3
     teapot(load(os.path.join(d, "teapot.png")))
+    a, b = load(os.path.join(d, "teapot.png")), load(os.path.join(d, "teapot-double.png"))
+    result(a[2] == b[2], "teapot --double: the swapped frame is the directly drawn one, pixel for pixel")
     molecule(load(os.path.join(d, "molecule.png")), frames)
     wireframe(load(os.path.join(d, "wireframe.png")), load(os.path.join(d, "wireframe-nocue.png")))
     texture(load(os.path.join(d, "texture.png")))

@@ -614,6 +614,49 @@ static void check_lookup2d(Display *dpy, t3d_conn *conn)
 	XDestroyWindow(dpy, w);
 }
 
+static void check_double_buffer(Display *dpy, t3d_conn *conn)
+{
+	/* drawing into the back buffer leaves the window alone until the
+	 * swap copies it in */
+	Window w = make_window(dpy, 700, 40);
+	t3d_context *c = t3d_context_create(conn, w, T3D_BUFFER_Z |
+					    T3D_BUFFER_BUILDUP);
+	if (!c) {
+		result(false, "back-buffer context: %s", t3d_conn_error(conn));
+		return;
+	}
+	uint32_t before, back, after, z;
+	ortho_setup(c);
+	t3d_depth_test(c, true);
+	t3d_clear(c, T3D_CLEAR_COLOR | T3D_CLEAR_DEPTH, 0, 1, 0, 1);
+	int rc = t3d_draw_buffer(c, T3D_BACK);
+	t3d_clear(c, T3D_CLEAR_COLOR | T3D_CLEAR_DEPTH, 1, 0, 0, 1);
+	double v[3][2] = { { 10, 10 }, { 300, 10 }, { 10, 230 } };
+	tri(c, 0, 0, 1, -2, v);
+	if (rc == T3D_OK)
+		rc = t3d_read_pixels(c, T3D_READ_COLOR, 40, H - 40, 1, 1, &before);
+	if (rc == T3D_OK)
+		rc = t3d_read_pixels(c, T3D_READ_BACK, 40, H - 40, 1, 1, &back);
+	if (rc == T3D_OK)
+		rc = t3d_read_pixels(c, T3D_READ_DEPTH, 40, H - 40, 1, 1, &z);
+	if (rc == T3D_OK)
+		rc = t3d_swap(c);
+	if (rc == T3D_OK)
+		rc = t3d_read_pixels(c, T3D_READ_COLOR, 40, H - 40, 1, 1, &after);
+	uint32_t corner = 0;
+	if (rc == T3D_OK)
+		rc = t3d_read_pixels(c, T3D_READ_COLOR, W - 5, 5, 1, 1, &corner);
+	result(rc == T3D_OK && (before & 0xffffff) == 0x00ff00 &&
+	       (back & 0xffffff) == 0x0000ff && (after & 0xffffff) == 0x0000ff &&
+	       (corner & 0xffffff) == 0xff0000 && fabs(z - 0.2 * 4294967295.0) < 65536,
+	       "double buffer: window %06x while the back buffer has %06x, "
+	       "after the swap %06x (corner %06x, depth tested in the back "
+	       "buffer %u; %s)", before & 0xffffff, back & 0xffffff,
+	       after & 0xffffff, corner & 0xffffff, z, t3d_error_message(c));
+	t3d_context_destroy(c);
+	XDestroyWindow(dpy, w);
+}
+
 static void check_errors(Display *dpy, t3d_conn *conn)
 {
 	/* a window that does not exist: an error message, no exit */
@@ -685,6 +728,7 @@ int main(int argc, char **argv)
 	check_spheres(dpy, conn);
 	check_texture(dpy, conn);
 	check_lookup2d(dpy, conn);
+	check_double_buffer(dpy, conn);
 	check_errors(dpy, conn);
 	t3d_context_destroy(c);
 	t3d_close(conn);
