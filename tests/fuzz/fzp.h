@@ -24,6 +24,7 @@ typedef struct fzp_conn {
 	int titan_major;     /* TITAN-3D's major opcode, 0 when absent */
 	/* resources made by fzp_setup_resources */
 	uint32_t win, pix24, pix1, gc, gc1, font;
+	uint32_t ctx;        /* the last TITAN-3D context created (0: none) */
 	/* the request being built, and the batch it goes into */
 	uint8_t *out;
 	size_t nout, cap;

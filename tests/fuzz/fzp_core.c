@@ -46,6 +46,13 @@ static uint32_t size16(fzp_rng *r)
 	return fzp_below(r, 120);
 }
 
+/* an arc's size: extremes rarer, since mi's wide arcs of 65535 pixels
+ * take seconds each (a minute for a few dozen on a sanitized server) */
+static uint32_t arc_size(fzp_rng *r)
+{
+	return fzp_below(r, 8) ? fzp_below(r, 120) : size16(r);
+}
+
 /* an enumeration value 0..n-1, out of range one time in 32 */
 static uint32_t choice(fzp_rng *r, uint32_t n)
 {
@@ -201,7 +208,7 @@ static void items(fzp_conn *c, fzp_rng *r, uint32_t n, int k, int m,
 		for (int j = 0; j < k; j++)
 			fzp_put16(c, (uint32_t)fzp_coord(r));
 		for (int j = 0; j < m; j++)
-			fzp_put16(c, size16(r));
+			fzp_put16(c, angles ? arc_size(r) : size16(r));
 		for (int j = 0; j < angles; j++)
 			fzp_put16(c, fzp_rand(r));
 	}

@@ -62,8 +62,8 @@ static int connect_fresh(fzp_conn *c, const char *display, int msb)
 /* 0 alive; 3 the server accepts no connection; 4 it accepts one but
  * does not answer. Three tries: at once, after 0.2 s (the first
  * connection after a client closed mid-request is dropped by the
- * xorg-server's os layer, Xvfb's too), after 5 s more (a wide arc may
- * keep it busy). */
+ * xorg-server's os layer, Xvfb's too), after 5 s more with 30 s to
+ * answer (mi's wide arcs of 65535 pixels may keep it busy). */
 static int liveness(const char *display, counts *n)
 {
 	static const unsigned wait_us[] = { 0, 200000, 5000000 };
@@ -79,10 +79,11 @@ static int liveness(const char *display, counts *n)
 				fprintf(stderr, "fuzz_proto: liveness: %s\n", err);
 			else if (n)
 				n->dropped++;
-			rc = 3;
+			/* refused: no server; accepted but silent: busy */
+			rc = strstr(err, "cannot connect") ? 3 : 4;
 			continue;
 		}
-		rc = fzp_sync(&c, 10000) == 1 ? 0 : 4;
+		rc = fzp_sync(&c, attempt == 2 ? 30000 : 10000) == 1 ? 0 : 4;
 		fzp_close(&c);
 		if (!rc)
 			return 0;
@@ -95,13 +96,13 @@ static int build(fzp_conn *c, uint64_t seed, counts *n)
 {
 	fzp_rng r = { seed | 1 };
 	uint16_t seq0 = c->seq;
-	int slipped = 0, next = (int)fzp_below(&r, 2);
+	int slipped = 0, next = (int)fzp_below(&r, 4);
 
 	for (int part = 0; part < 3; part++) {
 		fzp_core_batch(c, &r, 5 + (int)fzp_below(&r, 20));
 		for (int k = 0; k < next; k++, n->ext++)
 			slipped |= fzp_ext_request(c, &r);
-		next = (int)fzp_below(&r, 2);
+		next = (int)fzp_below(&r, 4);
 	}
 	for (int k = 0; k < 16; k++) { /* NoOperation: fills a short slip */
 		size_t at = fzp_begin(c, 127, 0);

@@ -17,7 +17,8 @@ endif
 fz_x11 = dependency('x11', required : false)
 if fz_x11.found()
   executable('fuzz_proto', 'fzp_main.c', 'fzp_conn.c', 'fzp_core.c',
-    'fzp_ext.c', dependencies : [fz_x11], install : false)
+    'fzp_ext.c', 'fzb_packet.c', dependencies : [fz_x11, hwemu_dep],
+    install : false)
   executable('extremes', 'extremes.c', dependencies : [fz_x11],
     install : false)
   # the soak test's clients (tests/soak/run), built here so that the
