@@ -10,6 +10,11 @@
  *
  *   t3d NAME system=RATE standalone=RATE model=RATE paper=RATE unit=UNIT ...
  *
+ * and, to check the work is the paper's, the pixels the board wrote per
+ * primitive in one drawing with the depth test off (pixels_each=LIBRARY,
+ * STANDALONE: the primitives' size on screen) and what the library sent
+ * (lib_packets: QUAD packets, triangles, segments, spheres a drawing).
+ *
  * Each measurement is calibrated to about --ms milliseconds and ends with
  * a fence (t3d_finish, or FENCE + QueryFence on the raw context).
  *
@@ -48,6 +53,8 @@ static int chunk_items(enum t3d_row row)
 
 struct result {
 	double system, standalone, model, lib_model;
+	/* pixels written a primitive with the depth test off (coverage) */
+	double lib_pixels, raw_pixels;
 	uint64_t lib_quads, lib_triangles, lib_segments, lib_spheres;
 	bool shm;
 };
@@ -62,14 +69,24 @@ static long reps_for(double once, double ms)
 static bool run_system(t3d_context *ctx, const struct t3d_scene *s,
 		       double ms, struct result *r)
 {
+	t3d_stats a, b;
 	if (t3d_scene_setup(ctx, s) != T3D_OK)
 		goto fail;
+	/* the first drawing also loads (or reloads) the context's tables */
+	t3d_scene_draw(ctx, s);
+	if (t3d_finish(ctx) != T3D_OK)
+		goto fail;
+	/* coverage (one drawing with the depth test off) and calibration */
+	t3d_depth_test(ctx, false);
+	t3d_stats_get(ctx, &a);
 	double t0 = now_s();
 	t3d_scene_draw(ctx, s);
 	if (t3d_finish(ctx) != T3D_OK)
 		goto fail;
 	long reps = reps_for(now_s() - t0, ms);
-	t3d_stats a, b;
+	t3d_stats_get(ctx, &b);
+	r->lib_pixels = (double)(b.pixels - a.pixels) / s->count;
+	t3d_depth_test(ctx, true);
 	t3d_stats_get(ctx, &a);
 	t0 = now_s();
 	for (long i = 0; i < reps; i++)
@@ -107,6 +124,19 @@ static bool raw_counters(t3d_raw *raw, uint64_t c[TITAN3D_CTX_STAT_COUNT])
 	return true;
 }
 
+/* sets the depth function on the raw context */
+static bool load_zfunc(t3d_raw *raw, enum tb_zfunc f)
+{
+	tb_cmdbuf cb;
+	tb_cmdbuf_init(&cb);
+	tb_emit_reg(&cb, TB_REG_ZFUNC, (uint32_t)f);
+	bool ok = t3d_raw_load(raw, cb.cmd, cb.ncmd, NULL, 0);
+	tb_cmdbuf_fini(&cb);
+	if (ok)
+		t3d_raw_submit(raw);
+	return ok && t3d_raw_finish(raw);
+}
+
 static bool run_standalone(Display *dpy, Window win, const struct t3d_scene *s,
 			   double ms, struct result *r)
 {
@@ -130,8 +160,19 @@ static bool run_standalone(Display *dpy, Window win, const struct t3d_scene *s,
 	if (!t3d_raw_load(raw, pre.cmd, pre.ncmd, pre.data, pre.ndata))
 		goto out;
 	t3d_raw_submit(raw);
-	if (!t3d_raw_finish(raw) || !t3d_raw_load(raw, cb.cmd, cb.ncmd,
-						  cb.data, cb.ndata))
+	if (!t3d_raw_finish(raw) || !load_zfunc(raw, TB_Z_ALWAYS) ||
+	    !t3d_raw_load(raw, cb.cmd, cb.ncmd, cb.data, cb.ndata))
+		goto out;
+	/* coverage: one submission with the depth test off */
+	if (!raw_counters(raw, a))
+		goto out;
+	t3d_raw_submit(raw);
+	if (!t3d_raw_finish(raw) || !raw_counters(raw, b))
+		goto out;
+	r->raw_pixels = (double)(b[TITAN3D_CTX_PIXELS] - a[TITAN3D_CTX_PIXELS]) /
+			s->count;
+	if (!load_zfunc(raw, TB_Z_LEQUAL) ||
+	    !t3d_raw_load(raw, cb.cmd, cb.ncmd, cb.data, cb.ndata))
 		goto out;
 	double t0 = now_s();
 	t3d_raw_submit(raw);
@@ -255,11 +296,12 @@ int main(int argc, char **argv)
 		const struct t3d_row_info *ri = &t3d_rows[row];
 		printf("t3d %s system=%.4g standalone=%.4g model=%.4g "
 		       "paper=%.4g unit=%s lib_model=%.4g paper_4p=%.4g "
-		       "shm=%s chunk=%.0f lib_packets=quads:%llu,triangles:%llu,"
+		       "shm=%s chunk=%.0f pixels_each=%.3g,%.3g "
+		       "lib_packets=quads:%llu,triangles:%llu,"
 		       "segments:%llu,spheres:%llu\n",
 		       ri->name, r.system, r.standalone, r.model, ri->paper,
 		       ri->unit, r.lib_model, ri->paper_sys4,
-		       r.shm ? "yes" : "no", s.count,
+		       r.shm ? "yes" : "no", s.count, r.lib_pixels, r.raw_pixels,
 		       (unsigned long long)r.lib_quads,
 		       (unsigned long long)r.lib_triangles,
 		       (unsigned long long)r.lib_segments,
