@@ -50,6 +50,7 @@ if x11_t3d.found() and xext_t3d.found()
   import('pkgconfig').generate(libtitan3d,
     name : 'libtitan3d',
     description : 'TITAN-3D client library: the Stardent 3000 host pipeline on Xtitan',
+    version : '1.0.0',
     requires_private : ['x11', 'xext'],
   )
   install_man('../man/libtitan3d.3')
