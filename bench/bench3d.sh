@@ -3,7 +3,7 @@
 # Mesa llvmpipe and bench/board_bench --table1, then prints the table (or,
 # with --table1, one line per row) and writes the PNG plot (bench_plot).
 # Uses scripts/bench's ROOT BUILD SERVER REFERENCE SERVER_ARGS
-# REFERENCE_ARGS BUILD_IT TABLE1 MS PLOT.
+# REFERENCE_ARGS BUILD_IT TABLE1 MS BEST PLOT.
 
 bench_3d() {
   local geometry="-screen 0 1280x768x24"
@@ -36,7 +36,7 @@ bench_3d() {
   load=$(cut -d' ' -f1-3 /proc/loadavg)
 
   echo "== t3d_bench on Xtitan $dsrv ==" >&2
-  out_t3d=$("$t3d" -display "$dsrv" --ms "$MS") || {
+  out_t3d=$("$t3d" -display "$dsrv" --ms "$MS" --best "$BEST") || {
     echo "$out_t3d" >&2
     echo "scripts/bench: t3d_bench failed" >&2
     return 1
@@ -45,7 +45,7 @@ bench_3d() {
   out_gl=""
   if [ -n "$dref" ]; then
     echo "== gl_bench on Xvfb $dref ==" >&2
-    out_gl=$("$gl" -display "$dref" --ms "$MS") ||
+    out_gl=$("$gl" -display "$dref" --ms "$MS" --best "$BEST") ||
       echo "scripts/bench: gl_bench failed: mesa=-" >&2
   fi
   out_bb=""

@@ -10,7 +10,7 @@
  * primitive. Each row is timed in immediate mode (glBegin/glEnd, as
  * libtitan3d's API) and with vertex arrays (glDrawArrays).
  *
- *   gl_bench [-display NAME] [--ms N] [--rows polyline,triangle,...]
+ *   gl_bench [-display NAME] [--ms N] [--best N] [--rows polyline,...]
  *   prints: gl NAME immediate=RATE arrays=RATE unit=UNIT renderer="..."
  */
 #include <math.h>
@@ -23,6 +23,9 @@
 #include <GL/glx.h>
 
 #include "t3d_scene.h"
+
+/* each rate is the best of this many timed runs (--best), as t3d_bench */
+static int best_of = 3;
 
 static double now_s(void)
 {
@@ -195,21 +198,26 @@ static double timed(const struct t3d_scene *s, const struct arrays *a,
 	double once = now_s() - t0;
 	long reps = once > 0 ? (long)(ms / 1e3 / once) : 1;
 	reps = reps < 1 ? 1 : reps;
-	t0 = now_s();
-	for (long i = 0; i < reps; i++) {
-		if (arrays)
-			draw_arrays(s, a);
-		else
-			draw_immediate(s);
+	double best = 1e30;
+	for (int k = 0; k < best_of; k++) {
+		t0 = now_s();
+		for (long i = 0; i < reps; i++) {
+			if (arrays)
+				draw_arrays(s, a);
+			else
+				draw_immediate(s);
+		}
+		glFinish();
+		double t = now_s() - t0;
+		best = t < best ? t : best;
 	}
-	glFinish();
-	return s->count * reps / (now_s() - t0);
+	return s->count * reps / best;
 }
 
 static void usage(void)
 {
 	fprintf(stderr, "usage: gl_bench [-display NAME] [--ms N] "
-		"[--rows NAME,...]\n");
+		"[--best N] [--rows NAME,...]\n");
 	exit(2);
 }
 
@@ -225,10 +233,12 @@ int main(int argc, char **argv)
 			ms = atof(argv[++i]);
 		else if (!strcmp(argv[i], "--rows") && i + 1 < argc)
 			rows = argv[++i];
+		else if (!strcmp(argv[i], "--best") && i + 1 < argc)
+			best_of = atoi(argv[++i]);
 		else
 			usage();
 	}
-	if (!(ms > 0))
+	if (!(ms > 0) || best_of < 1)
 		usage();
 	Display *dpy = XOpenDisplay(display);
 	if (!dpy) {
@@ -272,8 +282,8 @@ int main(int argc, char **argv)
 	/* single-buffered drawing straight to the window, as t3d_bench */
 	glDrawBuffer(GL_FRONT);
 	const char *renderer = (const char *)glGetString(GL_RENDERER);
-	printf("# window %dx%d, %.0f ms a measurement, GL_RENDERER %s\n", w, h,
-	       ms, renderer ? renderer : "?");
+	printf("# window %dx%d, best of %d runs of %.0f ms, GL_RENDERER %s\n",
+	       w, h, best_of, ms, renderer ? renderer : "?");
 	for (int row = 0; row < ROW_COUNT; row++) {
 		if (row == ROW_SPHERE)
 			continue;

@@ -15,10 +15,11 @@
  * STANDALONE: the primitives' size on screen) and what the library sent
  * (lib_packets: QUAD packets, triangles, segments, spheres a drawing).
  *
- * Each measurement is calibrated to about --ms milliseconds and ends with
- * a fence (t3d_finish, or FENCE + QueryFence on the raw context).
+ * Each measurement is calibrated to about --ms milliseconds, ends with a
+ * fence (t3d_finish, or FENCE + QueryFence on the raw context) and is the
+ * best of --best runs (default 3).
  *
- *   t3d_bench [-display NAME] [--ms N] [--rows polyline,quad,...]
+ *   t3d_bench [-display NAME] [--ms N] [--best N] [--rows polyline,...]
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -32,6 +33,10 @@
 #include "titan3dproto.h"
 
 #define CLOCK_HZ 40e6 /* the IPEs' clock (TB_IPE_CLOCK_HZ) */
+
+/* each rate is the best of this many timed runs (--best): the machine is
+ * shared, and the fastest run is the one least disturbed */
+static int best_of = 3;
 
 static double now_s(void)
 {
@@ -88,20 +93,25 @@ static bool run_system(t3d_context *ctx, const struct t3d_scene *s,
 	r->lib_pixels = (double)(b.pixels - a.pixels) / s->count;
 	t3d_depth_test(ctx, true);
 	t3d_stats_get(ctx, &a);
-	t0 = now_s();
-	for (long i = 0; i < reps; i++)
-		t3d_scene_draw(ctx, s);
-	if (t3d_finish(ctx) != T3D_OK)
-		goto fail;
-	double t = now_s() - t0;
+	double t = 1e30;
+	for (int k = 0; k < best_of; k++) {
+		t0 = now_s();
+		for (long i = 0; i < reps; i++)
+			t3d_scene_draw(ctx, s);
+		if (t3d_finish(ctx) != T3D_OK)
+			goto fail;
+		double tk = now_s() - t0;
+		t = tk < t ? tk : t;
+	}
 	t3d_stats_get(ctx, &b);
 	r->system = s->count * reps / t;
+	uint64_t runs = (uint64_t)reps * (uint64_t)best_of;
 	double cyc = (double)(b.cycles - a.cycles);
-	r->lib_model = cyc > 0 ? s->count * reps / (cyc / CLOCK_HZ) : 0;
-	r->lib_quads = (b.quads - a.quads) / (uint64_t)reps;
-	r->lib_triangles = (b.triangles - a.triangles) / (uint64_t)reps;
-	r->lib_segments = (b.segments - a.segments) / (uint64_t)reps;
-	r->lib_spheres = (b.spheres - a.spheres) / (uint64_t)reps;
+	r->lib_model = cyc > 0 ? s->count * (double)runs / (cyc / CLOCK_HZ) : 0;
+	r->lib_quads = (b.quads - a.quads) / runs;
+	r->lib_triangles = (b.triangles - a.triangles) / runs;
+	r->lib_segments = (b.segments - a.segments) / runs;
+	r->lib_spheres = (b.spheres - a.spheres) / runs;
 	return true;
 fail:
 	fprintf(stderr, "t3d_bench %s (system): %s\n", t3d_rows[s->row].name,
@@ -181,17 +191,22 @@ static bool run_standalone(Display *dpy, Window win, const struct t3d_scene *s,
 	long reps = reps_for(now_s() - t0, ms);
 	if (!raw_counters(raw, a))
 		goto out;
-	t0 = now_s();
-	for (long i = 0; i < reps; i++)
-		t3d_raw_submit(raw);
-	if (!t3d_raw_finish(raw))
-		goto out;
-	double t = now_s() - t0;
+	double t = 1e30;
+	for (int k = 0; k < best_of; k++) {
+		t0 = now_s();
+		for (long i = 0; i < reps; i++)
+			t3d_raw_submit(raw);
+		if (!t3d_raw_finish(raw))
+			goto out;
+		double tk = now_s() - t0;
+		t = tk < t ? tk : t;
+	}
 	if (!raw_counters(raw, b))
 		goto out;
 	r->standalone = s->count * reps / t;
 	double cyc = (double)(b[TITAN3D_CTX_CYCLES] - a[TITAN3D_CTX_CYCLES]);
-	r->model = cyc > 0 ? s->count * reps / (cyc / CLOCK_HZ) : 0;
+	r->model = cyc > 0 ? s->count * (double)reps * best_of / (cyc / CLOCK_HZ)
+		       : 0;
 	ok = true;
 out:
 	if (!ok)
@@ -224,7 +239,7 @@ static Window open_window(Display *dpy, int w, int h)
 static void usage(void)
 {
 	fprintf(stderr, "usage: t3d_bench [-display NAME] [--ms N] "
-		"[--rows NAME,...]\n");
+		"[--best N] [--rows NAME,...]\n");
 	exit(2);
 }
 
@@ -240,10 +255,12 @@ int main(int argc, char **argv)
 			ms = atof(argv[++i]);
 		else if (!strcmp(argv[i], "--rows") && i + 1 < argc)
 			rows = argv[++i];
+		else if (!strcmp(argv[i], "--best") && i + 1 < argc)
+			best_of = atoi(argv[++i]);
 		else
 			usage();
 	}
-	if (!(ms > 0))
+	if (!(ms > 0) || best_of < 1)
 		usage();
 	bool want[ROW_COUNT];
 	for (int r = 0; r < ROW_COUNT; r++)
@@ -277,8 +294,9 @@ int main(int argc, char **argv)
 		fprintf(stderr, "t3d_bench: %s\n", t3d_conn_error(c));
 		return 2;
 	}
-	printf("# window %dx%d, %.0f ms a measurement, library %s shared "
-	       "memory\n", w, h, ms, t3d_conn_uses_shm(c) ? "with" : "without");
+	printf("# window %dx%d, best of %d runs of %.0f ms, library %s shared "
+	       "memory\n", w, h, best_of, ms,
+	       t3d_conn_uses_shm(c) ? "with" : "without");
 	int failed = 0;
 	for (int row = 0; row < ROW_COUNT; row++) {
 		if (!want[row])
