@@ -136,9 +136,14 @@ static GLenum mode_of(enum t3d_row row)
 static void draw_immediate(const struct t3d_scene *s)
 {
 	if (s->row == ROW_CLEAR) {
+		/* a glFinish after each clear: llvmpipe bins a clear as a
+		 * per-tile command and keeps only the last of several clears
+		 * before a flush, so unflushed clears would be counted as
+		 * pixels it never wrote */
 		for (int i = 0; i < s->items; i++) {
 			glClearColor(0.1f * (i % 4), 0.2f, 0.3f, 1);
 			glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+			glFinish();
 		}
 		return;
 	}
