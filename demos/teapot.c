@@ -6,7 +6,8 @@
  * linear colour functions on the board); the outline is POLYLINE segments
  * along every patch quad's edges. --mode fill|outline|both draws one
  * teapot in that mode instead; both is fill with black outlines.
- * --double draws each frame in the back buffer and swaps (an area copy).
+ * --double draws each frame in the back buffer and swaps (an area copy);
+ * --aa N (1, 4, 8) anti-aliases the whole scene in N passes (§4.8).
  */
 #include <math.h>
 #include <stdio.h>
@@ -79,20 +80,53 @@ static void draw(t3d_context *c, unsigned mode, int x, int w, int h,
 	quads(c, true);
 }
 
+typedef struct frame {
+	unsigned mode;
+	int w, h;
+	double angle;
+} frame;
+
+static void scene(t3d_context *c, void *arg)
+{
+	const frame *fr = arg;
+
+	t3d_clear(c, T3D_CLEAR_COLOR | T3D_CLEAR_DEPTH, 0.08, 0.09, 0.14, 1);
+	if (fr->mode) {
+		draw(c, fr->mode, 0, fr->w, fr->h, fr->angle);
+	} else {
+		draw(c, T3D_FILL, 0, fr->w / 2, fr->h, fr->angle);
+		draw(c, T3D_OUTLINE, fr->w / 2, fr->w - fr->w / 2, fr->h,
+		     fr->angle);
+	}
+}
+
 int main(int argc, char **argv)
 {
 	demo d;
 	teapot_patch patches[TEAPOT_PATCHES];
 
 	bool dbl = false;
-	for (int i = 1; i < argc; i++)
+	int aa = 0;
+	for (int i = 1; i < argc; i++) {
 		dbl = dbl || !strcmp(argv[i], "--double");
+		if (!strcmp(argv[i], "--aa") && i + 1 < argc)
+			aa = atoi(argv[i + 1]);
+	}
+	if (dbl && aa) {
+		fprintf(stderr, "teapot: --double and --aa both need the "
+			"buildup buffer\n");
+		return 2;
+	}
 	if (!demo_open(&d, "teapot", argc, argv, 800, 400, T3D_BUFFER_Z |
-		       (dbl ? T3D_BUFFER_BUILDUP : 0)))
+		       (dbl ? T3D_BUFFER_BUILDUP : 0) |
+		       (aa ? T3D_BUFFER_BUILDUP | T3D_BUFFER_BUILDUP2 : 0)))
 		return 1;
 	unsigned mode = 0; /* side by side */
 	for (int i = 1; i < d.argc; i++) {
 		if (!strcmp(d.argv[i], "--double")) {
+			continue;
+		} else if (!strcmp(d.argv[i], "--aa") && i + 1 < d.argc) {
+			i++;
 			continue;
 		} else if (!strcmp(d.argv[i], "--mode") && i + 1 < d.argc) {
 			const char *m = d.argv[++i];
@@ -104,7 +138,7 @@ int main(int argc, char **argv)
 		}
 		if (mode == 99) {
 			fprintf(stderr, "teapot: options: --mode fill|outline|both "
-				"--double\n");
+				"--double --aa 1|4|8\n");
 			return 2;
 		}
 	}
@@ -121,14 +155,11 @@ int main(int argc, char **argv)
 	t3d_ambient(c, 0.15, 0.15, 0.15);
 	t3d_light_enable(c, 0, true);
 	for (long f = 0; demo_next(&d, f); f++) {
-		double angle = 30 + 4.0 * (double)f;
-		t3d_clear(c, T3D_CLEAR_COLOR | T3D_CLEAR_DEPTH, 0.08, 0.09, 0.14, 1);
-		if (mode) {
-			draw(c, mode, 0, d.w, d.h, angle);
-		} else {
-			draw(c, T3D_FILL, 0, d.w / 2, d.h, angle);
-			draw(c, T3D_OUTLINE, d.w / 2, d.w - d.w / 2, d.h, angle);
-		}
+		frame fr = { mode, d.w, d.h, 30 + 4.0 * (double)f };
+		if (aa)
+			t3d_antialias_scene(c, aa, scene, &fr);
+		else
+			scene(c, &fr);
 		if ((dbl ? t3d_swap(c) : t3d_finish(c)) != T3D_OK) {
 			fprintf(stderr, "teapot: %s\n", t3d_error_message(c));
 			break;

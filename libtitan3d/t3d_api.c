@@ -148,8 +148,8 @@ int t3d_viewport(t3d_context *ctx, int x, int y, int w, int h)
 {
 	if (w <= 0 || h <= 0 || w > 4 * TB_QUAD_W || h > 4 * TB_QUAD_H)
 		return t3d_fail(ctx, T3D_EARG, "viewport %dx%d", w, h);
-	ctx->vp.x = x;
-	ctx->vp.y = y;
+	ctx->vp.x = x + ctx->jitter[0];
+	ctx->vp.y = y + ctx->jitter[1];
 	ctx->vp.w = w;
 	ctx->vp.h = h;
 	return T3D_OK;

@@ -36,6 +36,7 @@ struct t3d_context {
 	double normal_m[9];
 	bool normal_dirty;
 	t3d_vport vp;
+	double jitter[2]; /* sub-pixel offset of an anti-aliasing pass */
 
 	/* shading */
 	t3d_light_model light;

@@ -53,6 +53,7 @@ enum t3d_status {
 #define T3D_BUFFER_BUILDUP 0x4u /* image buildup */
 #define T3D_BUFFER_TABLE 0x8u   /* tables: needed by depth-cued/AA lines */
 #define T3D_BUFFER_TEXTURE 0x10u
+#define T3D_BUFFER_BUILDUP2 0x20u /* the buildup's second word (§4.8) */
 
 typedef struct t3d_conn t3d_conn;
 typedef struct t3d_context t3d_context;
@@ -214,6 +215,17 @@ int t3d_finish(t3d_context *ctx);
 enum t3d_draw_buffer { T3D_FRONT = 0, T3D_BACK = 1 };
 int t3d_draw_buffer(t3d_context *ctx, enum t3d_draw_buffer buf);
 int t3d_swap(t3d_context *ctx);
+
+/* Full-scene anti-aliasing (§4.8): calls draw(ctx, arg) once per sample
+ * (1, 4 or 8) with the viewport moved by the sample's sub-pixel offset
+ * (t3d_antialias_offsets; draw clears and draws the whole scene each
+ * time), accumulates each pass into the buildup buffers with the board's
+ * MAC (a box filter) and normalises the sum into the window. Needs
+ * T3D_BUFFER_BUILDUP and T3D_BUFFER_BUILDUP2; not with the back buffer. */
+int t3d_antialias_scene(t3d_context *ctx, int samples,
+			void (*draw)(t3d_context *ctx, void *arg), void *arg);
+/* the samples' offsets in pixels (x right, y down) into out[samples][2] */
+int t3d_antialias_offsets(int samples, double (*out)[2]);
 
 /* ---- read-back and statistics ---- */
 enum t3d_read_buffer { T3D_READ_COLOR = 0, T3D_READ_DEPTH = 1,

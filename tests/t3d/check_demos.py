@@ -172,12 +172,36 @@ def lookup2d(img, frames):
     result(black > 50, "lookup2d: isotherm pixels (black) on the plate (%d samples)" % black)
 
 
+def antialiased(plain, aa):
+    """the anti-aliased filled teapot (left half; the outline half's dense
+    lines soften everywhere) differs from the plain one only where the
+    plain one has an edge (a neighbour more than 16 away in some channel)"""
+    w, h, _ = plain
+    w //= 2
+
+    def dist(a, b):
+        return max(abs(a[i] - b[i]) for i in range(3))
+    changed = off_edge = 0
+    for y in range(1, h - 1):
+        for x in range(1, w - 1):
+            p = px(plain, x, y)
+            if dist(p, px(aa, x, y)) <= 12:
+                continue
+            changed += 1
+            edge = any(dist(p, px(plain, x + dx, y + dy)) > 16
+                       for dx in (-1, 0, 1) for dy in (-1, 0, 1))
+            off_edge += not edge
+    result(changed > 500 and off_edge < changed // 50,
+           "teapot --aa 4: %d pixels of the fill soften, %d of them away from an edge" % (changed, off_edge))
+
+
 def main():
     d = sys.argv[1]
     frames = int(sys.argv[2]) if len(sys.argv) > 2 else 3
     teapot(load(os.path.join(d, "teapot.png")))
     a, b = load(os.path.join(d, "teapot.png")), load(os.path.join(d, "teapot-double.png"))
     result(a[2] == b[2], "teapot --double: the swapped frame is the directly drawn one, pixel for pixel")
+    antialiased(a, load(os.path.join(d, "teapot-aa.png")))
     molecule(load(os.path.join(d, "molecule.png")), frames)
     wireframe(load(os.path.join(d, "wireframe.png")), load(os.path.join(d, "wireframe-nocue.png")))
     texture(load(os.path.join(d, "texture.png")))

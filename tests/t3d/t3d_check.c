@@ -657,6 +657,77 @@ static void check_double_buffer(Display *dpy, t3d_conn *conn)
 	XDestroyWindow(dpy, w);
 }
 
+/* vertices on the library's 1/16 pixel grid, so that the comparison
+ * below sees the geometry the board gets */
+static const double aa_tri[3][2] = { { 30.3125, 20.6875 }, { 290.0625, 70.1875 },
+				     { 100.5625, 221.9375 } };
+
+static void aa_draw(t3d_context *c, void *arg)
+{
+	(void)arg;
+	t3d_clear(c, T3D_CLEAR_COLOR | T3D_CLEAR_DEPTH, 0, 0, 0, 1);
+	t3d_color3f(c, 1, 1, 1);
+	t3d_begin(c, T3D_TRIANGLES);
+	for (int i = 0; i < 3; i++)
+		t3d_vertex3f(c, aa_tri[i][0] + 0.5, H - aa_tri[i][1] - 0.5, -1);
+	t3d_end(c);
+}
+
+/* is window point (x, y) inside aa_tri (either winding)? */
+static bool inside(double x, double y)
+{
+	int pos = 0, neg = 0;
+	for (int i = 0; i < 3; i++) {
+		const double *a = aa_tri[i], *b = aa_tri[(i + 1) % 3];
+		double e = (b[0] - a[0]) * (y - a[1]) - (x - a[0]) * (b[1] - a[1]);
+		pos += e > 0;
+		neg += e < 0;
+	}
+	return pos == 3 || neg == 3;
+}
+
+static void check_fsaa(Display *dpy, t3d_conn *conn)
+{
+	/* four passes with the viewport moved by each sample's offset, the
+	 * MAC summing them at 1/4 each, then normalised: a pixel shows
+	 * (k ((16384 * 255) >> 8) + 128) >> 8 for the k samples inside */
+	Window w = make_window(dpy, 700, 320);
+	t3d_context *c = t3d_context_create(conn, w, T3D_BUFFER_Z |
+		T3D_BUFFER_BUILDUP | T3D_BUFFER_BUILDUP2);
+	if (!c) {
+		result(false, "anti-aliasing context: %s", t3d_conn_error(conn));
+		return;
+	}
+	double off[4][2];
+	ortho_setup(c);
+	t3d_depth_test(c, true);
+	int rc = t3d_antialias_offsets(4, off);
+	if (rc == T3D_OK)
+		rc = t3d_antialias_scene(c, 4, aa_draw, NULL);
+	if (rc == T3D_OK)
+		rc = t3d_read_pixels(c, T3D_READ_COLOR, 0, 0, W, H, pix);
+	int bad = 0, partial = 0, levels[5] = { 0 };
+	for (int y = 0; y < H && rc == T3D_OK; y++)
+		for (int x = 0; x < W; x++) {
+			int k = 0;
+			for (int i = 0; i < 4; i++)
+				k += inside(x - off[i][0], y - off[i][1]);
+			int want = (k * ((16384 * 255) >> 8) + 128) >> 8;
+			int got = chan(pix[y * W + x], 1);
+			if (abs(got - want) > 1 && bad++ < 3)
+				printf("  pixel %d,%d: %d, want %d (%d of 4 samples)\n",
+				       x, y, got, want, k);
+			partial += k > 0 && k < 4;
+			levels[k]++;
+		}
+	result(rc == T3D_OK && bad == 0 && partial > 200, "full-scene "
+	       "anti-aliasing, 4 samples: every pixel is its covered samples' "
+	       "share (%d edge pixels of partial cover, %d wrong; %s)", partial,
+	       bad, t3d_error_message(c));
+	t3d_context_destroy(c);
+	XDestroyWindow(dpy, w);
+}
+
 static void check_errors(Display *dpy, t3d_conn *conn)
 {
 	/* a window that does not exist: an error message, no exit */
@@ -729,6 +800,7 @@ int main(int argc, char **argv)
 	check_texture(dpy, conn);
 	check_lookup2d(dpy, conn);
 	check_double_buffer(dpy, conn);
+	check_fsaa(dpy, conn);
 	check_errors(dpy, conn);
 	t3d_context_destroy(c);
 	t3d_close(conn);
