@@ -134,7 +134,8 @@ static void load_corpus(corpus *c, const char *dir)
 }
 
 /* fresh random bytes, or a corpus entry with a few bytes changed,
- * inserted, removed, or another entry's tail spliced in */
+ * inserted, removed, or another entry's tail spliced in, then random
+ * bytes appended */
 static size_t make_input(uint64_t *s, const corpus *c, uint8_t *buf)
 {
 	size_t len;
@@ -177,6 +178,10 @@ static size_t make_input(uint64_t *s, const corpus *c, uint8_t *buf)
 		}
 		}
 	}
+	/* a longer program after the entry's: the board's creation and the
+	 * final comparison cost as much as thousands of small packets */
+	for (size_t more = rng(s) % (FZB_MAX_INPUT - len); more--;)
+		buf[len++] = (uint8_t)rng(s);
 	return len;
 }
 
