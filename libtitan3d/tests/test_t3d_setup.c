@@ -304,6 +304,33 @@ static void test_texture_perspective(void **state)
 	assert_false(t3d_setup_texture(&vp, v, &s));
 }
 
+static void test_alpha(void **state)
+{
+	t3d_vport vp = vp640();
+	/* alpha 255, 0, 128 at the vertices: at the centroid alpha is 127.67
+	 * and the premultiplied red (255 at every vertex) the same */
+	t3d_svert v[3] = { sv(10, 10, 0, 255, 100, 0), sv(310, 10, 0, 255, 100, 0),
+			   sv(10, 310, 0, 255, 100, 0) };
+	double a[3] = { 255, 0, 128 };
+	t3d_poly_setup s;
+
+	(void)state;
+	for (int i = 0; i < 3; i++)
+		v[i].alpha = a[i];
+	assert_true(t3d_setup_triangle(&vp, v, &s));
+	t3d_setup_alpha(v, &s);
+	int x = 110, y = 110; /* the centroid, a pixel centre */
+	double want_a = (255 + 0 + 128) / 3.0;
+	assert_true(llabs(t3d_linfn_eval(&s.a, x, y, 16) - lround(want_a)) <= 1);
+	assert_true(llabs(t3d_linfn_eval(&s.r, x, y, 16) - lround(want_a)) <= 1);
+	/* green 100 premultiplied: 100 * alpha / 255 */
+	assert_true(llabs(t3d_linfn_eval(&s.g, x, y, 16) -
+			  lround(100 * want_a / 255)) <= 1);
+	/* at the opaque vertex the colour is unchanged */
+	assert_true(llabs(t3d_linfn_eval(&s.g, 10, 10, 16) - 100) <= 1);
+	assert_true(llabs(t3d_linfn_eval(&s.a, 10, 10, 16) - 255) <= 1);
+}
+
 static void test_line_setup(void **state)
 {
 	t3d_vport vp = vp640();
@@ -336,6 +363,7 @@ int main(void)
 		cmocka_unit_test(test_interpolation),
 		cmocka_unit_test(test_quads),
 		cmocka_unit_test(test_texture_perspective),
+		cmocka_unit_test(test_alpha),
 		cmocka_unit_test(test_line_setup),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
