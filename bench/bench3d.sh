@@ -36,7 +36,7 @@ bench_3d() {
   load=$(cut -d' ' -f1-3 /proc/loadavg)
 
   echo "== t3d_bench on Xtitan $dsrv ==" >&2
-  out_t3d=$("$t3d" -display "$dsrv" --ms "$MS" --best "$BEST") || {
+  out_t3d=$("$t3d" -display "$dsrv" --ms "$MS" --best "$BEST" --server-pid "$psrv") || {
     echo "$out_t3d" >&2
     echo "scripts/bench: t3d_bench failed" >&2
     return 1
@@ -57,6 +57,7 @@ bench_3d() {
   [ -z "$pref" ] || stop_server "$pref"
 
   # one line per row: name system standalone model paper mesa unit bb_model
+  # cpu_system cpu_standalone
   # (the t3d lines' order; mesa the faster of immediate and arrays)
   local rows
   rows=$(awk -v glout="$out_gl" -v bbout="$out_bb" '
@@ -76,9 +77,10 @@ bench_3d() {
     }
     /^t3d / {
       name = $2
-      printf "%s %s %s %s %s %s %s %s\n", name, field($0, "system"), field($0, "standalone"),
+      printf "%s %s %s %s %s %s %s %s %s %s\n", name, field($0, "system"), field($0, "standalone"),
         field($0, "model"), field($0, "paper"), (name in mesa) ? mesa[name] : "-",
-        field($0, "unit"), (name in bb) ? bb[name] : "-"
+        field($0, "unit"), (name in bb) ? bb[name] : "-", field($0, "cpu_system"),
+        field($0, "cpu_standalone")
     }' <<<"$out_t3d")
 
   if [ "$TABLE1" = 1 ]; then
@@ -90,14 +92,16 @@ bench_3d() {
     echo "system: through libtitan3d (transform, light, clip, set up); standalone: prebuilt packets"
     echo "resubmitted; model: the cycle model's rate (board cycles / 40 MHz) for the standalone packets;"
     echo "paper: Table 1 standalone column; mesa: llvmpipe, the faster of immediate mode and vertex arrays;"
-    echo "bb_model: bench/board_bench --table1's model on its own workload. Rates per second."
-    printf '%-9s %11s %11s %11s %11s %11s %9s %9s %11s  %s\n' row system standalone model paper mesa \
-      "stand/pap" "sys/mesa" bb_model unit
+    echo "bb_model: bench/board_bench --table1's model on its own workload; cpu_sys, cpu_stand: the"
+    echo "rates per CPU second (server's, or the busier of server and client for system): what an"
+    echo "idle machine would give. Rates per second."
+    printf '%-9s %11s %11s %11s %11s %11s %9s %9s %11s %11s %11s  %s\n' row system standalone model paper mesa \
+      "stand/pap" "sys/mesa" bb_model cpu_sys cpu_stand unit
     awk '{
       sp = ($5 > 0) ? sprintf("%.2f", $3 / $5) : "-"
       om = ($6 != "-" && $6 > 0) ? sprintf("%.3g", $2 / $6) : "-"
-      printf "%-9s %11.4g %11.4g %11.4g %11.4g %11s %9s %9s %11s  %s\n", $1, $2, $3, $4, $5,
-        ($6 == "-") ? "-" : sprintf("%.4g", $6), sp, om, ($8 == "-") ? "-" : sprintf("%.4g", $8), $7
+      printf "%-9s %11.4g %11.4g %11.4g %11.4g %11s %9s %9s %11s %11.4g %11.4g  %s\n", $1, $2, $3, $4, $5,
+        ($6 == "-") ? "-" : sprintf("%.4g", $6), sp, om, ($8 == "-") ? "-" : sprintf("%.4g", $8), $9, $10, $7
     }' <<<"$rows"
     echo "targets: standalone >= 20x paper on every row; triangle system rate ahead of mesa"
     awk '{ if ($3 < 20 * $5) printf "  %s: standalone %.2fx the paper (target 20x: short by %.1fx)\n", $1, $3 / $5, 20 * $5 / $3

@@ -19,12 +19,19 @@
  * fence (t3d_finish, or FENCE + QueryFence on the raw context) and is the
  * best of --best runs (default 3).
  *
- *   t3d_bench [-display NAME] [--ms N] [--best N] [--rows polyline,...]
+ * With --server-pid (the server on this machine) it also prints the rates
+ * per CPU second (cpu_standalone, cpu_system): what an idle machine would
+ * give when the wall-clock rates suffer from other processes.
+ *
+ *   t3d_bench [-display NAME] [--ms N] [--best N] [--server-pid PID]
+ *             [--rows polyline,...]
  */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <time.h>
+#include <unistd.h>
 
 #include <X11/Xlib.h>
 
@@ -45,6 +52,41 @@ static double now_s(void)
 	return ts.tv_sec + ts.tv_nsec * 1e-9;
 }
 
+/* CPU seconds used so far by the server (--server-pid; 0 without it)
+ * and by this client: on a shared machine the rate per CPU second is the
+ * rate an idle one would give, the wall-clock rate the one we got */
+static int server_pid;
+
+static double server_cpu_s(void)
+{
+	char path[64], buf[1024];
+	if (!server_pid)
+		return 0;
+	snprintf(path, sizeof(path), "/proc/%d/stat", server_pid);
+	FILE *f = fopen(path, "r");
+	if (!f)
+		return 0;
+	size_t n = fread(buf, 1, sizeof(buf) - 1, f);
+	fclose(f);
+	buf[n] = '\0';
+	/* after the command's closing parenthesis: state (field 3) ...
+	 * utime and stime (fields 14 and 15) */
+	char *p = strrchr(buf, ')');
+	unsigned long ut = 0, st = 0;
+	if (!p || sscanf(p + 2, "%*c %*d %*d %*d %*d %*d %*u %*u %*u %*u %*u "
+			 "%lu %lu", &ut, &st) != 2)
+		return 0;
+	return (double)(ut + st) / (double)sysconf(_SC_CLK_TCK);
+}
+
+static double client_cpu_s(void)
+{
+	struct rusage ru;
+	getrusage(RUSAGE_SELF, &ru);
+	return ru.ru_utime.tv_sec + ru.ru_stime.tv_sec +
+	       (ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) * 1e-6;
+}
+
 /* one chunk of each row: enough work that a chunk takes a few ms */
 static int chunk_items(enum t3d_row row)
 {
@@ -58,6 +100,9 @@ static int chunk_items(enum t3d_row row)
 
 struct result {
 	double system, standalone, model, lib_model;
+	/* rates per CPU second: standalone by the server's time, system by
+	 * the busier of server and client (they pipeline on two cores) */
+	double cpu_standalone, cpu_system;
 	/* pixels written a primitive with the depth test off (coverage) */
 	double lib_pixels, raw_pixels;
 	uint64_t lib_quads, lib_triangles, lib_segments, lib_spheres;
@@ -93,7 +138,7 @@ static bool run_system(t3d_context *ctx, const struct t3d_scene *s,
 	r->lib_pixels = (double)(b.pixels - a.pixels) / s->count;
 	t3d_depth_test(ctx, true);
 	t3d_stats_get(ctx, &a);
-	double t = 1e30;
+	double t = 1e30, sc0 = server_cpu_s(), cc0 = client_cpu_s();
 	for (int k = 0; k < best_of; k++) {
 		t0 = now_s();
 		for (long i = 0; i < reps; i++)
@@ -103,9 +148,13 @@ static bool run_system(t3d_context *ctx, const struct t3d_scene *s,
 		double tk = now_s() - t0;
 		t = tk < t ? tk : t;
 	}
+	double sc = server_cpu_s() - sc0, cc = client_cpu_s() - cc0;
 	t3d_stats_get(ctx, &b);
 	r->system = s->count * reps / t;
 	uint64_t runs = (uint64_t)reps * (uint64_t)best_of;
+	double busier = sc > cc ? sc : cc;
+	r->cpu_system = server_pid && busier > 0
+			? s->count * (double)runs / busier : 0;
 	double cyc = (double)(b.cycles - a.cycles);
 	r->lib_model = cyc > 0 ? s->count * (double)runs / (cyc / CLOCK_HZ) : 0;
 	r->lib_quads = (b.quads - a.quads) / runs;
@@ -191,7 +240,7 @@ static bool run_standalone(Display *dpy, Window win, const struct t3d_scene *s,
 	long reps = reps_for(now_s() - t0, ms);
 	if (!raw_counters(raw, a))
 		goto out;
-	double t = 1e30;
+	double t = 1e30, sc0 = server_cpu_s();
 	for (int k = 0; k < best_of; k++) {
 		t0 = now_s();
 		for (long i = 0; i < reps; i++)
@@ -201,9 +250,11 @@ static bool run_standalone(Display *dpy, Window win, const struct t3d_scene *s,
 		double tk = now_s() - t0;
 		t = tk < t ? tk : t;
 	}
+	double sc = server_cpu_s() - sc0;
 	if (!raw_counters(raw, b))
 		goto out;
 	r->standalone = s->count * reps / t;
+	r->cpu_standalone = sc > 0 ? s->count * (double)reps * best_of / sc : 0;
 	double cyc = (double)(b[TITAN3D_CTX_CYCLES] - a[TITAN3D_CTX_CYCLES]);
 	r->model = cyc > 0 ? s->count * (double)reps * best_of / (cyc / CLOCK_HZ)
 		       : 0;
@@ -239,7 +290,7 @@ static Window open_window(Display *dpy, int w, int h)
 static void usage(void)
 {
 	fprintf(stderr, "usage: t3d_bench [-display NAME] [--ms N] "
-		"[--best N] [--rows NAME,...]\n");
+		"[--best N] [--server-pid PID] [--rows NAME,...]\n");
 	exit(2);
 }
 
@@ -257,6 +308,8 @@ int main(int argc, char **argv)
 			rows = argv[++i];
 		else if (!strcmp(argv[i], "--best") && i + 1 < argc)
 			best_of = atoi(argv[++i]);
+		else if (!strcmp(argv[i], "--server-pid") && i + 1 < argc)
+			server_pid = atoi(argv[++i]);
 		else
 			usage();
 	}
@@ -313,12 +366,14 @@ int main(int argc, char **argv)
 		failed += !ok;
 		const struct t3d_row_info *ri = &t3d_rows[row];
 		printf("t3d %s system=%.4g standalone=%.4g model=%.4g "
-		       "paper=%.4g unit=%s lib_model=%.4g paper_4p=%.4g "
+		       "paper=%.4g unit=%s cpu_system=%.4g cpu_standalone=%.4g "
+		       "lib_model=%.4g paper_4p=%.4g "
 		       "shm=%s chunk=%.0f pixels_each=%.3g,%.3g "
 		       "lib_packets=quads:%llu,triangles:%llu,"
 		       "segments:%llu,spheres:%llu\n",
 		       ri->name, r.system, r.standalone, r.model, ri->paper,
-		       ri->unit, r.lib_model, ri->paper_sys4,
+		       ri->unit, r.cpu_system, r.cpu_standalone, r.lib_model,
+		       ri->paper_sys4,
 		       r.shm ? "yes" : "no", s.count, r.lib_pixels, r.raw_pixels,
 		       (unsigned long long)r.lib_quads,
 		       (unsigned long long)r.lib_triangles,
