@@ -271,6 +271,11 @@ void t3d_outline_color(t3d_context *ctx, double r, double g, double b)
 	ctx->outline_rgb[2] = b;
 }
 
+void t3d_shade_flat(t3d_context *ctx, bool on)
+{
+	ctx->flat = on;
+}
+
 void t3d_cull(t3d_context *ctx, enum t3d_cull cull)
 {
 	ctx->cull = cull;

@@ -56,6 +56,7 @@ struct t3d_context {
 
 	/* modes */
 	unsigned poly_mode;
+	bool flat;
 	double outline_rgb[3];
 	int cull;
 	bool depth;

@@ -179,8 +179,21 @@ static void fill(t3d_context *ctx, const t3d_cvert *in, int n)
 		triangle(ctx, &s[0], &s[i], &s[i + 1]);
 }
 
-static void polygon(t3d_context *ctx, const t3d_cvert *v, int n)
+static void polygon(t3d_context *ctx, const t3d_cvert *vin, int n)
 {
+	t3d_cvert flat[4];
+	const t3d_cvert *v = vin;
+
+	if (ctx->flat) {
+		/* one colour, the last vertex's (OpenGL's provoking vertex):
+		 * constant colour functions, exact bytes (§4.11's item
+		 * buffers draw object Ids this way) */
+		for (int i = 0; i < n; i++) {
+			flat[i] = vin[i];
+			memcpy(flat[i].rgb, vin[n - 1].rgb, sizeof(flat[i].rgb));
+		}
+		v = flat;
+	}
 	if (ctx->poly_mode & T3D_FILL)
 		fill(ctx, v, n);
 	if (!(ctx->poly_mode & T3D_OUTLINE))

@@ -139,6 +139,10 @@ int t3d_end(t3d_context *ctx);
 #define T3D_OUTLINE 0x2u
 int t3d_polygon_mode(t3d_context *ctx, unsigned mode);
 void t3d_outline_color(t3d_context *ctx, double r, double g, double b);
+/* flat shading: each polygon in its last vertex's colour, exactly (the
+ * colour bytes of t3d_color3f(r / 255.0, ...) arrive unchanged: object
+ * Ids for item buffers, §4.11) */
+void t3d_shade_flat(t3d_context *ctx, bool on);
 enum t3d_cull { T3D_CULL_NONE, T3D_CULL_BACK, T3D_CULL_FRONT };
 void t3d_cull(t3d_context *ctx, enum t3d_cull cull);
 /* lines (§4.1, §4.4): width 1, 2 or 4 pixels. Depth cue (§4.1): the

@@ -728,6 +728,46 @@ static void check_fsaa(Display *dpy, t3d_conn *conn)
 	XDestroyWindow(dpy, w);
 }
 
+static void id_tri(t3d_context *c, uint32_t id, double z, const double v[3][2])
+{
+	/* the first two vertices in other colours: flat shading takes the
+	 * last one's */
+	t3d_begin(c, T3D_TRIANGLES);
+	for (int i = 0; i < 3; i++) {
+		uint32_t k = i == 2 ? id : 0xffffffu - id;
+		t3d_color3f(c, (k >> 16) / 255.0, ((k >> 8) & 255) / 255.0,
+			    (k & 255) / 255.0);
+		t3d_vertex3f(c, v[i][0], v[i][1], z);
+	}
+	t3d_end(c);
+}
+
+static void check_item_buffer(t3d_context *c)
+{
+	/* §4.11's item buffer: object Ids drawn flat, nearest wins, read back
+	 * exactly */
+	double a[3][2] = { { 40, 40 }, { 220, 60 }, { 100, 200 } };
+	double b[3][2] = { { 120, 30 }, { 290, 150 }, { 110, 210 } };
+	uint32_t p[3];
+
+	ortho_setup(c);
+	t3d_depth_test(c, true);
+	t3d_shade_flat(c, true);
+	t3d_clear(c, T3D_CLEAR_COLOR | T3D_CLEAR_DEPTH, 0, 0, 0, 1);
+	id_tri(c, 0x123457, -6, b);
+	id_tri(c, 0x00a5f1, -2, a);
+	t3d_shade_flat(c, false);
+	int rc = t3d_read_pixels(c, T3D_READ_COLOR, 140, H - 100, 1, 1, &p[0]);
+	if (rc == T3D_OK)
+		rc = t3d_read_pixels(c, T3D_READ_COLOR, 250, H - 130, 1, 1, &p[1]);
+	if (rc == T3D_OK)
+		rc = t3d_read_pixels(c, T3D_READ_COLOR, 60, H - 50, 1, 1, &p[2]);
+	result(rc == T3D_OK && (p[0] & 0xffffff) == 0x00a5f1 &&
+	       (p[1] & 0xffffff) == 0x123457 && (p[2] & 0xffffff) == 0x00a5f1,
+	       "item buffer: Ids %06x (both), %06x, %06x read back exactly",
+	       p[0] & 0xffffff, p[1] & 0xffffff, p[2] & 0xffffff);
+}
+
 static void check_errors(Display *dpy, t3d_conn *conn)
 {
 	/* a window that does not exist: an error message, no exit */
@@ -784,6 +824,7 @@ int main(int argc, char **argv)
 	check_clip_and_getimage(dpy, win, c);
 	check_outline(c);
 	check_compositing(c);
+	check_item_buffer(c);
 	t3d_stats st;
 	int rc = t3d_stats_get(c, &st);
 	result(rc == T3D_OK && st.submits > 0 && st.errors == 0 &&
