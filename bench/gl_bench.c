@@ -11,7 +11,8 @@
  * libtitan3d's API) and with vertex arrays (glDrawArrays).
  *
  *   gl_bench [-display NAME] [--ms N] [--best N] [--rows polyline,...]
- *   prints: gl NAME immediate=RATE arrays=RATE unit=UNIT renderer="..."
+ *   prints: gl NAME immediate=RATE arrays=RATE unit=UNIT covered=SHARE
+ * (covered: the share of the window one drawing of the scene lights)
  */
 #include <math.h>
 #include <stdio.h>
@@ -190,6 +191,27 @@ static void draw_arrays(const struct t3d_scene *s, const struct arrays *a)
 	glDisableClientState(GL_NORMAL_ARRAY);
 }
 
+/* the share of the window one drawing covers (after a clear to black):
+ * evidence that Mesa drew the scene, for comparison with t3d_bench's
+ * pixels_each */
+static double coverage(const struct t3d_scene *s)
+{
+	size_t n = (size_t)s->w * (size_t)s->h, lit = 0;
+	uint32_t *px = malloc(n * 4);
+	if (!px)
+		return -1;
+	glClearColor(0, 0, 0, 0);
+	glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+	draw_immediate(s);
+	glFinish();
+	glReadBuffer(GL_FRONT);
+	glReadPixels(0, 0, s->w, s->h, GL_RGBA, GL_UNSIGNED_BYTE, px);
+	for (size_t i = 0; i < n; i++)
+		lit += (px[i] & 0x00ffffffu) != 0; /* little-endian RGBA bytes */
+	free(px);
+	return (double)lit / (double)n;
+}
+
 /* rate of one way of drawing, calibrated to about ms milliseconds */
 static double timed(const struct t3d_scene *s, const struct arrays *a,
 		    bool arrays, double ms)
@@ -314,10 +336,11 @@ int main(int argc, char **argv)
 			return 2;
 		}
 		setup(&s);
+		double cov = row == ROW_CLEAR ? 1 : coverage(&s);
 		double im = timed(&s, &a, false, ms);
 		double ar = timed(&s, &a, true, ms);
-		printf("gl %s immediate=%.4g arrays=%.4g unit=%s\n",
-		       t3d_rows[row].name, im, ar, t3d_rows[row].unit);
+		printf("gl %s immediate=%.4g arrays=%.4g unit=%s covered=%.3f\n",
+		       t3d_rows[row].name, im, ar, t3d_rows[row].unit, cov);
 		fflush(stdout);
 		free_arrays(&a);
 		t3d_scene_free(&s);
