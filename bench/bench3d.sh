@@ -3,7 +3,38 @@
 # Mesa llvmpipe and bench/board_bench --table1, then prints the table (or,
 # with --table1, one line per row) and writes the PNG plot (bench_plot).
 # Uses scripts/bench's ROOT BUILD SERVER REFERENCE SERVER_ARGS
-# REFERENCE_ARGS BUILD_IT TABLE1 MS BEST PLOT.
+# REFERENCE_ARGS BUILD_IT TABLE1 MS BEST PLOT PROFILE.
+
+# t3d_bench_rows T3D DISPLAY PID: t3d_bench's output, with PROFILE=1 one
+# row at a time under perf record (the profiles' top symbols appended to
+# the file $BENCH3D_PROFILES: this runs in a command substitution)
+BENCH3D_PROFILES=""
+t3d_bench_rows() {
+  local t3d=$1 d=$2 pid=$3 r out all="" pf ppid
+  if [ "$PROFILE" != 1 ]; then
+    "$t3d" -display "$d" --ms "$MS" --best "$BEST" --server-pid "$pid"
+    return
+  fi
+  for r in polyline aaline triangle quad sphere clear; do
+    pf=$(mktemp /tmp/bench3d-perf.XXXXXX)
+    perf record -F 999 -p "$pid" -o "$pf" >/dev/null 2>&1 &
+    ppid=$!
+    sleep 0.3
+    out=$("$t3d" -display "$d" --ms "$MS" --best "$BEST" --server-pid "$pid" --rows "$r") || {
+      kill -INT "$ppid" 2>/dev/null; wait "$ppid" 2>/dev/null; rm -f "$pf"; echo "$out"; return 1
+    }
+    kill -INT "$ppid" 2>/dev/null || true
+    wait "$ppid" 2>/dev/null || true
+    {
+      echo "$r (Xtitan, perf record over the row: system and standalone):"
+      perf report -i "$pf" --no-children --stdio 2>/dev/null |
+        awk '/^ +[0-9.]+%/ { printf "    %7s  %-14s %s\n", $1, $3, $5; if (++n == 8) exit }'
+    } >>"$BENCH3D_PROFILES"
+    rm -f "$pf"
+    if [ -z "$all" ]; then all=$out; else all+=$'\n'$(grep -v '^#' <<<"$out"); fi
+  done
+  echo "$all"
+}
 
 bench_3d() {
   local geometry="-screen 0 1280x768x24"
@@ -36,7 +67,12 @@ bench_3d() {
   load=$(cut -d' ' -f1-3 /proc/loadavg)
 
   echo "== t3d_bench on Xtitan $dsrv ==" >&2
-  out_t3d=$("$t3d" -display "$dsrv" --ms "$MS" --best "$BEST" --server-pid "$psrv") || {
+  if [ "$PROFILE" = 1 ] && ! command -v perf >/dev/null; then
+    echo "scripts/bench: no perf: --profile ignored" >&2
+    PROFILE=0
+  fi
+  [ "$PROFILE" != 1 ] || BENCH3D_PROFILES=$(mktemp /tmp/bench3d-prof.XXXXXX)
+  out_t3d=$(t3d_bench_rows "$t3d" "$dsrv" "$psrv") || {
     echo "$out_t3d" >&2
     echo "scripts/bench: t3d_bench failed" >&2
     return 1
@@ -107,6 +143,12 @@ bench_3d() {
     awk '{ if ($3 < 20 * $5) printf "  %s: standalone %.2fx the paper (target 20x: short by %.1fx)\n", $1, $3 / $5, 20 * $5 / $3
            else printf "  %s: standalone %.2fx the paper: met\n", $1, $3 / $5
            if ($1 == "triangle" && $6 != "-") printf "  triangle vs mesa: system %.3gx mesa (%s)\n", $2 / $6, ($2 > $6) ? "met" : "missed" }' <<<"$rows"
+  fi
+  if [ -n "$BENCH3D_PROFILES" ]; then
+    if [ "$TABLE1" = 1 ]; then exec 3>&2; else exec 3>&1; fi
+    { echo "server profiles (top symbols, % of Xtitan's samples):"; cat "$BENCH3D_PROFILES"; } >&3
+    exec 3>&-
+    rm -f "$BENCH3D_PROFILES"
   fi
   if [ -x "$bin/bench_plot" ]; then
     if "$bin/bench_plot" "$PLOT" <<<"$rows"; then
