@@ -140,9 +140,10 @@ bench_3d() {
         ($6 == "-") ? "-" : sprintf("%.4g", $6), sp, om, ($8 == "-") ? "-" : sprintf("%.4g", $8), $9, $10, $7
     }' <<<"$rows"
     echo "targets: standalone >= 20x paper on every row; triangle system rate ahead of mesa"
-    awk '{ if ($3 < 20 * $5) printf "  %s: standalone %.2fx the paper (target 20x: short by %.1fx)\n", $1, $3 / $5, 20 * $5 / $3
-           else printf "  %s: standalone %.2fx the paper: met\n", $1, $3 / $5
-           if ($1 == "triangle" && $6 != "-") printf "  triangle vs mesa: system %.3gx mesa (%s)\n", $2 / $6, ($2 > $6) ? "met" : "missed" }' <<<"$rows"
+    awk '{ cpu = ($10 > 0) ? sprintf(", %.2fx per CPU second", $10 / $5) : ""
+           if ($3 < 20 * $5) printf "  %s: standalone %.2fx the paper%s (target 20x: short by %.1fx)\n", $1, $3 / $5, cpu, 20 * $5 / $3
+           else printf "  %s: standalone %.2fx the paper%s: met\n", $1, $3 / $5, cpu
+           if ($1 == "triangle" && $6 != "-") printf "  triangle vs mesa: system %.3gx mesa, standalone %.3gx (%s)\n", $2 / $6, $3 / $6, ($2 > $6) ? "met" : "missed" }' <<<"$rows"
   fi
   if [ -n "$BENCH3D_PROFILES" ]; then
     if [ "$TABLE1" = 1 ]; then exec 3>&2; else exec 3>&1; fi
