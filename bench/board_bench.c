@@ -3,8 +3,9 @@
  * Table 1 on this host, beside what the cycle model says the real board
  * would have done (tb_stats_model_seconds, docs/cycle-model.md) and the
  * paper's stand-alone figure. Not a test:
- * `build/bench/board_bench [scale]`; `board_bench --table1 [scale]` prints
- * only the Table 1 rows, one line each, for scripts:
+ * `build/bench/board_bench [scale]`; `board_bench --table1 [scale [NAME]]`
+ * prints only the Table 1 rows (or only row NAME, for profiling one row),
+ * one line each, for scripts:
  *   table1 NAME host=RATE model=RATE paper=RATE
  * TITAN_PATH=reference times the reference path instead.
  */
@@ -95,12 +96,20 @@ static void run(struct bench *bn, const char *name, const char *unit,
 	       (unsigned long long)iop);
 }
 
+/* the --table1 NAME of each row (as t1_run reports it) */
+static const char *const t1_names[T1_ROWS] = {
+	"polyline", "aaline", "triangle", "quad", "sphere", "clear",
+	"postcopy", "postcopy_clip"
+};
+
 /* Table 1's rows (bench/table1.c); with 'quiet' the script lines only,
  * else those and the §5 animation figures. */
-static int table1(double scale, bool quiet)
+static int table1(double scale, bool quiet, const char *only)
 {
 	struct t1_result r[T1_ROWS];
 	for (int k = 0; k < T1_ROWS; k++) {
+		if (only && strcmp(only, t1_names[k]) != 0)
+			continue;
 		int n = k >= T1_CLEAR ? (int)(10 * scale) + 1
 				      : (int)(100000 * scale) + 1;
 		if (!t1_run((enum t1_row)k, n, &r[k]))
@@ -109,7 +118,7 @@ static int table1(double scale, bool quiet)
 		       r[k].count / r[k].host_s, r[k].count / r[k].model_s,
 		       r[k].paper);
 	}
-	if (quiet)
+	if (quiet || only)
 		return 0;
 	/* §5: a 1280 x 1024 frame at 15 frames/s is cleared and post-copied
 	 * each frame; the rest of the frame time draws */
@@ -130,7 +139,7 @@ int main(int argc, char **argv)
 {
 	if (argc > 1 && strcmp(argv[1], "--table1") == 0) {
 		double sc = argc > 2 ? atof(argv[2]) : 1.0;
-		return table1(sc > 0 ? sc : 1.0, true);
+		return table1(sc > 0 ? sc : 1.0, true, argc > 3 ? argv[3] : NULL);
 	}
 	double scale = argc > 1 ? atof(argv[1]) : 1.0;
 	if (!(scale > 0)) {
@@ -280,5 +289,5 @@ int main(int argc, char **argv)
 	tb_cmdbuf_fini(&bn.cb);
 	tb_board_destroy(bn.b);
 	printf("Table 1 (stand-alone column) and §5, rates per second:\n");
-	return table1(scale, false);
+	return table1(scale, false, NULL);
 }

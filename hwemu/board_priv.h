@@ -12,6 +12,18 @@
 #include "titan/board.h"
 #include "titan/cmdbuf.h"
 
+/* A host cache hint (the fast path's prefetches, iop_prefetch.c): an
+ * asm statement on x86, because GCC deletes a loop whose only statements
+ * are __builtin_prefetch (it has no side effect to keep). */
+static inline void host_prefetch(const void *p)
+{
+#if defined(__x86_64__) || defined(__i386__)
+	__asm__ volatile("prefetcht0 %0" : : "m"(*(const char *)p));
+#else
+	__builtin_prefetch(p, 0, 3);
+#endif
+}
+
 /* ---- pixel memory (pixmem.c, §3.2) ---- */
 
 #define TB_QUAD_PIXELS ((size_t)TB_QUAD_W * TB_QUAD_H)
@@ -209,6 +221,10 @@ uint32_t pass_attenuate(uint32_t d, uint32_t factor);
  * and depth (tables in e->tab: XY2, SQRT, diffuse, specular). */
 bool sphere_pixel(const struct tb_exec *e, int x, int y, uint32_t *colour,
 		  uint32_t *z);
+/* The same for an inside pixel (h2 >= 0) from its interpolators' values
+ * h2, zc, nl, nh (nl, nh only read when the packet shades, specular). */
+void sphere_shade(const struct tb_exec *e, int64_t h2, int64_t zc,
+		  int64_t nl, int64_t nh, uint32_t *colour, uint32_t *z);
 
 /* ---- patterning (pattern.c, §2.2 attribute scan, §4.4) ---- */
 
@@ -272,6 +288,16 @@ bool pl_pixel(const struct tb_pl *pl, int x, int y, uint32_t s, uint8_t stag,
 void pl_row(const struct tb_pl *pl, int x, int y, int n, const uint32_t *s,
 	    uint32_t sconst, const uint8_t *stags, const uint32_t *z,
 	    unsigned cnt[TB_IPE_COLS]);
+/* A specialised run of pixel logic with a per-pixel test (pl_span.c):
+ * n pixels from word index base (IPE column col of the first), sources
+ * s[] or sconst, depths z[] or pl->zconst; adds the written pixels per
+ * column to cnt. Chosen once per packet by pl_span_choose, which returns
+ * NULL for states it has no loop for (and for states with no per-pixel
+ * test at all, which pl_row's store loops handle). */
+typedef void (*pl_span_fn)(const struct tb_pl *pl, size_t base, int col,
+			   int n, const uint32_t *s, uint32_t sconst,
+			   const uint32_t *z, unsigned cnt[TB_IPE_COLS]);
+pl_span_fn pl_span_choose(const struct tb_pl *pl, bool s_arr, bool z_arr);
 
 /* ---- PCE control and the cycle model (pce.c, §3.3 Figure 7) ---- */
 
@@ -310,7 +336,12 @@ struct tb_table_view {
 };
 static inline uint32_t table_at(const struct tb_table_view *t, uint32_t i)
 {
-	return t->base[(size_t)(i / t->w) * TB_QUAD_W + i % t->w];
+	uint32_t w = t->w;
+	if ((w & (w - 1)) == 0) { /* the 64- and 256-wide tables: no divide */
+		unsigned sh = (unsigned)__builtin_ctz(w);
+		return t->base[(size_t)(i >> sh) * TB_QUAD_W + (i & (w - 1))];
+	}
+	return t->base[(size_t)(i / w) * TB_QUAD_W + i % w];
 }
 #define TB_EXEC_TABLES 4 /* tables one instruction reads */
 /* Forgets the tables of a freed quadrant. */
@@ -483,6 +514,10 @@ struct tb_render_impl {
 	void (*sphere)(struct tb_exec *e);
 	void (*compute)(struct tb_exec *e);
 };
+
+/* The fast path's parts in files of their own (render_fast_*.c). */
+void fast_polygon(struct tb_exec *e);
+void fast_sphere(struct tb_exec *e);
 
 extern const struct tb_render_impl tb_render_fast;
 extern const struct tb_render_impl tb_render_ref;

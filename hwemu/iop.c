@@ -164,8 +164,10 @@ bool tb_submit(tb_board *board, const uint32_t *cmd, size_t ncmd,
 			ok = iop_fail(&c, TB_ERR_LENGTH, "length %u runs past "
 				      "the end of the %zu-word buffer", c.len,
 				      ncmd);
-		else
+		else {
+			iop_prefetch_next(board, cmd, ncmd, off + c.len);
 			ok = run_packet(&c);
+		}
 		if (!ok)
 			break;
 		off += c.len;

@@ -75,6 +75,12 @@ bool iop_decode_pattern(struct iop *c);
  * quadrant in (busy) and fills e->tab. */
 bool iop_bind_tables(struct iop *c, struct tb_exec *e);
 
+/* ---- iop_prefetch.c: the host's look-ahead ---- */
+
+/* Prefetches the pixel memory rows of the packet at cmd[off] (a hint). */
+void iop_prefetch_next(const tb_board *b, const uint32_t *cmd, size_t ncmd,
+		       size_t off);
+
 /* ---- iop_quad.c: pixel logic state and quadrant binding ---- */
 
 void iop_setup_pl(const tb_board *b, const struct tb_instr *in,

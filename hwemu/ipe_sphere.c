@@ -32,7 +32,18 @@ bool sphere_pixel(const struct tb_exec *e, int x, int y, uint32_t *colour,
 	if (h2 < 0)
 		return false;
 	bool shaded = (in->flags & TB_SPHERE_SHADED) != 0;
-	int64_t zc = interp_eval(&in->u.sphere.zc, x, y);
+	bool spec = shaded && (in->flags & TB_SPHERE_SPECULAR);
+	sphere_shade(e, h2, interp_eval(&in->u.sphere.zc, x, y),
+		     shaded ? interp_eval(&in->u.sphere.nl, x, y) : 0,
+		     spec ? interp_eval(&in->u.sphere.nh, x, y) : 0, colour, z);
+	return true;
+}
+
+void sphere_shade(const struct tb_exec *e, int64_t h2, int64_t zc,
+		  int64_t nl, int64_t nh, uint32_t *colour, uint32_t *z)
+{
+	const struct tb_instr *in = e->in;
+	bool shaded = (in->flags & TB_SPHERE_SHADED) != 0;
 	uint32_t nz = 0;
 	if (e->tab[1].base) /* the square root, when shading or depth need it */
 		nz = table_at(&e->tab[1], clampi(h2 >> 12, 4095)) & 0xffffu;
@@ -40,15 +51,13 @@ bool sphere_pixel(const struct tb_exec *e, int x, int y, uint32_t *colour,
 	uint32_t c = in->u.sphere.colour;
 	if (!shaded) {
 		*colour = c;
-		return true;
+		return;
 	}
-	int64_t dl = asr16(interp_eval(&in->u.sphere.nl, x, y) +
-			   (int64_t)in->u.sphere.nlz * nz);
+	int64_t dl = asr16(nl + (int64_t)in->u.sphere.nlz * nz);
 	uint64_t id = table_at(&e->tab[2], clampi(dl, 4095)) & 0xffffu;
 	uint64_t is = 0;
 	if (in->flags & TB_SPHERE_SPECULAR) {
-		int64_t hl = asr16(interp_eval(&in->u.sphere.nh, x, y) +
-				   (int64_t)in->u.sphere.nhz * nz);
+		int64_t hl = asr16(nh + (int64_t)in->u.sphere.nhz * nz);
 		is = table_at(&e->tab[3], clampi(hl, 4095)) & 0xffffu;
 	}
 	uint32_t out = 0;
@@ -58,5 +67,4 @@ bool sphere_pixel(const struct tb_exec *e, int x, int y, uint32_t *colour,
 		out |= (uint32_t)(v > 255 ? 255 : v) << sh;
 	}
 	*colour = out;
-	return true;
 }

@@ -164,6 +164,12 @@ void pl_row(const struct tb_pl *pl, int x, int y, int n, const uint32_t *s,
 	if (pl->clip_dst || pl->clip_src || pl->ztest || pl->pass ||
 	    pl->over) {
 		int col = x % TB_IPE_COLS;
+		pl_span_fn fn = pl_span_choose(pl, s != NULL, z != NULL);
+		if (fn) {
+			unsigned dummy[TB_IPE_COLS] = { 0 };
+			fn(pl, base, col, n, s, sconst, z, cnt ? cnt : dummy);
+			return;
+		}
 		for (int k = 0; k < n; k++) {
 			uint32_t sv = s ? s[k] : sconst;
 			uint8_t st = stags ? stags[k] : 0;

@@ -14,6 +14,7 @@
  */
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
 
 #include "board_priv.h"
 
@@ -21,10 +22,31 @@ static const char *const use_names[TB_QUAD_USE_COUNT] = {
 	"rgba", "z", "buildup", "table", "texture", "pixmap"
 };
 
+/* Host memory for a plane, aligned to 2 MB and offered to the kernel for
+ * transparent huge pages: a primitive touches one 5 KB data row, one z
+ * row and one tag row per scan line, each on its own 4 KB page, so with
+ * small pages nearly every row of a small triangle was a TLB miss (the
+ * larger part of the fast path's time on the Table 1 rows). Zeroed, like
+ * calloc. */
+#define PLANE_ALIGN ((size_t)2 << 20)
+
+static void *plane_mem(size_t bytes)
+{
+	void *p = NULL;
+	size_t sz = (bytes + PLANE_ALIGN - 1) / PLANE_ALIGN * PLANE_ALIGN;
+	if (posix_memalign(&p, PLANE_ALIGN, sz) != 0)
+		return NULL;
+#ifdef MADV_HUGEPAGE
+	madvise(p, sz, MADV_HUGEPAGE); /* advice only: may be refused */
+#endif
+	memset(p, 0, bytes);
+	return p;
+}
+
 static bool plane_alloc(struct tb_plane *p)
 {
-	p->data = calloc(TB_QUAD_PIXELS, sizeof(uint32_t));
-	p->tags = calloc(TB_QUAD_PIXELS, 1);
+	p->data = plane_mem(TB_QUAD_PIXELS * sizeof(uint32_t));
+	p->tags = plane_mem(TB_QUAD_PIXELS);
 	if (p->data && p->tags)
 		return true;
 	free(p->data);

@@ -146,71 +146,6 @@ static void fast_line(struct tb_exec *e)
 	pce_acc_flush(e, &acc);
 }
 
-static uint32_t pack_rgb(uint32_t r, uint32_t g, uint32_t b)
-{
-	return r << 16 | g << 8 | b;
-}
-
-static void fast_polygon(struct tb_exec *e)
-{
-	const struct tb_instr *in = e->in;
-	const tb_rect *bb = &in->u.poly.bbox;
-	const struct tb_pl *pl = &e->pl;
-	bool general = shade_general(in);
-	bool flat = interp_is_flat(in) && !general;
-	bool need_z = pl->ztest || pl->we_z || pl->pass == TB_PASS_PEEL;
-	uint32_t flat_colour = pack_rgb(interp_color(in->u.poly.r.c),
-					interp_color(in->u.poly.g.c),
-					interp_color(in->u.poly.b.c));
-	uint32_t colour[TB_QUAD_W], depth[TB_QUAD_W];
-	pce_account_rows(e, bb->x, bb->y, bb->w, bb->h, false);
-	for (int y = bb->y; y < bb->y + bb->h; y++) {
-		int x0, x1;
-		if (bb->w == 0 ||
-		    !interp_row_span(in, y, bb->x, bb->x + bb->w - 1, &x0, &x1))
-			continue;
-		int n = x1 - x0 + 1;
-		pce_account_row_drawn(e, x0, y, n);
-		if (general) {
-			int64_t r = interp_eval(&in->u.poly.r, x0, y);
-			int64_t g = interp_eval(&in->u.poly.g, x0, y);
-			int64_t b = interp_eval(&in->u.poly.b, x0, y);
-			int64_t a = interp_eval(&in->u.poly.a, x0, y);
-			bool on_fg = (in->u.poly.mode & TB_POLY_MODE_ON_FG) != 0;
-			for (int k = 0; k < n; k++) {
-				colour[k] = on_fg && shade_on_edge(in, x0 + k, y)
-						    ? e->b->reg[TB_REG_FG]
-						    : shade_pixel(e, r, g, b, a);
-				r += in->u.poly.r.a;
-				g += in->u.poly.g.a;
-				b += in->u.poly.b.a;
-				a += in->u.poly.a.a;
-			}
-		} else if (!flat) {
-			int64_t r = interp_eval(&in->u.poly.r, x0, y);
-			int64_t g = interp_eval(&in->u.poly.g, x0, y);
-			int64_t b = interp_eval(&in->u.poly.b, x0, y);
-			for (int k = 0; k < n; k++) {
-				colour[k] = pack_rgb(interp_color(r),
-						     interp_color(g),
-						     interp_color(b));
-				r += in->u.poly.r.a;
-				g += in->u.poly.g.a;
-				b += in->u.poly.b.a;
-			}
-		}
-		if (need_z) {
-			int64_t z = interp_eval(&in->u.poly.z, x0, y);
-			for (int k = 0; k < n; k++, z += in->u.poly.z.a)
-				depth[k] = interp_depth(z);
-		}
-		unsigned cnt[TB_IPE_COLS] = { 0 };
-		pl_row(pl, x0, y, n, flat ? NULL : colour, flat_colour, NULL,
-		       need_z ? depth : NULL, cnt);
-		pce_account_written(e, y, cnt);
-	}
-}
-
 /* SPANS: each span one row; the pixels of narrow spans go straight
  * through the pixel logic, wider ones as a run (pl_row). Every pixel of a
  * span is scanned and drawn; charged once per packet. */
@@ -515,30 +450,6 @@ static void fast_polyline(struct tb_exec *e)
 				if (++col == TB_IPE_COLS)
 					col = 0;
 			}
-		}
-	}
-	pce_acc_flush(e, &acc);
-}
-
-/* SPHERE: every bounding-box pixel evaluated a row at a time (the disc's
- * rows are not cut analytically: the in/out test is the x^2 + y^2 table). */
-static void fast_sphere(struct tb_exec *e)
-{
-	const tb_rect *r = &e->in->u.sphere.bbox;
-	struct pce_acc acc;
-	memset(&acc, 0, sizeof(acc));
-	pce_account_rows(e, r->x, r->y, r->w, r->h, false);
-	for (int y = r->y; y < r->y + r->h; y++) {
-		int j = (y & 3) * TB_IPE_COLS, col = r->x % TB_IPE_COLS;
-		for (int x = r->x; x < r->x + r->w; x++) {
-			uint32_t c, z;
-			if (sphere_pixel(e, x, y, &c, &z)) {
-				acc.drawn[j + col]++;
-				if (pl_pixel(&e->pl, x, y, c, 0, z))
-					acc.written[j + col]++;
-			}
-			if (++col == TB_IPE_COLS)
-				col = 0;
 		}
 	}
 	pce_acc_flush(e, &acc);

@@ -448,9 +448,10 @@ static uint64_t checksum(tb_board *b, const int *quads, int n)
 	return h;
 }
 
-static void test_random_packets_agree(void **state)
+/* Two boards with the quadrants and tables of the random packets, the
+ * same setup submitted to both. */
+static void pair_open(struct pair *p_, tb_cmdbuf *cbp)
 {
-	(void)state;
 	struct pair p;
 	char err[160];
 	for (int k = 0; k < 2; k++) {
@@ -475,7 +476,6 @@ static void test_random_packets_agree(void **state)
 	}
 	tb_cmdbuf cb;
 	tb_cmdbuf_init(&cb);
-	rng_state = 0x9e3779b97f4a7c15ull;
 	tb_emit_reg(&cb, TB_REG_DST_QUAD, (uint32_t)p.quad[0]);
 	tb_emit_reg(&cb, TB_REG_SRC_QUAD, (uint32_t)p.quad[0]);
 	tb_emit_reg(&cb, TB_REG_Z_QUAD, (uint32_t)p.quad[1]);
@@ -544,6 +544,67 @@ static void test_random_packets_agree(void **state)
 	}
 	submit_both(&p, &cb, 0, "setup");
 	compare(&p, 0, "setup");
+	*p_ = p;
+	*cbp = cb;
+}
+
+/* The register states the fast path has specialised loops for
+ * (pl_span.c, render_fast_poly.c): GXcopy, full plane mask, the clip
+ * mask on or off, z LESS / LEQUAL / off, z writes on or off, and every
+ * instruction drawn under them. */
+static void table1_regs(tb_cmdbuf *cb)
+{
+	static const uint32_t zf[] = { TB_Z_LESS, TB_Z_LEQUAL, TB_Z_ALWAYS };
+	tb_emit_reg(cb, TB_REG_ROP, TB_ROP_COPY);
+	tb_emit_reg(cb, TB_REG_PLANEMASK, 0xffffffffu);
+	tb_emit_reg(cb, TB_REG_ZFUNC, zf[rr(0, 2)]);
+	tb_emit_reg(cb, TB_REG_CLIP_MODE, rr(0, 3) ? TB_CLIP_DST : 0);
+	tb_emit_reg(cb, TB_REG_WINDOW_ID, (uint32_t)rr(0, 3));
+	tb_emit_reg(cb, TB_REG_WRITE_EN,
+		    rr(0, 1) ? TB_WE_DATA | TB_WE_Z : TB_WE_DATA);
+	if (rr(0, 3) == 0)
+		tb_emit_reg(cb, TB_REG_CLEAR_Z, rnd());
+	if (rr(0, 3) == 0)
+		tb_emit_reg(cb, TB_REG_FG, rnd());
+}
+
+static void test_table1_states_agree(void **state)
+{
+	(void)state;
+	struct pair p;
+	tb_cmdbuf cb;
+	rng_state = 0x243f6a8885a308d3ull;
+	pair_open(&p, &cb);
+	for (uint32_t n = 1; n <= NPACKETS / 2; n++) {
+		table1_regs(&cb);
+		uint64_t before = rng_state;
+		const char *what = rand_instr(&cb, &p);
+		submit_both(&p, &cb, n, what);
+		compare(&p, n, what);
+		if (rr(0, 2))
+			continue;
+		/* the same packet again: equal depths at every pixel, where
+		 * LESS and LEQUAL differ */
+		uint64_t after = rng_state;
+		rng_state = before;
+		what = rand_instr(&cb, &p);
+		rng_state = after;
+		submit_both(&p, &cb, n, what);
+		compare(&p, n, what);
+	}
+	assert_true(checksum(p.b[0], p.quad, 4) == checksum(p.b[1], p.quad, 4));
+	tb_cmdbuf_fini(&cb);
+	tb_board_destroy(p.b[0]);
+	tb_board_destroy(p.b[1]);
+}
+
+static void test_random_packets_agree(void **state)
+{
+	(void)state;
+	struct pair p;
+	tb_cmdbuf cb;
+	rng_state = 0x9e3779b97f4a7c15ull;
+	pair_open(&p, &cb);
 	uint64_t ops[TB_OP_COUNT] = { 0 };
 	for (uint32_t n = 1; n <= NPACKETS; n++) {
 		rand_regs(&cb, &p);
@@ -594,6 +655,7 @@ int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_random_packets_agree),
+		cmocka_unit_test(test_table1_states_agree),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,0 +1,82 @@
+/*
+ * The IOP's look-ahead (host only, no board state): while one packet
+ * runs, the pixel memory rows the next packet's bounding box covers are
+ * prefetched into the host's cache. The real IOPs overlap the parse of
+ * the next packet with the IPEs' work on this one (the two-deep
+ * instruction queue, §3.1); on the host, the rows of a small primitive
+ * at a random place are cache misses, and issuing them one packet early
+ * lets them overlap with this packet's pixels instead of stalling the
+ * next packet's. Only a hint: it reads the next header and box without
+ * validating them (decode does), and uses the quadrants bound now, which
+ * a LOAD_REG between may change; a wrong guess costs a few loads.
+ */
+#include "iop_priv.h"
+
+#define PREFETCH_ROWS 40 /* rows of one box; larger boxes stream */
+
+/* The resident planes of the logical quadrant in register r, if any. */
+static bool resident(const tb_board *b, enum tb_reg r, struct tb_plane *p)
+{
+	uint32_t q = b->reg[r];
+	if (q >= TB_MAX_LOGICAL || !b->pm.lq[q].used || b->pm.lq[q].slot < 0)
+		return false;
+	*p = b->pm.phys[b->pm.lq[q].slot];
+	return true;
+}
+
+static void box_rows(const tb_board *b, int32_t x, int32_t y, int32_t w,
+		     int32_t h)
+{
+	struct tb_plane d, z;
+	if (x < 0 || y < 0 || w <= 0 || h <= 0 || x + w > TB_QUAD_W ||
+	    y + h > TB_QUAD_H || !resident(b, TB_REG_DST_QUAD, &d))
+		return;
+	bool have_z = resident(b, TB_REG_Z_QUAD, &z);
+	bool tags = (b->reg[TB_REG_CLIP_MODE] & TB_CLIP_DST) != 0;
+	if (h > PREFETCH_ROWS)
+		h = PREFETCH_ROWS;
+	for (int32_t r = y; r < y + h; r++) {
+		size_t i = (size_t)r * TB_QUAD_W + (size_t)x;
+		size_t l = i + (size_t)w - 1;
+		host_prefetch(d.data + i);
+		host_prefetch(d.data + l);
+		if (have_z) {
+			host_prefetch(z.data + i);
+			host_prefetch(z.data + l);
+		}
+		if (tags)
+			host_prefetch(d.tags + i);
+	}
+}
+
+void iop_prefetch_next(const tb_board *b, const uint32_t *cmd, size_t ncmd,
+		       size_t off)
+{
+	if (off >= ncmd)
+		return;
+	uint32_t h = cmd[off], len = TB_HDR_LEN(h);
+	const uint32_t *p = cmd + off + 1;
+	if (len < 5 || len > ncmd - off)
+		return;
+	switch (TB_HDR_OP(h)) {
+	case TB_OP_TRIANGLE:
+	case TB_OP_QUAD:
+	case TB_OP_SPHERE:
+		box_rows(b, (int32_t)p[0], (int32_t)p[1], (int32_t)p[2],
+			 (int32_t)p[3]);
+		break;
+	case TB_OP_POLYLINE:
+		if (!(TB_HDR_FLAGS(h) & TB_POLYLINE_COMPACT))
+			break;
+		for (uint32_t k = 0; k < p[0] && k < 16; k++) {
+			size_t s = 3 + (size_t)k * TB_POLYLINE_CSEG_WORDS;
+			if (s + 2 > len - 1)
+				break;
+			box_rows(b, (int32_t)(p[s] & 0xffff),
+				 (int32_t)(p[s] >> 16),
+				 (int32_t)(p[s + 1] & 0xffff),
+				 (int32_t)(p[s + 1] >> 16));
+		}
+		break;
+	}
+}

@@ -1,0 +1,144 @@
+/*
+ * Pixel logic (§3.3) over a run of one scan line, specialised for the
+ * register states the Table 1 workloads and the X server run under: GXcopy
+ * under a full plane mask into the data plane, with or without the clip
+ * mask against the window Id, with or without the visibility test LESS or
+ * LEQUAL, with or without z writes. Each combination is its own loop with
+ * the tests fixed at compile time, chosen once per packet (pl_span_choose)
+ * instead of re-deciding every register flag per pixel as pl_pixel does.
+ * Exactly pl_pixel's result for those states (tests/unit/test_paths.c
+ * compares the paths); any other state gets NULL and goes through pl_pixel.
+ * The written pixels are counted per IPE column as the run goes.
+ */
+#include "board_priv.h"
+
+enum zt { ZT_NONE, ZT_LESS, ZT_LEQUAL };
+
+/* spread[v]: the five bits of v as five 6-bit counters */
+static const uint32_t spread[32] = {
+#define S(v) (((v) & 1) | ((v) >> 1 & 1) << 6 | ((v) >> 2 & 1) << 12 | \
+	      ((v) >> 3 & 1) << 18 | ((v) >> 4 & 1) << 24)
+#define S4(v) S(v), S(v + 1), S(v + 2), S(v + 3)
+	S4(0), S4(4), S4(8), S4(12), S4(16), S4(20), S4(24), S4(28)
+#undef S4
+#undef S
+};
+
+/* Adds to cnt[] the set bits k of wr by the IPE column of pixel k,
+ * (col + k) mod 5: five bits at a time into packed counters (at most 13
+ * groups of five in 64 bits, so a 6-bit counter cannot overflow). */
+static inline void count_cols(uint64_t wr, int col, unsigned cnt[TB_IPE_COLS])
+{
+	uint32_t acc = 0;
+	for (; wr; wr >>= 5)
+		acc += spread[wr & 31];
+	for (int i = 0; i < TB_IPE_COLS; i++) {
+		cnt[col] += acc >> (6 * i) & 63;
+		if (++col == TB_IPE_COLS)
+			col = 0;
+	}
+}
+
+static inline __attribute__((always_inline)) void
+span_body(const struct tb_pl *pl, size_t base, int col, int n,
+	  const uint32_t *s, uint32_t sconst, const uint32_t *z,
+	  unsigned cnt[TB_IPE_COLS], bool clip, enum zt zt, bool we_z,
+	  bool s_arr, bool z_arr)
+{
+	uint32_t *dp = pl->dst + base;
+	const uint8_t *tp = pl->dtag + base;
+	uint32_t *zp = pl->z ? pl->z + base : NULL;
+	uint8_t wid = pl->wid;
+	uint32_t zc = pl->zconst;
+	/* the written pixels as a bit mask, 64 at a time, counted per
+	 * column by popcount against the column's every-fifth-bit mask:
+	 * a counter per pixel in memory made a store-forwarding chain */
+	for (int k0 = 0; k0 < n; k0 += 64) {
+		int m = n - k0 < 64 ? n - k0 : 64;
+		uint64_t wr = 0;
+		for (int k = k0; k < k0 + m; k++) {
+			/* branch-free: the depth test of random geometry is a
+			 * coin toss the host's branch predictor loses; the
+			 * words are rewritten with their own value where the
+			 * test fails (the same memory afterwards) */
+			uint32_t zv = z_arr ? z[k] : zc;
+			uint32_t d = dp[k], zo = we_z || zt ? zp[k] : 0;
+			bool ok = true;
+			if (clip)
+				ok = tp[k] == wid;
+			if (zt == ZT_LESS)
+				ok = ok & (zv < zo);
+			else if (zt == ZT_LEQUAL)
+				ok = ok & (zv <= zo);
+			dp[k] = ok ? (s_arr ? s[k] : sconst) : d;
+			if (we_z)
+				zp[k] = ok ? zv : zo;
+			wr |= (uint64_t)ok << (k - k0);
+		}
+		count_cols(wr, (col + k0) % TB_IPE_COLS, cnt);
+	}
+}
+
+#define SPAN_FN(name, clip, zt, we_z, s_arr, z_arr)                         \
+	static void name(const struct tb_pl *pl, size_t base, int col, int n, \
+			 const uint32_t *s, uint32_t sconst,                 \
+			 const uint32_t *z, unsigned cnt[TB_IPE_COLS])       \
+	{                                                                    \
+		span_body(pl, base, col, n, s, sconst, z, cnt, clip, zt,     \
+			  we_z, s_arr, z_arr);                               \
+	}
+
+/* the visibility-tested ones: polygons, lines and spheres give a depth
+ * per pixel */
+#define SPAN_Z(c, zt, zn)                                                    \
+	SPAN_FN(span_##c##_##zn##_w0_s1, c, zt, false, true, true)           \
+	SPAN_FN(span_##c##_##zn##_w1_s1, c, zt, true, true, true)            \
+	SPAN_FN(span_##c##_##zn##_w0_s0, c, zt, false, false, true)          \
+	SPAN_FN(span_##c##_##zn##_w1_s0, c, zt, true, false, true)
+SPAN_Z(0, ZT_LESS, less)
+SPAN_Z(1, ZT_LESS, less)
+SPAN_Z(0, ZT_LEQUAL, lequal)
+SPAN_Z(1, ZT_LEQUAL, lequal)
+/* the clip mask alone: fills and clears (z from zconst or an array),
+ * copies under the clip mask */
+SPAN_FN(span_clip_w0_s1, true, ZT_NONE, false, true, false)
+SPAN_FN(span_clip_w0_s0, true, ZT_NONE, false, false, false)
+SPAN_FN(span_clip_w1_s1_z1, true, ZT_NONE, true, true, true)
+SPAN_FN(span_clip_w1_s0_z1, true, ZT_NONE, true, false, true)
+SPAN_FN(span_clip_w1_s1_z0, true, ZT_NONE, true, true, false)
+SPAN_FN(span_clip_w1_s0_z0, true, ZT_NONE, true, false, false)
+
+/* [clip][zt - 1][we_z][s_arr] */
+static const pl_span_fn span_z[2][2][2][2] = {
+	{ { { span_0_less_w0_s0, span_0_less_w0_s1 },
+	    { span_0_less_w1_s0, span_0_less_w1_s1 } },
+	  { { span_0_lequal_w0_s0, span_0_lequal_w0_s1 },
+	    { span_0_lequal_w1_s0, span_0_lequal_w1_s1 } } },
+	{ { { span_1_less_w0_s0, span_1_less_w0_s1 },
+	    { span_1_less_w1_s0, span_1_less_w1_s1 } },
+	  { { span_1_lequal_w0_s0, span_1_lequal_w0_s1 },
+	    { span_1_lequal_w1_s0, span_1_lequal_w1_s1 } } },
+};
+
+pl_span_fn pl_span_choose(const struct tb_pl *pl, bool s_arr, bool z_arr)
+{
+	/* the states whose pixel logic is a tag compare, a depth compare
+	 * and plain stores of the data (and z) word */
+	if (pl->clip_src || pl->pass || pl->over || !pl->we_data ||
+	    pl->we_tag || pl->rop != TB_ROP_COPY || pl->pm != 0xffffffffu)
+		return NULL;
+	if (pl->ztest) {
+		if (!z_arr ||
+		    (pl->zfunc != TB_Z_LESS && pl->zfunc != TB_Z_LEQUAL))
+			return NULL;
+		int zi = pl->zfunc == TB_Z_LESS ? 0 : 1;
+		return span_z[pl->clip_dst][zi][pl->we_z][s_arr];
+	}
+	if (!pl->clip_dst)
+		return NULL; /* no per-pixel test: pl_row's store loops */
+	if (!pl->we_z)
+		return s_arr ? span_clip_w0_s1 : span_clip_w0_s0;
+	if (z_arr)
+		return s_arr ? span_clip_w1_s1_z1 : span_clip_w1_s0_z1;
+	return s_arr ? span_clip_w1_s1_z0 : span_clip_w1_s0_z0;
+}

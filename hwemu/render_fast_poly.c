@@ -1,0 +1,299 @@
+/*
+ * The fast path's TRIANGLE and QUAD (§2.1, §4.2): the drawable pixels of
+ * each scan line of the bounding box as one run, found from the edge
+ * functions, then the colour and depth of the run by adding A per pixel,
+ * then the pixel logic over the run by a loop chosen once per packet
+ * (pl_span.c). Exact, not approximate: the same set of pixels, colours,
+ * depths and statistics as render_ref.c (tests/unit/test_paths.c).
+ *
+ * Why it is built this way: a 100-pixel triangle has ~15 rows of ~7
+ * pixels, so per-row costs dominate. The row's run [x0, x1] comes from
+ * solving each edge's inequality A x + B y + C >= t; that bound moves by
+ * -B/A per row, stepped exactly as a quotient and remainder (one division
+ * per edge per packet instead of one per edge per row). The pixels each
+ * IPE owns in a run are a count on x mod 5, kept in a local accumulator
+ * and charged once per packet. The rows' cache lines are prefetched
+ * before the first row is drawn, so their misses overlap.
+ */
+#include <string.h>
+
+#include "board_priv.h"
+
+/* The bound one edge puts on x as y steps: a > 0 gives x >= m, a < 0 gives
+ * x <= -m, where m = ceil(N / |a|) and N = t - b y - c. N drops by b per
+ * row; b = bq |a| + br with 0 <= br < |a|. rem = m |a| - N, 0 <= rem < |a|. */
+struct edge_step {
+	int64_t m, rem, bq, br, aa;
+	int64_t b, c, t; /* a == 0: the row test b y + c >= t */
+	int sign;        /* +1, -1, or 0 for a == 0 */
+};
+
+static int64_t floor_div(int64_t n, int64_t d) /* d > 0 */
+{
+	int64_t q = n / d;
+	return (n % d != 0 && n < 0) ? q - 1 : q;
+}
+
+static void edge_start(struct edge_step *s, const tb_linfn *f, int64_t t,
+		       int y)
+{
+	s->b = f->b;
+	s->c = f->c;
+	s->t = t;
+	if (f->a == 0) {
+		s->sign = 0;
+		return;
+	}
+	s->sign = f->a > 0 ? 1 : -1;
+	s->aa = f->a > 0 ? f->a : -f->a;
+	int64_t n = t - (f->b * y + f->c);
+	s->m = -floor_div(-n, s->aa); /* ceil(n / aa) */
+	s->rem = s->m * s->aa - n;
+	s->bq = floor_div(f->b, s->aa);
+	s->br = f->b - s->bq * s->aa;
+}
+
+static inline void edge_next(struct edge_step *s)
+{
+	int64_t r = s->rem + s->br;
+	if (r >= s->aa) {
+		s->rem = r - s->aa;
+		s->m -= s->bq + 1;
+	} else {
+		s->rem = r;
+		s->m -= s->bq;
+	}
+}
+
+struct poly_rows {
+	int n;
+	struct edge_step e[4];
+};
+
+static void rows_start(struct poly_rows *pr, const struct tb_instr *in,
+		       int y)
+{
+	pr->n = in->u.poly.nedges;
+	for (int k = 0; k < pr->n; k++)
+		edge_start(&pr->e[k], &in->u.poly.edge[k],
+			   (in->flags & TB_POLY_ON_EDGE(k)) ? 0 : 1, y);
+}
+
+/* The drawable run of row y within [lo, hi] (interp_row_span's answer);
+ * then steps every edge to row y + 1. */
+static bool rows_span(struct poly_rows *pr, int y, int lo, int hi, int *x0,
+		      int *x1)
+{
+	int64_t l = lo, h = hi;
+	bool any = true;
+	for (int k = 0; k < pr->n; k++) {
+		struct edge_step *s = &pr->e[k];
+		if (s->sign > 0) {
+			if (s->m > l)
+				l = s->m;
+			edge_next(s);
+		} else if (s->sign < 0) {
+			if (-s->m < h)
+				h = -s->m;
+			edge_next(s);
+		} else if (s->b * y + s->c < s->t) {
+			any = false;
+		}
+	}
+	if (!any || l > h)
+		return false;
+	*x0 = (int)l;
+	*x1 = (int)h;
+	return true;
+}
+
+static uint32_t pack_rgb(uint32_t r, uint32_t g, uint32_t b)
+{
+	return r << 16 | g << 8 | b;
+}
+
+static inline int64_t eval(const tb_linfn *f, int x, int y)
+{
+	return f->a * x + f->b * y + f->c;
+}
+
+/* interp_color and interp_depth inlined into the run loops: >> of a
+ * negative int64 is an arithmetic shift (floor division by 2^frac) on GCC
+ * and Clang, which is what ipe_interp.c spells out portably */
+static inline uint32_t colour8(int64_t v)
+{
+	int64_t c = v >> TB_COLOR_FRAC;
+	return c < 0 ? 0 : c > 255 ? 255 : (uint32_t)c;
+}
+
+static inline uint32_t depth32(int64_t v)
+{
+	int64_t z = v >> TB_Z_FRAC;
+	return z < 0 ? 0 : z > 0xffffffffll ? 0xffffffffu : (uint32_t)z;
+}
+
+/* Whether v (at a run's first pixel) and v + a (n - 1) (at its last) are
+ * in [0, max): a linear function between them is too, so no pixel of the
+ * run clamps and the run loops need no clamp (colours then fit 32 bits). */
+static inline bool run_in_range(int64_t v, int64_t a, int n, int64_t max)
+{
+	int64_t w = v + a * (n - 1);
+	return v >= 0 && v < max && w >= 0 && w < max;
+}
+
+/* The ISA 1 colours of a run: r, g, b at its first pixel, stepped. */
+static void colour_run(const struct tb_instr *in, int x0, int y, int n,
+		       uint32_t *colour)
+{
+	const tb_linfn *fr = &in->u.poly.r, *fg = &in->u.poly.g,
+		       *fb = &in->u.poly.b;
+	int64_t r = eval(fr, x0, y), g = eval(fg, x0, y), b = eval(fb, x0, y);
+	const int64_t lim = (int64_t)1 << 24;
+	if (run_in_range(r, fr->a, n, lim) && run_in_range(g, fg->a, n, lim) &&
+	    run_in_range(b, fb->a, n, lim)) {
+		/* 0 <= v < 2^24 everywhere in the box: 32-bit steps (their
+		 * sums are exact mod 2^32 and land in range), and the
+		 * channel is bits 16-23 of v */
+		uint32_t r32 = (uint32_t)r, g32 = (uint32_t)g,
+			 b32 = (uint32_t)b;
+		uint32_t ra = (uint32_t)fr->a, ga = (uint32_t)fg->a,
+			 ba = (uint32_t)fb->a;
+		for (int k = 0; k < n; k++) {
+			colour[k] = (r32 & 0xff0000u) | (g32 >> 8 & 0xff00u) |
+				    b32 >> 16;
+			r32 += ra;
+			g32 += ga;
+			b32 += ba;
+		}
+		return;
+	}
+	for (int k = 0; k < n; k++) {
+		colour[k] = pack_rgb(colour8(r), colour8(g), colour8(b));
+		r += fr->a;
+		g += fg->a;
+		b += fb->a;
+	}
+}
+
+static void depth_run(const tb_linfn *fz, int x0, int y, int n,
+		      uint32_t *depth)
+{
+	int64_t z = eval(fz, x0, y);
+	if (run_in_range(z, fz->a, n, (int64_t)1 << 48)) {
+		for (int k = 0; k < n; k++, z += fz->a)
+			depth[k] = (uint32_t)(z >> TB_Z_FRAC);
+		return;
+	}
+	for (int k = 0; k < n; k++, z += fz->a)
+		depth[k] = depth32(z);
+}
+
+/* extra[c][r][i]: of r pixels from IPE column c, 1 for those column i
+ * owns (the rest of a run after its whole groups of five) */
+static const uint8_t extra[TB_IPE_COLS][TB_IPE_COLS][TB_IPE_COLS] = {
+#define E(c, r, i) (uint8_t)(((i) - (c) + TB_IPE_COLS) % TB_IPE_COLS < (r))
+#define ER(c, r) { E(c, r, 0), E(c, r, 1), E(c, r, 2), E(c, r, 3), E(c, r, 4) }
+#define EC(c) { ER(c, 0), ER(c, 1), ER(c, 2), ER(c, 3), ER(c, 4) }
+	EC(0), EC(1), EC(2), EC(3), EC(4)
+#undef EC
+#undef ER
+#undef E
+};
+
+/* Adds the pixels of the run [x0, x0 + n) per IPE column to cnt. */
+static inline void count_run(int col, int n, uint32_t cnt[TB_IPE_COLS])
+{
+	unsigned q = (unsigned)n / TB_IPE_COLS, r = (unsigned)n % TB_IPE_COLS;
+	const uint8_t *ex = extra[col][r];
+	for (int i = 0; i < TB_IPE_COLS; i++)
+		cnt[i] += q + ex[i];
+}
+
+static void prefetch_rows(const struct tb_pl *pl, const tb_rect *bb,
+			  bool need_z)
+{
+	if (bb->w <= 0 || bb->w > 64 || bb->h > 64)
+		return; /* a big polygon's rows stream by themselves */
+	for (int y = bb->y; y < bb->y + bb->h; y++) {
+		size_t i = (size_t)y * TB_QUAD_W + (size_t)bb->x;
+		size_t l = i + (size_t)bb->w - 1;
+		host_prefetch(pl->dst + i);
+		host_prefetch(pl->dst + l);
+		if (need_z && pl->z) {
+			host_prefetch(pl->z + i);
+			host_prefetch(pl->z + l);
+		}
+		if (pl->clip_dst)
+			host_prefetch(pl->dtag + i);
+	}
+}
+
+/* The ISA 2 shading modes (shade_pixel) for one run. */
+static void general_run(const struct tb_exec *e, int x0, int y, int n,
+			uint32_t *colour)
+{
+	const struct tb_instr *in = e->in;
+	int64_t r = interp_eval(&in->u.poly.r, x0, y);
+	int64_t g = interp_eval(&in->u.poly.g, x0, y);
+	int64_t b = interp_eval(&in->u.poly.b, x0, y);
+	int64_t a = interp_eval(&in->u.poly.a, x0, y);
+	bool on_fg = (in->u.poly.mode & TB_POLY_MODE_ON_FG) != 0;
+	for (int k = 0; k < n; k++) {
+		colour[k] = on_fg && shade_on_edge(in, x0 + k, y)
+				    ? e->b->reg[TB_REG_FG]
+				    : shade_pixel(e, r, g, b, a);
+		r += in->u.poly.r.a;
+		g += in->u.poly.g.a;
+		b += in->u.poly.b.a;
+		a += in->u.poly.a.a;
+	}
+}
+
+void fast_polygon(struct tb_exec *e)
+{
+	const struct tb_instr *in = e->in;
+	const tb_rect *bb = &in->u.poly.bbox;
+	const struct tb_pl *pl = &e->pl;
+	if (bb->w <= 0 || bb->h <= 0)
+		return;
+	bool general = shade_general(in);
+	bool flat = interp_is_flat(in) && !general;
+	bool need_z = pl->ztest || pl->we_z || pl->pass == TB_PASS_PEEL;
+	uint32_t flat_colour = pack_rgb(interp_color(in->u.poly.r.c),
+					interp_color(in->u.poly.g.c),
+					interp_color(in->u.poly.b.c));
+	pl_span_fn span = pl_span_choose(pl, !flat, need_z);
+	uint32_t colour[TB_QUAD_W], depth[TB_QUAD_W];
+	struct pce_acc acc;
+	memset(&acc, 0, sizeof(acc));
+	prefetch_rows(pl, bb, need_z);
+	pce_account_rows(e, bb->x, bb->y, bb->w, bb->h, false);
+	struct poly_rows pr;
+	rows_start(&pr, in, bb->y);
+	int lo = bb->x, hi = bb->x + bb->w - 1;
+	for (int y = bb->y; y < bb->y + bb->h; y++) {
+		int x0, x1;
+		if (!rows_span(&pr, y, lo, hi, &x0, &x1))
+			continue;
+		int n = x1 - x0 + 1, col = x0 % TB_IPE_COLS;
+		count_run(col, n, acc.drawn + (y & 3) * TB_IPE_COLS);
+		if (general)
+			general_run(e, x0, y, n, colour);
+		else if (!flat)
+			colour_run(in, x0, y, n, colour);
+		if (need_z)
+			depth_run(&in->u.poly.z, x0, y, n, depth);
+		const uint32_t *zs = need_z ? depth : NULL;
+		unsigned cnt[TB_IPE_COLS] = { 0 };
+		if (span)
+			span(pl, (size_t)y * TB_QUAD_W + (size_t)x0, col, n,
+			     flat ? NULL : colour, flat_colour, zs, cnt);
+		else
+			pl_row(pl, x0, y, n, flat ? NULL : colour, flat_colour,
+			       NULL, zs, cnt);
+		uint32_t *wr = acc.written + (y & 3) * TB_IPE_COLS;
+		for (int i = 0; i < TB_IPE_COLS; i++)
+			wr[i] += cnt[i];
+	}
+	pce_acc_flush(e, &acc);
+}
