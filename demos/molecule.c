@@ -33,7 +33,7 @@ int main(int argc, char **argv)
 	static const double spec[3] = { 0.9, 0.9, 0.9 };
 
 	if (!demo_open(&d, "molecule", argc, argv, 640, 480,
-		       T3D_BUFFER_Z | T3D_BUFFER_TABLE))
+		       T3D_BUFFER_Z | T3D_BUFFER_TABLE | T3D_BUFFER_TABLE2))
 		return 1;
 	if (d.argc > 1) {
 		fprintf(stderr, "molecule: no options of its own\n");

@@ -109,7 +109,8 @@ static void defaults(t3d_context *ctx)
 t3d_context *t3d_context_create(t3d_conn *c, Window win, unsigned buffers)
 {
 	unsigned known = T3D_BUFFER_Z | T3D_BUFFER_BUILDUP | T3D_BUFFER_TABLE |
-			 T3D_BUFFER_TEXTURE | T3D_BUFFER_BUILDUP2;
+			 T3D_BUFFER_TEXTURE | T3D_BUFFER_BUILDUP2 |
+			 T3D_BUFFER_TABLE2;
 
 	if (!c || !c->ok)
 		return NULL;

@@ -67,6 +67,7 @@ struct t3d_context {
 	bool table_dirty;
 	/* where tables sit in the TABLE quadrant (t3d_sphere.c) */
 	bool sphere_room;
+	int xy2_buffer; /* TABLE, or TABLE2 when the context has it */
 	int sph_x, sph_y, sph_dx, sph_dy, cue_x, cue_y;
 	bool xy2_loaded, sqrt_loaded, shade_loaded;
 	double shade_key[4];

@@ -54,6 +54,9 @@ enum t3d_status {
 #define T3D_BUFFER_TABLE 0x8u   /* tables: needed by depth-cued/AA lines */
 #define T3D_BUFFER_TEXTURE 0x10u
 #define T3D_BUFFER_BUILDUP2 0x20u /* the buildup's second word (§4.8) */
+#define T3D_BUFFER_TABLE2 0x40u /* a second table quadrant: spheres' x^2+y^2
+				 * table goes there, so spheres draw on a
+				 * full 1280 x 1024 screen too */
 
 typedef struct t3d_conn t3d_conn;
 typedef struct t3d_context t3d_context;

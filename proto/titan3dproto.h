@@ -157,7 +157,9 @@ enum titan3d_buffer {
 	TITAN3D_BUFFER_TABLE = 3,   /* tables (§4.1-§4.3): TABLE_LOAD's quad */
 	TITAN3D_BUFFER_TEXTURE = 4, /* texture tables (§4.6) */
 	TITAN3D_BUFFER_BUILDUP2 = 5, /* the MAC's second 16-bit pair (§4.8) */
-	TITAN3D_BUFFER_COUNT = 6
+	TITAN3D_BUFFER_TABLE2 = 6,  /* a second table quadrant: the x^2+y^2
+				     * table fills one (§4.3) */
+	TITAN3D_BUFFER_COUNT = 7
 };
 #define TITAN3D_BUFFER_BIT(b) (1u << (b))
 

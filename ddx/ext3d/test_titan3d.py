@@ -353,7 +353,7 @@ def contexts(c, major, tag):
     err = next_error()
     check(err is not None and err[0] == 3, '%s: CreateContext on no window '
           '-> BadWindow' % tag)
-    c.request(major, 4, struct.pack(e + 'III', ctx2, win, 0x40))
+    c.request(major, 4, struct.pack(e + 'III', ctx2, win, 0x80))
     err = next_error()
     check(err is not None and err[0] == BAD_VALUE, '%s: CreateContext with '
           'unknown buffers -> BadValue' % tag)

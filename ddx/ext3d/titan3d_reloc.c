@@ -1091,8 +1091,9 @@ static bool op_table_load(walk *w)
 		return false;
 	if (kind >= TB_TABLE_KIND_COUNT)
 		return refuse(w, "unknown table kind %u", kind);
-	if (b != TITAN3D_BUFFER_TABLE && b != TITAN3D_BUFFER_TEXTURE)
-		return refuse(w, "tables go into the TABLE or TEXTURE buffer, not buffer %u",
+	if (b != TITAN3D_BUFFER_TABLE && b != TITAN3D_BUFFER_TABLE2 &&
+	    b != TITAN3D_BUFFER_TEXTURE)
+		return refuse(w, "tables go into the TABLE, TABLE2 or TEXTURE buffer, not buffer %u",
 			      b);
 	if (!buffer_ok(w, b, "TABLE_LOAD"))
 		return false;
