@@ -400,6 +400,33 @@ def contexts(c, major, tag):
     c.request(major, 5, struct.pack(e + 'I', ctx3))
     c.request(4, 0, struct.pack(e + 'I', win2))
 
+    # more buffers than the board has free physical quadrants: paged to
+    # system memory and back (§6), every buffer keeps what was drawn in it,
+    # and the page-ins show in the context's statistics
+    ctx5 = base + 0x107
+    c.request(major, 4, struct.pack(e + 'III', ctx5, win, 0x7c))
+    check(next_error() is None, '%s: a context with five quadrants of its '
+          'own' % tag)
+    for rnd in range(2):
+        for b in (2, 3, 4, 5, 6):
+            submit(ctx5, [hdr(OP_LOAD_REG, 0, 5), REG_DST_QUAD, b, REG_FG,
+                          0x010101 * (b + 16 * rnd),
+                          hdr(OP_FILL_RECT, 0, 5), 0, 0, 8, 8])
+    check(next_error() is None, '%s: drawing into each in turn' % tag)
+    got = []
+    for b in (2, 3, 4, 5, 6):
+        c.request(major, 9, struct.pack(e + 'IHxxhhHH', ctx5, b, 3, 3, 1, 1))
+        kind, head, data = c.reply()
+        got.append(c.u32(data, 0) & 0xffffff if kind == 'reply' else None)
+    check(got == [0x010101 * (b + 16) for b in (2, 3, 4, 5, 6)],
+          '%s: each buffer read back with its own pixels after paging: %s' %
+          (tag, [hex(v) if v is not None else v for v in got]))
+    c.request(major, 10, struct.pack(e + 'I', ctx5))
+    kind, head, data = c.reply()
+    ins = (c.u32(data, 48) << 32) | c.u32(data, 52) if kind == 'reply' else 0
+    check(ins > 0, '%s: page-ins in the context statistics (%d)' % (tag, ins))
+    c.request(major, 5, struct.pack(e + 'I', ctx5))
+
     # a window Composite redirected to a pixmap is not in pixel memory
     present, comp = c.query_extension('Composite')
     c.first_error = bad_context  # query_extension overwrote it
