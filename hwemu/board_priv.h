@@ -193,6 +193,13 @@ bool line_row_span(const struct tb_exec *e, const struct line_seg *s, int y,
  * and depth. */
 bool line_pixel(const struct tb_exec *e, const struct line_seg *s, int x,
 		int y, uint32_t *colour, uint32_t *z);
+/* The same from the seven functions' values at the pixel (the fast
+ * path steps them along a row). */
+struct line_vals {
+	int64_t d, p0, p1, r, g, b, z;
+};
+bool line_shade(const struct tb_exec *e, const struct line_vals *v,
+		uint32_t *colour, uint32_t *z);
 
 /* ---- compute phases (compute.c, compositing.c, ipe_mac.c,
  * multipass.c; §2.4, §4.5, §4.7-§4.10) ---- */
@@ -518,6 +525,7 @@ struct tb_render_impl {
 /* The fast path's parts in files of their own (render_fast_*.c). */
 void fast_polygon(struct tb_exec *e);
 void fast_sphere(struct tb_exec *e);
+void fast_polyline(struct tb_exec *e);
 
 extern const struct tb_render_impl tb_render_fast;
 extern const struct tb_render_impl tb_render_ref;

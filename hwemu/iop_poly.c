@@ -5,8 +5,6 @@
  * alpha function a, §4.2, §4.6), each sent as three int64s low word first
  * and bounded so that no evaluation over the quadrant overflows. Exact.
  */
-#include <stdio.h>
-
 #include "iop_priv.h"
 
 tb_linfn iop_read_linfn(const struct iop *c, int k)
@@ -62,11 +60,11 @@ bool iop_decode_poly(struct iop *c, int nedges)
 	if (ext && !mode_ok(c, c->p[4]))
 		return false;
 	int k = ext ? 5 : 4;
-	char what[16];
+	static const char *const edge_names[4] = { "edge 0", "edge 1",
+						   "edge 2", "edge 3" };
 	for (int e = 0; e < nedges; e++, k += TB_LINFN_WORDS) {
 		c->in.u.poly.edge[e] = iop_read_linfn(c, k);
-		snprintf(what, sizeof(what), "edge %d", e);
-		if (!iop_linfn_ok(c, &c->in.u.poly.edge[e], what))
+		if (!iop_linfn_ok(c, &c->in.u.poly.edge[e], edge_names[e]))
 			return false;
 	}
 	tb_linfn *attr[5] = { &c->in.u.poly.r, &c->in.u.poly.g,

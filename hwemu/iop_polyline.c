@@ -14,18 +14,28 @@ static bool check_segment(struct iop *c, uint32_t k, const uint32_t *w)
 {
 	struct line_seg s;
 	line_seg_read(w, c->in.flags, &s);
+	/* the messages are formatted only for a failing check (a
+	 * snprintf per segment was a tenth of a 10-pixel vector's time) */
 	char what[40];
-	snprintf(what, sizeof(what), "segment %u bounding box", k);
-	tb_rect r;
-	if (!iop_check_rect(c, what, s.bbox.x, s.bbox.y, s.bbox.w, s.bbox.h,
-			    &r))
-		return false;
+	const tb_rect *bb = &s.bbox;
+	if (bb->w < 0 || bb->h < 0 || bb->x < 0 || bb->y < 0 ||
+	    (int64_t)bb->x + bb->w > TB_QUAD_W ||
+	    (int64_t)bb->y + bb->h > TB_QUAD_H) {
+		tb_rect r;
+		snprintf(what, sizeof(what), "segment %u bounding box", k);
+		return iop_check_rect(c, what, bb->x, bb->y, bb->w, bb->h,
+				      &r);
+	}
 	/* COMPACT's int32 words are in range whatever they hold */
 	static const char *const names[7] = { "d", "p0", "p1", "r", "g", "b",
 					      "z" };
 	const tb_linfn *f[7] = { &s.d, &s.p0, &s.p1, &s.r, &s.g, &s.b, &s.z };
 	bool compact = (c->in.flags & TB_POLYLINE_COMPACT) != 0;
+	const int64_t ab = (int64_t)1 << 50, cmax = (int64_t)1 << 61;
 	for (int i = compact ? 6 : 0; i < 7; i++) {
+		if (f[i]->a >= -ab && f[i]->a <= ab && f[i]->b >= -ab &&
+		    f[i]->b <= ab && f[i]->c >= -cmax && f[i]->c <= cmax)
+			continue; /* iop_linfn_ok's bounds */
 		snprintf(what, sizeof(what), "segment %u %s", k, names[i]);
 		if (!iop_linfn_ok(c, f[i], what))
 			return false;

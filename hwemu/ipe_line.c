@@ -139,10 +139,21 @@ static uint32_t scale(uint32_t c, uint32_t i)
 bool line_pixel(const struct tb_exec *e, const struct line_seg *s, int x,
 		int y, uint32_t *colour, uint32_t *z)
 {
+	struct line_vals v = {
+		interp_eval(&s->d, x, y), interp_eval(&s->p0, x, y),
+		interp_eval(&s->p1, x, y), interp_eval(&s->r, x, y),
+		interp_eval(&s->g, x, y), interp_eval(&s->b, x, y),
+		interp_eval(&s->z, x, y)
+	};
+	return line_shade(e, &v, colour, z);
+}
+
+bool line_shade(const struct tb_exec *e, const struct line_vals *v,
+		uint32_t *colour, uint32_t *z)
+{
 	uint32_t flags = e->in->flags;
-	int64_t d = interp_eval(&s->d, x, y);
-	int64_t p0 = interp_eval(&s->p0, x, y), p1 = interp_eval(&s->p1, x, y);
-	*z = interp_depth(interp_eval(&s->z, x, y));
+	int64_t d = v->d, p0 = v->p0, p1 = v->p1;
+	*z = interp_depth(v->z);
 	if (flags & TB_POLYLINE_STYLE) {
 		uint32_t st = e->in->u.polyline.style;
 		uint32_t along = p0 > 0 ? (uint32_t)(p0 >> 16) : 0;
@@ -150,9 +161,9 @@ bool line_pixel(const struct tb_exec *e, const struct line_seg *s, int x,
 		if (table_at(&e->tab[1], k) == 0)
 			return false;
 	}
-	uint32_t r = interp_color(interp_eval(&s->r, x, y));
-	uint32_t g = interp_color(interp_eval(&s->g, x, y));
-	uint32_t b = interp_color(interp_eval(&s->b, x, y));
+	uint32_t r = interp_color(v->r);
+	uint32_t g = interp_color(v->g);
+	uint32_t b = interp_color(v->b);
 	uint32_t alpha = 0;
 	if (flags & (TB_POLYLINE_AA | TB_POLYLINE_DEPTHCUE)) {
 		uint32_t hi = (flags & TB_POLYLINE_DEPTHCUE) ? *z >> 24 : 0;

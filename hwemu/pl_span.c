@@ -62,7 +62,19 @@ span_body(const struct tb_pl *pl, size_t base, int col, int n,
 			 * words are rewritten with their own value where the
 			 * test fails (the same memory afterwards) */
 			uint32_t zv = z_arr ? z[k] : zc;
-			uint32_t d = dp[k], zo = we_z || zt ? zp[k] : 0;
+			if (zt == ZT_NONE) {
+				/* the clip test alone is predictable (a
+				 * window's pixels run together): plain
+				 * stores, no reads of what they replace */
+				if (!clip || tp[k] == wid) {
+					dp[k] = s_arr ? s[k] : sconst;
+					if (we_z)
+						zp[k] = zv;
+					wr |= (uint64_t)1 << (k - k0);
+				}
+				continue;
+			}
+			uint32_t d = dp[k], zo = zp[k];
 			bool ok = true;
 			if (clip)
 				ok = tp[k] == wid;

@@ -422,39 +422,6 @@ static void fast_pattern(struct tb_exec *e)
 	}
 }
 
-/* POLYLINE: each segment's band a scan line at a time, counted per IPE
- * in a local accumulator charged once. */
-static void fast_polyline(struct tb_exec *e)
-{
-	const struct tb_instr *in = e->in;
-	struct pce_acc acc;
-	memset(&acc, 0, sizeof(acc));
-	for (uint32_t k = 0; k < in->u.polyline.n; k++) {
-		struct line_seg s;
-		line_seg_read(in->u.polyline.seg +
-				      k * TB_POLYLINE_SEG_WORDS_OF(in->flags),
-			      in->flags, &s);
-		for (int y = s.bbox.y; y < s.bbox.y + s.bbox.h; y++) {
-			int x0, x1;
-			if (!line_row_span(e, &s, y, &x0, &x1))
-				continue;
-			int j = (y & 3) * TB_IPE_COLS, col = x0 % TB_IPE_COLS;
-			for (int x = x0; x <= x1; x++) {
-				uint32_t c, z;
-				acc.scanned[j + col]++;
-				if (line_pixel(e, &s, x, y, &c, &z)) {
-					acc.drawn[j + col]++;
-					if (pl_pixel(&e->pl, x, y, c, 0, z))
-						acc.written[j + col]++;
-				}
-				if (++col == TB_IPE_COLS)
-					col = 0;
-			}
-		}
-	}
-	pce_acc_flush(e, &acc);
-}
-
 /* COMPUTE: the kernel over the rectangle a scan line at a time. */
 static void fast_compute(struct tb_exec *e)
 {
