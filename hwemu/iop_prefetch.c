@@ -24,6 +24,23 @@ static bool resident(const tb_board *b, enum tb_reg r, struct tb_plane *p)
 	return true;
 }
 
+/* A SPHERE's x^2 + y^2 words: the table's word for pixel (x, y) is at
+ * (x, y) from the table's origin (its footprint is a whole quadrant). */
+static void xy2_rows(const tb_board *b, int32_t x, int32_t y, int32_t w,
+		     int32_t h)
+{
+	const struct tb_table_ent *t = &b->tables.ent[TB_TABLE_XY2][0];
+	if (!t->loaded || t->quad < 0 || t->quad >= TB_MAX_LOGICAL ||
+	    b->pm.lq[t->quad].slot < 0 || t->x != 0 || t->y != 0)
+		return;
+	const uint32_t *p = b->pm.phys[b->pm.lq[t->quad].slot].data;
+	for (int32_t r = y; r < y + h && r < y + PREFETCH_ROWS; r++) {
+		size_t i = (size_t)r * TB_QUAD_W + (size_t)x;
+		host_prefetch(p + i);
+		host_prefetch(p + i + (size_t)w - 1);
+	}
+}
+
 static void box_rows(const tb_board *b, int32_t x, int32_t y, int32_t w,
 		     int32_t h)
 {
@@ -59,9 +76,18 @@ void iop_prefetch_next(const tb_board *b, const uint32_t *cmd, size_t ncmd,
 	if (len < 5 || len > ncmd - off)
 		return;
 	switch (TB_HDR_OP(h)) {
+	case TB_OP_SPHERE:
+		if ((int32_t)p[0] >= 0 && (int32_t)p[1] >= 0 &&
+		    (int32_t)p[2] > 0 && (int32_t)p[3] > 0 &&
+		    (int32_t)p[0] + (int32_t)p[2] <= TB_QUAD_W &&
+		    (int32_t)p[1] + (int32_t)p[3] <= TB_QUAD_H)
+			xy2_rows(b, (int32_t)p[0], (int32_t)p[1],
+				 (int32_t)p[2], (int32_t)p[3]);
+		box_rows(b, (int32_t)p[0], (int32_t)p[1], (int32_t)p[2],
+			 (int32_t)p[3]);
+		break;
 	case TB_OP_TRIANGLE:
 	case TB_OP_QUAD:
-	case TB_OP_SPHERE:
 		box_rows(b, (int32_t)p[0], (int32_t)p[1], (int32_t)p[2],
 			 (int32_t)p[3]);
 		break;

@@ -51,11 +51,30 @@ span_body(const struct tb_pl *pl, size_t base, int col, int n,
 	uint8_t wid = pl->wid;
 	uint32_t zc = pl->zconst;
 	/* the written pixels as a bit mask, 64 at a time, counted per
-	 * column by popcount against the column's every-fifth-bit mask:
-	 * a counter per pixel in memory made a store-forwarding chain */
+	 * column from the mask: a counter per pixel in memory made a
+	 * store-forwarding chain */
 	for (int k0 = 0; k0 < n; k0 += 64) {
 		int m = n - k0 < 64 ? n - k0 : 64;
 		uint64_t wr = 0;
+		if (zt == ZT_NONE && clip) {
+			/* a chunk wholly inside the window (the usual case
+			 * for a clear or a copy): the stores alone, which
+			 * the compiler turns into vector stores */
+			bool all = true;
+			for (int k = k0; k < k0 + m; k++)
+				all &= tp[k] == wid;
+			if (all) {
+				for (int k = k0; k < k0 + m; k++) {
+					dp[k] = s_arr ? s[k] : sconst;
+					if (we_z)
+						zp[k] = z_arr ? z[k] : zc;
+				}
+				wr = m == 64 ? ~(uint64_t)0
+					     : ((uint64_t)1 << m) - 1;
+				count_cols(wr, (col + k0) % TB_IPE_COLS, cnt);
+				continue;
+			}
+		}
 		for (int k = k0; k < k0 + m; k++) {
 			/* branch-free: the depth test of random geometry is a
 			 * coin toss the host's branch predictor loses; the
