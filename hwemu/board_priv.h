@@ -305,6 +305,17 @@ typedef void (*pl_span_fn)(const struct tb_pl *pl, size_t base, int col,
 			   int n, const uint32_t *s, uint32_t sconst,
 			   const uint32_t *z, unsigned cnt[TB_IPE_COLS]);
 pl_span_fn pl_span_choose(const struct tb_pl *pl, bool s_arr, bool z_arr);
+/* The same for the visibility-tested states with linear sources: the
+ * colour of pixel k is bits 16-23 of r, g, b + k * ra, ga, ba (each in
+ * [0, 2^24) over the run), its depth z + k * za >> 16 (in [0, 2^48)). */
+struct pl_lin_src {
+	uint32_t r, g, b, ra, ga, ba;
+	int64_t z, za;
+};
+typedef void (*pl_span_lin_fn)(const struct tb_pl *pl, size_t base, int col,
+			       int n, const struct pl_lin_src *src,
+			       unsigned cnt[TB_IPE_COLS]);
+pl_span_lin_fn pl_span_lin_choose(const struct tb_pl *pl);
 
 /* ---- PCE control and the cycle model (pce.c, §3.3 Figure 7) ---- */
 

@@ -39,6 +39,28 @@ static inline void count_cols(uint64_t wr, int col, unsigned cnt[TB_IPE_COLS])
 	}
 }
 
+/* One pixel under the visibility test, branch-free: the depth test of
+ * random geometry is a coin toss the host's branch predictor loses; the
+ * words are rewritten with their own value where the test fails (the
+ * same memory afterwards). */
+static inline __attribute__((always_inline)) bool
+pixel_z(uint32_t *dp, const uint8_t *tp, uint32_t *zp, uint8_t wid,
+	uint32_t sv, uint32_t zv, bool clip, enum zt zt, bool we_z)
+{
+	uint32_t d = *dp, zo = *zp;
+	bool ok = true;
+	if (clip)
+		ok = *tp == wid;
+	if (zt == ZT_LESS)
+		ok = ok & (zv < zo);
+	else if (zt == ZT_LEQUAL)
+		ok = ok & (zv <= zo);
+	*dp = ok ? sv : d;
+	if (we_z)
+		*zp = ok ? zv : zo;
+	return ok;
+}
+
 static inline __attribute__((always_inline)) void
 span_body(const struct tb_pl *pl, size_t base, int col, int n,
 	  const uint32_t *s, uint32_t sconst, const uint32_t *z,
@@ -76,10 +98,6 @@ span_body(const struct tb_pl *pl, size_t base, int col, int n,
 			}
 		}
 		for (int k = k0; k < k0 + m; k++) {
-			/* branch-free: the depth test of random geometry is a
-			 * coin toss the host's branch predictor loses; the
-			 * words are rewritten with their own value where the
-			 * test fails (the same memory afterwards) */
 			uint32_t zv = z_arr ? z[k] : zc;
 			if (zt == ZT_NONE) {
 				/* the clip test alone is predictable (a
@@ -93,17 +111,9 @@ span_body(const struct tb_pl *pl, size_t base, int col, int n,
 				}
 				continue;
 			}
-			uint32_t d = dp[k], zo = zp[k];
-			bool ok = true;
-			if (clip)
-				ok = tp[k] == wid;
-			if (zt == ZT_LESS)
-				ok = ok & (zv < zo);
-			else if (zt == ZT_LEQUAL)
-				ok = ok & (zv <= zo);
-			dp[k] = ok ? (s_arr ? s[k] : sconst) : d;
-			if (we_z)
-				zp[k] = ok ? zv : zo;
+			bool ok = pixel_z(dp + k, tp + k, zp + k, wid,
+					  s_arr ? s[k] : sconst, zv, clip, zt,
+					  we_z);
 			wr |= (uint64_t)ok << (k - k0);
 		}
 		count_cols(wr, (col + k0) % TB_IPE_COLS, cnt);
@@ -172,4 +182,69 @@ pl_span_fn pl_span_choose(const struct tb_pl *pl, bool s_arr, bool z_arr)
 	if (z_arr)
 		return s_arr ? span_clip_w1_s1_z1 : span_clip_w1_s0_z1;
 	return s_arr ? span_clip_w1_s1_z0 : span_clip_w1_s0_z0;
+}
+
+/* Linear sources (pl_lin_src): the ISA 1 polygon's colour and depth made
+ * pixel by pixel inside the pixel-logic loop, with no arrays between
+ * them: for the Table 1 state (shaded, z-buffered, clipped) the run's
+ * arrays were written and read back once per pixel each. */
+static inline __attribute__((always_inline)) void
+lin_body(const struct tb_pl *pl, size_t base, int col, int n,
+	 const struct pl_lin_src *src, unsigned cnt[TB_IPE_COLS], bool clip,
+	 enum zt zt, bool we_z)
+{
+	uint32_t *dp = pl->dst + base, *zp = pl->z + base;
+	const uint8_t *tp = pl->dtag + base;
+	uint8_t wid = pl->wid;
+	uint32_t r = src->r, g = src->g, b = src->b;
+	uint64_t z = (uint64_t)src->z;
+	for (int k0 = 0; k0 < n; k0 += 64) {
+		int m = n - k0 < 64 ? n - k0 : 64;
+		uint64_t wr = 0;
+		for (int k = k0; k < k0 + m; k++) {
+			uint32_t sv = (r & 0xff0000u) | (g >> 8 & 0xff00u) |
+				      b >> 16;
+			bool ok = pixel_z(dp + k, tp + k, zp + k, wid, sv,
+					  (uint32_t)(z >> TB_Z_FRAC), clip, zt,
+					  we_z);
+			wr |= (uint64_t)ok << (k - k0);
+			r += src->ra;
+			g += src->ga;
+			b += src->ba;
+			z += (uint64_t)src->za;
+		}
+		count_cols(wr, (col + k0) % TB_IPE_COLS, cnt);
+	}
+}
+
+#define LIN_FN(name, clip, zt, we_z)                                         \
+	static void name(const struct tb_pl *pl, size_t base, int col, int n, \
+			 const struct pl_lin_src *src,                       \
+			 unsigned cnt[TB_IPE_COLS])                          \
+	{                                                                    \
+		lin_body(pl, base, col, n, src, cnt, clip, zt, we_z);        \
+	}
+LIN_FN(lin_0_less_w0, false, ZT_LESS, false)
+LIN_FN(lin_0_less_w1, false, ZT_LESS, true)
+LIN_FN(lin_1_less_w0, true, ZT_LESS, false)
+LIN_FN(lin_1_less_w1, true, ZT_LESS, true)
+LIN_FN(lin_0_lequal_w0, false, ZT_LEQUAL, false)
+LIN_FN(lin_0_lequal_w1, false, ZT_LEQUAL, true)
+LIN_FN(lin_1_lequal_w0, true, ZT_LEQUAL, false)
+LIN_FN(lin_1_lequal_w1, true, ZT_LEQUAL, true)
+
+/* [clip][zt - 1][we_z] */
+static const pl_span_lin_fn span_lin[2][2][2] = {
+	{ { lin_0_less_w0, lin_0_less_w1 },
+	  { lin_0_lequal_w0, lin_0_lequal_w1 } },
+	{ { lin_1_less_w0, lin_1_less_w1 },
+	  { lin_1_lequal_w0, lin_1_lequal_w1 } },
+};
+
+pl_span_lin_fn pl_span_lin_choose(const struct tb_pl *pl)
+{
+	if (!pl_span_choose(pl, true, true) || !pl->ztest)
+		return NULL; /* the same states as the array loops' z ones */
+	return span_lin[pl->clip_dst][pl->zfunc == TB_Z_LESS ? 0 : 1]
+		       [pl->we_z];
 }

@@ -188,6 +188,36 @@ static void depth_run(const tb_linfn *fz, int x0, int y, int n,
 		depth[k] = depth32(z);
 }
 
+static inline void add_cols(uint32_t *to, const unsigned cnt[TB_IPE_COLS])
+{
+	for (int i = 0; i < TB_IPE_COLS; i++)
+		to[i] += cnt[i];
+}
+
+/* The run through the linear-source loop when no pixel of it clamps
+ * (false: the caller makes the arrays instead). */
+static bool lin_run(const struct tb_instr *in, const struct tb_pl *pl,
+		    pl_span_lin_fn lin, int x0, int y, int n,
+		    unsigned cnt[TB_IPE_COLS])
+{
+	const tb_linfn *fr = &in->u.poly.r, *fg = &in->u.poly.g,
+		       *fb = &in->u.poly.b, *fz = &in->u.poly.z;
+	int64_t r = eval(fr, x0, y), g = eval(fg, x0, y), b = eval(fb, x0, y);
+	int64_t z = eval(fz, x0, y);
+	const int64_t lim = (int64_t)1 << 24;
+	if (!run_in_range(r, fr->a, n, lim) || !run_in_range(g, fg->a, n, lim) ||
+	    !run_in_range(b, fb->a, n, lim) ||
+	    !run_in_range(z, fz->a, n, (int64_t)1 << 48))
+		return false;
+	struct pl_lin_src src = {
+		(uint32_t)r, (uint32_t)g, (uint32_t)b, (uint32_t)fr->a,
+		(uint32_t)fg->a, (uint32_t)fb->a, z, fz->a
+	};
+	lin(pl, (size_t)y * TB_QUAD_W + (size_t)x0, x0 % TB_IPE_COLS, n, &src,
+	    cnt);
+	return true;
+}
+
 /* extra[c][r][i]: of r pixels from IPE column c, 1 for those column i
  * owns (the rest of a run after its whole groups of five) */
 static const uint8_t extra[TB_IPE_COLS][TB_IPE_COLS][TB_IPE_COLS] = {
@@ -263,6 +293,8 @@ void fast_polygon(struct tb_exec *e)
 					interp_color(in->u.poly.g.c),
 					interp_color(in->u.poly.b.c));
 	pl_span_fn span = pl_span_choose(pl, !flat, need_z);
+	pl_span_lin_fn lin = !flat && !general && need_z
+			     ? pl_span_lin_choose(pl) : NULL;
 	uint32_t colour[TB_QUAD_W], depth[TB_QUAD_W];
 	struct pce_acc acc;
 	memset(&acc, 0, sizeof(acc));
@@ -277,6 +309,11 @@ void fast_polygon(struct tb_exec *e)
 			continue;
 		int n = x1 - x0 + 1, col = x0 % TB_IPE_COLS;
 		count_run(col, n, acc.drawn + (y & 3) * TB_IPE_COLS);
+		unsigned cnt[TB_IPE_COLS] = { 0 };
+		if (lin && lin_run(in, pl, lin, x0, y, n, cnt)) {
+			add_cols(acc.written + (y & 3) * TB_IPE_COLS, cnt);
+			continue;
+		}
 		if (general)
 			general_run(e, x0, y, n, colour);
 		else if (!flat)
@@ -284,16 +321,13 @@ void fast_polygon(struct tb_exec *e)
 		if (need_z)
 			depth_run(&in->u.poly.z, x0, y, n, depth);
 		const uint32_t *zs = need_z ? depth : NULL;
-		unsigned cnt[TB_IPE_COLS] = { 0 };
 		if (span)
 			span(pl, (size_t)y * TB_QUAD_W + (size_t)x0, col, n,
 			     flat ? NULL : colour, flat_colour, zs, cnt);
 		else
 			pl_row(pl, x0, y, n, flat ? NULL : colour, flat_colour,
 			       NULL, zs, cnt);
-		uint32_t *wr = acc.written + (y & 3) * TB_IPE_COLS;
-		for (int i = 0; i < TB_IPE_COLS; i++)
-			wr[i] += cnt[i];
+		add_cols(acc.written + (y & 3) * TB_IPE_COLS, cnt);
 	}
 	pce_acc_flush(e, &acc);
 }
