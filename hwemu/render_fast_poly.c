@@ -53,53 +53,58 @@ static void edge_start(struct edge_step *s, const tb_linfn *f, int64_t t,
 	s->br = f->b - s->bq * s->aa;
 }
 
+/* Branch-free: whether the remainder carries follows the edge's slope,
+ * a pattern the host's branch predictor mostly loses. */
 static inline void edge_next(struct edge_step *s)
 {
 	int64_t r = s->rem + s->br;
-	if (r >= s->aa) {
-		s->rem = r - s->aa;
-		s->m -= s->bq + 1;
-	} else {
-		s->rem = r;
-		s->m -= s->bq;
-	}
+	int64_t carry = r >= s->aa;
+	s->rem = r - (s->aa & -carry);
+	s->m -= s->bq + carry;
 }
 
+/* The edges sorted by the bound they put on x: lower (a > 0), upper
+ * (a < 0), or a row test (a == 0), so that the row loop has no branch
+ * on the kind. */
 struct poly_rows {
-	int n;
-	struct edge_step e[4];
+	int nl, nh, nf;
+	struct edge_step lo[4], hi[4], flat[4];
 };
 
 static void rows_start(struct poly_rows *pr, const struct tb_instr *in,
 		       int y)
 {
-	pr->n = in->u.poly.nedges;
-	for (int k = 0; k < pr->n; k++)
-		edge_start(&pr->e[k], &in->u.poly.edge[k],
+	pr->nl = pr->nh = pr->nf = 0;
+	for (int k = 0; k < in->u.poly.nedges; k++) {
+		struct edge_step s;
+		edge_start(&s, &in->u.poly.edge[k],
 			   (in->flags & TB_POLY_ON_EDGE(k)) ? 0 : 1, y);
+		if (s.sign > 0)
+			pr->lo[pr->nl++] = s;
+		else if (s.sign < 0)
+			pr->hi[pr->nh++] = s;
+		else
+			pr->flat[pr->nf++] = s;
+	}
 }
 
 /* The drawable run of row y within [lo, hi] (interp_row_span's answer);
  * then steps every edge to row y + 1. */
-static bool rows_span(struct poly_rows *pr, int y, int lo, int hi, int *x0,
-		      int *x1)
+static inline bool rows_span(struct poly_rows *pr, int y, int lo, int hi,
+			     int *x0, int *x1)
 {
 	int64_t l = lo, h = hi;
-	bool any = true;
-	for (int k = 0; k < pr->n; k++) {
-		struct edge_step *s = &pr->e[k];
-		if (s->sign > 0) {
-			if (s->m > l)
-				l = s->m;
-			edge_next(s);
-		} else if (s->sign < 0) {
-			if (-s->m < h)
-				h = -s->m;
-			edge_next(s);
-		} else if (s->b * y + s->c < s->t) {
-			any = false;
-		}
+	for (int k = 0; k < pr->nl; k++) {
+		l = pr->lo[k].m > l ? pr->lo[k].m : l;
+		edge_next(&pr->lo[k]);
 	}
+	for (int k = 0; k < pr->nh; k++) {
+		h = -pr->hi[k].m < h ? -pr->hi[k].m : h;
+		edge_next(&pr->hi[k]);
+	}
+	bool any = true;
+	for (int k = 0; k < pr->nf; k++)
+		any &= pr->flat[k].b * y + pr->flat[k].c >= pr->flat[k].t;
 	if (!any || l > h)
 		return false;
 	*x0 = (int)l;
