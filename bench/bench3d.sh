@@ -37,7 +37,7 @@ t3d_bench_rows() {
 }
 
 bench_3d() {
-  local geometry="-screen 0 1280x768x24"
+  local geometry="" # start_server's 1280x1024x24: the paper's 1M-pixel frame
   local bin=$BUILD/bench/t3d t3d gl board load out_t3d out_gl out_bb
   if [ -z "$SERVER" ]; then
     SERVER=$BUILD/ddx/Xtitan

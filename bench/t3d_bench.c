@@ -210,7 +210,8 @@ static bool run_standalone(Display *dpy, Window win, const struct t3d_scene *s,
 	size_t cap_pre = pre.ncmd * 4 + pre.ndata + 8;
 	size_t cap_cb = cb.ncmd * 4 + cb.ndata + 8;
 	raw = t3d_raw_open(dpy, win, TITAN3D_BUFFER_BIT(TITAN3D_BUFFER_Z) |
-			   TITAN3D_BUFFER_BIT(TITAN3D_BUFFER_TABLE),
+			   TITAN3D_BUFFER_BIT(TITAN3D_BUFFER_TABLE) |
+			   TITAN3D_BUFFER_BIT(TITAN3D_BUFFER_TABLE2),
 			   cap_pre > cap_cb ? cap_pre : cap_cb);
 	if (!raw)
 		goto out;
@@ -342,7 +343,8 @@ int main(int argc, char **argv)
 	Window win = open_window(dpy, w, h);
 	t3d_conn *c = t3d_open(dpy);
 	t3d_context *ctx = t3d_context_create(c, win, T3D_BUFFER_Z |
-					      T3D_BUFFER_TABLE);
+					      T3D_BUFFER_TABLE |
+					      T3D_BUFFER_TABLE2);
 	if (!ctx) {
 		fprintf(stderr, "t3d_bench: %s\n", t3d_conn_error(c));
 		return 2;

@@ -26,7 +26,7 @@ const struct t3d_row_info t3d_rows[ROW_COUNT] = {
 		       "quads/s", 210e3, 163e3 },
 	[ROW_SPHERE] = { "sphere", "smoothly shaded spheres, 10-pixel",
 			 "spheres/s", 66e3, 66e3 },
-	[ROW_CLEAR] = { "clear", "clear (color and depth), 1M pixels",
+	[ROW_CLEAR] = { "clear", "clear (color and depth), the window",
 			"pixels/s", 150e6, 150e6 },
 };
 

@@ -5,7 +5,7 @@
  * window's coordinates, built with hwemu's packet builders, plus the
  * row's state and tables (the depth-cue/filter table for lines; the
  * x^2 + y^2, square-root and shading tables for spheres) placed in the
- * context's TABLE buffer where libtitan3d places them (beside the screen).
+ * context's TABLE and TABLE2 buffers where libtitan3d places them.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -23,30 +23,15 @@ static void rgb8(const double in[3], int out[3])
 	}
 }
 
-/* where the tables go for a w x h screen: the line table's corner and
- * the sphere tables' first corner and step (as libtitan3d lays them) */
+/* where the tables go: the x^2 + y^2 table fills the context's second
+ * table buffer (TABLE2, indexed by screen address); TABLE holds the line
+ * table at its origin and the square-root and two shading tables in a row
+ * beside it, as libtitan3d lays them out with T3D_BUFFER_TABLE2 */
 struct layout {
 	int cue_x, cue_y, sph_x, sph_y, sph_dx, sph_dy;
-	bool spheres;
 };
 
-static struct layout layout_for(int w, int h)
-{
-	struct layout l = { 0, 0, 0, 0, 0, 0, true };
-	if (w <= TB_QUAD_W - 64 - 256) {
-		l.sph_x = TB_QUAD_W - 64;
-		l.sph_dy = 64;
-		l.cue_x = TB_QUAD_W - 64 - 256;
-	} else if (h <= TB_QUAD_H - 256) {
-		l.sph_y = TB_QUAD_H - 64;
-		l.sph_dx = 64;
-		l.cue_x = 256;
-		l.cue_y = TB_QUAD_H - 256;
-	} else {
-		l.spheres = false;
-	}
-	return l;
-}
+static const struct layout table_layout = { 0, 0, 256, 0, 64, 0 };
 
 /* depth cue falling linearly in window z's high byte, times a cone
  * filter of AA_RADIUS pixels (distance in 1/16 pixel) */
@@ -67,7 +52,7 @@ static void line_table(tb_cmdbuf *pre, const struct layout *l)
 static void sphere_tables(tb_cmdbuf *pre, const struct layout *l)
 {
 	uint32_t *t;
-	tb_emit_table_load(pre, TB_TABLE_XY2, 0, TITAN3D_BUFFER_TABLE, 0, 0, 0);
+	tb_emit_table_load(pre, TB_TABLE_XY2, 0, TITAN3D_BUFFER_TABLE2, 0, 0, 0);
 	uint32_t off = tb_data_alloc(pre, 4096 * 4, (void **)&t);
 	for (int i = 0; i < 4096; i++)
 		t[i] = (uint32_t)lround(65535.0 * sqrt(i / 4096.0));
@@ -183,7 +168,7 @@ static void spheres(const struct t3d_scene *s, tb_cmdbuf *cb)
 void t3d_scene_build(const struct t3d_scene *s, tb_cmdbuf *pre,
 		     tb_cmdbuf *cb)
 {
-	struct layout l = layout_for(s->w, s->h);
+	const struct layout l = table_layout;
 
 	tb_emit_reg(pre, TB_REG_DST_QUAD, TITAN3D_BUFFER_WINDOW);
 	tb_emit_reg(pre, TB_REG_Z_QUAD, TITAN3D_BUFFER_Z);
@@ -201,8 +186,7 @@ void t3d_scene_build(const struct t3d_scene *s, tb_cmdbuf *pre,
 		polygons(s, cb);
 		break;
 	case ROW_SPHERE:
-		if (l.spheres)
-			sphere_tables(pre, &l);
+		sphere_tables(pre, &l);
 		spheres(s, cb);
 		break;
 	case ROW_CLEAR:
