@@ -403,8 +403,8 @@ void pce_account_written(struct tb_exec *e, int y,
 /* Per-IPE counts gathered over a packet and charged once: cycles are
  * per_scan * scanned + per_draw * drawn, pixels the written count. The
  * sums are the same as charging pixel by pixel. */
-struct pce_acc {
-	uint32_t scanned[TB_NUM_IPES], drawn[TB_NUM_IPES],
+struct pce_acc { /* unsigned: the pixel-logic runs' counter type */
+	unsigned scanned[TB_NUM_IPES], drawn[TB_NUM_IPES],
 		written[TB_NUM_IPES];
 };
 void pce_acc_flush(struct tb_exec *e, const struct pce_acc *a);

@@ -41,7 +41,7 @@ enum line_mode { LINE_STORE, LINE_PUT, LINE_NONE, LINE_TEST };
  * each mode gets its own loop. */
 static inline __attribute__((always_inline)) void
 line_walk(struct tb_exec *e, enum line_mode mode, uint32_t fg,
-	  uint32_t scanned[TB_NUM_IPES], uint32_t written[TB_NUM_IPES])
+	  unsigned scanned[TB_NUM_IPES], unsigned written[TB_NUM_IPES])
 {
 	const struct tb_instr *in = e->in;
 	const struct tb_pl *pl = &e->pl;
@@ -156,7 +156,7 @@ static void fast_spans(struct tb_exec *e)
 	bool simple = pl_simple(pl), put = simple && pl->any_write;
 	/* narrow: pixels of the spans drawn pixel by pixel (all written
 	 * when put); the wide spans' counts go to acc directly */
-	uint32_t narrow[TB_NUM_IPES] = { 0 };
+	unsigned narrow[TB_NUM_IPES] = { 0 };
 	struct pce_acc acc;
 	memset(&acc, 0, sizeof(acc));
 	const uint32_t *sp = e->in->u.spans.xyw;

@@ -193,12 +193,6 @@ static void depth_run(const tb_linfn *fz, int x0, int y, int n,
 		depth[k] = depth32(z);
 }
 
-static inline void add_cols(uint32_t *to, const unsigned cnt[TB_IPE_COLS])
-{
-	for (int i = 0; i < TB_IPE_COLS; i++)
-		to[i] += cnt[i];
-}
-
 /* The run through the linear-source loop when no pixel of it clamps
  * (false: the caller makes the arrays instead). */
 static bool lin_run(const struct tb_instr *in, const struct tb_pl *pl,
@@ -223,25 +217,36 @@ static bool lin_run(const struct tb_instr *in, const struct tb_pl *pl,
 	return true;
 }
 
-/* extra[c][r][i]: of r pixels from IPE column c, 1 for those column i
- * owns (the rest of a run after its whole groups of five) */
-static const uint8_t extra[TB_IPE_COLS][TB_IPE_COLS][TB_IPE_COLS] = {
-#define E(c, r, i) (uint8_t)(((i) - (c) + TB_IPE_COLS) % TB_IPE_COLS < (r))
-#define ER(c, r) { E(c, r, 0), E(c, r, 1), E(c, r, 2), E(c, r, 3), E(c, r, 4) }
-#define EC(c) { ER(c, 0), ER(c, 1), ER(c, 2), ER(c, 3), ER(c, 4) }
-	EC(0), EC(1), EC(2), EC(3), EC(4)
-#undef EC
-#undef ER
-#undef E
+/* The pixels of the runs per IPE, without a per-row loop over the five
+ * columns: the pixels of [0, x) column i owns are P(x, i) = x / 5 +
+ * (x mod 5 > i), so a run [x0, x1] adds P(x1 + 1, i) - P(x0, i). Per IPE
+ * row j the sums of x / 5 and the counts of each x mod 5 are kept for
+ * the runs' ends and starts, and turned into counts once per packet. */
+struct run_counts {
+	int64_t q[TB_IPE_ROWS];                 /* sum of end/5 - start/5 */
+	int hist[TB_IPE_ROWS][TB_IPE_COLS];     /* ends +1, starts -1 */
 };
 
-/* Adds the pixels of the run [x0, x0 + n) per IPE column to cnt. */
-static inline void count_run(int col, int n, uint32_t cnt[TB_IPE_COLS])
+static inline void run_count(struct run_counts *rc, int y, int x0, int n)
 {
-	unsigned q = (unsigned)n / TB_IPE_COLS, r = (unsigned)n % TB_IPE_COLS;
-	const uint8_t *ex = extra[col][r];
-	for (int i = 0; i < TB_IPE_COLS; i++)
-		cnt[i] += q + ex[i];
+	int j = y & 3, x1 = x0 + n;
+	rc->q[j] += x1 / TB_IPE_COLS - x0 / TB_IPE_COLS;
+	rc->hist[j][x1 % TB_IPE_COLS]++;
+	rc->hist[j][x0 % TB_IPE_COLS]--;
+}
+
+static void run_counts_add(const struct run_counts *rc,
+			   unsigned drawn[TB_NUM_IPES])
+{
+	for (int j = 0; j < TB_IPE_ROWS; j++) {
+		/* column i gains the rows whose residue r > i */
+		int64_t above = 0;
+		for (int i = TB_IPE_COLS - 1; i >= 0; i--) {
+			drawn[j * TB_IPE_COLS + i] += (unsigned)(rc->q[j] +
+								 above);
+			above += rc->hist[j][i];
+		}
+	}
 }
 
 static void prefetch_rows(const struct tb_pl *pl, const tb_rect *bb,
@@ -302,7 +307,9 @@ void fast_polygon(struct tb_exec *e)
 			     ? pl_span_lin_choose(pl) : NULL;
 	uint32_t colour[TB_QUAD_W], depth[TB_QUAD_W];
 	struct pce_acc acc;
+	struct run_counts rc;
 	memset(&acc, 0, sizeof(acc));
+	memset(&rc, 0, sizeof(rc));
 	prefetch_rows(pl, bb, need_z);
 	pce_account_rows(e, bb->x, bb->y, bb->w, bb->h, false);
 	struct poly_rows pr;
@@ -313,12 +320,10 @@ void fast_polygon(struct tb_exec *e)
 		if (!rows_span(&pr, y, lo, hi, &x0, &x1))
 			continue;
 		int n = x1 - x0 + 1, col = x0 % TB_IPE_COLS;
-		count_run(col, n, acc.drawn + (y & 3) * TB_IPE_COLS);
-		unsigned cnt[TB_IPE_COLS] = { 0 };
-		if (lin && lin_run(in, pl, lin, x0, y, n, cnt)) {
-			add_cols(acc.written + (y & 3) * TB_IPE_COLS, cnt);
+		run_count(&rc, y, x0, n);
+		unsigned *cnt = acc.written + (y & 3) * TB_IPE_COLS;
+		if (lin && lin_run(in, pl, lin, x0, y, n, cnt))
 			continue;
-		}
 		if (general)
 			general_run(e, x0, y, n, colour);
 		else if (!flat)
@@ -332,7 +337,7 @@ void fast_polygon(struct tb_exec *e)
 		else
 			pl_row(pl, x0, y, n, flat ? NULL : colour, flat_colour,
 			       NULL, zs, cnt);
-		add_cols(acc.written + (y & 3) * TB_IPE_COLS, cnt);
 	}
+	run_counts_add(&rc, acc.drawn);
 	pce_acc_flush(e, &acc);
 }
