@@ -31,7 +31,7 @@ int fzb_done(const fzb_in *in);
 /* One submission: a command buffer and its data buffer, fixed sizes (a
  * packet that does not fit is not appended). */
 #define FZB_MAX_WORDS 2048
-#define FZB_MAX_DATA 4096
+#define FZB_MAX_DATA 8192
 typedef struct fzb_buf {
 	uint32_t cmd[FZB_MAX_WORDS];
 	size_t ncmd;

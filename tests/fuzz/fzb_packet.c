@@ -1,7 +1,8 @@
 /*
  * The board fuzzer's packet maker: one packet of docs/isa.md's layouts per
  * call, decoded from the input at one of four levels of randomness (see
- * fzb.h). Level 0 keeps every primitive small (at most 16 pixels a side)
+ * fzb.h), ISA 2's TABLE_LOAD, PATTERN, COMPUTE, SPHERE and POLYLINE
+ * included. Level 0 keeps every primitive small (at most 16 pixels a side)
  * so that millions of packets run in minutes; levels 1 and 2 use edge
  * values (0, -1, 1279, 1280, 1024, INT_MIN, INT_MAX, the data buffer's
  * end) that the IOP's checks must refuse or accept exactly.
@@ -108,14 +109,17 @@ static void small_rect(fzb_in *in, uint32_t *w)
 static void reg_value(fzb_in *in, uint32_t *w)
 {
 	static const uint32_t limit[TB_REG_COUNT] = {
-		0, 0, 0, 16, TB_Z_COUNT, 4, 16, 16, 8, 3, 3, 3, 16, 0,
+		0, 0, 0, 16, TB_Z_COUNT, 4, 16, 16, 8, 3, 3, 3, 16, 0, 5, 5,
 	};
 
 	w[0] = below(in, TB_REG_COUNT);
 	w[1] = limit[w[0]] ? below(in, limit[w[0]]) : fzb_u32(in);
-	/* mostly fzb_run's quadrants: rgba 0 drawn and read, depth 1 */
+	/* mostly fzb_run's quadrants: rgba 0 drawn and read, depth 1,
+	 * buildup 3 and 4 */
 	if (w[0] >= TB_REG_DST_QUAD && w[0] <= TB_REG_Z_QUAD && below(in, 8))
 		w[1] = w[0] == TB_REG_Z_QUAD;
+	else if (w[0] >= TB_REG_BUILDUP_QUAD && below(in, 8)) /* 3 and 4 */
+		w[1] = 3 + (w[0] == TB_REG_BUILDUP2_QUAD);
 }
 
 static void poly_small(fzb_in *in, uint32_t *w, int nedges)
@@ -167,12 +171,124 @@ static size_t dma_small(fzb_in *in, fzb_buf *buf, uint32_t *w, uint32_t op)
 	return TB_DMA_WORDS;
 }
 
+/* ISA 2 packets (docs/isa.md): fzb_run loads the XY2 table and pattern
+ * slot 0 into its table quadrant (id 2) before the program runs */
+static size_t pattern_small(fzb_in *in, uint32_t *w)
+{
+	small_rect(in, w + 1);
+	w[5] = below(in, 4) ? 0 : below(in, 8);
+	w[6] = below(in, 32) | below(in, 32) << 16;
+	w[7] = (1 + below(in, 32)) | (1 + below(in, 32)) << 16;
+	w[0] = TB_HDR(TB_OP_PATTERN, below(in, TB_PATTERN_STYLE_COUNT),
+		      TB_PATTERN_WORDS);
+	return TB_PATTERN_WORDS;
+}
+
+static size_t compute_small(fzb_in *in, fzb_buf *buf, uint32_t *w)
+{
+	static const uint32_t arg_limit[TB_COMPUTE_OP_COUNT] = {
+		TB_PD_COUNT, 0, 0, 0, 65536, 0, 256, 0, 0,
+	};
+	uint32_t op = below(in, TB_COMPUTE_OP_COUNT);
+
+	small_rect(in, w + 1);
+	w[5] = below(in, TB_SRC_COUNT);
+	w[6] = below(in, TB_QUAD_W - 16);
+	w[7] = below(in, TB_QUAD_H - 16);
+	if (w[5] == TB_SRC_DATA) {
+		w[7] = 4 * w[3];
+		w[6] = data_add(in, buf, (size_t)w[7] * w[4]);
+	}
+	w[8] = arg_limit[op] ? below(in, arg_limit[op]) : 0;
+	w[0] = TB_HDR(TB_OP_COMPUTE, op, TB_COMPUTE_WORDS);
+	return TB_COMPUTE_WORDS;
+}
+
+static size_t table_load(fzb_in *in, fzb_buf *buf, uint32_t *w)
+{
+	w[1] = below(in, 8);                  /* pattern slot */
+	w[2] = 2;                             /* fzb_run's table quadrant */
+	w[3] = 32 * below(in, TB_QUAD_W / 32);
+	w[4] = 32 * below(in, TB_QUAD_H / 32);
+	w[5] = data_add(in, buf, 32 * 32 * 4);
+	w[0] = TB_HDR(TB_OP_TABLE_LOAD, TB_TABLE_PATTERN, TB_TABLE_LOAD_WORDS);
+	return TB_TABLE_LOAD_WORDS;
+}
+
+/* a small signed coefficient scaled by 2^shift */
+static int64_t small_coef(fzb_in *in, int shift)
+{
+	return (int64_t)(int8_t)fzb_u8(in) * ((int64_t)1 << shift);
+}
+
+static size_t sphere_small(fzb_in *in, uint32_t *w)
+{
+	uint32_t *f = w + 7;
+
+	small_rect(in, w + 1);
+	w[5] = fzb_u8(in) << 8;            /* k, 16.16 fraction */
+	w[6] = 0;
+	linfn(f, small_coef(in, 8), small_coef(in, 8), small_coef(in, 20));
+	linfn(f + 6, small_coef(in, 16), small_coef(in, 16), small_coef(in, 40));
+	f[12] = fzb_u8(in) << 8;           /* zr */
+	linfn(f + 13, small_coef(in, 8), small_coef(in, 8), small_coef(in, 20));
+	f[19] = fzb_u8(in);                /* nlz */
+	linfn(f + 20, small_coef(in, 8), small_coef(in, 8), small_coef(in, 20));
+	f[26] = fzb_u8(in);                /* nhz */
+	f[27] = fzb_u32(in);               /* colour */
+	f[28] = below(in, 16) | below(in, 16) << 4;
+	w[0] = TB_HDR(TB_OP_SPHERE, below(in, 4) ? 0 : below(in, 4),
+		      TB_SPHERE_WORDS);
+	return TB_SPHERE_WORDS;
+}
+
+/* a COMPACT polyline of one or two segments in small boxes */
+static size_t polyline_small(fzb_in *in, uint32_t *w)
+{
+	uint32_t n = 1 + below(in, 2), *q = w + 4;
+
+	w[1] = n;
+	w[2] = 0;
+	w[3] = (1 + below(in, 4)) << 14;      /* filter radius 0.25..1 */
+	for (uint32_t i = 0; i < n; i++, q += TB_POLYLINE_CSEG_WORDS) {
+		static const int32_t axis[4][2] = {
+			{ 65536, 0 }, { -65536, 0 }, { 0, 65536 }, { 0, -65536 },
+		};
+		const int32_t *d = axis[below(in, 4)];
+
+		q[0] = (8 + below(in, TB_QUAD_W - 32)) |
+		       (8 + below(in, TB_QUAD_H - 32)) << 16;
+		q[1] = below(in, 17) | below(in, 17) << 16;
+		for (int k = 0; k < 18; k++)
+			q[2 + k] = (uint32_t)(int32_t)small_coef(in, 12);
+		q[2] = (uint32_t)d[0]; /* d normalised: A^2 + B^2 = 2^32 */
+		q[3] = (uint32_t)d[1];
+		linfn(q + 20, small_coef(in, 16), small_coef(in, 16),
+		      small_coef(in, 40));
+	}
+	w[0] = TB_HDR(TB_OP_POLYLINE,
+		      TB_POLYLINE_COMPACT | below(in, 3) |
+			      (below(in, 4) ? 0 : below(in, 4) << 2),
+		      TB_POLYLINE_CWORDS(n));
+	return TB_POLYLINE_CWORDS(n);
+}
+
 /* Level 0: a well-formed packet; returns its length in words */
 static size_t packet_valid(fzb_in *in, fzb_buf *buf, uint32_t *w)
 {
-	uint32_t op = below(in, TB_OP_VIDEO + 1);
+	uint32_t op = below(in, TB_OP_COUNT);
 
 	switch (op) {
+	case TB_OP_PATTERN:
+		return pattern_small(in, w);
+	case TB_OP_COMPUTE:
+		return compute_small(in, buf, w);
+	case TB_OP_TABLE_LOAD:
+		return table_load(in, buf, w);
+	case TB_OP_SPHERE:
+		return sphere_small(in, w);
+	case TB_OP_POLYLINE:
+		return polyline_small(in, w);
 	case TB_OP_LOAD_REG: {
 		uint32_t n = 1 + below(in, 3);
 

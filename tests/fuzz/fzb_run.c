@@ -14,6 +14,7 @@
  * 256K), bit 1 the screen's quadrant 0 pinned, bit 2 auto post copy of
  * quadrant 0, bits 3-4 the mix of malformed packets (fzb_packet).
  */
+#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -272,6 +273,48 @@ static int run_actions(pair *p, fzb_in *in)
 	return compare_end(p);
 }
 
+/* Quadrants 1-4 beside the screen's 0: depth (named by Z_QUAD), tables
+ * (XY2 over the whole quadrant; pattern slot 0, square root, shading slot
+ * 0 along its bottom right), and two buildup quadrants (BUILDUP_QUAD,
+ * BUILDUP2_QUAD). */
+static bool setup_quadrants(tb_board *b, char *err, size_t errlen)
+{
+	/* pattern slot 0 (32 x 32), then the square root and shading tables
+	 * (64 x 64 each, 16-bit entries) */
+	static uint32_t data[32 * 32 + 2 * 4096];
+	const uint32_t cmd[] = {
+		TB_HDR(TB_OP_LOAD_REG, 0, 7), TB_REG_Z_QUAD, 1,
+		TB_REG_BUILDUP_QUAD, 3, TB_REG_BUILDUP2_QUAD, 4,
+		TB_HDR(TB_OP_TABLE_LOAD, TB_TABLE_XY2, TB_TABLE_LOAD_WORDS),
+		0, 2, 0, 0, 0,
+		TB_HDR(TB_OP_TABLE_LOAD, TB_TABLE_PATTERN, TB_TABLE_LOAD_WORDS),
+		0, 2, TB_QUAD_W - 32, TB_QUAD_H - 32, 0,
+		TB_HDR(TB_OP_TABLE_LOAD, TB_TABLE_SQRT, TB_TABLE_LOAD_WORDS),
+		0, 2, TB_QUAD_W - 160, TB_QUAD_H - 64, 4 * 32 * 32,
+		TB_HDR(TB_OP_TABLE_LOAD, TB_TABLE_SHADING, TB_TABLE_LOAD_WORDS),
+		0, 2, TB_QUAD_W - 224, TB_QUAD_H - 64, 4 * (32 * 32 + 4096),
+	};
+	tb_status st;
+
+	for (uint32_t i = 0; i < 32 * 32; i++)
+		data[i] = i * 2654435761u;
+	for (uint32_t i = 0; i < 4096; i++) {
+		data[32 * 32 + i] = (uint32_t)(sqrt((double)i / 4095) * 65535);
+		data[32 * 32 + 4096 + i] = i * 16;
+	}
+	if (tb_quadrant_alloc(b, TB_QUAD_Z, 0, err, errlen) != 1 ||
+	    tb_quadrant_alloc(b, TB_QUAD_TABLE, -1, err, errlen) != 2 ||
+	    tb_quadrant_alloc(b, TB_QUAD_BUILDUP, -1, err, errlen) != 3 ||
+	    tb_quadrant_alloc(b, TB_QUAD_BUILDUP, -1, err, errlen) != 4)
+		return false;
+	if (!tb_submit(b, cmd, sizeof cmd / sizeof cmd[0], data, sizeof data,
+		       &st)) {
+		snprintf(err, errlen, "%.120s", st.message);
+		return false;
+	}
+	return true;
+}
+
 int fzb_run(const uint8_t *data, size_t size, fzb_result *res)
 {
 	fzb_in in = { data, size, 0 };
@@ -283,9 +326,6 @@ int fzb_run(const uint8_t *data, size_t size, fzb_result *res)
 
 	memset(res, 0, sizeof *res);
 	for (int k = 0; k < 2; k++) {
-		static const uint32_t zreg[3] = {
-			TB_HDR(TB_OP_LOAD_REG, 0, 3), TB_REG_Z_QUAD, 1,
-		};
 		tb_config cfg;
 		char err[160];
 
@@ -306,10 +346,8 @@ int fzb_run(const uint8_t *data, size_t size, fzb_result *res)
 		}
 		if (cfgbyte & 4)
 			tb_video_set_auto_post(p.b[k], 0, true);
-		/* its depth quadrant, id 1, named by Z_QUAD */
-		if (tb_quadrant_alloc(p.b[k], TB_QUAD_Z, 0, err, sizeof err) != 1 ||
-		    !tb_submit(p.b[k], zreg, 3, NULL, 0, NULL)) {
-			fprintf(stderr, "fzb: depth quadrant: %s\n", err);
+		if (!setup_quadrants(p.b[k], err, sizeof err)) {
+			fprintf(stderr, "fzb: setting up the quadrants: %s\n", err);
 			abort();
 		}
 	}
