@@ -189,6 +189,10 @@ void line_seg_read(const uint32_t *w, uint32_t flags, struct line_seg *s);
  * none (the band |d| <= reach, p0, p1 >= -margin, inside the bbox). */
 bool line_row_span(const struct tb_exec *e, const struct line_seg *s, int y,
 		   int *x0, int *x1);
+/* The band line_row_span visits: lo[k] <= f_k(x, y) <= hi[k] for the
+ * distance function (k = 0) and the two endpoint functions. */
+void line_band(const struct tb_exec *e, const struct line_seg *s,
+	       int64_t lo[3], int64_t hi[3]);
 /* The draw_compute of one visited pixel: whether it is drawn, its colour
  * and depth. */
 bool line_pixel(const struct tb_exec *e, const struct line_seg *s, int x,

@@ -109,6 +109,19 @@ static int64_t half_width(const struct tb_exec *e, const struct line_seg *s)
 	return w * m / 2;
 }
 
+void line_band(const struct tb_exec *e, const struct line_seg *s,
+	       int64_t lo[3], int64_t hi[3])
+{
+	bool aa = (e->in->flags & TB_POLYLINE_AA) != 0;
+	int64_t reach = aa ? e->in->u.polyline.filter : half_width(e, s);
+	int64_t margin = aa ? e->in->u.polyline.filter : 0;
+	/* aliased: -T <= d < T; AA: |d| <= F */
+	lo[0] = -reach;
+	hi[0] = aa ? reach : reach - 1;
+	lo[1] = lo[2] = -margin;
+	hi[1] = hi[2] = INT64_MAX / 4;
+}
+
 bool line_row_span(const struct tb_exec *e, const struct line_seg *s, int y,
 		   int *x0, int *x1)
 {
@@ -116,14 +129,11 @@ bool line_row_span(const struct tb_exec *e, const struct line_seg *s, int y,
 	if (bb->w <= 0 || y < bb->y || y >= bb->y + bb->h)
 		return false;
 	int64_t l = bb->x, h = bb->x + bb->w - 1;
-	bool aa = (e->in->flags & TB_POLYLINE_AA) != 0;
-	int64_t reach = aa ? e->in->u.polyline.filter : half_width(e, s);
-	int64_t margin = aa ? e->in->u.polyline.filter : 0;
-	/* aliased: -T <= d < T; AA: |d| <= F */
-	clip(&l, &h, s->d.a, s->d.b * y + s->d.c, -reach,
-	     aa ? reach : reach - 1);
-	clip(&l, &h, s->p0.a, s->p0.b * y + s->p0.c, -margin, INT64_MAX / 4);
-	clip(&l, &h, s->p1.a, s->p1.b * y + s->p1.c, -margin, INT64_MAX / 4);
+	int64_t lo[3], hi[3];
+	line_band(e, s, lo, hi);
+	clip(&l, &h, s->d.a, s->d.b * y + s->d.c, lo[0], hi[0]);
+	clip(&l, &h, s->p0.a, s->p0.b * y + s->p0.c, lo[1], hi[1]);
+	clip(&l, &h, s->p1.a, s->p1.b * y + s->p1.c, lo[2], hi[2]);
 	if (l > h)
 		return false;
 	*x0 = (int)l;

@@ -1,6 +1,7 @@
 /*
  * The fast path's POLYLINE (§4.1, §4.4): each segment's band a scan line
- * at a time (line_row_span), the seven linear functions (distance, the
+ * at a time (line_row_span's bounds, stepped per row without dividing),
+ * the seven linear functions (distance, the
  * two endpoint functions, r, g, b, z) evaluated once at the run's first
  * pixel and stepped by A per pixel, each pixel's draw_compute by
  * line_shade (ipe_line.c, the definition both paths use), and the drawn
@@ -17,6 +18,92 @@
 static inline int64_t eval(const tb_linfn *f, int x, int y)
 {
 	return f->a * x + f->b * y + f->c;
+}
+
+/* line_row_span's answer row after row without its divisions: each
+ * bound ceil(N / A) of the band's inequalities is stepped exactly as a
+ * quotient m and remainder rem = m A - N (0 <= rem < A) while N moves by
+ * D = dq A + dr (0 <= dr < A) per row. */
+struct cstep {
+	int64_t m, rem, dq, dr, aa;
+};
+
+static int64_t floor_div(int64_t n, int64_t d) /* d > 0 */
+{
+	int64_t q = n / d;
+	return (n % d != 0 && n < 0) ? q - 1 : q;
+}
+
+static void cstep_init(struct cstep *c, int64_t n, int64_t d, int64_t aa)
+{
+	c->aa = aa;
+	c->m = -floor_div(-n, aa);
+	c->rem = c->m * aa - n;
+	c->dq = floor_div(d, aa);
+	c->dr = d - c->dq * aa;
+}
+
+static inline void cstep_next(struct cstep *c)
+{
+	int64_t t = c->rem - c->dr, borrow = t < 0;
+	c->rem = t + (c->aa & -borrow);
+	c->m += c->dq + borrow;
+}
+
+/* The three functions' bounds on x: x >= lo[].m, x <= -hi[].m, or for a
+ * function with A = 0 a test of the row. */
+struct band_rows {
+	int nb, nf;
+	struct cstep lo[3], hi[3];
+	struct { int64_t b, c, lo, hi; } flat[3];
+};
+
+static void band_start(const struct tb_exec *e, const struct line_seg *s,
+		       int y, struct band_rows *br)
+{
+	int64_t lo[3], hi[3];
+	const tb_linfn *f[3] = { &s->d, &s->p0, &s->p1 };
+	line_band(e, s, lo, hi);
+	br->nb = br->nf = 0;
+	for (int k = 0; k < 3; k++) {
+		int64_t kv = f[k]->b * y + f[k]->c, b = f[k]->b;
+		if (f[k]->a == 0) {
+			br->flat[br->nf].b = b;
+			br->flat[br->nf].c = f[k]->c;
+			br->flat[br->nf].lo = lo[k];
+			br->flat[br->nf++].hi = hi[k];
+			continue;
+		}
+		int n = br->nb++;
+		if (f[k]->a > 0) { /* ceil((lo - kv) / a) <= x <= floor((hi - kv) / a) */
+			cstep_init(&br->lo[n], lo[k] - kv, -b, f[k]->a);
+			cstep_init(&br->hi[n], kv - hi[k], b, f[k]->a);
+		} else { /* the same for -a, -kv, [-hi, -lo] */
+			cstep_init(&br->lo[n], kv - hi[k], b, -f[k]->a);
+			cstep_init(&br->hi[n], lo[k] - kv, -b, -f[k]->a);
+		}
+	}
+}
+
+static inline bool band_span(struct band_rows *br, int y, int64_t l,
+			     int64_t h, int *x0, int *x1)
+{
+	for (int k = 0; k < br->nb; k++) {
+		l = br->lo[k].m > l ? br->lo[k].m : l;
+		h = -br->hi[k].m < h ? -br->hi[k].m : h;
+		cstep_next(&br->lo[k]);
+		cstep_next(&br->hi[k]);
+	}
+	bool any = true;
+	for (int k = 0; k < br->nf; k++) {
+		int64_t kv = br->flat[k].b * y + br->flat[k].c;
+		any &= kv >= br->flat[k].lo && kv <= br->flat[k].hi;
+	}
+	if (!any || l > h)
+		return false;
+	*x0 = (int)l;
+	*x1 = (int)h;
+	return true;
 }
 
 /* Draws the pixels [k0, k) of the row held in colour / depth. */
@@ -37,9 +124,14 @@ static void segment(struct tb_exec *e, const struct line_seg *s,
 {
 	const struct tb_pl *pl = &e->pl;
 	uint32_t colour[TB_QUAD_W], depth[TB_QUAD_W];
+	if (s->bbox.w <= 0 || s->bbox.h <= 0)
+		return;
+	struct band_rows br;
+	band_start(e, s, s->bbox.y, &br);
+	int64_t bl = s->bbox.x, bh = s->bbox.x + s->bbox.w - 1;
 	for (int y = s->bbox.y; y < s->bbox.y + s->bbox.h; y++) {
 		int x0, x1;
-		if (!line_row_span(e, s, y, &x0, &x1))
+		if (!band_span(&br, y, bl, bh, &x0, &x1))
 			continue;
 		int n = x1 - x0 + 1, j = (y & 3) * TB_IPE_COLS;
 		unsigned cx[TB_IPE_COLS], cnt[TB_IPE_COLS] = { 0 };
