@@ -412,6 +412,38 @@ struct pce_acc { /* unsigned: the pixel-logic runs' counter type */
 		written[TB_NUM_IPES];
 };
 void pce_acc_flush(struct tb_exec *e, const struct pce_acc *a);
+/* The pixels of the runs per IPE, without a per-row loop over the five
+ * columns: the pixels of [0, x) column i owns are P(x, i) = x / 5 +
+ * (x mod 5 > i), so a run [x0, x1] adds P(x1 + 1, i) - P(x0, i). Per IPE
+ * row j the sums of x / 5 and the counts of each x mod 5 are kept for
+ * the runs' ends and starts, and turned into counts once per packet. */
+struct run_counts {
+	int64_t q[TB_IPE_ROWS];                 /* sum of end/5 - start/5 */
+	int hist[TB_IPE_ROWS][TB_IPE_COLS];     /* ends +1, starts -1 */
+};
+
+static inline void run_count(struct run_counts *rc, int y, int x0, int n)
+{
+	int j = y & 3, x1 = x0 + n;
+	rc->q[j] += x1 / TB_IPE_COLS - x0 / TB_IPE_COLS;
+	rc->hist[j][x1 % TB_IPE_COLS]++;
+	rc->hist[j][x0 % TB_IPE_COLS]--;
+}
+
+static inline void run_counts_add(const struct run_counts *rc,
+			   unsigned drawn[TB_NUM_IPES])
+{
+	for (int j = 0; j < TB_IPE_ROWS; j++) {
+		/* column i gains the rows whose residue r > i */
+		int64_t above = 0;
+		for (int i = TB_IPE_COLS - 1; i >= 0; i--) {
+			drawn[j * TB_IPE_COLS + i] += (unsigned)(rc->q[j] +
+								 above);
+			above += rc->hist[j][i];
+		}
+	}
+}
+
 /* Services pending video refresh events (a PCE boundary). */
 void pce_service_refresh(tb_board *b);
 

@@ -34,13 +34,27 @@ static int64_t floor_div(int64_t n, int64_t d) /* d > 0 */
 	return (n % d != 0 && n < 0) ? q - 1 : q;
 }
 
-static void cstep_init(struct cstep *c, int64_t n, int64_t d, int64_t aa)
+static void cstep_init(struct cstep *c, int64_t n, int64_t dq, int64_t dr,
+		       int64_t aa)
 {
 	c->aa = aa;
 	c->m = -floor_div(-n, aa);
 	c->rem = c->m * aa - n;
-	c->dq = floor_div(d, aa);
-	c->dr = d - c->dq * aa;
+	c->dq = dq;
+	c->dr = dr;
+}
+
+/* A pair of bounds whose numerators move by d and -d per row. */
+static void cstep_pair(struct cstep *lo, int64_t nlo, struct cstep *hi,
+		       int64_t nhi, int64_t d, int64_t aa)
+{
+	int64_t dq = floor_div(d, aa), dr = d - dq * aa;
+	cstep_init(lo, nlo, dq, dr, aa);
+	/* -d = (-dq - 1) aa + (aa - dr) when dr > 0 */
+	if (dr)
+		cstep_init(hi, nhi, -dq - 1, aa - dr, aa);
+	else
+		cstep_init(hi, nhi, -dq, 0, aa);
 }
 
 static inline void cstep_next(struct cstep *c)
@@ -75,13 +89,12 @@ static void band_start(const struct tb_exec *e, const struct line_seg *s,
 			continue;
 		}
 		int n = br->nb++;
-		if (f[k]->a > 0) { /* ceil((lo - kv) / a) <= x <= floor((hi - kv) / a) */
-			cstep_init(&br->lo[n], lo[k] - kv, -b, f[k]->a);
-			cstep_init(&br->hi[n], kv - hi[k], b, f[k]->a);
-		} else { /* the same for -a, -kv, [-hi, -lo] */
-			cstep_init(&br->lo[n], kv - hi[k], b, -f[k]->a);
-			cstep_init(&br->hi[n], lo[k] - kv, -b, -f[k]->a);
-		}
+		if (f[k]->a > 0) /* ceil((lo - kv) / a) <= x <= floor((hi - kv) / a) */
+			cstep_pair(&br->lo[n], lo[k] - kv, &br->hi[n],
+				   kv - hi[k], -b, f[k]->a);
+		else /* the same for -a, -kv, [-hi, -lo] */
+			cstep_pair(&br->lo[n], kv - hi[k], &br->hi[n],
+				   lo[k] - kv, b, -f[k]->a);
 	}
 }
 
@@ -120,7 +133,7 @@ static void flush_run(const struct tb_pl *pl, pl_span_fn span, int x0,
 }
 
 static void segment(struct tb_exec *e, const struct line_seg *s,
-		    pl_span_fn span, struct pce_acc *acc)
+		    pl_span_fn span, struct pce_acc *acc, struct run_counts *rc)
 {
 	const struct tb_pl *pl = &e->pl;
 	uint32_t colour[TB_QUAD_W], depth[TB_QUAD_W];
@@ -134,10 +147,8 @@ static void segment(struct tb_exec *e, const struct line_seg *s,
 		if (!band_span(&br, y, bl, bh, &x0, &x1))
 			continue;
 		int n = x1 - x0 + 1, j = (y & 3) * TB_IPE_COLS;
-		unsigned cx[TB_IPE_COLS], cnt[TB_IPE_COLS] = { 0 };
-		scan_counts_cols(x0, n, cx);
-		for (int c = 0; c < TB_IPE_COLS; c++)
-			acc->scanned[j + c] += cx[c];
+		unsigned *cnt = acc->written + j;
+		run_count(rc, y, x0, n);
 		struct line_vals v = {
 			eval(&s->d, x0, y), eval(&s->p0, x0, y),
 			eval(&s->p1, x0, y), eval(&s->r, x0, y),
@@ -167,8 +178,6 @@ static void segment(struct tb_exec *e, const struct line_seg *s,
 		}
 		if (k0 >= 0)
 			flush_run(pl, span, x0, y, k0, n, colour, depth, cnt);
-		for (int c = 0; c < TB_IPE_COLS; c++)
-			acc->written[j + c] += cnt[c];
 	}
 }
 
@@ -176,14 +185,17 @@ void fast_polyline(struct tb_exec *e)
 {
 	const struct tb_instr *in = e->in;
 	struct pce_acc acc;
+	struct run_counts rc;
 	memset(&acc, 0, sizeof(acc));
+	memset(&rc, 0, sizeof(rc));
 	pl_span_fn span = pl_span_choose(&e->pl, true, true);
 	for (uint32_t k = 0; k < in->u.polyline.n; k++) {
 		struct line_seg s;
 		line_seg_read(in->u.polyline.seg +
 				      k * TB_POLYLINE_SEG_WORDS_OF(in->flags),
 			      in->flags, &s);
-		segment(e, &s, span, &acc);
+		segment(e, &s, span, &acc, &rc);
 	}
+	run_counts_add(&rc, acc.scanned);
 	pce_acc_flush(e, &acc);
 }
