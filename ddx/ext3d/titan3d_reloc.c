@@ -225,6 +225,28 @@ static bool clip_rect(const walk *w, const t3d_rect *c, int32_t x, int32_t y,
 	return true;
 }
 
+/* The packet's rectangle (x, y, w, h in words 1-4) clipped to clip k;
+ * false when none of it is left there. */
+static bool clipped_box(const walk *w, int k, int32_t out[4], int32_t *dx,
+			int32_t *dy)
+{
+	t3d_rect c = clip(w, k);
+
+	return clip_rect(w, &c, (int32_t)w->p[1], (int32_t)w->p[2],
+			 (int32_t)w->p[3], (int32_t)w->p[4], out, dx, dy);
+}
+
+/* A copy of the packet (words long) with its rectangle replaced by out;
+ * the caller then moves what the clip moved. */
+static uint32_t *emit_boxed(walk *w, uint32_t words, const int32_t out[4])
+{
+	uint32_t *q = emit(w, TB_HDR_OP(w->p[0]), TB_HDR_FLAGS(w->p[0]), words);
+
+	memcpy(q + 1, out, 4 * sizeof(*q));
+	memcpy(q + 5, w->p + 5, (words - 5) * sizeof(*q));
+	return q;
+}
+
 static bool need(walk *w, uint32_t words)
 {
 	if (w->len != words)
@@ -376,15 +398,11 @@ static bool op_rect(walk *w, uint32_t words)
 	    !depth_ok(w, true))
 		return false;
 	for (int k = 0; k < nclips(w); k++) {
-		t3d_rect c = clip(w, k);
 		uint32_t *q;
 
-		if (!clip_rect(w, &c, (int32_t)p[1], (int32_t)p[2],
-			       (int32_t)p[3], (int32_t)p[4], out, &dx, &dy))
+		if (!clipped_box(w, k, out, &dx, &dy))
 			continue;
-		q = emit(w, op, flags, words);
-		memcpy(q + 5, p + 5, (words - 5) * sizeof(*q));
-		memcpy(q + 1, out, sizeof(out));
+		q = emit_boxed(w, words, out);
 		if (op == TB_OP_PATTERN) {
 			/* the pattern stays anchored to the window: phase by
 			 * the window origin, not by the clip */
@@ -567,17 +585,12 @@ static bool op_polygon(walk *w, int nedges)
 				moved + f * TB_LINFN_WORDS, (int)f))
 			return false;
 	for (int k = 0; k < nclips(w); k++) {
-		t3d_rect c = clip(w, k);
 		int32_t out[4], dx, dy;
 		uint32_t *q;
 
-		if (!clip_rect(w, &c, (int32_t)p[1], (int32_t)p[2],
-			       (int32_t)p[3], (int32_t)p[4], out, &dx, &dy))
+		if (!clipped_box(w, k, out, &dx, &dy))
 			continue;
-		q = emit(w, TB_HDR_OP(p[0]), flags, words);
-		memcpy(q + 1, out, sizeof(out));
-		if (ext)
-			q[5] = p[5];
+		q = emit_boxed(w, words, out);
 		memcpy(q + fn0, moved, nfn * TB_LINFN_WORDS * sizeof(*q));
 	}
 	return true;
@@ -607,23 +620,18 @@ static void swap_words(walk *w, uint64_t off, uint64_t bytes)
 static bool op_bitmap(walk *w)
 {
 	const uint32_t *p = w->p;
-	uint32_t flags = TB_HDR_FLAGS(p[0]);
 
 	if (!need(w, TB_BITMAP_WORDS) ||
 	    !check_size(w, (int32_t)p[3], (int32_t)p[4]))
 		return false;
 	for (int k = 0; k < nclips(w); k++) {
-		t3d_rect c = clip(w, k);
 		int32_t out[4], dx, dy;
 		uint32_t *q;
 
-		if (!clip_rect(w, &c, (int32_t)p[1], (int32_t)p[2],
-			       (int32_t)p[3], (int32_t)p[4], out, &dx, &dy))
+		if (!clipped_box(w, k, out, &dx, &dy))
 			continue;
-		q = emit(w, TB_OP_BITMAP, flags, TB_BITMAP_WORDS);
-		memcpy(q + 1, out, sizeof(out));
+		q = emit_boxed(w, TB_BITMAP_WORDS, out);
 		q[5] = p[5] + (uint32_t)dy * p[6];
-		q[6] = p[6];
 		q[7] = p[7] + (uint32_t)dx;
 	}
 	return true;
@@ -742,12 +750,10 @@ static bool op_dma(walk *w)
 	if (!check_size(w, (int32_t)p[3], (int32_t)p[4]))
 		return false;
 	for (int k = 0; k < nclips(w); k++) {
-		t3d_rect c = clip(w, k);
 		int32_t out[4], dx, dy;
 		uint32_t *q, rowbytes;
 
-		if (!clip_rect(w, &c, (int32_t)p[1], (int32_t)p[2],
-			       (int32_t)p[3], (int32_t)p[4], out, &dx, &dy))
+		if (!clipped_box(w, k, out, &dx, &dy))
 			continue;
 		if (fmt == TB_DMA_2D_PACKED1 && !read && dx % 8 != 0) {
 			/* a column cut inside a byte: the same pixels as an
@@ -760,8 +766,7 @@ static bool op_dma(walk *w)
 			q[7] = (uint32_t)dx;
 			continue;
 		}
-		q = emit(w, op, fmt, TB_DMA_WORDS);
-		memcpy(q + 1, out, sizeof(out));
+		q = emit_boxed(w, TB_DMA_WORDS, out);
 		q[5] = p[5] + (uint32_t)dy * stride +
 			(bpp ? (uint32_t)dx * bpp : (uint32_t)dx / 8);
 		q[6] = stride;
@@ -980,7 +985,6 @@ static bool op_polyline(walk *w)
 static bool op_sphere(walk *w)
 {
 	const uint32_t *p = w->p;
-	uint32_t flags = TB_HDR_FLAGS(p[0]);
 	static const int fns[4] = { 7, 13, 20, 27 }; /* s, zc, nl, nh */
 	uint32_t moved[4][TB_LINFN_WORDS];
 	uint64_t k;
@@ -1006,16 +1010,12 @@ static bool op_sphere(walk *w)
 	put64(moved[0] + 2, sb);
 	put64(moved[0] + 4, sc);
 	for (int c = 0; c < nclips(w); c++) {
-		t3d_rect r = clip(w, c);
 		int32_t out[4], dx, dy;
 		uint32_t *q;
 
-		if (!clip_rect(w, &r, (int32_t)p[1], (int32_t)p[2],
-			       (int32_t)p[3], (int32_t)p[4], out, &dx, &dy))
+		if (!clipped_box(w, c, out, &dx, &dy))
 			continue;
-		q = emit(w, TB_OP_SPHERE, flags, TB_SPHERE_WORDS);
-		memcpy(q + 1, out, sizeof(out));
-		memcpy(q + 5, p + 5, (TB_SPHERE_WORDS - 5) * sizeof(*q));
+		q = emit_boxed(w, TB_SPHERE_WORDS, out);
 		for (int f = 0; f < 4; f++)
 			memcpy(q + fns[f], moved[f], sizeof(moved[f]));
 	}
@@ -1025,7 +1025,7 @@ static bool op_sphere(walk *w)
 static bool op_compute(walk *w)
 {
 	const uint32_t *p = w->p;
-	uint32_t flags = TB_HDR_FLAGS(p[0]), src = p[5];
+	uint32_t src = p[5];
 
 	if (!need(w, TB_COMPUTE_WORDS) ||
 	    !check_size(w, (int32_t)p[3], (int32_t)p[4]))
@@ -1033,19 +1033,12 @@ static bool op_compute(walk *w)
 	if (src >= TB_SRC_COUNT)
 		return refuse(w, "unknown source %u", src);
 	for (int k = 0; k < nclips(w); k++) {
-		t3d_rect c = clip(w, k);
 		int32_t out[4], dx, dy;
 		uint32_t *q;
 
-		if (!clip_rect(w, &c, (int32_t)p[1], (int32_t)p[2],
-			       (int32_t)p[3], (int32_t)p[4], out, &dx, &dy))
+		if (!clipped_box(w, k, out, &dx, &dy))
 			continue;
-		q = emit(w, TB_OP_COMPUTE, flags, TB_COMPUTE_WORDS);
-		memcpy(q + 1, out, sizeof(out));
-		q[5] = src;
-		q[6] = p[6];
-		q[7] = p[7];
-		q[8] = p[8];
+		q = emit_boxed(w, TB_COMPUTE_WORDS, out);
 		if (src == TB_SRC_QUAD) {
 			q[6] = (uint32_t)((int32_t)p[6] + w->t->ox + dx);
 			q[7] = (uint32_t)((int32_t)p[7] + w->t->oy + dy);

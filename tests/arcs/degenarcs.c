@@ -19,6 +19,7 @@
 #include <X11/Xlib.h>
 #include <X11/Xutil.h>
 
+#include "wincmp.h"
 #include "xopen.h"
 #include <stdio.h>
 #include <stdlib.h>
@@ -85,27 +86,15 @@ draw_case(struct side *s, int h, int w, int lw, int style, int off,
 static int
 same_pixels(struct side *a, struct side *b, const char *batch)
 {
-	XImage *ia = XGetImage(a->dpy, a->win, 0, 0, WIN_W, WIN_H, AllPlanes,
-			       ZPixmap);
-	XImage *ib = XGetImage(b->dpy, b->win, 0, 0, WIN_W, WIN_H, AllPlanes,
-			       ZPixmap);
-	int ok = ia && ib;
+	unsigned long pa, pb;
+	int x, y;
 
-	for (int y = 0; ok && y < WIN_H; y++)
-		for (int x = 0; ok && x < WIN_W; x++)
-			if ((XGetPixel(ia, x, y) & 0xffffff) !=
-			    (XGetPixel(ib, x, y) & 0xffffff)) {
-				fprintf(stderr, "degenarcs: %s: pixel %d,%d is 0x%06lx, the reference has 0x%06lx\n",
-					batch, x, y,
-					XGetPixel(ia, x, y) & 0xffffff,
-					XGetPixel(ib, x, y) & 0xffffff);
-				ok = 0;
-			}
-	if (ia)
-		XDestroyImage(ia);
-	if (ib)
-		XDestroyImage(ib);
-	return ok;
+	if (windows_agree(a->dpy, a->win, b->dpy, b->win, WIN_W, WIN_H, &x, &y,
+			  &pa, &pb))
+		return 1;
+	fprintf(stderr, "degenarcs: %s: pixel %d,%d is 0x%06lx, the reference has 0x%06lx\n",
+		batch, x, y, pa, pb);
+	return 0;
 }
 
 int

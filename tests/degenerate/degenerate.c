@@ -19,6 +19,7 @@
 #include <X11/Xlib.h>
 #include <X11/Xutil.h>
 
+#include "wincmp.h"
 #include "xopen.h"
 #include <stdio.h>
 #include <stdlib.h>
@@ -212,25 +213,10 @@ one_request(struct side *sides, int nsides, char *what, size_t len)
 static int
 same_pixels(struct side *a, struct side *b, int *bx, int *by)
 {
-	XImage *ia = XGetImage(a->dpy, a->win, 0, 0, WIN_W, WIN_H, AllPlanes,
-			       ZPixmap);
-	XImage *ib = XGetImage(b->dpy, b->win, 0, 0, WIN_W, WIN_H, AllPlanes,
-			       ZPixmap);
-	int ok = ia && ib;
+	unsigned long pa, pb;
 
-	for (int y = 0; ok && y < WIN_H; y++)
-		for (int x = 0; ok && x < WIN_W; x++)
-			if ((XGetPixel(ia, x, y) & 0xffffff) !=
-			    (XGetPixel(ib, x, y) & 0xffffff)) {
-				*bx = x;
-				*by = y;
-				ok = 0;
-			}
-	if (ia)
-		XDestroyImage(ia);
-	if (ib)
-		XDestroyImage(ib);
-	return ok;
+	return windows_agree(a->dpy, a->win, b->dpy, b->win, WIN_W, WIN_H, bx,
+			     by, &pa, &pb);
 }
 
 int
