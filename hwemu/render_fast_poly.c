@@ -12,8 +12,8 @@
  * -B/A per row, stepped exactly as a quotient and remainder (one division
  * per edge per packet instead of one per edge per row). The pixels each
  * IPE owns in a run are a count on x mod 5, kept in a local accumulator
- * and charged once per packet. The rows' cache lines are prefetched
- * before the first row is drawn, so their misses overlap.
+ * and charged once per packet. The rows' cache lines were prefetched
+ * while the packet before ran (iop_prefetch.c).
  */
 #include <string.h>
 
@@ -196,13 +196,14 @@ static void depth_run(const tb_linfn *fz, int x0, int y, int n,
 /* The run through the linear-source loop when no pixel of it clamps
  * (false: the caller makes the arrays instead). */
 static bool lin_run(const struct tb_instr *in, const struct tb_pl *pl,
-		    pl_span_lin_fn lin, int x0, int y, int n,
-		    unsigned cnt[TB_IPE_COLS])
+		    pl_span_lin_fn lin, const int64_t row[4], int x0, int y,
+		    int n, unsigned cnt[TB_IPE_COLS])
 {
 	const tb_linfn *fr = &in->u.poly.r, *fg = &in->u.poly.g,
 		       *fb = &in->u.poly.b, *fz = &in->u.poly.z;
-	int64_t r = eval(fr, x0, y), g = eval(fg, x0, y), b = eval(fb, x0, y);
-	int64_t z = eval(fz, x0, y);
+	/* row[]: B y + C of r, g, b, z, stepped by B per row */
+	int64_t r = row[0] + fr->a * x0, g = row[1] + fg->a * x0;
+	int64_t b = row[2] + fb->a * x0, z = row[3] + fz->a * x0;
 	const int64_t lim = (int64_t)1 << 24;
 	if (!run_in_range(r, fr->a, n, lim) || !run_in_range(g, fg->a, n, lim) ||
 	    !run_in_range(b, fb->a, n, lim) ||
@@ -215,25 +216,6 @@ static bool lin_run(const struct tb_instr *in, const struct tb_pl *pl,
 	lin(pl, (size_t)y * TB_QUAD_W + (size_t)x0, x0 % TB_IPE_COLS, n, &src,
 	    cnt);
 	return true;
-}
-
-static void prefetch_rows(const struct tb_pl *pl, const tb_rect *bb,
-			  bool need_z)
-{
-	if (bb->w <= 0 || bb->w > 64 || bb->h > 64)
-		return; /* a big polygon's rows stream by themselves */
-	for (int y = bb->y; y < bb->y + bb->h; y++) {
-		size_t i = (size_t)y * TB_QUAD_W + (size_t)bb->x;
-		size_t l = i + (size_t)bb->w - 1;
-		host_prefetch(pl->dst + i);
-		host_prefetch(pl->dst + l);
-		if (need_z && pl->z) {
-			host_prefetch(pl->z + i);
-			host_prefetch(pl->z + l);
-		}
-		if (pl->clip_dst)
-			host_prefetch(pl->dtag + i);
-	}
 }
 
 /* The ISA 2 shading modes (shade_pixel) for one run. */
@@ -278,19 +260,25 @@ void fast_polygon(struct tb_exec *e)
 	struct run_counts rc;
 	memset(&acc, 0, sizeof(acc));
 	memset(&rc, 0, sizeof(rc));
-	prefetch_rows(pl, bb, need_z);
 	pce_account_rows(e, bb->x, bb->y, bb->w, bb->h, false);
 	struct poly_rows pr;
 	rows_start(&pr, in, bb->y);
 	int lo = bb->x, hi = bb->x + bb->w - 1;
-	for (int y = bb->y; y < bb->y + bb->h; y++) {
+	const tb_linfn *attr[4] = { &in->u.poly.r, &in->u.poly.g,
+				    &in->u.poly.b, &in->u.poly.z };
+	int64_t row[4];
+	for (int k = 0; k < 4; k++)
+		row[k] = attr[k]->b * bb->y + attr[k]->c;
+	for (int y = bb->y; y < bb->y + bb->h;
+	     y++, row[0] += attr[0]->b, row[1] += attr[1]->b,
+	     row[2] += attr[2]->b, row[3] += attr[3]->b) {
 		int x0, x1;
 		if (!rows_span(&pr, y, lo, hi, &x0, &x1))
 			continue;
 		int n = x1 - x0 + 1, col = x0 % TB_IPE_COLS;
 		run_count(&rc, y, x0, n);
 		unsigned *cnt = acc.written + (y & 3) * TB_IPE_COLS;
-		if (lin && lin_run(in, pl, lin, x0, y, n, cnt))
+		if (lin && lin_run(in, pl, lin, row, x0, y, n, cnt))
 			continue;
 		if (general)
 			general_run(e, x0, y, n, colour);
