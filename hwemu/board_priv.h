@@ -509,8 +509,25 @@ void scan_copy_dirs(const struct tb_instr *in, bool same_quad, int *dx,
 		    int *dy);
 
 int64_t interp_eval(const tb_linfn *f, int x, int y);
-uint32_t interp_color(int64_t v);  /* >> TB_COLOR_FRAC, clamped 0..255 */
-uint32_t interp_depth(int64_t v);  /* >> TB_Z_FRAC, clamped 32 bits */
+/* floor(v / 2^frac), spelled out (>> of a negative value is
+ * implementation-defined in C) */
+static inline int64_t interp_asr(int64_t v, int frac)
+{
+	return v >= 0 ? v >> frac : ~(~v >> frac);
+}
+/* >> TB_COLOR_FRAC, clamped 0..255; inline: every shaded pixel of both
+ * paths calls it */
+static inline uint32_t interp_color(int64_t v)
+{
+	int64_t c = interp_asr(v, TB_COLOR_FRAC);
+	return c < 0 ? 0 : c > 255 ? 255 : (uint32_t)c;
+}
+/* >> TB_Z_FRAC, clamped 32 bits */
+static inline uint32_t interp_depth(int64_t v)
+{
+	int64_t z = interp_asr(v, TB_Z_FRAC);
+	return z < 0 ? 0 : z > 0xffffffffll ? 0xffffffffu : (uint32_t)z;
+}
 /* A pixel is drawable when every edge is 'in' or 'on' with its ON flag. */
 bool interp_drawable(const int64_t *ev, int nedges, uint32_t flags);
 /* The drawable pixels of row y as [*x0, *x1] within [lo, hi]; false when

@@ -14,24 +14,6 @@ int64_t interp_eval(const tb_linfn *f, int x, int y)
 	return f->a * x + f->b * y + f->c;
 }
 
-static int64_t asr(int64_t v, int frac)
-{
-	/* arithmetic shift, spelled out: floor(v / 2^frac) */
-	return v >= 0 ? v >> frac : ~(~v >> frac);
-}
-
-uint32_t interp_color(int64_t v)
-{
-	int64_t c = asr(v, TB_COLOR_FRAC);
-	return c < 0 ? 0 : c > 255 ? 255 : (uint32_t)c;
-}
-
-uint32_t interp_depth(int64_t v)
-{
-	int64_t z = asr(v, TB_Z_FRAC);
-	return z < 0 ? 0 : z > 0xffffffffll ? 0xffffffffu : (uint32_t)z;
-}
-
 bool interp_drawable(const int64_t *ev, int nedges, uint32_t flags)
 {
 	for (int k = 0; k < nedges; k++) {
