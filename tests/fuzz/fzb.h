@@ -44,7 +44,9 @@ typedef struct fzb_buf {
  * opcode and length with parameters at the edges and random flags, 2 right
  * opcode with a lying length, 3 random words. mix (0..3, from the input's
  * first byte) sets how often levels 1-3 come: from 1 packet in 64 to
- * more than half. */
+ * more than half; with FZB_SPHERES or'ed in, SPHERE packets are made
+ * (the board has the sphere's tables). */
+#define FZB_SPHERES 4
 void fzb_packet(fzb_in *in, fzb_buf *buf, int mix);
 
 typedef struct fzb_result {

@@ -274,10 +274,13 @@ static size_t polyline_small(fzb_in *in, uint32_t *w)
 }
 
 /* Level 0: a well-formed packet; returns its length in words */
-static size_t packet_valid(fzb_in *in, fzb_buf *buf, uint32_t *w)
+static size_t packet_valid(fzb_in *in, fzb_buf *buf, uint32_t *w,
+			   int spheres)
 {
 	uint32_t op = below(in, TB_OP_COUNT);
 
+	if (op == TB_OP_SPHERE && !spheres) /* its tables are not loaded */
+		op = TB_OP_FILL_RECT;
 	switch (op) {
 	case TB_OP_PATTERN:
 		return pattern_small(in, w);
@@ -375,9 +378,10 @@ static size_t packet_valid(fzb_in *in, fzb_buf *buf, uint32_t *w)
 
 /* Level 1 (lie = 0) and 2: a valid packet's opcode and length with edge
  * parameters, random flags; at level 2 the length field lies. */
-static size_t packet_edges(fzb_in *in, fzb_buf *buf, uint32_t *w, int lie)
+static size_t packet_edges(fzb_in *in, fzb_buf *buf, uint32_t *w, int lie,
+			   int spheres)
 {
-	size_t n = packet_valid(in, buf, w);
+	size_t n = packet_valid(in, buf, w, spheres);
 	uint32_t op = TB_HDR_OP(w[0]), flags = TB_HDR_FLAGS(w[0]);
 	uint32_t len = (uint32_t)n;
 
@@ -421,17 +425,18 @@ void fzb_packet(fzb_in *in, fzb_buf *buf, int mix)
 		{ 1, 1, 1 }, { 4, 2, 2 }, { 12, 6, 6 }, { 48, 32, 24 },
 	};
 	const uint8_t *sh = share[mix & 3];
+	int spheres = mix & FZB_SPHERES;
 	uint32_t w[64];
 	int k = fzb_u8(in);
 	size_t n;
 
 	if (k < sh[0])
-		n = packet_edges(in, buf, w, 0);
+		n = packet_edges(in, buf, w, 0, spheres);
 	else if ((k -= sh[0]) < sh[1])
-		n = packet_edges(in, buf, w, 1);
+		n = packet_edges(in, buf, w, 1, spheres);
 	else if ((k -= sh[1]) < sh[2])
 		n = packet_random(in, w);
 	else
-		n = packet_valid(in, buf, w);
+		n = packet_valid(in, buf, w, spheres);
 	put(buf, w, n);
 }

@@ -12,7 +12,8 @@
  * was refused.
  * The input's first byte is the configuration: bit 0 VRAM 1M (else
  * 256K), bit 1 the screen's quadrant 0 pinned, bit 2 auto post copy of
- * quadrant 0, bits 3-4 the mix of malformed packets (fzb_packet).
+ * quadrant 0, bits 3-4 the mix of malformed packets (fzb_packet), bit 5
+ * the sphere's tables loaded.
  */
 #include <math.h>
 #include <stdarg.h>
@@ -30,7 +31,7 @@ typedef struct pair {
 	fzb_result *res;
 	uint64_t now;
 	int clock_jumps;
-	int mix; /* how many packets are not well formed, 0..3 */
+	int mix; /* fzb_packet's mix: malformed share 0..3, FZB_SPHERES */
 	int verbose;
 } pair;
 
@@ -274,10 +275,12 @@ static int run_actions(pair *p, fzb_in *in)
 }
 
 /* Quadrants 1-4 beside the screen's 0: depth (named by Z_QUAD), tables
- * (XY2 over the whole quadrant; pattern slot 0, square root, shading slot
- * 0 along its bottom right), and two buildup quadrants (BUILDUP_QUAD,
- * BUILDUP2_QUAD). */
-static bool setup_quadrants(tb_board *b, char *err, size_t errlen)
+ * (pattern slot 0 at the bottom right; with 'spheres' also the square
+ * root and shading slot 0 beside it and XY2 over the whole quadrant, whose
+ * 1.3 M pixels cost more than the rest of a typical input), and two
+ * buildup quadrants (BUILDUP_QUAD, BUILDUP2_QUAD). */
+static bool setup_quadrants(tb_board *b, bool spheres, char *err,
+			    size_t errlen)
 {
 	/* pattern slot 0 (32 x 32), then the square root and shading tables
 	 * (64 x 64 each, 16-bit entries) */
@@ -285,15 +288,17 @@ static bool setup_quadrants(tb_board *b, char *err, size_t errlen)
 	const uint32_t cmd[] = {
 		TB_HDR(TB_OP_LOAD_REG, 0, 7), TB_REG_Z_QUAD, 1,
 		TB_REG_BUILDUP_QUAD, 3, TB_REG_BUILDUP2_QUAD, 4,
-		TB_HDR(TB_OP_TABLE_LOAD, TB_TABLE_XY2, TB_TABLE_LOAD_WORDS),
-		0, 2, 0, 0, 0,
 		TB_HDR(TB_OP_TABLE_LOAD, TB_TABLE_PATTERN, TB_TABLE_LOAD_WORDS),
 		0, 2, TB_QUAD_W - 32, TB_QUAD_H - 32, 0,
+		/* the sphere's tables: from here on only with 'spheres' */
 		TB_HDR(TB_OP_TABLE_LOAD, TB_TABLE_SQRT, TB_TABLE_LOAD_WORDS),
 		0, 2, TB_QUAD_W - 160, TB_QUAD_H - 64, 4 * 32 * 32,
 		TB_HDR(TB_OP_TABLE_LOAD, TB_TABLE_SHADING, TB_TABLE_LOAD_WORDS),
 		0, 2, TB_QUAD_W - 224, TB_QUAD_H - 64, 4 * (32 * 32 + 4096),
+		TB_HDR(TB_OP_TABLE_LOAD, TB_TABLE_XY2, TB_TABLE_LOAD_WORDS),
+		0, 2, 0, 0, 0,
 	};
+	size_t ncmd = spheres ? sizeof cmd / sizeof cmd[0] : 7 + 6;
 	tb_status st;
 
 	for (uint32_t i = 0; i < 32 * 32; i++)
@@ -307,8 +312,7 @@ static bool setup_quadrants(tb_board *b, char *err, size_t errlen)
 	    tb_quadrant_alloc(b, TB_QUAD_BUILDUP, -1, err, errlen) != 3 ||
 	    tb_quadrant_alloc(b, TB_QUAD_BUILDUP, -1, err, errlen) != 4)
 		return false;
-	if (!tb_submit(b, cmd, sizeof cmd / sizeof cmd[0], data, sizeof data,
-		       &st)) {
+	if (!tb_submit(b, cmd, ncmd, data, sizeof data, &st)) {
 		snprintf(err, errlen, "%.120s", st.message);
 		return false;
 	}
@@ -321,7 +325,8 @@ int fzb_run(const uint8_t *data, size_t size, fzb_result *res)
 	const char *cj = getenv("FZB_CLOCK_JUMPS");
 	uint8_t cfgbyte = fzb_u8(&in);
 	pair p = { { NULL, NULL }, res, 0, cj && !strcmp(cj, "1"),
-		   (cfgbyte >> 3) & 3, getenv("FZB_VERBOSE") != NULL };
+		   ((cfgbyte >> 3) & 3) | (cfgbyte & 0x20 ? FZB_SPHERES : 0),
+		   getenv("FZB_VERBOSE") != NULL };
 	int bad;
 
 	memset(res, 0, sizeof *res);
@@ -346,7 +351,7 @@ int fzb_run(const uint8_t *data, size_t size, fzb_result *res)
 		}
 		if (cfgbyte & 4)
 			tb_video_set_auto_post(p.b[k], 0, true);
-		if (!setup_quadrants(p.b[k], err, sizeof err)) {
+		if (!setup_quadrants(p.b[k], cfgbyte & 0x20, err, sizeof err)) {
 			fprintf(stderr, "fzb: setting up the quadrants: %s\n", err);
 			abort();
 		}

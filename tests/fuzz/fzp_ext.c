@@ -40,7 +40,7 @@ static void submit(fzp_conn *c, fzp_rng *r)
 	static uint8_t bytes[1024];
 	static fzb_buf buf;
 	fzb_in in = { bytes, 64 + fzp_below(r, sizeof bytes - 64), 0 };
-	int npk = 1 + (int)fzp_below(r, 12), mix = (int)fzp_below(r, 4);
+	int npk = 1 + (int)fzp_below(r, 12), mix = (int)fzp_below(r, 8);
 
 	for (size_t i = 0; i < in.n; i++)
 		bytes[i] = (uint8_t)fzp_rand(r);
