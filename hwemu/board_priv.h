@@ -12,13 +12,14 @@
 #include "titan/board.h"
 #include "titan/cmdbuf.h"
 
-/* A host cache hint (the fast path's prefetches, iop_prefetch.c): an
+/* A host cache hint into L2 (the look-ahead of iop_prefetch.c, whose
+ * lines are needed a packet later; prefetcht0 measured slower): an
  * asm statement on x86, because GCC deletes a loop whose only statements
  * are __builtin_prefetch (it has no side effect to keep). */
 static inline void host_prefetch(const void *p)
 {
 #if defined(__x86_64__) || defined(__i386__)
-	__asm__ volatile("prefetcht0 %0" : : "m"(*(const char *)p));
+	__asm__ volatile("prefetcht1 %0" : : "m"(*(const char *)p));
 #else
 	__builtin_prefetch(p, 0, 3);
 #endif

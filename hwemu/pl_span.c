@@ -55,9 +55,12 @@ pixel_z(uint32_t *dp, const uint8_t *tp, uint32_t *zp, uint8_t wid,
 		ok = ok & (zv < zo);
 	else if (zt == ZT_LEQUAL)
 		ok = ok & (zv <= zo);
-	*dp = ok ? sv : d;
+	/* a mask, not ?: (which GCC compiled as a branch around the
+	 * source's computation) */
+	uint32_t m = -(uint32_t)ok;
+	*dp = (sv & m) | (d & ~m);
 	if (we_z)
-		*zp = ok ? zv : zo;
+		*zp = (zv & m) | (zo & ~m);
 	return ok;
 }
 
@@ -196,8 +199,11 @@ lin_body(const struct tb_pl *pl, size_t base, int col, int n,
 	uint32_t *dp = pl->dst + base, *zp = pl->z + base;
 	const uint8_t *tp = pl->dtag + base;
 	uint8_t wid = pl->wid;
+	/* locals: through src, every step was reloaded (src may alias the
+	 * planes as far as the compiler knows) */
 	uint32_t r = src->r, g = src->g, b = src->b;
-	uint64_t z = (uint64_t)src->z;
+	uint32_t ra = src->ra, ga = src->ga, ba = src->ba;
+	uint64_t z = (uint64_t)src->z, za = (uint64_t)src->za;
 	for (int k0 = 0; k0 < n; k0 += 64) {
 		int m = n - k0 < 64 ? n - k0 : 64;
 		uint64_t wr = 0;
@@ -208,10 +214,10 @@ lin_body(const struct tb_pl *pl, size_t base, int col, int n,
 					  (uint32_t)(z >> TB_Z_FRAC), clip, zt,
 					  we_z);
 			wr |= (uint64_t)ok << (k - k0);
-			r += src->ra;
-			g += src->ga;
-			b += src->ba;
-			z += (uint64_t)src->za;
+			r += ra;
+			g += ga;
+			b += ba;
+			z += za;
 		}
 		count_cols(wr, (col + k0) % TB_IPE_COLS, cnt);
 	}
