@@ -18,6 +18,11 @@
 
 #include "board_priv.h"
 
+/* Host time the timing generator catches up on in refresh events; a
+ * longer gap (a suspended host, a stepped clock) counts as one refresh,
+ * so that catching up never costs more than one. */
+#define VIDEO_MAX_CATCHUP_S 10
+
 void video_init(struct tb_video *v, double hz)
 {
 	memset(v, 0, sizeof(*v));
@@ -86,8 +91,13 @@ unsigned tb_video_advance(tb_board *board, uint64_t now_ns)
 		return 0;
 	uint64_t n = total - v->count;
 	v->count = total;
-	if (n > 0x7fffffff)
-		n = 0x7fffffff;
+	if (n > (uint64_t)v->mhz * VIDEO_MAX_CATCHUP_S / 1000 + 1) {
+		/* a host clock jump, not frames the board missed: the timing
+		 * generator takes up its phase again now, for one refresh */
+		v->start_ns = now_ns;
+		v->count = 0;
+		n = 1;
+	}
 	v->pending += (unsigned)n;
 	if (!board->busy)
 		pce_service_refresh(board);

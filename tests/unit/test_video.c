@@ -44,6 +44,29 @@ static void test_refresh_events(void **state)
 	tu_close(&t);
 }
 
+/* issue 12: a host clock jump (52 days) costs one refresh, at once, and
+ * the generator counts on from the new phase */
+static void test_clock_jump(void **state)
+{
+	(void)state;
+	tu_env t;
+	tu_open(&t, TB_PATH_FAST, false);
+	tb_video_set_auto_post(t.b, t.rgba, true);
+	assert_int_equal(tb_video_advance(t.b, SEC), 0);
+	assert_int_equal(tb_video_advance(t.b, 2 * SEC), 60);
+	/* ten seconds are caught up in full ... */
+	assert_int_equal(tb_video_advance(t.b, 12 * SEC), 600);
+	/* ... fifty-two days are one refresh */
+	const uint64_t jump = 12 * SEC + 52ull * 86400 * SEC;
+	assert_int_equal(tb_video_advance(t.b, jump), 1);
+	assert_int_equal(tb_video_advance(t.b, jump + SEC), 60);
+	tb_stats st;
+	tb_stats_get(t.b, &st);
+	assert_int_equal(st.refresh_events, 60 + 600 + 1 + 60);
+	assert_int_equal(tb_video_frame_count(t.b), 60 + 600 + 1 + 60);
+	tu_close(&t);
+}
+
 static void test_auto_post_copy(void **state)
 {
 	(void)state;
@@ -171,6 +194,7 @@ int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_refresh_events),
+		cmocka_unit_test(test_clock_jump),
 		cmocka_unit_test(test_auto_post_copy),
 		cmocka_unit_test(test_auto_post_follows_changes),
 		cmocka_unit_test(test_post_copy_packet_and_small_display),
