@@ -5,7 +5,8 @@
  * to one and to several clip rectangles, solid and dashed, so the error
  * term is unwound over ~32768 steps), and zero-width arcs (ellipses, odd
  * and even circles, partial angles) wholly inside the clip, the fb-style
- * rasteriser's octant shift.
+ * rasteriser's octant shift; and zero-width / zero-height CopyArea with
+ * graphics exposures (the request behind issue 12's pixman assertion).
  *
  *   extremes -a DISPLAY -b DISPLAY     exit 0: identical; 1: a case differs
  *                                      (named, with its first pixel); 2: usage
@@ -117,6 +118,21 @@ static void draw_arcs(side *s, int seed)
 	XDrawArcs(s->dpy, s->win, s->gc, a, 10);
 }
 
+/* issue 12's pixman assertion (pixman_region_append_non_o: r->x1 < r->x2):
+ * a zero-width CopyArea of the window onto itself from partly outside it,
+ * with graphics exposures, makes mi/miexpose.c's miHandleExposures build a
+ * region of the empty source box; the copy itself draws nothing */
+static void draw_empty_copy(side *s, int seed)
+{
+	XSetGraphicsExposures(s->dpy, s->gc, True);
+	XFillRectangle(s->dpy, s->win, s->gc, 100, 100, 50, 50);
+	XCopyArea(s->dpy, s->win, s->win, s->gc, 170, -16384 + seed, 0, 32768,
+		  176, 129);
+	XCopyArea(s->dpy, s->win, s->win, s->gc, -30, 20, 80 + (unsigned)seed, 0,
+		  200, 200);
+	XSetGraphicsExposures(s->dpy, s->gc, False);
+}
+
 /* 0 when the two windows hold the same pixels, else prints the first */
 static int compare(side *a, side *b, const char *what)
 {
@@ -156,7 +172,8 @@ int main(int argc, char **argv)
 		draw_fn draw;
 	} kinds[] = { { "PolySegment", draw_segments },
 		      { "PolyLine", draw_lines },
-		      { "PolyArc", draw_arcs } };
+		      { "PolyArc", draw_arcs },
+		      { "CopyArea of width or height 0", draw_empty_copy } };
 	side s[2];
 	int ncase = 0, nbad = 0;
 
@@ -172,7 +189,7 @@ int main(int argc, char **argv)
 	}
 	if (!open_side(&s[0], da) || !open_side(&s[1], db))
 		return 2;
-	for (int k = 0; k < 3; k++)
+	for (int k = 0; k < (int)(sizeof kinds / sizeof kinds[0]); k++)
 		for (int nclip = 1; nclip <= 2; nclip++)
 			for (int dashed = 0; dashed <= 1; dashed++)
 				for (int seed = 0; seed < 4; seed++) {

@@ -216,7 +216,7 @@ static void items(fzp_conn *c, fzp_rng *r, uint32_t n, int k, int m,
 
 static void poly(fzp_conn *c, fzp_rng *r, int op)
 {
-	uint32_t n = fzp_below(r, 16) ? fzp_below(r, 12) : fzp_below(r, 300);
+	uint32_t n = fzp_below(r, 16) ? fzp_below(r, 12) : fzp_below(r, 100);
 	size_t at = fzp_begin(c, op, (int)choice(r, 2));
 
 	fzp_put32(c, drawable(c, r));

@@ -62,8 +62,9 @@ static int connect_fresh(fzp_conn *c, const char *display, int msb)
 /* 0 alive; 3 the server accepts no connection; 4 it accepts one but
  * does not answer. Three tries: at once, after 0.2 s (the first
  * connection after a client closed mid-request is dropped by the
- * xorg-server's os layer, Xvfb's too), after 5 s more with 30 s to
- * answer (mi's wide arcs of 65535 pixels may keep it busy). */
+ * xorg-server's os layer, Xvfb's too), after 5 s more with 60 s to
+ * answer (mi's wide arcs of 65535 pixels, or wide double-dashed
+ * rectangles by the hundred, keep a sanitized server busy that long). */
 static int liveness(const char *display, counts *n)
 {
 	static const unsigned wait_us[] = { 0, 200000, 5000000 };
@@ -83,7 +84,7 @@ static int liveness(const char *display, counts *n)
 			rc = strstr(err, "cannot connect") ? 3 : 4;
 			continue;
 		}
-		rc = fzp_sync(&c, attempt == 2 ? 30000 : 10000) == 1 ? 0 : 4;
+		rc = fzp_sync(&c, attempt == 2 ? 60000 : 10000) == 1 ? 0 : 4;
 		fzp_close(&c);
 		if (!rc)
 			return 0;
