@@ -10,6 +10,12 @@
  * compares the paths); any other state gets NULL and goes through pl_pixel.
  * The written pixels are counted per IPE column as the run goes.
  */
+#include <stdint.h>
+#include <string.h>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
+
 #include "board_priv.h"
 
 enum zt { ZT_NONE, ZT_LESS, ZT_LEQUAL };
@@ -64,6 +70,36 @@ pixel_z(uint32_t *dp, const uint8_t *tp, uint32_t *zp, uint8_t wid,
 	return ok;
 }
 
+/* Whether the 64 tags from tp are all wid, eight at a time. */
+static inline bool all_inside(const uint8_t *tp, uint8_t wid)
+{
+	uint64_t wid8 = wid * 0x0101010101010101ull;
+	for (int k = 0; k < 64; k += 8) {
+		uint64_t t8;
+		memcpy(&t8, tp + k, 8);
+		if (t8 != wid8)
+			return false;
+	}
+	return true;
+}
+
+/* 64 words of one value: streamed past the cache when aligned (a clear
+ * of a whole quadrant writes 10 MB that nothing reads soon; streaming
+ * saves the cache reading each line before overwriting it). */
+static inline void fill64(uint32_t *p, uint32_t v)
+{
+#ifdef __SSE2__
+	if (((uintptr_t)p & 15) == 0) {
+		__m128i x = _mm_set1_epi32((int)v);
+		for (int k = 0; k < 64; k += 4)
+			_mm_stream_si128((__m128i *)(p + k), x);
+		return;
+	}
+#endif
+	for (int k = 0; k < 64; k++)
+		p[k] = v;
+}
+
 static inline __attribute__((always_inline)) void
 span_body(const struct tb_pl *pl, size_t base, int col, int n,
 	  const uint32_t *s, uint32_t sconst, const uint32_t *z,
@@ -75,30 +111,31 @@ span_body(const struct tb_pl *pl, size_t base, int col, int n,
 	uint32_t *zp = pl->z ? pl->z + base : NULL;
 	uint8_t wid = pl->wid;
 	uint32_t zc = pl->zconst;
+	bool streamed = false;
 	/* the written pixels as a bit mask, 64 at a time, counted per
 	 * column from the mask: a counter per pixel in memory made a
 	 * store-forwarding chain */
 	for (int k0 = 0; k0 < n; k0 += 64) {
 		int m = n - k0 < 64 ? n - k0 : 64;
 		uint64_t wr = 0;
-		if (zt == ZT_NONE && clip) {
+		if (zt == ZT_NONE && clip && m == 64 && all_inside(tp + k0, wid)) {
 			/* a chunk wholly inside the window (the usual case
-			 * for a clear or a copy): the stores alone, which
-			 * the compiler turns into vector stores */
-			bool all = true;
-			for (int k = k0; k < k0 + m; k++)
-				all &= tp[k] == wid;
-			if (all) {
-				for (int k = k0; k < k0 + m; k++) {
-					dp[k] = s_arr ? s[k] : sconst;
-					if (we_z)
-						zp[k] = z_arr ? z[k] : zc;
-				}
-				wr = m == 64 ? ~(uint64_t)0
-					     : ((uint64_t)1 << m) - 1;
-				count_cols(wr, (col + k0) % TB_IPE_COLS, cnt);
-				continue;
+			 * for a clear or a copy): the stores alone, a fill
+			 * streamed past the cache */
+			if (!s_arr) {
+				streamed = true;
+				fill64(dp + k0, sconst);
+			} else {
+				memmove(dp + k0, s + k0, 64 * sizeof(*dp));
 			}
+			if (we_z && !z_arr) {
+				streamed = true;
+				fill64(zp + k0, zc);
+			} else if (we_z) {
+				memcpy(zp + k0, z + k0, 64 * sizeof(*zp));
+			}
+			count_cols(~(uint64_t)0, (col + k0) % TB_IPE_COLS, cnt);
+			continue;
 		}
 		for (int k = k0; k < k0 + m; k++) {
 			uint32_t zv = z_arr ? z[k] : zc;
@@ -121,6 +158,12 @@ span_body(const struct tb_pl *pl, size_t base, int col, int n,
 		}
 		count_cols(wr, (col + k0) % TB_IPE_COLS, cnt);
 	}
+#ifdef __SSE2__
+	if (streamed)
+		_mm_sfence(); /* streamed stores ordered before what follows */
+#else
+	(void)streamed;
+#endif
 }
 
 #define SPAN_FN(name, clip, zt, we_z, s_arr, z_arr)                         \

@@ -568,6 +568,28 @@ static void table1_regs(tb_cmdbuf *cb)
 		tb_emit_reg(cb, TB_REG_FG, rnd());
 }
 
+/* Wide rectangles (the specialised runs work in chunks of 64 pixels,
+ * wider than rand_instr's): a fill, a clear or an area copy across most
+ * of the work region, over window Ids that cover whole chunks or not. */
+static const char *wide_instr(tb_cmdbuf *cb)
+{
+	int x, y, w, h;
+	rand_rect(&x, &y, &w, &h, RW, 12);
+	switch (rr(0, 2)) {
+	case 0:
+		tb_emit_fill_rect(cb, x, y, w, h);
+		return "FILL_RECT wide";
+	case 1:
+		tb_emit_clear(cb, (uint32_t)rr(0, 3), x, y, w, h);
+		return "CLEAR wide";
+	default: {
+		int sx = rr(RX, RX + RW - w), sy = rr(RY, RY + RH - h);
+		tb_emit_copy_area(cb, sx, sy, x, y, w, h);
+		return "COPY_AREA wide";
+	}
+	}
+}
+
 static void test_table1_states_agree(void **state)
 {
 	(void)state;
@@ -575,10 +597,18 @@ static void test_table1_states_agree(void **state)
 	tb_cmdbuf cb;
 	rng_state = 0x243f6a8885a308d3ull;
 	pair_open(&p, &cb);
+	/* window 1 over most of the region, so that whole 64-pixel chunks
+	 * are inside it, with the random Ids of pair_open here and there */
+	tb_emit_reg(&cb, TB_REG_WRITE_EN, TB_WE_TAG);
+	tb_emit_reg(&cb, TB_REG_CLIP_MODE, 0);
+	tb_emit_reg(&cb, TB_REG_TAG, 1);
+	tb_emit_fill_rect(&cb, RX, RY, RW, RH - 30);
+	submit_both(&p, &cb, 0, "window 1");
 	for (uint32_t n = 1; n <= NPACKETS / 2; n++) {
 		table1_regs(&cb);
 		uint64_t before = rng_state;
-		const char *what = rand_instr(&cb, &p);
+		const char *what = rr(0, 7) ? rand_instr(&cb, &p)
+					    : wide_instr(&cb);
 		submit_both(&p, &cb, n, what);
 		compare(&p, n, what);
 		if (rr(0, 2))
@@ -587,7 +617,7 @@ static void test_table1_states_agree(void **state)
 		 * LESS and LEQUAL differ */
 		uint64_t after = rng_state;
 		rng_state = before;
-		what = rand_instr(&cb, &p);
+		what = rr(0, 7) ? rand_instr(&cb, &p) : wide_instr(&cb);
 		rng_state = after;
 		submit_both(&p, &cb, n, what);
 		compare(&p, n, what);
