@@ -52,14 +52,21 @@ static void box_rows(const tb_board *b, int32_t x, int32_t y, int32_t w,
 	bool tags = (b->reg[TB_REG_CLIP_MODE] & TB_CLIP_DST) != 0;
 	if (h > PREFETCH_ROWS)
 		h = PREFETCH_ROWS;
+	/* the row's last word on another 64-byte line than its first
+	 * (the planes are 2 MB aligned and rows 5120 bytes: the same for
+	 * every row) */
+	bool two = ((size_t)x * 4 & ~(size_t)63) !=
+		   ((size_t)(x + w - 1) * 4 & ~(size_t)63);
 	for (int32_t r = y; r < y + h; r++) {
 		size_t i = (size_t)r * TB_QUAD_W + (size_t)x;
 		size_t l = i + (size_t)w - 1;
 		host_prefetch(d.data + i);
-		host_prefetch(d.data + l);
+		if (two)
+			host_prefetch(d.data + l);
 		if (have_z) {
 			host_prefetch(z.data + i);
-			host_prefetch(z.data + l);
+			if (two)
+				host_prefetch(z.data + l);
 		}
 		if (tags)
 			host_prefetch(d.tags + i);

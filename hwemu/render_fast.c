@@ -5,7 +5,10 @@
  * the same cycle model as the reference path's, counted arithmetically per
  * row (pixels per IPE in a run are a count on x mod 5) instead of per
  * pixel; a line (§2.2 staircase) counts its pixels per IPE in a local
- * array on x mod 5 and y mod 4 stepped with the walk. Exact, by test:
+ * array on x mod 5 and y mod 4 stepped with the walk. The Table 1
+ * primitives have files of their own (render_fast_poly.c, _polyline.c,
+ * _sphere.c), and the pixel logic under the common register states has
+ * loops chosen once per packet (pl_span.c). Exact, by test:
  * tests/unit/test_paths.c compares it with render_ref.c over random
  * packets.
  */
