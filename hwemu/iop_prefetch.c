@@ -80,7 +80,16 @@ void iop_prefetch_next(const tb_board *b, const uint32_t *cmd, size_t ncmd,
 		return;
 	uint32_t h = cmd[off], len = TB_HDR_LEN(h);
 	const uint32_t *p = cmd + off + 1;
-	if (len < 5 || len > ncmd - off)
+	if (len == 0 || len > ncmd - off)
+		return;
+	/* the packet's own words, and the next header: the command buffer
+	 * was written long before (by the host, a whole frame at a time),
+	 * and its reads stalled the decoders of small primitives */
+	size_t end = off + len < ncmd ? off + len : ncmd - 1;
+	for (size_t w = off + 16; w <= end && w < off + 256; w += 16)
+		host_prefetch(cmd + w);
+	host_prefetch(cmd + end);
+	if (len < 5)
 		return;
 	switch (TB_HDR_OP(h)) {
 	case TB_OP_SPHERE:
