@@ -32,6 +32,23 @@ bool iop_linfn_ok(struct iop *c, const tb_linfn *f, const char *what)
 			"(|A|, |B| <= 2^50, |C| <= 2^61)", what);
 }
 
+/* iop_read_linfn and iop_linfn_ok in one, inline: the decoder of a
+ * 100-pixel triangle was a tenth of its time in these calls; the message
+ * is made only when the check fails. */
+static inline bool read_ok(struct iop *c, int k, tb_linfn *f,
+			   const char *what)
+{
+	const uint32_t *p = c->p + k;
+	f->a = (int64_t)((uint64_t)p[0] | (uint64_t)p[1] << 32);
+	f->b = (int64_t)((uint64_t)p[2] | (uint64_t)p[3] << 32);
+	f->c = (int64_t)((uint64_t)p[4] | (uint64_t)p[5] << 32);
+	const int64_t ab = (int64_t)1 << 50, cmax = (int64_t)1 << 61;
+	if (f->a >= -ab && f->a <= ab && f->b >= -ab && f->b <= ab &&
+	    f->c >= -cmax && f->c <= cmax)
+		return true;
+	return iop_linfn_ok(c, f, what);
+}
+
 static bool mode_ok(struct iop *c, uint32_t mode)
 {
 	if (mode & ~TB_POLY_MODE_MASK)
@@ -62,19 +79,15 @@ bool iop_decode_poly(struct iop *c, int nedges)
 	int k = ext ? 5 : 4;
 	static const char *const edge_names[4] = { "edge 0", "edge 1",
 						   "edge 2", "edge 3" };
-	for (int e = 0; e < nedges; e++, k += TB_LINFN_WORDS) {
-		c->in.u.poly.edge[e] = iop_read_linfn(c, k);
-		if (!iop_linfn_ok(c, &c->in.u.poly.edge[e], edge_names[e]))
+	for (int e = 0; e < nedges; e++, k += TB_LINFN_WORDS)
+		if (!read_ok(c, k, &c->in.u.poly.edge[e], edge_names[e]))
 			return false;
-	}
 	tb_linfn *attr[5] = { &c->in.u.poly.r, &c->in.u.poly.g,
 			      &c->in.u.poly.b, &c->in.u.poly.z,
 			      &c->in.u.poly.a };
 	static const char *const attr_names[5] = { "r", "g", "b", "z", "a" };
-	for (int a = 0; a < (ext ? 5 : 4); a++, k += TB_LINFN_WORDS) {
-		*attr[a] = iop_read_linfn(c, k);
-		if (!iop_linfn_ok(c, attr[a], attr_names[a]))
+	for (int a = 0; a < (ext ? 5 : 4); a++, k += TB_LINFN_WORDS)
+		if (!read_ok(c, k, attr[a], attr_names[a]))
 			return false;
-	}
 	return true;
 }

@@ -76,15 +76,13 @@ static void rows_start(struct poly_rows *pr, const struct tb_instr *in,
 {
 	pr->nl = pr->nh = pr->nf = 0;
 	for (int k = 0; k < in->u.poly.nedges; k++) {
-		struct edge_step s;
-		edge_start(&s, &in->u.poly.edge[k],
-			   (in->flags & TB_POLY_ON_EDGE(k)) ? 0 : 1, y);
-		if (s.sign > 0)
-			pr->lo[pr->nl++] = s;
-		else if (s.sign < 0)
-			pr->hi[pr->nh++] = s;
-		else
-			pr->flat[pr->nf++] = s;
+		const tb_linfn *f = &in->u.poly.edge[k];
+		/* set up in place: a copy of a struct just written field by
+		 * field stalled on store forwarding */
+		struct edge_step *s = f->a > 0   ? &pr->lo[pr->nl++]
+				      : f->a < 0 ? &pr->hi[pr->nh++]
+						 : &pr->flat[pr->nf++];
+		edge_start(s, f, (in->flags & TB_POLY_ON_EDGE(k)) ? 0 : 1, y);
 	}
 }
 
