@@ -413,6 +413,10 @@ struct pce_acc { /* unsigned: the pixel-logic runs' counter type */
 		written[TB_NUM_IPES];
 };
 void pce_acc_flush(struct tb_exec *e, const struct pce_acc *a);
+/* Adds every pixel of the rectangle to a->scanned (pce_account_rows
+ * into the accumulator: one flush per packet instead of two passes over
+ * the statistics). */
+void pce_acc_scan_rect(struct pce_acc *a, int x, int y, int w, int h);
 /* The pixels of the runs per IPE, without a per-row loop over the five
  * columns: the pixels of [0, x) column i owns are P(x, i) = x / 5 +
  * (x mod 5 > i), so a run [x0, x1] adds P(x1 + 1, i) - P(x0, i). Per IPE

@@ -368,6 +368,18 @@ void pce_account_written(struct tb_exec *e, int y,
 		st->ipe_pixels[j * TB_IPE_COLS + i] += cnt[i];
 }
 
+void pce_acc_scan_rect(struct pce_acc *a, int x, int y, int w, int h)
+{
+	if (w <= 0 || h <= 0)
+		return;
+	unsigned cx[TB_IPE_COLS], cy[TB_IPE_ROWS];
+	scan_counts_cols(x, w, cx);
+	scan_counts_rows(y, h, cy);
+	for (int j = 0; j < TB_IPE_ROWS; j++)
+		for (int i = 0; i < TB_IPE_COLS; i++)
+			a->scanned[j * TB_IPE_COLS + i] += cy[j] * cx[i];
+}
+
 void pce_acc_flush(struct tb_exec *e, const struct pce_acc *a)
 {
 	tb_stats *st = &e->b->stats;

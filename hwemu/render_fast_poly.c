@@ -258,7 +258,7 @@ void fast_polygon(struct tb_exec *e)
 	struct run_counts rc;
 	memset(&acc, 0, sizeof(acc));
 	memset(&rc, 0, sizeof(rc));
-	pce_account_rows(e, bb->x, bb->y, bb->w, bb->h, false);
+	pce_acc_scan_rect(&acc, bb->x, bb->y, bb->w, bb->h);
 	struct poly_rows pr;
 	rows_start(&pr, in, bb->y);
 	int lo = bb->x, hi = bb->x + bb->w - 1;

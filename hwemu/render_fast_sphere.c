@@ -65,7 +65,7 @@ void fast_sphere(struct tb_exec *e)
 	memset(&acc, 0, sizeof(acc));
 	if (r->w <= 0 || r->h <= 0)
 		return;
-	pce_account_rows(e, r->x, r->y, r->w, r->h, false);
+	pce_acc_scan_rect(&acc, r->x, r->y, r->w, r->h);
 	pl_span_fn span = pl_span_choose(pl, true, true);
 	bool inside[TB_QUAD_W];
 	uint32_t colour[TB_QUAD_W], depth[TB_QUAD_W];
