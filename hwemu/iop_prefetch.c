@@ -26,6 +26,19 @@ static bool resident(const tb_board *b, enum tb_reg r, struct tb_plane *p)
 
 /* A SPHERE's x^2 + y^2 words: the table's word for pixel (x, y) is at
  * (x, y) from the table's origin (its footprint is a whole quadrant). */
+/* The box in words p[0..3] when it lies in the quadrant (the packet is
+ * not validated yet: any words, so the sums in 64 bits). */
+static bool box_of(const uint32_t *p, tb_rect *r)
+{
+	int64_t x = (int32_t)p[0], y = (int32_t)p[1];
+	int64_t w = (int32_t)p[2], h = (int32_t)p[3];
+	if (x < 0 || y < 0 || w <= 0 || h <= 0 || x + w > TB_QUAD_W ||
+	    y + h > TB_QUAD_H)
+		return false;
+	*r = (tb_rect){ (int)x, (int)y, (int)w, (int)h };
+	return true;
+}
+
 static void xy2_rows(const tb_board *b, int32_t x, int32_t y, int32_t w,
 		     int32_t h)
 {
@@ -45,8 +58,7 @@ static void box_rows(const tb_board *b, int32_t x, int32_t y, int32_t w,
 		     int32_t h)
 {
 	struct tb_plane d, z;
-	if (x < 0 || y < 0 || w <= 0 || h <= 0 || x + w > TB_QUAD_W ||
-	    y + h > TB_QUAD_H || !resident(b, TB_REG_DST_QUAD, &d))
+	if (!resident(b, TB_REG_DST_QUAD, &d))
 		return;
 	bool have_z = resident(b, TB_REG_Z_QUAD, &z);
 	bool tags = (b->reg[TB_REG_CLIP_MODE] & TB_CLIP_DST) != 0;
@@ -91,21 +103,18 @@ void iop_prefetch_next(const tb_board *b, const uint32_t *cmd, size_t ncmd,
 	host_prefetch(cmd + end);
 	if (len < 5)
 		return;
+	tb_rect r;
 	switch (TB_HDR_OP(h)) {
 	case TB_OP_SPHERE:
-		if ((int32_t)p[0] >= 0 && (int32_t)p[1] >= 0 &&
-		    (int32_t)p[2] > 0 && (int32_t)p[3] > 0 &&
-		    (int32_t)p[0] + (int32_t)p[2] <= TB_QUAD_W &&
-		    (int32_t)p[1] + (int32_t)p[3] <= TB_QUAD_H)
-			xy2_rows(b, (int32_t)p[0], (int32_t)p[1],
-				 (int32_t)p[2], (int32_t)p[3]);
-		box_rows(b, (int32_t)p[0], (int32_t)p[1], (int32_t)p[2],
-			 (int32_t)p[3]);
+		if (!box_of(p, &r))
+			break;
+		xy2_rows(b, r.x, r.y, r.w, r.h);
+		box_rows(b, r.x, r.y, r.w, r.h);
 		break;
 	case TB_OP_TRIANGLE:
 	case TB_OP_QUAD:
-		box_rows(b, (int32_t)p[0], (int32_t)p[1], (int32_t)p[2],
-			 (int32_t)p[3]);
+		if (box_of(p, &r))
+			box_rows(b, r.x, r.y, r.w, r.h);
 		break;
 	case TB_OP_POLYLINE:
 		if (!(TB_HDR_FLAGS(h) & TB_POLYLINE_COMPACT))
@@ -114,10 +123,11 @@ void iop_prefetch_next(const tb_board *b, const uint32_t *cmd, size_t ncmd,
 			size_t s = 3 + (size_t)k * TB_POLYLINE_CSEG_WORDS;
 			if (s + 2 > len - 1)
 				break;
-			box_rows(b, (int32_t)(p[s] & 0xffff),
-				 (int32_t)(p[s] >> 16),
-				 (int32_t)(p[s + 1] & 0xffff),
-				 (int32_t)(p[s + 1] >> 16));
+			/* 16-bit fields: the sums cannot overflow */
+			uint32_t box[4] = { p[s] & 0xffff, p[s] >> 16,
+					    p[s + 1] & 0xffff, p[s + 1] >> 16 };
+			if (box_of(box, &r))
+				box_rows(b, r.x, r.y, r.w, r.h);
 		}
 		break;
 	}

@@ -102,6 +102,23 @@ static void test_bad_coord(void **state)
 				  1279, 5, 2 };
 	check_bad(span, 8, TB_ERR_COORD, "packet 2 (SPANS) at offset 0x8: "
 		  "span 1 (1279,5 width 2) beyond quadrant", 0);
+	/* boxes whose sums overflow 32 bits: the look-ahead prefetch reads
+	 * them (unvalidated) while the packet before runs (a UBSan finding
+	 * of tests/fuzz in iop_prefetch.c) */
+	tri[1] = 1200;
+	tri[3] = 0x7fffffff;
+	check_bad(tri, TB_POLY_WORDS(3), TB_ERR_COORD, "packet 2 (TRIANGLE) "
+		  "at offset 0x8: bounding box 1200,0 2147483647x10 beyond "
+		  "quadrant", 0);
+	uint32_t sph[36];
+	memset(sph, 0, sizeof(sph));
+	sph[0] = TB_HDR(TB_OP_SPHERE, 0, 36);
+	sph[1] = 5;
+	sph[2] = 0x7fffff00;
+	sph[3] = 10;
+	sph[4] = 0x7fffff00;
+	check_bad(sph, 36, TB_ERR_COORD, "packet 2 (SPHERE) at offset 0x8: "
+		  "bounding box 5,2147483392 10x2147483392 beyond quadrant", 0);
 	const uint32_t neg[] = { TB_HDR(TB_OP_FILL_RECT, 0, 5), 0, 0,
 				 (uint32_t)-3, 1 };
 	check_bad(neg, 5, TB_ERR_COORD, "packet 2 (FILL_RECT) at offset 0x8: "
