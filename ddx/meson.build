@@ -28,10 +28,13 @@ foreach f : ['titan_gc.c', 'titan_window.c']
   endif
 endforeach
 
+xtitan_args = get_option('planted_overread') ? ['-DTITAN_PLANTED_OVERREAD'] : []
+
 xtitan = executable('Xtitan',
   xtitan_sources, xlib_ops_sources,
   include_directories : [titan3d_inc, include_directories('../xlib_ops')],
   dependencies : [xserver_dep, hwemu_dep, m_dep, thread_dep],
+  c_args : xtitan_args,
   link_with : xserver_libs,
   install : true,
 )

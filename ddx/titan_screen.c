@@ -41,9 +41,30 @@ titan_screen_get(ScreenPtr screen)
 	return &screens[screen->myNum];
 }
 
+#ifdef TITAN_PLANTED_OVERREAD
+/* meson -Dplanted_overread=true, test only: one byte read past a heap
+ * block at every flush, which the sanitized tests must report. */
+static void
+planted_overread(void)
+{
+	char *p = malloc(16);
+	volatile char c;
+
+	if (!p)
+		return;
+	memset(p, 0, 16);
+	c = p[16];
+	(void)c;
+	free(p);
+}
+#endif
+
 void
 titan_engine_flush(titan_screen *ts)
 {
+#ifdef TITAN_PLANTED_OVERREAD
+	planted_overread();
+#endif
 	xo_flush(&ts->eng);
 }
 
