@@ -1,7 +1,7 @@
 /*
  * soak_client: the soak test's own clients (tests/soak/run), one mode each.
  *
- *   soak_client -display D draw SECONDS X Y   the surviving client: rounds
+ *   soak_client -display D draw SECONDS X Y [HOLD]   the surviving client: rounds
  *       of random filled rectangles (random GC function, plane mask and
  *       colour) into its own window at X,Y, each followed by a GetImage
  *       of the window compared with the pixels it computed itself; exit 0
@@ -133,7 +133,7 @@ static int check(Display *dpy, Window win, const uint32_t *model, int round)
 	return 0;
 }
 
-static int mode_draw(Display *dpy, double seconds, int x, int y)
+static int mode_draw(Display *dpy, double seconds, int x, int y, double hold)
 {
 	static uint32_t model[DW * DH];
 	Window win = make_window(dpy, x, y, DW, DH);
@@ -151,6 +151,13 @@ static int mode_draw(Display *dpy, double seconds, int x, int y)
 	printf("soak_client draw: %d rounds, last drawing %s\n", round,
 	       bad ? "NOT intact" : "intact");
 	printf("requests %lu\n", XNextRequest(dpy) - 1);
+	fflush(stdout);
+	/* the window stays up a while, for a look at the monitor image */
+	if (hold > 0) {
+		struct timespec ts = { (time_t)hold, 0 };
+
+		nanosleep(&ts, NULL);
+	}
 	return bad;
 }
 
@@ -234,7 +241,7 @@ int main(int argc, char **argv)
 	const char *mode;
 
 	if (argc < 4 || strcmp(argv[1], "-display")) {
-		fprintf(stderr, "usage: soak_client -display D draw SECONDS X Y | "
+		fprintf(stderr, "usage: soak_client -display D draw SECONDS X Y [HOLD] | "
 			"burst | cmap SECONDS\n");
 		return 2;
 	}
@@ -246,8 +253,9 @@ int main(int argc, char **argv)
 	}
 	XSetIOErrorHandler(on_io_error);
 	rng_state ^= (uint64_t)time(NULL) * 2654435761u ^ (uint64_t)clock();
-	if (!strcmp(mode, "draw") && argc == 7)
-		return mode_draw(dpy, atof(argv[4]), atoi(argv[5]), atoi(argv[6]));
+	if (!strcmp(mode, "draw") && (argc == 7 || argc == 8))
+		return mode_draw(dpy, atof(argv[4]), atoi(argv[5]), atoi(argv[6]),
+				 argc == 8 ? atof(argv[7]) : 0);
 	if (!strcmp(mode, "burst") && argc == 4)
 		return mode_burst(dpy);
 	if (!strcmp(mode, "cmap") && argc == 5)
