@@ -163,7 +163,8 @@ static int mode_draw(Display *dpy, double seconds, int x, int y, double hold)
 
 static int mode_burst(Display *dpy)
 {
-	Window win = make_window(dpy, 620, 0 + (int)rnd(300), 200, 200);
+	/* right of x11perf's window and of xdiff's 640 x 480 at the origin */
+	Window win = make_window(dpy, 660, 0 + (int)rnd(300), 200, 200);
 	GC gc = XCreateGC(dpy, win, 0, NULL);
 	Pixmap pix = XCreatePixmap(dpy, win, 200, 200, 24);
 	char *data = malloc(4 * 200 * 200);
