@@ -17,6 +17,8 @@ xtitan_sources = files(
   'ext3d/titan3d_context.c',
   'ext3d/titan3d_query.c',
   'ext3d/titan3d_reloc.c',
+  'ext3d/titan3d_reloc_2d.c',
+  'ext3d/titan3d_reloc_3d.c',
   'ext3d/titan3d_submit.c',
   'ext3d/titan3d_tables.c',
   'ext3d/titan3d_swap.c',
