@@ -301,5 +301,6 @@ int t3d_stats_get(t3d_context *ctx, t3d_stats *out)
 	out->spheres = ctx->n_sphere;
 	out->clipped = ctx->n_clipped;
 	out->culled = ctx->n_culled;
+	out->passes = ctx->n_passes;
 	return T3D_OK;
 }

@@ -83,10 +83,32 @@ struct t3d_context {
 	bool tex_loaded[8];
 	bool inv_loaded;
 
+	/* multi-pass draw phases (t3d_transparency.c, t3d_shadow.c,
+	 * t3d_csg.c): the draw-phase operator every polygon carries */
+	uint32_t pass_op;   /* enum tb_pass_op */
+	bool pass_facing;   /* COUNT_INC on front faces, COUNT_DEC on back */
+	bool pass_alpha;    /* premultiplied colour and alpha (ALPHA mode) */
+	uint32_t cur_pass;  /* the operator of the polygon being packed */
+	uint64_t n_passes;  /* draw phases run by the multi-pass functions */
+
 	t3d_packer pk;
 	uint32_t fence_seq;
 	uint64_t n_tri, n_quad, n_seg, n_sphere, n_clipped, n_culled;
 };
+
+/* screen-space winding of a projected polygon: > 0 is a front face
+ * (counter-clockwise in the y-up view, OpenGL's default) */
+int64_t t3d_winding(const t3d_svert *v, int n);
+/* a compute phase over the window's rectangle (t3d_multipass.c) */
+void t3d_mp_compute(t3d_context *ctx, enum tb_compute_op op,
+		    enum tb_compute_src src, uint32_t src_buffer,
+		    uint32_t dst_buffer, uint32_t arg);
+/* a CLEAR of a buffer's window rectangle: colour bg and / or depth z
+ * in the buffer z_buffer (t3d_multipass.c) */
+void t3d_mp_clear(t3d_context *ctx, uint32_t buffer, bool color,
+		  uint32_t bg, int z_buffer, uint32_t z);
+/* COPY_AREA of the window's rectangle between two buffers */
+void t3d_mp_copy(t3d_context *ctx, uint32_t src, uint32_t dst);
 
 /* records the first error of a context; returns code */
 int t3d_fail(t3d_context *ctx, int code, const char *fmt, ...)

@@ -22,6 +22,8 @@ void t3d_pack_init(t3d_packer *p)
 	p->want.write_en = TB_WE_DATA;
 	p->want.clear_z = 0xffffffffu;
 	p->want.z_buffer = -1;
+	p->want.planemask = 0xffffffffu;
+	p->want.buildup = p->want.buildup2 = -1;
 	p->fresh = true;
 }
 
@@ -54,12 +56,18 @@ void t3d_pack_state(t3d_packer *p)
 
 	load(p, TB_REG_DST_QUAD, w->dst_buffer, &h->dst_buffer);
 	load(p, TB_REG_SRC_QUAD, w->src_buffer, &h->src_buffer);
-	if (p->fresh) {
+	if (p->fresh)
 		tb_emit_reg(&p->cb, TB_REG_ROP, TB_ROP_COPY);
-		tb_emit_reg(&p->cb, TB_REG_PLANEMASK, 0xffffffffu);
-		if (w->z_buffer >= 0)
-			tb_emit_reg(&p->cb, TB_REG_Z_QUAD, (uint32_t)w->z_buffer);
-	}
+	load(p, TB_REG_PLANEMASK, w->planemask, &h->planemask);
+	if (w->z_buffer >= 0)
+		load(p, TB_REG_Z_QUAD, (uint32_t)w->z_buffer,
+		     (uint32_t *)&h->z_buffer);
+	if (w->buildup >= 0)
+		load(p, TB_REG_BUILDUP_QUAD, (uint32_t)w->buildup,
+		     (uint32_t *)&h->buildup);
+	if (w->buildup2 >= 0)
+		load(p, TB_REG_BUILDUP2_QUAD, (uint32_t)w->buildup2,
+		     (uint32_t *)&h->buildup2);
 	/* without a z buffer the board must neither test nor write z */
 	uint32_t zf = w->z_buffer >= 0 ? w->zfunc : TB_Z_ALWAYS;
 	uint32_t we = w->z_buffer >= 0 ? w->write_en : w->write_en & ~TB_WE_Z;

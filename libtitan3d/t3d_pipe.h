@@ -181,7 +181,10 @@ typedef struct t3d_hwstate {
 	uint32_t clear_z;
 	uint32_t dst_buffer; /* enum titan3d_buffer numbers (proto/): WINDOW, */
 	uint32_t src_buffer; /* or BUILDUP as the back buffer */
-	int z_buffer;      /* Z, or -1 without a depth buffer */
+	int z_buffer;      /* Z, or -1 without a depth buffer; CSG's stage
+			    * depth (t3d_csg.c) is a private BUILDUP2 */
+	uint32_t planemask; /* the item buffers' 16-bit halves (§4.11) */
+	int buildup, buildup2; /* BUILDUP_QUAD, BUILDUP2_QUAD, or -1 */
 } t3d_hwstate;
 
 typedef struct t3d_packer {

@@ -87,10 +87,8 @@ static void segment(t3d_context *ctx, t3d_cvert a, t3d_cvert b, double bias,
 
 /* ---- polygons ---- */
 
-static bool culled(const t3d_context *ctx, const t3d_svert *v, int n)
+int64_t t3d_winding(const t3d_svert *v, int n)
 {
-	if (ctx->cull == T3D_CULL_NONE)
-		return false;
 	/* twice the area on the y-down screen: > 0 is counter-clockwise in
 	 * the y-up view (OpenGL's front face) */
 	int64_t a = 0;
@@ -98,6 +96,14 @@ static bool culled(const t3d_context *ctx, const t3d_svert *v, int n)
 		const t3d_svert *p = &v[i], *q = &v[(i + 1) % n];
 		a += (int64_t)p->x * q->y - (int64_t)q->x * p->y;
 	}
+	return a;
+}
+
+static bool culled(const t3d_context *ctx, const t3d_svert *v, int n)
+{
+	if (ctx->cull == T3D_CULL_NONE)
+		return false;
+	int64_t a = t3d_winding(v, n);
 	return ctx->cull == T3D_CULL_BACK ? a <= 0 : a >= 0;
 }
 
@@ -113,7 +119,8 @@ static void triangle(t3d_context *ctx, const t3d_svert *a,
 		if (t3d_setup_texture(&ctx->vp, v, &s)) {
 			t3d_pack_polygon_ext(&ctx->pk, &s,
 				TB_SHADE_TEXTURE |
-				TB_POLY_MODE_TEXTURE_SLOT(ctx->tex_slot));
+				TB_POLY_MODE_TEXTURE_SLOT(ctx->tex_slot) |
+				TB_POLY_MODE_PASS(ctx->cur_pass));
 			ctx->n_tri++;
 		}
 		return;
@@ -139,6 +146,16 @@ static void triangle(t3d_context *ctx, const t3d_svert *a,
 		t3d_setup_alpha(v, &s);
 		t3d_pack_polygon_ext(&ctx->pk, &s, TB_SHADE_RGB |
 				     TB_POLY_MODE_OVER | TB_POLY_MODE_ALPHA);
+	} else if (ctx->pass_alpha) {
+		/* a transparency layer (§4.7): reflected light c·(1 - t)
+		 * and the opacity 1 - t in bits 24-31 */
+		t3d_setup_alpha(v, &s);
+		t3d_pack_polygon_ext(&ctx->pk, &s, TB_SHADE_RGB |
+				     TB_POLY_MODE_ALPHA |
+				     TB_POLY_MODE_PASS(ctx->cur_pass));
+	} else if (ctx->cur_pass) {
+		t3d_pack_polygon_ext(&ctx->pk, &s, TB_SHADE_RGB |
+				     TB_POLY_MODE_PASS(ctx->cur_pass));
 	} else {
 		t3d_pack_polygon(&ctx->pk, &s);
 	}
@@ -167,11 +184,19 @@ static void fill(t3d_context *ctx, const t3d_cvert *in, int n)
 		ctx->n_culled++;
 		return;
 	}
+	ctx->cur_pass = ctx->pass_op;
+	if (ctx->pass_facing) /* shadow volumes (§4.9) */
+		ctx->cur_pass = t3d_winding(s, n) > 0 ? TB_PASS_COUNT_INC :
+							TB_PASS_COUNT_DEC;
 	t3d_poly_setup q;
 	if (n == 4 && !codes && ctx->tex_slot < 0 && !ctx->blend &&
-	    !ctx->lookup2d &&
+	    !ctx->lookup2d && !ctx->pass_alpha &&
 	    t3d_setup_quad(&ctx->vp, s, &q)) {
-		t3d_pack_polygon(&ctx->pk, &q);
+		if (ctx->cur_pass)
+			t3d_pack_polygon_ext(&ctx->pk, &q, TB_SHADE_RGB |
+					     TB_POLY_MODE_PASS(ctx->cur_pass));
+		else
+			t3d_pack_polygon(&ctx->pk, &q);
 		ctx->n_quad++;
 		return;
 	}

@@ -234,6 +234,23 @@ int t3d_antialias_scene(t3d_context *ctx, int samples,
 /* the samples' offsets in pixels (x right, y down) into out[samples][2] */
 int t3d_antialias_offsets(int samples, double (*out)[2]);
 
+/* Transparency (§4.7): draw(ctx, arg) draws the scene (without
+ * clearing) once per layer; its surfaces carry the transmission set with
+ * t3d_transmission (0 opaque, the default, .. 1 clear). Each draw phase
+ * finds the next closest layer by the two-depth visibility test against
+ * the previous layer's depth in the buildup buffer, and a shading
+ * integration phase (the MAC's multiply by the light let through, the
+ * pixel add) adds it into the second buildup word; the colour (r, g, b)
+ * shows through what is left. Stops after max_layers (1..255) draw phases
+ * or when one draws nothing. Needs T3D_BUFFER_Z, T3D_BUFFER_BUILDUP and
+ * T3D_BUFFER_BUILDUP2; lighting, texture and the depth test as usual.
+ * Returns the number of layers drawn (the statistics' passes), or a
+ * negative T3D_E* code. */
+int t3d_transparency_scene(t3d_context *ctx, int max_layers, double r,
+			   double g, double b,
+			   void (*draw)(t3d_context *ctx, void *arg), void *arg);
+void t3d_transmission(t3d_context *ctx, double t);
+
 /* ---- read-back and statistics ---- */
 enum t3d_read_buffer { T3D_READ_COLOR = 0, T3D_READ_DEPTH = 1,
 		       T3D_READ_BACK = 2 };
@@ -250,6 +267,7 @@ typedef struct t3d_stats {
 	char last_error[256];     /* the last refused packet's message */
 	/* client side */
 	uint64_t triangles, quads, segments, spheres, clipped, culled;
+	uint64_t passes;          /* draw phases of the multi-pass functions */
 } t3d_stats;
 int t3d_stats_get(t3d_context *ctx, t3d_stats *out);
 

@@ -291,9 +291,13 @@ static bool load_reg(walk *w, uint32_t reg, uint32_t v)
 
 		if (!reloc_buffer_ok(w, v, quad_reg_names[k]))
 			return false;
-		if (k == 2 && v != TITAN3D_BUFFER_Z)
-			return reloc_refuse(w, "Z_QUAD must be the Z buffer (%u)",
-				      TITAN3D_BUFFER_Z);
+		/* a buildup buffer is the context's own, so it may also
+		 * hold a depth: CSG's stage depth (§4.10) */
+		if (k == 2 && v != TITAN3D_BUFFER_Z &&
+		    v != TITAN3D_BUFFER_BUILDUP && v != TITAN3D_BUFFER_BUILDUP2)
+			return reloc_refuse(w, "Z_QUAD must be the Z buffer (%u) or a buildup buffer (%u, %u)",
+				      TITAN3D_BUFFER_Z, TITAN3D_BUFFER_BUILDUP,
+				      TITAN3D_BUFFER_BUILDUP2);
 		/* the Z buffer is shared: it is written only through the
 		 * window's clip, as Z_QUAD */
 		if (k != 2 && k != 1 && v == TITAN3D_BUFFER_Z)
@@ -361,7 +365,8 @@ static bool op_load_reg(walk *w)
 /* Whether the registers ask for a buffer the context lacks. */
 bool reloc_depth_ok(walk *w, bool uses_z)
 {
-	if (uses_z && w->t->quad[TITAN3D_BUFFER_Z] < 0)
+	if (uses_z && w->regs->buf[2] == TITAN3D_BUFFER_Z &&
+	    w->t->quad[TITAN3D_BUFFER_Z] < 0)
 		return reloc_refuse(w, "depth test or depth write without a Z buffer");
 	return true;
 }

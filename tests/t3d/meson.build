@@ -2,4 +2,6 @@
 if is_variable('libtitan3d_dep')
   executable('t3d_check', 't3d_check.c',
     dependencies : [libtitan3d_dep, m_dep])
+  executable('t3d_multipass_check', 't3d_multipass_check.c',
+    dependencies : [libtitan3d_dep, m_dep])
 endif

@@ -1,0 +1,123 @@
+/*
+ * Transparency (§4.7): "a succession of stages, each composed of a
+ * closest layer evaluation draw phase, followed by a shading integration
+ * compute phase". Surfaces carry a transmission coefficient t
+ * (t3d_transmission; 0 opaque). Per stage k:
+ *
+ *  - draw phase: the window and the Z buffer are cleared, the scene is
+ *    drawn with the two-depth visibility test (the PEEL operator: z less
+ *    than this phase's closest so far in Z, and greater than the previous
+ *    layer's depth in the BUILDUP buffer), each pixel the layer's
+ *    reflected light c·(1 - t) with the opacity 1 - t in bits 24-31;
+ *    then the Z buffer is copied into BUILDUP for the next stage;
+ *  - integration: the IPE's multiply scales the layer by the light the
+ *    layers in front let through (COMPUTE COMPOSITE OUT_REVERSE: layer ·
+ *    (1 - opacity so far)), and the pixel add (COMPUTE ADD) adds it to
+ *    the partial shading in BUILDUP2, whose bits 24-31 build up the
+ *    opacity in front (a + a_k (1 - a)).
+ *
+ * A pixel whose layers reached an opaque surface (t = 0) has opacity 255
+ * and takes no more light; the stages stop after max_layers or when a
+ * draw phase draws nothing (the context's pixel count, one round trip per
+ * stage). The background shows through what is left (COMPOSITE
+ * OVER_REVERSE of the FG register), and BUILDUP2 is copied to the window.
+ * Approximates: surfaces at exactly the depth of the previous layer are
+ * skipped (the test is strict); the arithmetic is the board's 8 bits.
+ */
+#include "t3d_ctx.h"
+#include "titan3dproto.h"
+
+void t3d_transmission(t3d_context *ctx, double t)
+{
+	t3d_alpha(ctx, 1 - t);
+}
+
+static uint32_t pixel8(double r, double g, double b)
+{
+	double c[3] = { r, g, b };
+	uint32_t p = 0;
+	for (int k = 0; k < 3; k++) {
+		double v = c[k] < 0 ? 0 : c[k] > 1 ? 1 : c[k];
+		p |= (uint32_t)(v * 255 + 0.5) << (16 - 8 * k);
+	}
+	return p;
+}
+
+/* pixels the context wrote so far, or -1 (the error is recorded) */
+static int64_t pixels_written(t3d_context *ctx)
+{
+	t3d_stats st;
+	if (t3d_flush(ctx) != T3D_OK || t3d_stats_get(ctx, &st) != T3D_OK)
+		return -1;
+	return (int64_t)st.pixels;
+}
+
+int t3d_transparency_scene(t3d_context *ctx, int max_layers, double bg_r,
+			   double bg_g, double bg_b,
+			   void (*draw)(t3d_context *ctx, void *arg), void *arg)
+{
+	unsigned need = T3D_BUFFER_Z | T3D_BUFFER_BUILDUP | T3D_BUFFER_BUILDUP2;
+
+	if ((ctx->buffers & need) != need)
+		return t3d_fail(ctx, T3D_ESTATE, "transparency needs "
+				"T3D_BUFFER_Z, T3D_BUFFER_BUILDUP and "
+				"T3D_BUFFER_BUILDUP2");
+	if (!draw || max_layers < 1 || max_layers > 255)
+		return t3d_fail(ctx, T3D_EARG, "transparency with %d layers "
+				"(1..255) or no draw function", max_layers);
+	if (ctx->in_begin || ctx->pk.want.dst_buffer != TITAN3D_BUFFER_WINDOW)
+		return t3d_fail(ctx, T3D_ESTATE, "t3d_transparency_scene inside "
+				"t3d_begin or with the back buffer drawn");
+	if (ctx->err)
+		return ctx->err;
+	t3d_hwstate save = ctx->pk.want;
+	const uint32_t far = 0xffffffffu;
+	/* the partial shading (nothing, opacity 0) and the previous layer's
+	 * depth (nearer than anything) */
+	t3d_mp_clear(ctx, TITAN3D_BUFFER_BUILDUP2, true, 0, -1, 0);
+	t3d_mp_clear(ctx, TITAN3D_BUFFER_BUILDUP, true, 0, -1, 0);
+	int k;
+	for (k = 0; k < max_layers; k++) {
+		t3d_mp_clear(ctx, TITAN3D_BUFFER_WINDOW, true, 0,
+			     TITAN3D_BUFFER_Z, far);
+		int64_t before = pixels_written(ctx);
+		if (before < 0)
+			break;
+		ctx->pk.want.dst_buffer = TITAN3D_BUFFER_WINDOW;
+		ctx->pk.want.zfunc = TB_Z_LESS;
+		ctx->pk.want.write_en = TB_WE_DATA | TB_WE_Z;
+		ctx->pk.want.buildup = TITAN3D_BUFFER_BUILDUP;
+		ctx->pass_op = k ? TB_PASS_PEEL : TB_PASS_NONE;
+		ctx->pass_alpha = true;
+		draw(ctx, arg);
+		ctx->pass_op = TB_PASS_NONE;
+		ctx->pass_alpha = false;
+		ctx->pk.want.zfunc = save.zfunc;
+		ctx->pk.want.write_en = save.write_en;
+		if (ctx->in_begin)
+			return t3d_fail(ctx, T3D_ESTATE, "the draw callback "
+					"left a t3d_begin open");
+		int64_t after = pixels_written(ctx);
+		if (after < 0)
+			break;
+		if (after == before) /* no layer left anywhere */
+			break;
+		ctx->n_passes++;
+		/* this layer's depth is the next stage's lower bound */
+		t3d_mp_copy(ctx, TITAN3D_BUFFER_Z, TITAN3D_BUFFER_BUILDUP);
+		t3d_mp_compute(ctx, TB_COMPUTE_COMPOSITE, TB_SRC_QUAD,
+			       TITAN3D_BUFFER_BUILDUP2, TITAN3D_BUFFER_WINDOW,
+			       TB_PD_OUT_REVERSE);
+		t3d_mp_compute(ctx, TB_COMPUTE_ADD, TB_SRC_QUAD,
+			       TITAN3D_BUFFER_WINDOW, TITAN3D_BUFFER_BUILDUP2, 0);
+	}
+	ctx->pk.want.fg = 0xff000000u | pixel8(bg_r, bg_g, bg_b);
+	t3d_mp_compute(ctx, TB_COMPUTE_COMPOSITE, TB_SRC_FG, 0,
+		       TITAN3D_BUFFER_BUILDUP2, TB_PD_OVER_REVERSE);
+	t3d_mp_copy(ctx, TITAN3D_BUFFER_BUILDUP2, TITAN3D_BUFFER_WINDOW);
+	save.buildup = ctx->pk.want.buildup;
+	save.buildup2 = ctx->pk.want.buildup2;
+	ctx->pk.want = save;
+	int rc = t3d_flush(ctx);
+	return rc ? rc : k;
+}
