@@ -90,6 +90,7 @@ struct t3d_context {
 	bool pass_alpha;    /* premultiplied colour and alpha (ALPHA mode) */
 	uint32_t cur_pass;  /* the operator of the polygon being packed */
 	uint64_t n_passes;  /* draw phases run by the multi-pass functions */
+	int shadow_light;   /* the light whose volumes are drawn, or -1 */
 
 	t3d_packer pk;
 	uint32_t fence_seq;

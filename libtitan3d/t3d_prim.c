@@ -89,14 +89,15 @@ static void segment(t3d_context *ctx, t3d_cvert a, t3d_cvert b, double bias,
 
 int64_t t3d_winding(const t3d_svert *v, int n)
 {
-	/* twice the area on the y-down screen: > 0 is counter-clockwise in
-	 * the y-up view (OpenGL's front face) */
+	/* twice the area in the y-up view (the window's y runs down, so
+	 * the shoelace sum of window coordinates is negated): > 0 is
+	 * counter-clockwise there, OpenGL's front face */
 	int64_t a = 0;
 	for (int i = 0; i < n; i++) {
 		const t3d_svert *p = &v[i], *q = &v[(i + 1) % n];
 		a += (int64_t)p->x * q->y - (int64_t)q->x * p->y;
 	}
-	return a;
+	return -a;
 }
 
 static bool culled(const t3d_context *ctx, const t3d_svert *v, int n)

@@ -251,6 +251,37 @@ int t3d_transparency_scene(t3d_context *ctx, int max_layers, double r,
 			   void (*draw)(t3d_context *ctx, void *arg), void *arg);
 void t3d_transmission(t3d_context *ctx, double t);
 
+/* Shadows (§4.9) by shadow volumes, per light source: model(ctx, arg)
+ * draws the scene (without clearing; lit as the context's lights say),
+ * casters(ctx, arg) calls t3d_shadow_volume for each shadow caster; the
+ * library runs, for each of lights 0..nlights-1, the model draw phase lit
+ * by that light alone, the shadow draw phase (depth count + 1 on the
+ * volumes' front faces, - 1 on their back faces, where they are in front
+ * of the scene) and the intensity phase keeping `attenuation` of the
+ * light where the count is positive; several lights add up in the buildup
+ * buffer. T3D_SHADOW_AMBIENT: the ambient term is not shadowed but a
+ * threshold (pixel max with the ambient-only image); T3D_SHADOW_SPECULAR:
+ * the lights' specular term in a pass of its own, removed in shadow. The
+ * eye must be outside every volume. Needs T3D_BUFFER_Z, and
+ * T3D_BUFFER_BUILDUP with more than one light or an option. */
+#define T3D_SHADOW_AMBIENT 0x1u
+#define T3D_SHADOW_SPECULAR 0x2u
+typedef struct t3d_shadow_params {
+	int nlights;        /* 1..T3D_MAX_LIGHTS */
+	double attenuation; /* 0..1: the light's share kept in shadow */
+	unsigned flags;
+	double clear[3];    /* the background colour */
+} t3d_shadow_params;
+int t3d_shadow_scene(t3d_context *ctx, const t3d_shadow_params *p,
+		     void (*model)(t3d_context *ctx, void *arg),
+		     void (*casters)(t3d_context *ctx, void *arg), void *arg);
+/* the shadow volume of a closed triangle mesh (vertices in the current
+ * modelview's space, triangles counter-clockwise seen from outside) for
+ * the light being drawn: its silhouette extruded `extent` away from the
+ * light, closed by the extruded faces that look away from it */
+int t3d_shadow_volume(t3d_context *ctx, const double (*v)[3], int nv,
+		      const int (*tri)[3], int ntri, double extent);
+
 /* ---- read-back and statistics ---- */
 enum t3d_read_buffer { T3D_READ_COLOR = 0, T3D_READ_DEPTH = 1,
 		       T3D_READ_BACK = 2 };
