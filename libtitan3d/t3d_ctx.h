@@ -91,6 +91,7 @@ struct t3d_context {
 	uint32_t cur_pass;  /* the operator of the polygon being packed */
 	uint64_t n_passes;  /* draw phases run by the multi-pass functions */
 	int shadow_light;   /* the light whose volumes are drawn, or -1 */
+	int z_offset;       /* z units subtracted from polygons (CSG stage) */
 
 	t3d_packer pk;
 	uint32_t fence_seq;

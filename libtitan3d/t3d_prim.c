@@ -108,6 +108,12 @@ static bool culled(const t3d_context *ctx, const t3d_svert *v, int n)
 	return ctx->cull == T3D_CULL_BACK ? a <= 0 : a >= 0;
 }
 
+/* the CSG stage's depth, nearer than the union's (t3d_csg.c) */
+static void z_offset(const t3d_context *ctx, t3d_poly_setup *s)
+{
+	s->z.c -= (int64_t)ctx->z_offset << TB_Z_FRAC;
+}
+
 static void triangle(t3d_context *ctx, const t3d_svert *a,
 		     const t3d_svert *b, const t3d_svert *c)
 {
@@ -118,6 +124,7 @@ static void triangle(t3d_context *ctx, const t3d_svert *a,
 		if (t3d_texture_ready(ctx))
 			return;
 		if (t3d_setup_texture(&ctx->vp, v, &s)) {
+			z_offset(ctx, &s);
 			t3d_pack_polygon_ext(&ctx->pk, &s,
 				TB_SHADE_TEXTURE |
 				TB_POLY_MODE_TEXTURE_SLOT(ctx->tex_slot) |
@@ -128,6 +135,7 @@ static void triangle(t3d_context *ctx, const t3d_svert *a,
 	}
 	if (!t3d_setup_triangle(&ctx->vp, v, &s))
 		return;
+	z_offset(ctx, &s);
 	if (ctx->lookup2d) {
 		if (t3d_lookup2d_ready(ctx))
 			return;
@@ -193,6 +201,7 @@ static void fill(t3d_context *ctx, const t3d_cvert *in, int n)
 	if (n == 4 && !codes && ctx->tex_slot < 0 && !ctx->blend &&
 	    !ctx->lookup2d && !ctx->pass_alpha &&
 	    t3d_setup_quad(&ctx->vp, s, &q)) {
+		z_offset(ctx, &q);
 		if (ctx->cur_pass)
 			t3d_pack_polygon_ext(&ctx->pk, &q, TB_SHADE_RGB |
 					     TB_POLY_MODE_PASS(ctx->cur_pass));

@@ -282,6 +282,23 @@ int t3d_shadow_scene(t3d_context *ctx, const t3d_shadow_params *p,
 int t3d_shadow_volume(t3d_context *ctx, const double (*v)[3], int nv,
 		      const int (*tri)[3], int ntri, double extent);
 
+/* CSG display (§4.10) of a normalised CSG tree: the union of products,
+ * each the intersection of its primitives that do not subtract, minus
+ * those that do. A primitive is a closed convex polyhedron that draw(ctx,
+ * arg) draws (triangles or quads counter-clockwise seen from outside,
+ * without clearing). One four-phase stage per primitive (first object
+ * draw, rest of objects draw with the CSG flags, boolean phase, union);
+ * the result is depth-buffered into the window and the Z buffer like any
+ * other drawing (clear them before). Needs T3D_BUFFER_Z, T3D_BUFFER_BUILDUP
+ * and T3D_BUFFER_BUILDUP2. */
+typedef struct t3d_csg_prim {
+	void (*draw)(t3d_context *ctx, void *arg);
+	void *arg;
+	bool subtract; /* a difference (else an intersection) in its product */
+	int product;   /* which product (subtree of the union) */
+} t3d_csg_prim;
+int t3d_csg_scene(t3d_context *ctx, const t3d_csg_prim *prims, int n);
+
 /* ---- read-back and statistics ---- */
 enum t3d_read_buffer { T3D_READ_COLOR = 0, T3D_READ_DEPTH = 1,
 		       T3D_READ_BACK = 2 };
