@@ -233,6 +233,17 @@ int t3d_antialias_scene(t3d_context *ctx, int samples,
 			void (*draw)(t3d_context *ctx, void *arg), void *arg);
 /* the samples' offsets in pixels (x right, y down) into out[samples][2] */
 int t3d_antialias_offsets(int samples, double (*out)[2]);
+/* The same with a filter kernel: grid x grid samples (1..8 each way)
+ * evenly over a width x width pixel support (1..4), each draw phase
+ * weighted by the kernel at its offset, the 16-bit coefficients
+ * normalised to sum to 1 (65536). t3d_antialias_filter_weights gives the
+ * offsets and coefficients it would use (grid * grid of each). */
+enum t3d_filter { T3D_FILTER_BOX, T3D_FILTER_TENT, T3D_FILTER_GAUSSIAN };
+int t3d_antialias_filter(t3d_context *ctx, enum t3d_filter f, double width,
+			 int grid, void (*draw)(t3d_context *ctx, void *arg),
+			 void *arg);
+int t3d_antialias_filter_weights(enum t3d_filter f, double width, int grid,
+				 double (*off)[2], uint32_t *weight);
 
 /* Transparency (§4.7): draw(ctx, arg) draws the scene (without
  * clearing) once per layer; its surfaces carry the transmission set with
