@@ -4,10 +4,12 @@
 png_t3d = dependency('libpng', required : false)
 if is_variable('libtitan3d_dep') and png_t3d.found()
   demo_lib = static_library('t3d_demo', 'demo.c', 'teapot_data.c', 'bezier.c',
+    'shapes.c',
     dependencies : [libtitan3d_dep, png_t3d, m_dep])
   demo_dep = declare_dependency(link_with : demo_lib,
     dependencies : [libtitan3d_dep, png_t3d, m_dep])
-  foreach d : ['teapot', 'wireframe', 'molecule', 'texture', 'lookup2d']
+  foreach d : ['teapot', 'wireframe', 'molecule', 'texture', 'lookup2d',
+      'transparency', 'fsaa', 'shadows']
     executable(d, d + '.c', dependencies : demo_dep, install : true)
   endforeach
 endif

@@ -80,14 +80,11 @@ static void restore_lights(t3d_context *ctx, const struct lightsave *s)
 }
 
 /* one light's image in the window: model, shadow and intensity phases */
-static void light_pass(t3d_context *ctx, const t3d_shadow_params *p,
-		       int light, uint32_t keep,
-		       void (*model)(t3d_context *, void *),
+static void light_pass(t3d_context *ctx, uint32_t bg, int light,
+		       uint32_t keep, void (*model)(t3d_context *, void *),
 		       void (*casters)(t3d_context *, void *), void *arg)
 {
 	t3d_hwstate save = ctx->pk.want;
-	uint32_t bg = unit8(p->clear[0]) << 16 | unit8(p->clear[1]) << 8 |
-		      unit8(p->clear[2]);
 	t3d_mp_clear(ctx, TITAN3D_BUFFER_WINDOW, true, bg, TITAN3D_BUFFER_Z,
 		     0xffffffffu);
 	ctx->pk.want.zfunc = TB_Z_LEQUAL;
@@ -145,23 +142,23 @@ int t3d_shadow_scene(t3d_context *ctx, const t3d_shadow_params *p,
 	memcpy(s.ambient, ctx->light.ambient, sizeof(s.ambient));
 	bool ambient_max = p->flags & T3D_SHADOW_AMBIENT;
 	bool spec = p->flags & T3D_SHADOW_SPECULAR;
+	uint32_t bg = unit8(p->clear[0]) << 16 | unit8(p->clear[1]) << 8 |
+		      unit8(p->clear[2]);
 	if (!sum) {
-		light_pass(ctx, p, 0, keep, model, casters, arg);
+		light_pass(ctx, bg, 0, keep, model, casters, arg);
 		return t3d_flush(ctx);
 	}
 	const uint32_t W = TITAN3D_BUFFER_WINDOW, B = TITAN3D_BUFFER_BUILDUP;
 	t3d_mp_clear(ctx, B, true, 0, -1, 0);
 	for (int i = 0; i < p->nlights && !ctx->err; i++) {
 		/* the ambient term goes with light 0 unless thresholded */
+		/* the background once, in the first light's image */
 		only_light(ctx, &s, i, i == 0 && !ambient_max, true, !spec);
-		light_pass(ctx, p, i, keep, model, casters, arg);
+		light_pass(ctx, i == 0 ? bg : 0, i, keep, model, casters, arg);
 		t3d_mp_compute(ctx, TB_COMPUTE_ADD, TB_SRC_QUAD, W, B, 0);
 	}
 	if (ambient_max) {
 		only_light(ctx, &s, -1, true, false, false);
-		t3d_shadow_params q = *p;
-		uint32_t bg = unit8(q.clear[0]) << 16 | unit8(q.clear[1]) << 8 |
-			      unit8(q.clear[2]);
 		t3d_hwstate save = ctx->pk.want;
 		t3d_mp_clear(ctx, W, true, bg, TITAN3D_BUFFER_Z, 0xffffffffu);
 		ctx->pk.want.zfunc = TB_Z_LEQUAL;
@@ -174,7 +171,7 @@ int t3d_shadow_scene(t3d_context *ctx, const t3d_shadow_params *p,
 	}
 	for (int i = 0; spec && i < p->nlights && !ctx->err; i++) {
 		only_light(ctx, &s, i, false, false, true);
-		light_pass(ctx, p, i, 0, model, casters, arg);
+		light_pass(ctx, 0, i, 0, model, casters, arg);
 		t3d_mp_compute(ctx, TB_COMPUTE_ADD, TB_SRC_QUAD, W, B, 0);
 	}
 	restore_lights(ctx, &s);
