@@ -13,6 +13,7 @@ xtitan_sources = files(
   'titan_randr.c',
   'titan_screen.c',
   'titan_video.c',
+  'titan_visuals.c',
   'ext3d/titan3d.c',
   'ext3d/titan3d_context.c',
   'ext3d/titan3d_query.c',

@@ -76,11 +76,16 @@ typedef struct titan_screen {
 	uint64_t table_stamp[TB_NUM_CMAPS];
 	uint64_t install_clock, cmap_serial;
 	WindowPtr wid_window[TB_NUM_WIDS];
+	/* each Id's table select as last loaded, and for which window */
+	int wid_sel[TB_NUM_WIDS];
+	WindowPtr wid_sel_window[TB_NUM_WIDS];
 	/* wrapped screen procedures */
 	CloseScreenProcPtr close_screen;
 	ScreenBlockHandlerProcPtr block_handler;
 	ChangeWindowAttributesProcPtr change_window_attributes;
 	DestroyWindowProcPtr destroy_window;
+	CreateWindowProcPtr create_window;
+	SetWindowPixmapProcPtr set_window_pixmap;
 } titan_screen;
 
 titan_screen *titan_screen_get(ScreenPtr screen);
@@ -99,6 +104,13 @@ Bool titan_randr_init(ScreenPtr screen);
 Bool titan_cmap_screen_init(ScreenPtr screen);
 void titan_cmap_screen_fini(ScreenPtr screen);
 void titan_cmap_wid_changed(ScreenPtr screen, WindowPtr win, int wid);
+
+/* titan_visuals.c: depth 24 and depth 8 visuals; windows drawn in the
+ * rgba quadrant are 32-bit drawables whatever their depth */
+Bool titan_visuals_init(void);
+void titan_window_bpp_init(ScreenPtr screen);
+void titan_window_bpp_fini(ScreenPtr screen);
+enum tb_pixel_format titan_window_format(WindowPtr win);
 
 /* titan_video.c */
 void titan_video_start(titan_screen *ts);

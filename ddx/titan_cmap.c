@@ -4,10 +4,13 @@
  * Each installed colormap owns one of the five tables, so up to five maps
  * are installed at once (MaxInstalledMaps = 5); installing a sixth evicts
  * the least recently installed. TrueColor maps load identity ramps,
- * DirectColor maps their cells. Every window that holds a window Id gets
- * that Id's table select pointed at its colormap's table; every other pixel
+ * DirectColor maps their cells, the 8-bit classes one cell per index.
+ * Every window that holds a window Id gets that Id's attribute entry
+ * (table, pixel format of its depth, display buffer) pointed at its
+ * colormap's table; a window whose map is not installed keeps the table
+ * its Id had, showing whatever that table now holds. Every other pixel
  * carries tag 0 (xlib_ops keeps the tag plane so, xo_wid.c) and shows
- * through Id 0's table, the default colormap's. Window borders lie outside
+ * through Id 0's entry, the default colormap's. Window borders lie outside
  * the clipList the Id covers, so they show through Id 0 too.
  *
  * Approximates: the table loads and selects are engine packets in the
@@ -49,26 +52,43 @@ table_of_id(titan_screen *ts, Colormap id)
 	return -1;
 }
 
-/* The table a window's pixels should be seen through. */
+/* The table a window's pixels should be seen through: its colormap's
+ * when that is installed; else the one its Id already selects (a map
+ * that lost its table shows through whatever that table holds now, as on
+ * the hardware); else, for a new Id, the default colormap's. */
 static int
-table_for_window(titan_screen *ts, ScreenPtr screen, WindowPtr win)
+table_for_window(titan_screen *ts, ScreenPtr screen, WindowPtr win, int wid)
 {
 	Colormap id = win ? wColormap(win) : None;
 	int t = id != None ? table_of_id(ts, id) : -1;
 
-	if (t < 0)
-		t = table_of_id(ts, screen->defColormap);
+	if (t >= 0)
+		return t;
+	if (win && ts->wid_sel_window[wid] == win)
+		return ts->wid_sel[wid];
+	t = table_of_id(ts, screen->defColormap);
 	return t < 0 ? 0 : t;
+}
+
+/* Loads Id wid's attribute entry (§4.4): the table, the pixel format of
+ * win's depth (an 8-bit pixel in the low byte of the word), display
+ * buffer 0. */
+static void
+load_wid_attr(titan_screen *ts, ScreenPtr screen, int wid, WindowPtr win)
+{
+	int t = table_for_window(ts, screen, win, wid);
+
+	ts->wid_sel[wid] = t;
+	ts->wid_sel_window[wid] = win;
+	tb_emit_wid_attr(&ts->eng.cb, wid, t, titan_window_format(win), 0, 0);
+	ts->cmap_serial++;
 }
 
 static void
 retarget_wids(titan_screen *ts, ScreenPtr screen)
 {
 	for (int wid = 0; wid < TB_NUM_WIDS; wid++)
-		tb_emit_wid_select(&ts->eng.cb, wid,
-				   table_for_window(ts, screen,
-						    ts->wid_window[wid]));
-	ts->cmap_serial++;
+		load_wid_attr(ts, screen, wid, ts->wid_window[wid]);
 }
 
 static void
@@ -80,11 +100,39 @@ load_identity(titan_screen *ts, int table)
 					     (uint32_t)i);
 }
 
+/* A cell's colour; cells of AllocColorPlanes share their values. */
+static void
+cell_rgb(const Entry *e, unsigned *r, unsigned *g, unsigned *b)
+{
+	if (e->fShared) {
+		*r = e->co.shco.red->color;
+		*g = e->co.shco.green->color;
+		*b = e->co.shco.blue->color;
+	} else {
+		*r = e->co.local.red;
+		*g = e->co.local.green;
+		*b = e->co.local.blue;
+	}
+}
+
 static void
 load_table(titan_screen *ts, int table, ColormapPtr map)
 {
-	if (map->class != DirectColor) {
+	if (map->class == TrueColor) {
 		load_identity(ts, table);
+	} else if (map->class != DirectColor) {
+		/* 8-bit classes: one cell per index, all three RAMDACs */
+		int n = map->pVisual->ColormapEntries;
+
+		for (int i = 0; i < RAMDAC_ENTRIES; i++) {
+			unsigned r = 0, g = 0, b = 0;
+
+			if (i < n)
+				cell_rgb(&map->red[i], &r, &g, &b);
+			tb_emit_ramdac_store(&ts->eng.cb, 0, table, i, r >> 8);
+			tb_emit_ramdac_store(&ts->eng.cb, 1, table, i, g >> 8);
+			tb_emit_ramdac_store(&ts->eng.cb, 2, table, i, b >> 8);
+		}
 	} else {
 		for (int i = 0; i < RAMDAC_ENTRIES; i++) {
 			tb_emit_ramdac_store(&ts->eng.cb, 0, table, i,
@@ -205,6 +253,27 @@ titan_list_installed_colormaps(ScreenPtr screen, Colormap *ids)
 	}
 }
 
+/* PseudoColor, GrayScale: the pixel is the index of all three RAMDACs */
+static void
+store_indexed(titan_screen *ts, int t, int n, const xColorItem *defs)
+{
+	for (int i = 0; i < n; i++) {
+		int p = (int)(defs[i].pixel & 0xff);
+
+		if (defs[i].flags & DoRed)
+			tb_emit_ramdac_store(&ts->eng.cb, 0, t, p,
+					     defs[i].red >> 8);
+		if (defs[i].flags & DoGreen)
+			tb_emit_ramdac_store(&ts->eng.cb, 1, t, p,
+					     defs[i].green >> 8);
+		if (defs[i].flags & DoBlue)
+			tb_emit_ramdac_store(&ts->eng.cb, 2, t, p,
+					     defs[i].blue >> 8);
+	}
+	ts->cmap_serial++;
+	titan_engine_flush(ts);
+}
+
 static void
 titan_store_colors(ColormapPtr map, int n, xColorItem *defs)
 {
@@ -212,8 +281,12 @@ titan_store_colors(ColormapPtr map, int n, xColorItem *defs)
 	VisualPtr v = map->pVisual;
 	int t = table_of(ts, map);
 
-	if (t < 0 || map->class != DirectColor)
-		return; /* TrueColor ramps never change */
+	if (t < 0 || !(map->class & DynamicClass))
+		return; /* static maps and TrueColor ramps never change */
+	if (map->class != DirectColor) {
+		store_indexed(ts, t, n, defs);
+		return;
+	}
 	for (int i = 0; i < n; i++) {
 		Pixel p = defs[i].pixel;
 
@@ -253,9 +326,7 @@ titan_cmap_wid_changed(ScreenPtr screen, WindowPtr win, int wid)
 	if (wid < 0 || wid >= TB_NUM_WIDS)
 		return;
 	ts->wid_window[wid] = win;
-	tb_emit_wid_select(&ts->eng.cb, wid,
-			   table_for_window(ts, screen, win));
-	ts->cmap_serial++;
+	load_wid_attr(ts, screen, wid, win);
 }
 
 static Bool
@@ -272,12 +343,8 @@ titan_change_window_attributes(WindowPtr win, unsigned long mask)
 
 	if (mask & CWColormap)
 		for (int wid = 0; wid < TB_NUM_WIDS; wid++)
-			if (ts->wid_window[wid] == win) {
-				tb_emit_wid_select(&ts->eng.cb, wid,
-						   table_for_window(ts, screen,
-								    win));
-				ts->cmap_serial++;
-			}
+			if (ts->wid_window[wid] == win)
+				load_wid_attr(ts, screen, wid, win);
 	return ok;
 }
 
@@ -318,7 +385,8 @@ titan_cmap_screen_init(ScreenPtr screen)
 	for (int t = 0; t < TB_NUM_CMAPS; t++)
 		load_identity(ts, t);
 	for (int wid = 0; wid < TB_NUM_WIDS; wid++)
-		tb_emit_wid_select(&ts->eng.cb, wid, 0);
+		tb_emit_wid_attr(&ts->eng.cb, wid, 0, TB_PIXFMT_RGB24, 0, 0);
+	memset(ts->wid_sel, 0, sizeof(ts->wid_sel));
 	ts->cmap_serial++;
 	return TRUE;
 }
@@ -337,4 +405,5 @@ titan_cmap_screen_fini(ScreenPtr screen)
 		screen->DestroyWindow = ts->destroy_window;
 	memset(ts->table_map, 0, sizeof(ts->table_map));
 	memset(ts->wid_window, 0, sizeof(ts->wid_window));
+	memset(ts->wid_sel_window, 0, sizeof(ts->wid_sel_window));
 }

@@ -38,6 +38,7 @@ InitOutput(ScreenInfo *info, int argc, char **argv)
 	titan3d_extension_init();
 
 	depths[1] = true;
+	depths[8] = true; /* the 8-bit visuals' windows (titan_visuals.c) */
 	depths[TITAN_DEPTH] = true;
 	if (titan_opts.render) {
 		/* the formats RENDER's standard picture formats need */

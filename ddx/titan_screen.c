@@ -158,6 +158,7 @@ titan_close_screen(ScreenPtr screen)
 	titan_video_stop(ts);
 	titan_engine_flush(ts);
 	titan_cmap_screen_fini(screen);
+	titan_window_bpp_fini(screen);
 	screen->BlockHandler = ts->block_handler;
 	screen->CloseScreen = ts->close_screen;
 	/* fb's CloseScreen does not free the screen pixmap it created */
@@ -200,10 +201,7 @@ titan_screen_init(ScreenPtr screen, int argc, char **argv)
 	 * xlib_ops' counted fallbacks (tb_prepare_access). */
 	bits = (uint32_t *)tb_quadrant_data(ts->board, ts->rgba_quad);
 
-	if (!miSetVisualTypesAndMasks(TITAN_DEPTH,
-				      (1 << TrueColor) | (1 << DirectColor),
-				      8, TrueColor, 0xff0000, 0x00ff00,
-				      0x0000ff))
+	if (!titan_visuals_init())
 		return FALSE;
 	if (!miSetPixmapDepths())
 		return FALSE;
@@ -212,6 +210,7 @@ titan_screen_init(ScreenPtr screen, int argc, char **argv)
 		return FALSE;
 	if (titan_opts.render && !fbPictureInit(screen, NULL, 0))
 		return FALSE;
+	titan_window_bpp_init(screen);
 	if (!xo_screen_init(screen, &ts->eng))
 		return FALSE;
 	if (!titan_randr_init(screen))

@@ -67,6 +67,10 @@ struct tb_pixmem {
 struct tb_ramdac {
 	uint8_t lut[3][TB_NUM_CMAPS][256]; /* channel r, g, b */
 	uint8_t wid_table[TB_NUM_WIDS];    /* window Id -> colormap table */
+	/* the rest of the window-Id attribute table (wid_attr.c) */
+	uint8_t wid_format[TB_NUM_WIDS];   /* enum tb_pixel_format */
+	uint8_t wid_byte[TB_NUM_WIDS];     /* INDEX8: which byte of the word */
+	uint8_t wid_buffer[TB_NUM_WIDS];   /* display buffer scanned */
 };
 
 struct tb_video {
@@ -614,6 +618,10 @@ struct tb_plane pixmem_display(struct tb_pixmem *pm);
 /* ---- ramdac.c / video.c ---- */
 
 void ramdac_init(struct tb_ramdac *dac);
+/* wid_attr.c: the window-Id attribute table */
+void wid_attr_init(struct tb_ramdac *dac);
+/* w: wid, table, format, byte, buffer (already range-checked) */
+void wid_attr_load(struct tb_ramdac *dac, const uint32_t *w);
 uint32_t ramdac_lookup(const struct tb_ramdac *dac, uint32_t pixel,
 		       uint8_t wid);
 void video_init(struct tb_video *v, double hz);

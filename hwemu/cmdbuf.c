@@ -304,6 +304,18 @@ void tb_emit_wid_select(tb_cmdbuf *cb, int wid, int table)
 	w[2] = (uint32_t)table;
 }
 
+void tb_emit_wid_attr(tb_cmdbuf *cb, int wid, int table,
+		      enum tb_pixel_format format, int byte, int buffer)
+{
+	uint32_t *w = words(cb, 6);
+	w[0] = TB_HDR(TB_OP_VIDEO, TB_VIDEO_WID_ATTR, 6);
+	w[1] = (uint32_t)wid;
+	w[2] = (uint32_t)table;
+	w[3] = (uint32_t)format;
+	w[4] = (uint32_t)byte;
+	w[5] = (uint32_t)buffer;
+}
+
 void tb_emit_post_copy(tb_cmdbuf *cb, int sx, int sy, int dx, int dy, int wd,
 		       int h)
 {

@@ -69,7 +69,7 @@ bool iop_decode_fence(struct iop *c)
 
 bool iop_decode_video(struct iop *c)
 {
-	static const uint32_t lens[TB_VIDEO_OP_COUNT] = { 5, 3, 7, 2 };
+	static const uint32_t lens[TB_VIDEO_OP_COUNT] = { 5, 3, 7, 2, 6 };
 	uint32_t sub = c->in.flags;
 	if (sub >= TB_VIDEO_OP_COUNT)
 		return iop_fail(c, TB_ERR_PARAM, "unknown VIDEO operation %u",
@@ -107,6 +107,17 @@ bool iop_decode_video(struct iop *c)
 			return iop_fail(c, TB_ERR_PARAM, "refresh rate %u mHz "
 					"outside 1000..240000", w[0]);
 		return true;
+	case TB_VIDEO_WID_ATTR:
+		if (w[0] >= TB_NUM_WIDS || w[1] >= TB_NUM_CMAPS ||
+		    w[2] >= TB_PIXFMT_COUNT || w[3] > 3 ||
+		    w[4] >= TB_NUM_DISPLAY_BUFFERS)
+			return iop_fail(c, TB_ERR_PARAM, "window Id %u "
+					"attributes table %u format %u byte %u "
+					"buffer %u out of range (0..15, 0..4, "
+					"0..%d, 0..3, 0..%d)", w[0], w[1], w[2],
+					w[3], w[4], TB_PIXFMT_COUNT - 1,
+					TB_NUM_DISPLAY_BUFFERS - 1);
+		return true;
 	}
 	return true;
 }
@@ -131,6 +142,10 @@ void iop_run_video(struct iop *c, struct tb_exec *e)
 	}
 	case TB_VIDEO_REFRESH_RATE:
 		video_set_rate_mhz(&b->video, w[0]);
+		break;
+	case TB_VIDEO_WID_ATTR:
+		wid_attr_load(&b->dac, w);
+		video_damage_all(b);
 		break;
 	}
 }

@@ -37,6 +37,7 @@ if x11_t3d.found() and xext_t3d.found()
     't3d_transparency.c',
     't3d_shadow.c',
     't3d_csg.c',
+    't3d_radiosity.c',
     link_whole : t3d_core,
     include_directories : include_directories('../proto'),
     dependencies : [hwemu_dep, m_dep, x11_t3d, xext_t3d],

@@ -92,6 +92,7 @@ struct t3d_context {
 	uint64_t n_passes;  /* draw phases run by the multi-pass functions */
 	int shadow_light;   /* the light whose volumes are drawn, or -1 */
 	int z_offset;       /* z units subtracted from polygons (CSG stage) */
+	int item_alpha;     /* bits 24-31 of item-buffer polygons, or -1 */
 
 	t3d_packer pk;
 	uint32_t fence_seq;

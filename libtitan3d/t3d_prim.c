@@ -136,6 +136,17 @@ static void triangle(t3d_context *ctx, const t3d_svert *a,
 	if (!t3d_setup_triangle(&ctx->vp, v, &s))
 		return;
 	z_offset(ctx, &s);
+	if (ctx->item_alpha >= 0) {
+		/* an item buffer's high half (§4.11): the Id's high byte in
+		 * bits 24-31 */
+		s.a = (tb_linfn){ 0, 0, ((int64_t)ctx->item_alpha << TB_COLOR_FRAC) +
+					(1 << (TB_COLOR_FRAC - 1)) };
+		t3d_pack_polygon_ext(&ctx->pk, &s, TB_SHADE_RGB |
+				     TB_POLY_MODE_ALPHA |
+				     TB_POLY_MODE_PASS(ctx->cur_pass));
+		ctx->n_tri++;
+		return;
+	}
 	if (ctx->lookup2d) {
 		if (t3d_lookup2d_ready(ctx))
 			return;
@@ -199,7 +210,7 @@ static void fill(t3d_context *ctx, const t3d_cvert *in, int n)
 							TB_PASS_COUNT_DEC;
 	t3d_poly_setup q;
 	if (n == 4 && !codes && ctx->tex_slot < 0 && !ctx->blend &&
-	    !ctx->lookup2d && !ctx->pass_alpha &&
+	    !ctx->lookup2d && !ctx->pass_alpha && ctx->item_alpha < 0 &&
 	    t3d_setup_quad(&ctx->vp, s, &q)) {
 		z_offset(ctx, &q);
 		if (ctx->cur_pass)

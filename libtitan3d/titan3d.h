@@ -310,6 +310,50 @@ typedef struct t3d_csg_prim {
 } t3d_csg_prim;
 int t3d_csg_scene(t3d_context *ctx, const t3d_csg_prim *prims, int n);
 
+/* Radiosity (§4.11): the board renders hemi-cubes (128 x 128, the side
+ * faces 128 x 64) as item buffers of flat-shaded patches carrying their
+ * Ids, two hemi-cubes packed in the 16-bit halves of each word of a
+ * 384 x 128 rectangle at the window's top-left (drawn over; the window
+ * must be at least that big and the context needs T3D_BUFFER_Z), read
+ * back over the S_bus; the host sums the delta form factors and solves
+ * by progressive refinement. */
+#define T3D_HEMICUBE_RES 128
+typedef struct t3d_patch {
+	double v[4][3];    /* a planar convex quad, counter-clockwise seen
+			    * from the side it emits and receives on */
+	double reflect[3]; /* reflectance per channel, 0..1 */
+	double emit[3];    /* emitted radiosity */
+	double rad[3];     /* the solution's radiosity */
+	double unshot[3];  /* radiosity not yet shot */
+} t3d_patch;
+typedef struct t3d_radiosity_info {
+	int shots;              /* patches shot */
+	int hemicube_passes;    /* board passes (one or two hemi-cubes) */
+	double emitted_power[3], unshot_power[3]; /* sum of radiosity x area */
+	uint64_t cells;         /* hemi-cube cells read back */
+	double readback_s;      /* host seconds of the read-backs */
+	double solve_s;         /* host seconds of the whole solution */
+} t3d_radiosity_info;
+/* rad = unshot = emit */
+void t3d_radiosity_init(t3d_patch *p, int n);
+/* shoots until max_shots patches were shot or no patch has more unshot
+ * power than threshold x the emitted power; info (may be NULL) says
+ * how it went */
+int t3d_radiosity_solve(t3d_context *ctx, t3d_patch *p, int n,
+			int max_shots, double threshold,
+			t3d_radiosity_info *info);
+/* count (1 or 2) hemi-cubes at point[h] facing normal[h] in one board
+ * pass: F[h][j] is patch j's form factor from that point; self[h] (or
+ * NULL) a patch to leave out (the one the point lies on) */
+int t3d_hemicube_form_factors(t3d_context *ctx, const t3d_patch *p, int n,
+			      int count, const double (*point)[3],
+			      const double (*normal)[3], const int *self,
+			      double *const *F, t3d_radiosity_info *info);
+/* the solution Gouraud shaded: colour = radiosity x exposure, vertex
+ * values the mean of the coplanar patches sharing the vertex */
+int t3d_radiosity_draw(t3d_context *ctx, const t3d_patch *p, int n,
+		       double exposure);
+
 /* ---- read-back and statistics ---- */
 enum t3d_read_buffer { T3D_READ_COLOR = 0, T3D_READ_DEPTH = 1,
 		       T3D_READ_BACK = 2 };

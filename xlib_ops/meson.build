@@ -4,6 +4,7 @@ xlib_ops_sources = files(
   'xo_arc.c',
   'xo_bitmap.c',
   'xo_copy.c',
+  'xo_depth8.c',
   'xo_engine.c',
   'xo_fill.c',
   'xo_gc.c',

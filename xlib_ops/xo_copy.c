@@ -88,7 +88,8 @@ static void host_source_boxes(DrawablePtr src, DrawablePtr dst, GCPtr gc,
 		emit(eng, src, box, dx, dy);
 }
 
-/* Source pixels of box (+dx, dy) of a pixmap as one DMA_WRITE. */
+/* Source pixels of box (+dx, dy) of a pixmap as one DMA_WRITE: 2D
+ * unpacked from 32 bpp, 2D packed 8-bit from depth 8 (xo_depth8.c). */
 static void dma_box(xo_engine *eng, DrawablePtr src, BoxPtr box, int dx,
 		    int dy)
 {
@@ -97,19 +98,21 @@ static void dma_box(xo_engine *eng, DrawablePtr src, BoxPtr box, int dx,
 	int bpp, xoff, yoff;
 	int w = box->x2 - box->x1, h = box->y2 - box->y1;
 	const uint8_t *s;
-	uint32_t *d;
+	uint8_t *d;
 	uint32_t off;
+	int n;
 
 	fbGetDrawable(src, bits, stride, bpp, xoff, yoff);
+	n = bpp == 8 ? 1 : 4;
 	s = (const uint8_t *)(bits + (box->y1 + dy + yoff) * stride) +
-		(box->x1 + dx + xoff) * 4;
-	off = tb_data_alloc(&eng->cb, (size_t)w * h * 4, (void **)&d);
+		(box->x1 + dx + xoff) * n;
+	off = tb_data_alloc(&eng->cb, (size_t)w * h * n, (void **)&d);
 	for (int r = 0; r < h; r++)
-		memcpy(d + (size_t)r * w, s + (size_t)r * stride * sizeof(FbBits),
-		       (size_t)w * 4);
-	tb_emit_dma(&eng->cb, TB_OP_DMA_WRITE, TB_DMA_2D_UNPACKED, box->x1,
-		    box->y1, w, h, off, (uint32_t)w * 4);
-	(void)bpp;
+		memcpy(d + (size_t)r * w * n,
+		       s + (size_t)r * stride * sizeof(FbBits), (size_t)w * n);
+	tb_emit_dma(&eng->cb, TB_OP_DMA_WRITE,
+		    n == 1 ? TB_DMA_2D_PACKED8 : TB_DMA_2D_UNPACKED, box->x1,
+		    box->y1, w, h, off, (uint32_t)(w * n));
 }
 
 static void copy_pix_win(DrawablePtr src, DrawablePtr dst, GCPtr gc,
@@ -144,9 +147,21 @@ static PixmapPtr read_source(DrawablePtr src, BoxPtr box, int nbox, int dx,
 	*mem = malloc((size_t)w * h * 4);
 	if (!*mem)
 		return NULL;
-	if (!xo_read_rect(eng, x1, y1, w, h, *mem, (uint32_t)w * 4) ||
-	    !(tmp = GetScratchPixmapHeader(src->pScreen, w, h, src->depth, 32,
-					   w * 4, *mem))) {
+	if (!xo_read_rect(eng, x1, y1, w, h, *mem, (uint32_t)w * 4)) {
+		free(*mem);
+		return NULL;
+	}
+	/* a depth-8 window's bytes, for fb's copy to an 8 bpp pixmap */
+	if (xo_depth_packed8(src->depth)) {
+		xo_narrow8((uint8_t *)*mem, (size_t)PixmapBytePad(w, 8), *mem,
+			   (size_t)w * 4, w, h);
+		tmp = GetScratchPixmapHeader(src->pScreen, w, h, src->depth, 8,
+					     PixmapBytePad(w, 8), *mem);
+	} else {
+		tmp = GetScratchPixmapHeader(src->pScreen, w, h, src->depth,
+					     32, w * 4, *mem);
+	}
+	if (!tmp) {
 		free(*mem);
 		return NULL;
 	}

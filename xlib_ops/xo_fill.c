@@ -55,14 +55,16 @@ static void fill_tiled(xo_engine *eng, PixmapPtr tile, int ox, int oy, int x,
 	uint32_t off = tb_data_alloc(&eng->cb, (size_t)stride * k, (void **)&px);
 
 	for (int r = 0; r < k; r++) {
-		const uint32_t *src = (const uint32_t *)
-			((const uint8_t *)tile->devPrivate.ptr +
-			 (size_t)((ty0 + r) % th) * tile->devKind);
+		const uint8_t *row = (const uint8_t *)tile->devPrivate.ptr +
+			(size_t)((ty0 + r) % th) * tile->devKind;
+		const uint32_t *src = (const uint32_t *)row;
 		uint32_t *d = px + (size_t)r * w;
 		int tx = tx0;
 
+		/* a depth-8 tile's bytes widen to words (xo_depth8.c) */
 		for (int i = 0; i < w; i++) {
-			d[i] = src[tx];
+			d[i] = tile->drawable.bitsPerPixel == 8 ? row[tx]
+								: src[tx];
 			if (++tx == tw)
 				tx = 0;
 		}

@@ -65,6 +65,8 @@ static void xo_ValidateGC(GCPtr gc, unsigned long changes, DrawablePtr d)
 	(*gc->funcs->ValidateGC)(gc, changes, d);
 	REWRAP(gc);
 	gc->ops = xo_in_engine(d) ? &xo_window_ops : &xo_pixmap_ops;
+	if (xo_in_engine(d))
+		xo_gc_cut_to_depth(gc, d);
 }
 
 static void xo_ChangeGC(GCPtr gc, unsigned long mask)

@@ -45,6 +45,7 @@ void xo_PutImage(DrawablePtr d, GCPtr gc, int depth, int x, int y, int w,
 		BoxPtr b = RegionRects(clip);
 		Bool uploaded = FALSE;
 		uint32_t off = 0;
+		Bool p8 = xo_depth_packed8(d->depth);
 
 		stride = PixmapBytePad(w, d->depth);
 		for (; nbox--; b++) {
@@ -59,10 +60,10 @@ void xo_PutImage(DrawablePtr d, GCPtr gc, int depth, int x, int y, int w,
 				uploaded = TRUE;
 			}
 			tb_emit_dma(&eng->cb, TB_OP_DMA_WRITE,
-				    TB_DMA_2D_UNPACKED, x1, y1, x2 - x1,
-				    y2 - y1,
+				    p8 ? TB_DMA_2D_PACKED8 : TB_DMA_2D_UNPACKED,
+				    x1, y1, x2 - x1, y2 - y1,
 				    off + (uint32_t)(y1 - y) * stride +
-				    (uint32_t)(x1 - x) * 4, stride);
+				    (uint32_t)(x1 - x) * (p8 ? 1 : 4), stride);
 		}
 		break;
 	}
@@ -90,8 +91,16 @@ void xo_GetImage(DrawablePtr d, int x, int y, int w, int h,
 		return;
 	if (xo_read_rect(s->eng, x + d->x, y + d->y, w, h, px,
 			 (uint32_t)w * 4)) {
-		tmp = GetScratchPixmapHeader(screen, w, h, d->depth, 32, w * 4,
-					     px);
+		int bpp = 32, pitch = w * 4;
+
+		if (xo_depth_packed8(d->depth)) {
+			bpp = 8;
+			pitch = PixmapBytePad(w, d->depth);
+			xo_narrow8((uint8_t *)px, (size_t)pitch, px,
+				   (size_t)w * 4, w, h);
+		}
+		tmp = GetScratchPixmapHeader(screen, w, h, d->depth, bpp,
+					     pitch, px);
 		if (tmp) {
 			fbGetImage(&tmp->drawable, 0, 0, w, h, format,
 				   planemask, dst);
@@ -99,6 +108,30 @@ void xo_GetImage(DrawablePtr d, int x, int y, int w, int h,
 		}
 	}
 	free(px);
+}
+
+/* GetSpans of a depth-8 window: words read, their low bytes kept. */
+static void get_spans8(xo_engine *eng, DrawablePtr d, DDXPointPtr ppt,
+		       int *pwidth, int nspans, char *dst)
+{
+	for (; nspans--; ppt++, pwidth++) {
+		int x = ppt->x, w = *pwidth;
+		int x1 = max(x, 0), x2 = min(x + w, TB_QUAD_W);
+		uint32_t *row;
+
+		if (w <= 0)
+			continue;
+		memset(dst, 0, (size_t)w);
+		if (ppt->y >= 0 && ppt->y < TB_QUAD_H && x1 < x2 &&
+		    (row = malloc((size_t)(x2 - x1) * 4))) {
+			if (xo_read_rect(eng, x1, ppt->y, x2 - x1, 1, row,
+					 (uint32_t)(x2 - x1) * 4))
+				xo_narrow8((uint8_t *)dst + (x1 - x), 0, row,
+					   0, x2 - x1, 1);
+			free(row);
+		}
+		dst += PixmapBytePad(w, d->depth);
+	}
 }
 
 void xo_GetSpans(DrawablePtr d, int wmax, DDXPointPtr ppt, int *pwidth,
@@ -115,6 +148,10 @@ void xo_GetSpans(DrawablePtr d, int wmax, DDXPointPtr ppt, int *pwidth,
 		return;
 	}
 	xo_flush(s->eng);
+	if (xo_depth_packed8(d->depth)) {
+		get_spans8(s->eng, d, ppt, pwidth, nspans, dst);
+		return;
+	}
 	while (nspans--) {
 		int x = ppt->x, w = *pwidth;
 

@@ -92,6 +92,11 @@ static inline xo_gc *xo_gc_priv(GCPtr gc)
  * window drawn into it (a window redirected by Composite has a pixmap of
  * its own in system memory and is drawn by fb like any pixmap). */
 Bool xo_in_engine(DrawablePtr d);
+/* xo_depth8.c: windows of depth 8 hold a byte per 32-bit word */
+Bool xo_depth_packed8(int depth);
+void xo_narrow8(uint8_t *dst, size_t dstride, const uint32_t *src,
+		size_t sstride, int w, int h);
+void xo_gc_cut_to_depth(GCPtr gc, DrawablePtr d);
 
 /* ---- register cache and buffer (xo_engine.c) ---- */
 

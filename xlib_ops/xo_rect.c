@@ -144,14 +144,16 @@ void xo_FillSpans(DrawablePtr d, GCPtr gc, int n, DDXPointPtr ppt,
 }
 
 /* One span of SetSpans source pixels, x1..x2 on row y, by DMA_WRITE. */
-static void set_span(xo_engine *eng, const char *src, int x0, int x1, int x2,
-		     int y)
+/* bpp: bytes a pixel of the spans, 1 for depth 8 (xo_depth8.c) */
+static void set_span(xo_engine *eng, const char *src, int bpp, int x0,
+		     int x1, int x2, int y)
 {
-	uint32_t off = tb_data_append(&eng->cb, src + (x1 - x0) * 4,
-				      (size_t)(x2 - x1) * 4);
+	uint32_t off = tb_data_append(&eng->cb, src + (x1 - x0) * bpp,
+				      (size_t)(x2 - x1) * bpp);
 
-	tb_emit_dma(&eng->cb, TB_OP_DMA_WRITE, TB_DMA_2D_UNPACKED, x1, y,
-		    x2 - x1, 1, off, (uint32_t)(x2 - x1) * 4);
+	tb_emit_dma(&eng->cb, TB_OP_DMA_WRITE,
+		    bpp == 1 ? TB_DMA_2D_PACKED8 : TB_DMA_2D_UNPACKED, x1, y,
+		    x2 - x1, 1, off, (uint32_t)(x2 - x1) * bpp);
 }
 
 void xo_SetSpans(DrawablePtr d, GCPtr gc, char *src, DDXPointPtr ppt,
@@ -162,6 +164,7 @@ void xo_SetSpans(DrawablePtr d, GCPtr gc, char *src, DDXPointPtr ppt,
 	BoxPtr ext = RegionExtents(clip);
 	int wid = xo_draw_id(d, gc);
 	Bool rmw = xo_rop_reads_dst(gc);
+	int bpp = xo_depth_packed8(d->depth) ? 1 : 4;
 
 	xo_load_gc(eng, gc);
 	while (nspans--) {
@@ -177,8 +180,8 @@ void xo_SetSpans(DrawablePtr d, GCPtr gc, char *src, DDXPointPtr ppt,
 			    prim.x1 < prim.x2 &&
 			    xo_tags_pay(clip, &prim, TB_OP_DMA_WRITE, rmw)) {
 				xo_clip_begin(eng, wid);
-				set_span(eng, src, ppt->x, prim.x1, prim.x2,
-					 prim.y1);
+				set_span(eng, src, bpp, ppt->x, prim.x1,
+					 prim.x2, prim.y1);
 				nbox = 0;
 			} else {
 				xo_clip_end(eng);
@@ -194,7 +197,8 @@ void xo_SetSpans(DrawablePtr d, GCPtr gc, char *src, DDXPointPtr ppt,
 			x1 = max(x1, b->x1);
 			x2 = min(x2, b->x2);
 			if (x1 < x2)
-				set_span(eng, src, ppt->x, x1, x2, ppt->y);
+				set_span(eng, src, bpp, ppt->x, x1, x2,
+					 ppt->y);
 		}
 		src += PixmapBytePad(*pwidth, d->depth);
 		ppt++;

@@ -4,8 +4,10 @@
  * destination window Id"): the 4-bit tag a window holds in the tag plane.
  *
  * Ids 1..15 go to viewable windows while they last; 0 means "no Id".
- * A window whose colormap is not the default one is preferred (its Id is
- * what points the RAMDACs at its colormap's table, §3), then top-level
+ * A window of another depth than the root's (an 8-bit window) comes
+ * first: only its Id tells the RAMDACs its pixel format (§3). Then a
+ * window whose colormap is not the default one (its Id is what points
+ * the RAMDACs at its colormap's table), then top-level
  * windows and the root, then whichever window is drawn into with a clip of
  * several boxes (least recently drawn loses). The invariant kept in the
  * tag plane: tag k (k > 0) lies exactly over the clipList of the window
@@ -33,7 +35,7 @@
  * not sooner: a few windows drawn in turn must not thrash the tag plane. */
 #define XO_WID_STEAL_AGE 64u
 
-enum { PRIO_OTHER = 0, PRIO_TOP = 1, PRIO_CMAP = 2 };
+enum { PRIO_OTHER = 0, PRIO_TOP = 1, PRIO_CMAP = 2, PRIO_DEPTH = 3 };
 
 static int *wid_priv(WindowPtr win)
 {
@@ -51,6 +53,8 @@ static int prio_of(WindowPtr win)
 {
 	Colormap cmap = wColormap(win);
 
+	if (win->drawable.depth != win->drawable.pScreen->rootDepth)
+		return PRIO_DEPTH;
 	if (cmap != None && cmap != win->drawable.pScreen->defColormap)
 		return PRIO_CMAP;
 	if (!win->parent || !win->parent->parent)

@@ -353,7 +353,7 @@ static size_t packet_valid(fzb_in *in, fzb_buf *buf, uint32_t *w,
 		return TB_FENCE_WORDS;
 	case TB_OP_VIDEO: {
 		uint32_t sub = below(in, TB_VIDEO_OP_COUNT);
-		static const uint32_t len[] = { 5, 3, 7, 2 };
+		static const uint32_t len[TB_VIDEO_OP_COUNT] = { 5, 3, 7, 2, 6 };
 
 		w[1] = below(in, 3);
 		w[2] = below(in, TB_NUM_CMAPS);
@@ -366,6 +366,11 @@ static size_t packet_valid(fzb_in *in, fzb_buf *buf, uint32_t *w,
 			small_rect(in, w + 3);
 		} else if (sub == TB_VIDEO_REFRESH_RATE) {
 			w[1] = 1000 + below(in, 239001);
+		} else if (sub == TB_VIDEO_WID_ATTR) {
+			w[1] = below(in, TB_NUM_WIDS);
+			w[3] = below(in, TB_PIXFMT_COUNT);
+			w[4] = below(in, 4);
+			w[5] = below(in, TB_NUM_DISPLAY_BUFFERS);
 		}
 		w[0] = TB_HDR(op, sub, len[sub]);
 		return len[sub];

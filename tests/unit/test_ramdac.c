@@ -1,7 +1,8 @@
 /*
  * The three RAMDACs (§3): identity tables by default, per-channel table
  * stores, the per-window-Id table select, and the monitor image looking up
- * each display pixel through the table its tag selects.
+ * each display pixel through the table its tag selects, in the pixel
+ * format the window-Id attribute table gives it.
  */
 #include <stdlib.h>
 
@@ -67,11 +68,64 @@ static void test_tables_and_wid_select(void **state)
 	tu_close(&t);
 }
 
+/* The window-Id attribute table: an INDEX8 Id shows one byte of the word
+ * through all three channels of its table; the byte field picks which. */
+static void test_wid_attr_index8(void **state)
+{
+	(void)state;
+	tu_env t;
+	tu_open(&t, TB_PATH_FAST, false);
+	for (int i = 0; i < 256; i++) {
+		tb_emit_ramdac_store(&t.cb, 0, 3, i, (uint32_t)i ^ 0x80u);
+		tb_emit_ramdac_store(&t.cb, 1, 3, i, (uint32_t)(255 - i));
+		tb_emit_ramdac_store(&t.cb, 2, 3, i, (uint32_t)i / 2);
+	}
+	tb_emit_wid_attr(&t.cb, 4, 3, TB_PIXFMT_INDEX8, 0, 0);
+	tb_emit_wid_attr(&t.cb, 5, 3, TB_PIXFMT_INDEX8, 2, 0);
+	tb_emit_wid_attr(&t.cb, 7, 3, TB_PIXFMT_RGB24, 0, 0);
+	tb_emit_reg(&t.cb, TB_REG_FG, 0x00a0b0c0u);
+	tb_emit_reg(&t.cb, TB_REG_WRITE_EN, TB_WE_DATA | TB_WE_TAG);
+	for (int k = 0; k < 4; k++) {
+		static const int tag[4] = { 0, 4, 5, 7 };
+
+		tb_emit_reg(&t.cb, TB_REG_TAG, (uint32_t)tag[k]);
+		tb_emit_fill_rect(&t.cb, k, 0, 1, 1);
+	}
+	tb_emit_post_copy(&t.cb, 0, 0, 0, 0, 4, 1);
+	tu_run(&t);
+	uint32_t *img = calloc((size_t)TB_QUAD_W * TB_QUAD_H, 4);
+	tb_video_scanout(t.b, img, TB_QUAD_W);
+	assert_int_equal(img[0], 0xa0b0c0);                /* Id 0: RGB, table 0 */
+	assert_int_equal(img[1], (0xc0u ^ 0x80u) << 16 | (255u - 0xc0u) << 8 |
+			 0xc0u / 2);                    /* byte 0 = 0xc0 */
+	assert_int_equal(img[2], (0xa0u ^ 0x80u) << 16 | (255u - 0xa0u) << 8 |
+			 0xa0u / 2);                    /* byte 2 = 0xa0 */
+	assert_int_equal(img[3], (0xa0u ^ 0x80u) << 16 | (255u - 0xb0u) << 8 |
+			 0xc0u / 2);                    /* RGB through table 3 */
+	/* WID_SELECT moves only the table, the format stays */
+	tb_emit_wid_select(&t.cb, 4, 0);
+	tu_run(&t);
+	tb_video_scanout(t.b, img, TB_QUAD_W);
+	assert_int_equal(img[1], 0xc0c0c0);
+	free(img);
+	tb_emit_wid_attr(&t.cb, 4, 0, TB_PIXFMT_COUNT, 0, 0);
+	tb_status st = tu_run_fail(&t, TB_ERR_PARAM);
+	assert_string_equal(st.message, "packet 0 (VIDEO) at offset 0x0: window "
+			    "Id 4 attributes table 0 format 2 byte 0 buffer 0 "
+			    "out of range (0..15, 0..4, 0..1, 0..3, 0..3)");
+	tb_emit_wid_attr(&t.cb, 4, 0, TB_PIXFMT_INDEX8, 4, 0);
+	tu_run_fail(&t, TB_ERR_PARAM);
+	tb_emit_wid_attr(&t.cb, 4, 0, TB_PIXFMT_INDEX8, 0, 4);
+	tu_run_fail(&t, TB_ERR_PARAM);
+	tu_close(&t);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_identity_default),
 		cmocka_unit_test(test_tables_and_wid_select),
+		cmocka_unit_test(test_wid_attr_index8),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -76,6 +76,9 @@ void tb_emit_pattern(tb_cmdbuf *cb, enum tb_pattern_style style, int x,
 void tb_emit_ramdac_store(tb_cmdbuf *cb, int channel, int table, int index,
 			  uint32_t value);
 void tb_emit_wid_select(tb_cmdbuf *cb, int wid, int table);
+/* A whole window-Id attribute entry (TB_VIDEO_WID_ATTR). */
+void tb_emit_wid_attr(tb_cmdbuf *cb, int wid, int table,
+		      enum tb_pixel_format format, int byte, int buffer);
 void tb_emit_post_copy(tb_cmdbuf *cb, int sx, int sy, int dx, int dy, int w,
 		       int h);
 

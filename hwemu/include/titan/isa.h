@@ -253,14 +253,28 @@ enum tb_dma_format {
  *   TB_VIDEO_RAMDAC_STORE: channel(0..2), table(0..4), index(0..255), value
  *   TB_VIDEO_WID_SELECT:   wid(0..15), table(0..4)
  *   TB_VIDEO_POST_COPY:    sx, sy, dx, dy, w, h   (SRC_QUAD -> display 0)
- *   TB_VIDEO_REFRESH_RATE: millihertz */
+ *   TB_VIDEO_REFRESH_RATE: millihertz
+ *   TB_VIDEO_WID_ATTR:     wid(0..15), table(0..4), format (tb_pixel_format),
+ *                          byte(0..3), display buffer(0..3)   (§3, §4.4) */
 enum tb_video_op {
 	TB_VIDEO_RAMDAC_STORE = 0,
 	TB_VIDEO_WID_SELECT = 1,
 	TB_VIDEO_POST_COPY = 2,
 	TB_VIDEO_REFRESH_RATE = 3,
-	TB_VIDEO_OP_COUNT = 4
+	TB_VIDEO_WID_ATTR = 4,
+	TB_VIDEO_OP_COUNT = 5
 };
+
+/* The window-Id attribute table's pixel formats: how the RAMDACs read a
+ * display word whose tag is that Id. RGB24: each channel's byte indexes
+ * its own RAMDAC; INDEX8: one byte (the entry's byte, 0 = bits 0-7)
+ * indexes all three, a pseudo-colour pixel. */
+enum tb_pixel_format {
+	TB_PIXFMT_RGB24 = 0,
+	TB_PIXFMT_INDEX8 = 1,
+	TB_PIXFMT_COUNT = 2
+};
+#define TB_NUM_DISPLAY_BUFFERS 4 /* display quadrants with 1M VRAM (§3.2) */
 
 /* ---- ISA version 2: tables in pixel memory (§3.2, §4.1-§4.6) ----
  *

@@ -1,0 +1,108 @@
+/*
+ * The screen's visuals (§3 video-out, §4.4): 24-bit TrueColor (the
+ * default) and DirectColor, and 8-bit PseudoColor, GrayScale, StaticColor
+ * and StaticGray, all on the one rgba quadrant. The RAMDACs tell them
+ * apart per pixel through the window-Id attribute table (titan_cmap.c
+ * loads each Id's entry): a 24-bit window's word goes to the three
+ * RAMDACs channel by channel, an 8-bit window's pixel is the low byte of
+ * its words and indexes all three.
+ *
+ * Depth 8 keeps the pixmap format of every X server (8 bits per pixel),
+ * which RENDER's a8 masks and clients' images rely on; only windows of
+ * depth 8 drawn in the quadrant are 32-bit drawables, as the board sees
+ * them, so fb's reduced pixel values and xlib_ops' packets address one
+ * word per pixel. A window's bitsPerPixel follows the pixmap it is drawn
+ * in (a redirected window's own pixmap has its depth's format).
+ */
+#ifdef HAVE_DIX_CONFIG_H
+#include <dix-config.h>
+#endif
+
+#include "micmap.h"
+#include "scrnintstr.h"
+#include "windowstr.h"
+
+#include "titan.h"
+
+#define DEPTH8_CLASSES ((1 << PseudoColor) | (1 << GrayScale) | \
+			(1 << StaticColor) | (1 << StaticGray))
+
+Bool
+titan_visuals_init(void)
+{
+	/* depth 24 first with its preferred class: it is the root depth */
+	return miSetVisualTypesAndMasks(TITAN_DEPTH,
+					(1 << TrueColor) | (1 << DirectColor),
+					8, TrueColor, 0xff0000, 0x00ff00,
+					0x0000ff) &&
+	       miSetVisualTypesAndMasks(8, DEPTH8_CLASSES, 8, -1, 0, 0, 0);
+}
+
+static void
+follow_pixmap(WindowPtr win)
+{
+	ScreenPtr screen = win->drawable.pScreen;
+	PixmapPtr pix = (*screen->GetWindowPixmap)(win);
+
+	if (pix && win->drawable.class == InputOutput)
+		win->drawable.bitsPerPixel = pix->drawable.bitsPerPixel;
+}
+
+static Bool
+titan_create_window(WindowPtr win)
+{
+	ScreenPtr screen = win->drawable.pScreen;
+	titan_screen *ts = titan_screen_get(screen);
+	Bool ok;
+
+	screen->CreateWindow = ts->create_window;
+	ok = (*screen->CreateWindow)(win);
+	ts->create_window = screen->CreateWindow;
+	screen->CreateWindow = titan_create_window;
+	if (ok)
+		follow_pixmap(win);
+	return ok;
+}
+
+static void
+titan_set_window_pixmap(WindowPtr win, PixmapPtr pix)
+{
+	ScreenPtr screen = win->drawable.pScreen;
+	titan_screen *ts = titan_screen_get(screen);
+
+	screen->SetWindowPixmap = ts->set_window_pixmap;
+	(*screen->SetWindowPixmap)(win, pix);
+	ts->set_window_pixmap = screen->SetWindowPixmap;
+	screen->SetWindowPixmap = titan_set_window_pixmap;
+	follow_pixmap(win);
+}
+
+void
+titan_window_bpp_init(ScreenPtr screen)
+{
+	titan_screen *ts = titan_screen_get(screen);
+
+	ts->create_window = screen->CreateWindow;
+	screen->CreateWindow = titan_create_window;
+	ts->set_window_pixmap = screen->SetWindowPixmap;
+	screen->SetWindowPixmap = titan_set_window_pixmap;
+}
+
+void
+titan_window_bpp_fini(ScreenPtr screen)
+{
+	titan_screen *ts = titan_screen_get(screen);
+
+	if (screen->CreateWindow == titan_create_window)
+		screen->CreateWindow = ts->create_window;
+	if (screen->SetWindowPixmap == titan_set_window_pixmap)
+		screen->SetWindowPixmap = ts->set_window_pixmap;
+}
+
+enum tb_pixel_format
+titan_window_format(WindowPtr win)
+{
+	return win && win->drawable.depth == 8 ? TB_PIXFMT_INDEX8
+					       : TB_PIXFMT_RGB24;
+}
+
