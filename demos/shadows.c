@@ -6,7 +6,8 @@
  * dims the pixels inside. --lights 2 adds a second, fixed light (each
  * light's image summed in the buildup buffer), --ambient thresholds the
  * shadows by the ambient image (pixel max), --specular adds the
- * highlights in a pass of their own.
+ * highlights in a pass of their own; --no-shadows draws the same passes
+ * without volumes (the lit picture the shadows are cut from).
  */
 #include <math.h>
 #include <stdio.h>
@@ -33,6 +34,12 @@ static void model(t3d_context *c, void *arg)
 	mesh_draw(c, s->column);
 }
 
+static void no_casters(t3d_context *c, void *arg)
+{
+	(void)c;
+	(void)arg;
+}
+
 static void casters(t3d_context *c, void *arg)
 {
 	const struct scene *s = arg;
@@ -44,6 +51,7 @@ static void casters(t3d_context *c, void *arg)
 int main(int argc, char **argv)
 {
 	demo d;
+	bool shadows = true;
 	t3d_shadow_params p = { .nlights = 1, .attenuation = 0.35,
 				.clear = { 0.05, 0.06, 0.1 } };
 
@@ -62,9 +70,11 @@ int main(int argc, char **argv)
 			p.flags |= T3D_SHADOW_AMBIENT;
 		} else if (!strcmp(a, "--specular")) {
 			p.flags |= T3D_SHADOW_SPECULAR;
+		} else if (!strcmp(a, "--no-shadows")) {
+			shadows = false;
 		} else {
 			fprintf(stderr, "shadows: unknown option '%s' (--lights N "
-				"--ambient --specular)\n", a);
+				"--ambient --specular --no-shadows)\n", a);
 			return 2;
 		}
 	}
@@ -91,7 +101,8 @@ int main(int argc, char **argv)
 		t3d_light_color(c, 1, blue, spec);
 		t3d_light_enable(c, 1, p.nlights > 1);
 		t3d_material(c, NULL, NULL, shine, 40);
-		int rc = t3d_shadow_scene(c, &p, model, casters, &s);
+		int rc = t3d_shadow_scene(c, &p, model,
+					  shadows ? casters : no_casters, &s);
 		if (rc != T3D_OK || t3d_finish(c) != T3D_OK) {
 			fprintf(stderr, "shadows: %s\n", t3d_error_message(c));
 			break;
