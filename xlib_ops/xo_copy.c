@@ -190,7 +190,7 @@ static void copy_win_pix(DrawablePtr src, DrawablePtr dst, GCPtr gc,
 /* Plane 'bitplane' of a 32 bpp source (stride in bytes) as LSB-first
  * bits, then one opaque BITMAP for the box. */
 static void plane_bitmap(xo_engine *eng, const uint8_t *s, size_t sstride,
-			 Pixel bitplane, BoxPtr box)
+			 int n, Pixel bitplane, BoxPtr box)
 {
 	int w = box->x2 - box->x1, h = box->y2 - box->y1;
 	uint32_t stride = (uint32_t)((w + 31) / 32) * 4;
@@ -201,9 +201,11 @@ static void plane_bitmap(xo_engine *eng, const uint8_t *s, size_t sstride,
 	memset(bits, 0, (size_t)stride * h);
 	for (int r = 0; r < h; r++) {
 		const uint32_t *row = (const uint32_t *)(s + r * sstride);
+		const uint8_t *row8 = s + r * sstride;
 
+		/* n: bytes a source pixel, 1 for depth 8 (xo_depth8.c) */
 		for (int i = 0; i < w; i++)
-			if (row[i] & bitplane)
+			if ((n == 1 ? row8[i] : row[i]) & bitplane)
 				bits[r * stride + (i >> 3)] |=
 					(uint8_t)(1u << (i & 7));
 	}
@@ -227,11 +229,13 @@ static void plane_to_win(DrawablePtr src, DrawablePtr dst, GCPtr gc,
 
 		if (!tmp)
 			return;
+		int n = tmp->drawable.bitsPerPixel / 8;
+
 		for (; nbox--; box++)
-			plane_bitmap(eng, (const uint8_t *)(mem +
-				     (size_t)(box->y1 + dy - oy) * tmp->drawable.width +
-				     (box->x1 + dx - ox)),
-				     (size_t)tmp->devKind, bitplane, box);
+			plane_bitmap(eng, (const uint8_t *)mem +
+				     (size_t)(box->y1 + dy - oy) * tmp->devKind +
+				     (size_t)(box->x1 + dx - ox) * n,
+				     (size_t)tmp->devKind, n, bitplane, box);
 		FreeScratchPixmapHeader(tmp);
 		free(mem);
 		return;
@@ -245,10 +249,9 @@ static void plane_to_win(DrawablePtr src, DrawablePtr dst, GCPtr gc,
 		for (; nbox--; box++)
 			plane_bitmap(eng, (const uint8_t *)(bits +
 				     (box->y1 + dy + yoff) * stride) +
-				     (box->x1 + dx + xoff) * 4,
-				     (size_t)stride * sizeof(FbBits), bitplane,
-				     box);
-		(void)bpp;
+				     (box->x1 + dx + xoff) * (bpp / 8),
+				     (size_t)stride * sizeof(FbBits), bpp / 8,
+				     bitplane, box);
 	}
 }
 
