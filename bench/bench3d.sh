@@ -89,6 +89,11 @@ bench_3d() {
     echo "== board_bench --table1 ==" >&2
     out_bb=$("$board" --table1 2>/dev/null) || out_bb=""
   fi
+  local mp=$bin/t3d_mp_bench out_mp=""
+  if [ -x "$mp" ]; then
+    echo "== t3d_mp_bench (§4.7-§4.11) on Xtitan $dsrv ==" >&2
+    out_mp=$("$mp" -display "$dsrv" --ms "$MS") || echo "scripts/bench: t3d_mp_bench failed" >&2
+  fi
   stop_server "$psrv"
   [ -z "$pref" ] || stop_server "$pref"
 
@@ -144,6 +149,26 @@ bench_3d() {
            if ($3 < 20 * $5) printf "  %s: standalone %.2fx the paper%s (target 20x: short by %.1fx)\n", $1, $3 / $5, cpu, 20 * $5 / $3
            else printf "  %s: standalone %.2fx the paper%s: met\n", $1, $3 / $5, cpu
            if ($1 == "triangle" && $6 != "-") printf "  triangle vs mesa: system %.3gx mesa, standalone %.3gx (%s)\n", $2 / $6, $3 / $6, ($2 > $6) ? "met" : "missed" }' <<<"$rows"
+  fi
+  # the multi-pass algorithms: frame time on the host and the cycle
+  # model's for the real board, draw phases per frame; the hemi-cube
+  # read-back against the paper's 64 MCells/s
+  if [ -n "$out_mp" ]; then
+    if [ "$TABLE1" = 1 ]; then
+      grep '^mp ' <<<"$out_mp" | sed 's/^mp /multipass /'
+    else
+      echo
+      echo "Multi-pass algorithms (§4.7-§4.11) through libtitan3d, 640x480 scenes like the demos';"
+      grep '^#' <<<"$out_mp" | sed 's/^# /t3d_mp_bench: /'
+      printf '%-13s %12s %12s %8s %12s\n' algorithm host_ms model_ms passes pixels
+      awk '/^mp / && $2 != "readback" {
+        for (i = 3; i <= NF; i++) { split($i, kv, "="); v[kv[1]] = kv[2] }
+        printf "%-13s %12.4g %12.4g %8.4g %12.4g\n", $2, v["host_ms"], v["model_ms"], v["passes"], v["pixels"] }' <<<"$out_mp"
+      awk '/^mp readback/ {
+        for (i = 3; i <= NF; i++) { split($i, kv, "="); v[kv[1]] = kv[2] }
+        printf "hemi-cube read-back: host %.4g MCells/s, model %.4g MCells/s, paper %s MCells/s (host %.3gx the paper)\n",
+          v["host_mcells"], v["model_mcells"], v["paper_mcells"], v["host_mcells"] / v["paper_mcells"] }' <<<"$out_mp"
+    fi
   fi
   if [ -n "$BENCH3D_PROFILES" ]; then
     if [ "$TABLE1" = 1 ]; then exec 3>&2; else exec 3>&1; fi

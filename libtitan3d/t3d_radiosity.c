@@ -258,6 +258,7 @@ int t3d_hemicube_form_factors(t3d_context *ctx, const t3d_patch *p, int n,
 		info->readback_s += t1 - t0;
 		info->hemicube_passes++;
 	}
+	ctx->n_passes++;
 	for (int h = 0; h < count && rc == T3D_OK; h++) {
 		memset(F[h], 0, (size_t)n * sizeof(double));
 		for (int y = 0; y < HC_H; y++)
@@ -362,7 +363,6 @@ int t3d_radiosity_solve(t3d_context *ctx, t3d_patch *p, int n,
 		for (int k = 0; k < 3; k++)
 			info->unshot_power[k] += p[j].unshot[k] * area[j];
 	info->solve_s = now_s() - t0;
-	ctx->n_passes += (uint64_t)info->hemicube_passes;
 	free(area);
 	free(F0);
 	return rc;

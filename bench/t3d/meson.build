@@ -9,6 +9,13 @@ if is_variable('libtitan3d_dep')
     include_directories : include_directories('../../proto'),
     dependencies : [libtitan3d_dep, hwemu_dep, xext_bench, m_dep],
   )
+  # the multi-pass algorithms of §4.7-§4.11 (issue 9), with the demos'
+  # closed meshes
+  t3d_mp_bench = executable('t3d_mp_bench',
+    '../t3d_mp_bench.c', '../../demos/shapes.c',
+    include_directories : include_directories('../../proto', '../../demos'),
+    dependencies : [libtitan3d_dep, x11_t3d, m_dep],
+  )
 endif
 
 # the same triangle and line workloads through Mesa (GLX, OpenGL 1.x)
