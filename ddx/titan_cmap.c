@@ -10,8 +10,9 @@
  * colormap's table; a window whose map is not installed keeps the table
  * its Id had, showing whatever that table now holds. Every other pixel
  * carries tag 0 (xlib_ops keeps the tag plane so, xo_wid.c) and shows
- * through Id 0's entry, the default colormap's. Window borders lie outside
- * the clipList the Id covers, so they show through Id 0 too.
+ * through Id 0's entry, the default colormap's. An Id also covers its
+ * window's visible border (xo_wid.c), so borders show through their
+ * window's table and pixel format.
  *
  * Approximates: the table loads and selects are engine packets in the
  * command buffer; they reach the RAMDACs when it is next submitted (the

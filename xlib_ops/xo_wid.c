@@ -11,7 +11,8 @@
  * windows and the root, then whichever window is drawn into with a clip of
  * several boxes (least recently drawn loses). The invariant kept in the
  * tag plane: tag k (k > 0) lies exactly over the clipList of the window
- * holding k, and every other pixel of the screen has tag 0. So a window
+ * holding k and over its visible border (id_region), and every other
+ * pixel of the screen has tag 0. So a window
  * with an Id can be drawn with one packet per primitive under CLIP_DST,
  * and windows without one still clip box by box, never through a stale
  * tag.
@@ -155,10 +156,36 @@ static void fill_tag(xo_engine *eng, RegionPtr r, uint32_t tag)
 				  b->y2 - b->y1);
 }
 
+/* What a window's Id covers: its clipList and, for a window without a
+ * SHAPE, the visible part of its border, so that the RAMDACs show the
+ * border through the window's own table and pixel format (§3, §4.4). A
+ * drawing packet under the tag test is bounded by its clip's extents,
+ * which for an unshaped window lie inside its interior, so a border
+ * holding the Id never takes drawing meant for the inside. */
+static void id_region(WindowPtr win, RegionPtr out)
+{
+	BoxRec in;
+	RegionRec inside, border;
+
+	RegionCopy(out, &win->clipList);
+	if (!win->borderWidth || wBoundingShape(win) || wClipShape(win))
+		return;
+	in.x1 = win->drawable.x;
+	in.y1 = win->drawable.y;
+	in.x2 = win->drawable.x + win->drawable.width;
+	in.y2 = win->drawable.y + win->drawable.height;
+	RegionInit(&inside, &in, 1);
+	RegionNull(&border);
+	RegionSubtract(&border, &win->borderClip, &inside);
+	RegionUnion(out, out, &border);
+	RegionUninit(&border);
+	RegionUninit(&inside);
+}
+
 void xo_wid_sync(xo_engine *eng)
 {
 	xo_wids *w = eng->xo_wids;
-	RegionRec tmp;
+	RegionRec tmp, cover;
 
 	if (!w || !w->ndirty)
 		return;
@@ -166,15 +193,17 @@ void xo_wid_sync(xo_engine *eng)
 	xo_reg(eng, TB_REG_WRITE_EN, TB_WE_TAG);
 	xo_reg(eng, TB_REG_CLIP_MODE, TB_CLIP_NONE);
 	RegionNull(&tmp);
+	RegionNull(&cover);
 	/* pass 1: pixels that carry an Id their window no longer covers */
 	for (int k = 1; k < TB_NUM_WIDS; k++) {
 		xo_wid_slot *s = &w->slot[k];
 
 		if (!s->dirty)
 			continue;
-		if (s->win)
-			RegionSubtract(&tmp, &s->tagged, &s->win->clipList);
-		else
+		if (s->win) {
+			id_region(s->win, &cover);
+			RegionSubtract(&tmp, &s->tagged, &cover);
+		} else
 			RegionCopy(&tmp, &s->tagged);
 		fill_tag(eng, &tmp, 0);
 	}
@@ -186,9 +215,10 @@ void xo_wid_sync(xo_engine *eng)
 		if (!s->dirty)
 			continue;
 		if (s->win) {
-			RegionSubtract(&tmp, &s->win->clipList, &s->tagged);
+			id_region(s->win, &cover);
+			RegionSubtract(&tmp, &cover, &s->tagged);
 			fill_tag(eng, &tmp, (uint32_t)k);
-			RegionCopy(&s->tagged, &s->win->clipList);
+			RegionCopy(&s->tagged, &cover);
 		} else {
 			RegionEmpty(&s->tagged);
 		}
@@ -196,6 +226,7 @@ void xo_wid_sync(xo_engine *eng)
 	}
 	w->ndirty = 0;
 	RegionUninit(&tmp);
+	RegionUninit(&cover);
 	/* back to xo_begin's state */
 	xo_reg(eng, TB_REG_WRITE_EN, TB_WE_DATA);
 }

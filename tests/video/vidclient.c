@@ -13,7 +13,8 @@
  *   - XQueryColors after XStoreColors, and the windows' pixel values
  *     (XGetImage) as drawn, unchanged by any colormap operation;
  *   - with --monitor XWDFILE (Xtitan's -fbdir image): every cell of every
- *     window on the monitor, after the next refresh, against the colour
+ *     window and its border on the monitor, after the next refresh,
+ *     against the colour
  *     the RAMDAC table the window's Id selects holds: its own map's when
  *     installed, else whatever the table it last used was loaded with.
  *     This part models Xtitan's table allocation (ddx/titan_cmap.c: first
@@ -42,6 +43,8 @@
 #define CELL 4
 #define SIDE (16 * CELL)
 #define NTAB 5
+#define BW 3       /* border width */
+#define BORDER 90  /* the border's pixel value (index) */
 
 static Display *dpy;
 static int npass, nfail;
@@ -270,11 +273,12 @@ static void add_window(int class, int depth)
 	v->gx = 10 + (nw % 5) * (SIDE + 16);
 	v->gy = 10 + (nw / 5) * (SIDE + 16);
 	a.colormap = v->map;
-	a.border_pixel = 0;
+	a.border_pixel = pixel_of(v, BORDER);
 	a.background_pixel = 0;
 	a.event_mask = ColormapChangeMask;
-	v->win = XCreateWindow(dpy, DefaultRootWindow(dpy), v->gx, v->gy,
-			       SIDE, SIDE, 0, depth, InputOutput, vi.visual,
+	v->win = XCreateWindow(dpy, DefaultRootWindow(dpy), v->gx - BW,
+			       v->gy - BW, SIDE, SIDE, BW, depth, InputOutput,
+			       vi.visual,
 			       CWColormap | CWBorderPixel | CWBackPixel |
 			       CWEventMask, &a);
 	XMapWindow(dpy, v->win);
@@ -347,9 +351,23 @@ static int open_monitor(const char *path)
 	return 1;
 }
 
-/* First cell whose monitor colour is not the model's, or -1. */
+/* First cell whose monitor colour is not the model's, or -1; 256 is
+ * the border (the window's own table too). */
 static int monitor_diff(int i, uint32_t *got, uint32_t *want)
 {
+	int bx[4] = { -2, SIDE + 1, 10, 30 }, by[4] = { 10, 30, -2, SIDE + 1 };
+
+	for (int k = 0; k < 4; k++) {
+		int x = W[i].gx + bx[k], y = W[i].gy + by[k];
+		uint32_t g = mon[(size_t)y * mon_w + x] & 0xffffff;
+		uint32_t e = tab_rgb[win_tab[i]][BORDER];
+
+		if (g != e) {
+			*got = g;
+			*want = e;
+			return 256;
+		}
+	}
 	for (int p = 0; p < 256; p++) {
 		int x = W[i].gx + (p % 16) * CELL + 1;
 		int y = W[i].gy + (p / 16) * CELL + 1;
@@ -387,8 +405,9 @@ static void check_monitor(const char *when)
 		 "tables", when);
 	if (bad >= 0)
 		snprintf(what + strlen(what), sizeof(what) - strlen(what),
-			 " (window %d %s, cell %d: 0x%06x, table %d holds "
-			 "0x%06x)", badw, class_name(W[badw].class), bad, got,
+			 " (window %d %s, cell %d%s: 0x%06x, table %d holds "
+			 "0x%06x)", badw, class_name(W[badw].class), bad,
+			 bad == 256 ? " (border)" : "", got,
 			 win_tab[badw], want);
 	check(bad < 0, what);
 }
