@@ -190,3 +190,17 @@ int t3d_antialias_filter(t3d_context *ctx, enum t3d_filter f, double width,
 	return run(ctx, grid * grid, (const double (*)[2])off, weight, draw,
 		   arg);
 }
+
+void t3d_subpixel_offset(t3d_context *ctx, double dx, double dy)
+{
+	ctx->vp.x += dx - ctx->jitter[0];
+	ctx->vp.y += dy - ctx->jitter[1];
+	ctx->jitter[0] = dx;
+	ctx->jitter[1] = dy;
+}
+
+void t3d_get_subpixel_offset(const t3d_context *ctx, double *dx, double *dy)
+{
+	*dx = ctx->jitter[0];
+	*dy = ctx->jitter[1];
+}

@@ -93,6 +93,7 @@ struct t3d_context {
 	int shadow_light;   /* the light whose volumes are drawn, or -1 */
 	int z_offset;       /* z units subtracted from polygons (CSG stage) */
 	int item_alpha;     /* bits 24-31 of item-buffer polygons, or -1 */
+	bool z_invert;      /* polygons' depth as ~z (back-to-front peeling) */
 
 	t3d_packer pk;
 	uint32_t fence_seq;

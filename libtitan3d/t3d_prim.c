@@ -108,10 +108,15 @@ static bool culled(const t3d_context *ctx, const t3d_svert *v, int n)
 	return ctx->cull == T3D_CULL_BACK ? a <= 0 : a >= 0;
 }
 
-/* the CSG stage's depth, nearer than the union's (t3d_csg.c) */
+/* the CSG stage's depth, nearer than the union's (t3d_csg.c); the
+ * inverted depth ~z of back-to-front peeling (t3d_transparency.c):
+ * floor((K - v) / 2^16) = ~floor(v / 2^16) for K = 2^48 - 1 */
 static void z_offset(const t3d_context *ctx, t3d_poly_setup *s)
 {
 	s->z.c -= (int64_t)ctx->z_offset << TB_Z_FRAC;
+	if (ctx->z_invert)
+		s->z = (tb_linfn){ -s->z.a, -s->z.b,
+				   ((int64_t)1 << (32 + TB_Z_FRAC)) - 1 - s->z.c };
 }
 
 static void triangle(t3d_context *ctx, const t3d_svert *a,

@@ -23,6 +23,18 @@
  * OVER_REVERSE of the FG register), and BUILDUP2 is copied to the window.
  * Approximates: surfaces at exactly the depth of the previous layer are
  * skipped (the test is strict); the arithmetic is the board's 8 bits.
+ *
+ * t3d_transparency_over composites transparent surfaces over what the
+ * window and the Z buffer already hold (an opaque scene drawn by any
+ * means: shadows, CSG, radiosity), peeling from the back: the buildup
+ * buffer starts as the inverted opaque depth (an area copy with the
+ * COPY_INVERTED raster op), the surfaces are drawn with their depth
+ * inverted (~z, exact), so that the PEEL operator's "greater than the
+ * previous layer" means nearer than it and the LESS test against the
+ * phase's depth (BUILDUP2 as Z_QUAD) finds the farthest layer left; a
+ * second draw of the surfaces with the EQUAL test composites just that
+ * layer over the window (the OVER mode: the MAC and the add of the
+ * integration), and its depth becomes the next stage's bound.
  */
 #include "t3d_ctx.h"
 #include "titan3dproto.h"
@@ -118,6 +130,86 @@ int t3d_transparency_scene(t3d_context *ctx, int max_layers, double bg_r,
 	save.buildup = ctx->pk.want.buildup;
 	save.buildup2 = ctx->pk.want.buildup2;
 	ctx->pk.want = save;
+	int rc = t3d_flush(ctx);
+	return rc ? rc : k;
+}
+
+int t3d_transparency_over(t3d_context *ctx, int max_layers,
+			  void (*draw)(t3d_context *ctx, void *arg), void *arg)
+{
+	unsigned need = T3D_BUFFER_Z | T3D_BUFFER_BUILDUP | T3D_BUFFER_BUILDUP2;
+	const uint32_t WIN = TITAN3D_BUFFER_WINDOW, BU = TITAN3D_BUFFER_BUILDUP;
+	const uint32_t BU2 = TITAN3D_BUFFER_BUILDUP2;
+
+	if ((ctx->buffers & need) != need)
+		return t3d_fail(ctx, T3D_ESTATE, "transparency needs "
+				"T3D_BUFFER_Z, T3D_BUFFER_BUILDUP and "
+				"T3D_BUFFER_BUILDUP2");
+	if (!draw || max_layers < 1 || max_layers > 255)
+		return t3d_fail(ctx, T3D_EARG, "transparency with %d layers "
+				"(1..255) or no draw function", max_layers);
+	if (ctx->in_begin || ctx->pk.want.dst_buffer != WIN)
+		return t3d_fail(ctx, T3D_ESTATE, "t3d_transparency_over inside "
+				"t3d_begin or with the back buffer drawn");
+	if (ctx->err)
+		return ctx->err;
+	t3d_hwstate save = ctx->pk.want;
+	bool blend = ctx->blend;
+	/* the bound: the opaque depth, inverted */
+	t3d_pack_end_segments(&ctx->pk);
+	ctx->pk.want.dst_buffer = BU;
+	ctx->pk.want.src_buffer = TITAN3D_BUFFER_Z;
+	ctx->pk.want.zfunc = TB_Z_ALWAYS;
+	ctx->pk.want.write_en = TB_WE_DATA;
+	ctx->pk.want.planemask = 0xffffffffu;
+	t3d_pack_state(&ctx->pk);
+	tb_emit_reg(&ctx->pk.cb, TB_REG_ROP, TB_ROP_COPY_INVERTED);
+	tb_emit_copy_area(&ctx->pk.cb, 0, 0, 0, 0, ctx->vp.win_w,
+			  ctx->vp.win_h);
+	tb_emit_reg(&ctx->pk.cb, TB_REG_ROP, TB_ROP_COPY);
+	ctx->pk.want = save;
+	int k;
+	ctx->z_invert = true;
+	for (k = 0; k < max_layers && !ctx->err; k++) {
+		/* the phase's depth in BUILDUP2: nothing found yet */
+		t3d_mp_clear(ctx, WIN, false, 0, (int)BU2, 0xffffffffu);
+		int64_t before = pixels_written(ctx);
+		/* find the farthest layer in front of the bound */
+		ctx->pk.want.dst_buffer = WIN;
+		ctx->pk.want.z_buffer = (int)BU2;
+		ctx->pk.want.buildup = (int)BU;
+		ctx->pk.want.zfunc = TB_Z_LESS;
+		ctx->pk.want.write_en = TB_WE_Z;
+		ctx->pass_op = TB_PASS_PEEL;
+		ctx->pass_alpha = true; /* the same triangles as the OVER draw */
+		draw(ctx, arg);
+		ctx->pass_op = TB_PASS_NONE;
+		ctx->pass_alpha = false;
+		int64_t after = pixels_written(ctx);
+		if (before < 0 || after < 0 || after == before) {
+			ctx->pk.want = save;
+			break;
+		}
+		/* composite that layer over the window */
+		ctx->pk.want.zfunc = TB_Z_EQUAL;
+		ctx->pk.want.write_en = TB_WE_DATA;
+		ctx->blend = true;
+		draw(ctx, arg);
+		ctx->blend = blend;
+		ctx->pk.want = save;
+		ctx->n_passes++;
+		t3d_mp_copy(ctx, BU2, BU);
+		if (ctx->in_begin)
+			break;
+	}
+	ctx->z_invert = false;
+	ctx->blend = blend;
+	save.buildup = ctx->pk.want.buildup;
+	save.buildup2 = ctx->pk.want.buildup2;
+	ctx->pk.want = save;
+	if (ctx->in_begin)
+		return t3d_fail(ctx, T3D_ESTATE, "the draw callback left a "
+				"t3d_begin open");
 	int rc = t3d_flush(ctx);
 	return rc ? rc : k;
 }

@@ -244,6 +244,12 @@ int t3d_antialias_filter(t3d_context *ctx, enum t3d_filter f, double width,
 			 void *arg);
 int t3d_antialias_filter_weights(enum t3d_filter f, double width, int grid,
 				 double (*off)[2], uint32_t *weight);
+/* The sub-pixel offset (pixels, x right, y down) the context's drawing is
+ * moved by: inside an anti-aliasing draw callback, the sample's; set it
+ * on another context drawing into the same window to anti-alias what
+ * that one draws (the accumulating context needs only the buildups). */
+void t3d_subpixel_offset(t3d_context *ctx, double dx, double dy);
+void t3d_get_subpixel_offset(const t3d_context *ctx, double *dx, double *dy);
 
 /* Transparency (§4.7): draw(ctx, arg) draws the scene (without
  * clearing) once per layer; its surfaces carry the transmission set with
@@ -261,6 +267,12 @@ int t3d_transparency_scene(t3d_context *ctx, int max_layers, double r,
 			   double g, double b,
 			   void (*draw)(t3d_context *ctx, void *arg), void *arg);
 void t3d_transmission(t3d_context *ctx, double t);
+/* The same for transparent surfaces over what the window and the Z
+ * buffer already hold (an opaque scene drawn before, by any means):
+ * draw(ctx, arg) draws only the transparent surfaces; layers are peeled
+ * from the back, each composited over the window. Returns the layers. */
+int t3d_transparency_over(t3d_context *ctx, int max_layers,
+			  void (*draw)(t3d_context *ctx, void *arg), void *arg);
 
 /* Shadows (§4.9) by shadow volumes, per light source: model(ctx, arg)
  * draws the scene (without clearing; lit as the context's lights say),

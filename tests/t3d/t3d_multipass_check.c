@@ -199,6 +199,59 @@ static void check_transparency(Display *dpy, t3d_conn *conn)
 		       (unsigned long long)(st1.passes - st0.passes),
 		       t3d_error_message(c));
 	}
+	/* over an opaque scene already drawn: glass between a far opaque
+	 * wall (the "background") and a near opaque bar that hides it */
+	const double wall[3] = { 0.7, 0.7, 0.3 };
+	s.reversed = false;
+	s.l[1].t = 0.25;
+	t3d_depth_test(c, true);
+	t3d_clear(c, T3D_CLEAR_COLOR | T3D_CLEAR_DEPTH, 0, 0, 0, 1);
+	t3d_color3f(c, wall[0], wall[1], wall[2]);
+	rect(c, 0, 0, W, H, -8);
+	t3d_color3f(c, 1, 1, 1);
+	rect(c, 150, 20, 180, 220, -1); /* nearer than both panes */
+	int layers = t3d_transparency_over(c, 8, tdraw, &s);
+	int rc = layers >= 0 ? t3d_read_pixels(c, T3D_READ_COLOR, 0, 0, W, H,
+					       pix) : layers;
+	int bad = 0, n = 0, hidden = 0;
+	for (int y = 0; y < H && rc == T3D_OK; y += 3)
+		for (int x = 0; x < W; x += 3) {
+			double ox = x + 0.5, oy = H - y - 0.5, want[3];
+			bool edge = fabs(ox - 150) < 3 || fabs(ox - 180) < 3;
+			for (int i = 0; i < 2; i++) {
+				const double *r = s.l[i].rect;
+				if (fabs(ox - r[0]) < 3 || fabs(ox - r[2]) < 3 ||
+				    fabs(oy - r[1]) < 3 || fabs(oy - r[3]) < 3)
+					edge = true;
+			}
+			if (edge)
+				continue;
+			uint32_t p = pix[y * W + x];
+			if (ox > 150 && ox < 180 && oy > 20 && oy < 220) {
+				hidden++;
+				if ((p & 0xffffff) != 0xffffff && bad++ < 3)
+					printf("  pixel %d,%d under the near bar: %06x\n",
+					       x, y, p & 0xffffff);
+				continue;
+			}
+			model(&s, wall, ox, oy, want);
+			n++;
+			for (int k = 0; k < 3; k++)
+				if (abs(chan(p, k) - (int)lround(255 * want[k])) > 3) {
+					if (bad++ < 3)
+						printf("  pixel %d,%d %06x, want %.1f %.1f "
+						       "%.1f\n", x, y, p & 0xffffff,
+						       255 * want[0], 255 * want[1],
+						       255 * want[2]);
+					break;
+				}
+		}
+	result(rc == T3D_OK && bad == 0 && n > 1000 && hidden > 100 &&
+	       layers == 2, "transparency over an opaque scene (peeled from "
+	       "the back): %d samples within 3 of the model over the opaque "
+	       "wall, %d under a nearer opaque bar untouched (%d wrong), %d "
+	       "layers (%s)", n, hidden, bad, layers, t3d_error_message(c));
+	t3d_depth_test(c, false);
 	t3d_context_destroy(c);
 	XDestroyWindow(dpy, w);
 }
