@@ -19,6 +19,8 @@
 
 struct scene {
 	mesh *box, *ball, *column;
+	mesh *ball_shadow; /* a slightly smaller ball: no self-shadowing
+			    * of its faceted terminator */
 };
 
 static void model(t3d_context *c, void *arg)
@@ -44,7 +46,7 @@ static void casters(t3d_context *c, void *arg)
 {
 	const struct scene *s = arg;
 	mesh_shadow(c, s->box, 30);
-	mesh_shadow(c, s->ball, 30);
+	mesh_shadow(c, s->ball_shadow, 30);
 	mesh_shadow(c, s->column, 30);
 }
 
@@ -80,7 +82,8 @@ int main(int argc, char **argv)
 	}
 	struct scene s = { mesh_box(-2.2, -0.8, -1.0, 0.4, 0, 1.4),
 			   mesh_sphere(1.2, -0.6, 0.9, 0.9, 24, 48),
-			   mesh_cylinder(0.2, 1.8, 0.35, 0, 2.6, 20) };
+			   mesh_cylinder(0.2, 1.8, 0.35, 0, 2.6, 20),
+			   mesh_sphere(1.2, -0.6, 0.9, 0.86, 24, 48) };
 	t3d_context *c = d.ctx;
 	t3d_matrix_mode(c, T3D_PROJECTION);
 	t3d_perspective(c, 45, (double)d.w / d.h, 1, 60);
@@ -111,5 +114,6 @@ int main(int argc, char **argv)
 	mesh_free(s.box);
 	mesh_free(s.ball);
 	mesh_free(s.column);
+	mesh_free(s.ball_shadow);
 	return demo_close(&d);
 }

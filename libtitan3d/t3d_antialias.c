@@ -103,7 +103,10 @@ static int run(t3d_context *ctx, int n, const double (*off)[2],
 					"left a t3d_begin open");
 		compute(ctx, TB_COMPUTE_MAC, TB_SRC_QUAD, weight[k]);
 		ctx->n_passes++;
-		t3d_maybe_flush(ctx);
+		/* sent now: the draw callback may draw through another
+		 * context (t3d_subpixel_offset), whose next sample must not
+		 * overtake this filter phase */
+		t3d_flush(ctx);
 	}
 	compute(ctx, TB_COMPUTE_NORMALISE, TB_SRC_QUAD, 0);
 	return t3d_flush(ctx);

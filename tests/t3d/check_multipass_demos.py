@@ -6,7 +6,8 @@ box (each exactly the board's attenuation of the unshadowed picture's
 pixel) and unchanged lit points; transparency's layers beyond the first
 showing through; full-scene anti-aliasing smoothing the edges (less
 edge energy than the aliased picture); CSG's cavity walls; the
-radiosity room's colour bleeding. Prints PASS/FAIL lines; exit 1 on
+radiosity room's colour bleeding; the Figure 1 scene's walls, glass and
+anti-aliasing. Prints PASS/FAIL lines; exit 1 on
 failure.
 
 usage: check_multipass_demos.py DIR FRAMES"""
@@ -210,6 +211,19 @@ def radiosity(img):
            "the green one" % (bl[0] - bl[1], br[0] - br[1]))
 
 
+def figure1(img, noaa):
+    """the combined picture: the radiosity room's red and blue walls, the
+    magenta pane tinting what is behind it, and the whole frame
+    anti-aliased (less edge energy than the same frame without)"""
+    w, h, _ = img
+    l, r = px(img, 20, h // 2), px(img, w - 20, h // 2)
+    result(l[0] > l[2] + 60 and r[2] > r[0] + 60, "figure1: the room's left wall is red %s, the right blue %s" % (l, r))
+    m = px(img, 545, 400)
+    result(m[0] > m[1] + 30 and m[2] > m[1] + 30, "figure1: the magenta glass tints the floor behind it %s" % (m,))
+    e_aa, e_off = variation(img, 0, h), variation(noaa, 0, h)
+    result(e_aa < 0.8 * e_off, "figure1: anti-aliased, edge energy %d, without %d" % (e_aa, e_off))
+
+
 def main():
     d = sys.argv[1]
     frames = int(sys.argv[2]) if len(sys.argv) > 2 else 3
@@ -219,6 +233,7 @@ def main():
     fsaa(ld("fsaa.png"), ld("fsaa-off.png"))
     csg(ld("csg.png"))
     radiosity(ld("radiosity.png"))
+    figure1(ld("figure1.png"), ld("figure1-noaa.png"))
     return 1 if failed else 0
 
 
