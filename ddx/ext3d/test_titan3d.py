@@ -425,6 +425,20 @@ def contexts(c, major, tag):
     kind, head, data = c.reply()
     ins = (c.u32(data, 48) << 32) | c.u32(data, 52) if kind == 'reply' else 0
     check(ins > 0, '%s: page-ins in the context statistics (%d)' % (tag, ins))
+    # Z_QUAD may be a buildup buffer of the context's own (a second depth,
+    # CSG's stage depth of §4.10), even without a Z buffer; not a table
+    reg_z_quad, reg_clear_z, op_clear = 11, 13, 11
+    submit(ctx5, [hdr(OP_LOAD_REG, 0, 3), reg_z_quad, 3])
+    check(next_error() == (bad_packet, 0), '%s: Z_QUAD naming the TABLE '
+          'buffer -> BadPacket' % tag)
+    submit(ctx5, [hdr(OP_LOAD_REG, 0, 7), REG_DST_QUAD, 2, reg_z_quad, 5,
+                  reg_clear_z, 0x12345678, hdr(op_clear, 2, 5), 0, 0, 8, 8])
+    check(next_error() is None, '%s: Z_QUAD = BUILDUP2 and a depth CLEAR '
+          'into it' % tag)
+    c.request(major, 9, struct.pack(e + 'IHxxhhHH', ctx5, 5, 3, 3, 1, 1))
+    kind, head, data = c.reply()
+    check(kind == 'reply' and c.u32(data, 0) == 0x12345678,
+          '%s: the depth read back from BUILDUP2' % tag)
     c.request(major, 5, struct.pack(e + 'I', ctx5))
 
     # a window Composite redirected to a pixmap is not in pixel memory
