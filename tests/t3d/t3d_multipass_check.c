@@ -497,6 +497,14 @@ static void csg_box_draw(t3d_context *c, void *arg)
 	box_draw(c, csg_box);
 }
 
+static void csg_box2_draw(t3d_context *c, void *arg)
+{
+	static const double b2[6] = { 40, 100, 100, 140, -150, -50 };
+	(void)arg;
+	t3d_color3f(c, 0.2, 0.8, 0.3);
+	box_draw(c, b2);
+}
+
 static void check_csg(Display *dpy, t3d_conn *conn)
 {
 	Window w = make_window(dpy, 360, 320);
@@ -581,6 +589,33 @@ static void check_csg(Display *dpy, t3d_conn *conn)
 		       n_sph, diff ? "its front" : "empty", n_bg, bad,
 		       (unsigned long long)(st1.passes - st0.passes),
 		       t3d_error_message(c));
+	}
+	/* a union of two products: the sphere minus the box, and a second
+	 * box overlapping the sphere's left side, nearer than it */
+	{
+		t3d_csg_prim prims[3] = {
+			{ sphere_draw, NULL, false, 0 },
+			{ csg_box_draw, NULL, true, 0 },
+			{ csg_box2_draw, NULL, false, 1 } };
+		t3d_clear(c, T3D_CLEAR_COLOR | T3D_CLEAR_DEPTH, 0, 0, 0, 1);
+		int rc = t3d_csg_scene(c, prims, 3);
+		uint32_t got[4] = { 0 };
+		/* in box 2 and the sphere; box 2 alone; the cavity; the
+		 * sphere alone */
+		static const int at[4][2] = { { 95, 120 }, { 60, 120 }, { 160, 120 },
+					      { 160, 60 } };
+		for (int i = 0; i < 4 && rc == T3D_OK; i++)
+			rc = t3d_read_pixels(c, T3D_READ_COLOR, at[i][0],
+					     H - at[i][1], 1, 1, &got[i]);
+		const uint32_t box2 = 0x33cc4d, box = 0x1a80e6, sphere = 0xe6991a;
+		for (int i = 0; i < 4; i++)
+			got[i] &= 0xffffff;
+		result(rc == T3D_OK && got[0] == box2 && got[1] == box2 &&
+		       got[2] == box && got[3] == sphere, "CSG, the union of two "
+		       "products: the nearer second box over the sphere %06x and "
+		       "beside it %06x (want %06x), the first product's cavity "
+		       "%06x (%06x) and sphere %06x (%06x) (%s)", got[0], got[1],
+		       box2, got[2], box, got[3], sphere, t3d_error_message(c));
 	}
 	t3d_context_destroy(c);
 	XDestroyWindow(dpy, w);
