@@ -10,6 +10,8 @@
  * model's time for the real board (the context's board cycles, the
  * busiest IPE's, at 40 MHz), the draw phases per frame and the pixels the
  * board wrote. Radiosity's frame is one board pass of two hemi-cubes;
+ * figure1's the demo's combined picture (3 x 3 samples, both contexts'
+ * cycles and passes);
  * the hemi-cube read-back is measured on its own:
  *
  *   mp readback host_mcells=R model_mcells=R paper_mcells=64
@@ -30,6 +32,7 @@
 
 #include <X11/Xlibint.h>
 
+#include "figure1_scene.h"
 #include "shapes.h"
 #include "titan3d.h"
 #include "titan3dproto.h"
@@ -347,6 +350,37 @@ int main(int argc, char **argv)
 		       (double)(st1.passes - st0.passes) / n,
 		       (double)(st1.pixels - st0.pixels) / n, n);
 	}
+	/* the Figure 1 scene: both contexts' board time and passes */
+	static struct fig g;
+	t3d_radiosity_info info;
+	if (fig_init(&g, conn, win, 300, &info)) {
+		t3d_stats a0, a1, b0, b1;
+		long n = 0;
+		t3d_stats_get(c, &a0);
+		t3d_stats_get(g.scene, &b0);
+		double t0 = now_s(), t1;
+		do {
+			fig_frame(&g, n);
+			t3d_antialias_filter(c, T3D_FILTER_TENT, 2, 3, fig_sample, &g);
+			t3d_finish(c);
+			n++;
+			t1 = now_s();
+		} while ((t1 - t0) * 1e3 < ms || n < 3);
+		t3d_stats_get(c, &a1);
+		t3d_stats_get(g.scene, &b1);
+		if (t3d_error(c) || t3d_error(g.scene))
+			printf("# figure1 failed: %s%s\n", t3d_error_message(c),
+			       t3d_error_message(g.scene));
+		else
+			printf("mp figure1 host_ms=%.4g model_ms=%.4g passes=%.4g "
+			       "pixels=%.4g frames=%ld\n", (t1 - t0) * 1e3 / n,
+			       (double)(a1.cycles - a0.cycles + b1.cycles - b0.cycles) /
+				       CLOCK_HZ * 1e3 / n,
+			       (double)(a1.passes - a0.passes + b1.passes - b0.passes) / n,
+			       (double)(a1.pixels - a0.pixels + b1.pixels - b0.pixels) / n,
+			       n);
+	}
+	fig_fini(&g);
 	readback(dpy, c, ms);
 	t3d_close(conn);
 	XCloseDisplay(dpy);

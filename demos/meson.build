@@ -4,7 +4,7 @@
 png_t3d = dependency('libpng', required : false)
 if is_variable('libtitan3d_dep') and png_t3d.found()
   demo_lib = static_library('t3d_demo', 'demo.c', 'teapot_data.c', 'bezier.c',
-    'shapes.c',
+    'shapes.c', 'figure1_scene.c',
     dependencies : [libtitan3d_dep, png_t3d, m_dep])
   demo_dep = declare_dependency(link_with : demo_lib,
     dependencies : [libtitan3d_dep, png_t3d, m_dep])

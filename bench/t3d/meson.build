@@ -13,6 +13,7 @@ if is_variable('libtitan3d_dep')
   # closed meshes
   t3d_mp_bench = executable('t3d_mp_bench',
     '../t3d_mp_bench.c', '../../demos/shapes.c',
+    '../../demos/figure1_scene.c',
     include_directories : include_directories('../../proto', '../../demos'),
     dependencies : [libtitan3d_dep, x11_t3d, m_dep],
   )
