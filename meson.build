@@ -32,6 +32,7 @@ if xserver_found
   subdir('xlib_ops')
   subdir('ddx')
   subdir('tools')
+  subdir('tests/render')
 endif
 # issue 8: libtitan3d's integration client and demos (libX11, libXext)
 subdir('tests/t3d')

@@ -148,6 +148,17 @@ struct tb_instr {
 			uint32_t src, a0, a1, arg;
 		} compute;
 		struct {
+			tb_rect rect;
+			bool ca; /* component alpha */
+			uint32_t dfmt;
+			struct tb_cmp_operand {
+				uint32_t kind, fmt, a0, a1;
+				bool repeat;
+				int w, h;
+				int32_t ox, oy;
+			} src, mask;
+		} composite; /* COMPOSITE (render_composite.c) */
+		struct {
 			tb_rect bbox;
 			uint64_t k;
 			tb_linfn s, zc, nl, nh;

@@ -16,12 +16,13 @@
 #include <string.h>
 
 #include "iop_priv.h"
+#include "render_composite.h"
 
 static const char *const op_names[TB_OP_COUNT] = {
 	"NOP", "LOAD_REG", "FILL_RECT", "SPANS", "LINE", "TRIANGLE", "QUAD",
 	"BITMAP", "COPY_AREA", "DMA_WRITE", "DMA_READ", "CLEAR", "FENCE",
 	"VIDEO", "TABLE_LOAD", "SPHERE", "COMPUTE", "POLYLINE", "PATTERN",
-	"DIAG"
+	"DIAG", "COMPOSITE"
 };
 
 static const char *const err_names[TB_ERR_COUNT] = {
@@ -61,6 +62,7 @@ static bool decode(struct iop *c)
 	case TB_OP_POLYLINE: return iop_decode_polyline(c);
 	case TB_OP_SPHERE: return iop_decode_sphere(c);
 	case TB_OP_COMPUTE: return iop_decode_compute(c);
+	case TB_OP_COMPOSITE: return iop_decode_composite(c);
 	}
 	if (c->in.op < TB_OP_COUNT)
 		return iop_fail(c, TB_ERR_OPCODE, "%s is not implemented on "
@@ -106,6 +108,7 @@ static void execute(struct iop *c, struct tb_exec *e)
 		impl->compute(e);
 		compute_finish(e);
 		break;
+	case TB_OP_COMPOSITE: composite_run(e); break;
 	}
 }
 

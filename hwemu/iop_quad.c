@@ -49,6 +49,9 @@ void iop_setup_pl(const tb_board *b, const struct tb_instr *in,
 		ztest = reg[TB_REG_ZFUNC] != TB_Z_ALWAYS;
 	} else if (in->op == TB_OP_COMPUTE) {
 		rop = TB_ROP_COPY; /* the operation replaces the raster op */
+	} else if (in->op == TB_OP_COMPOSITE) {
+		rop = TB_ROP_COPY; /* RENDER has no raster op or plane mask */
+		pm = 0xffffffffu;
 	}
 	unsigned pass = 0;
 	if ((in->op == TB_OP_TRIANGLE || in->op == TB_OP_QUAD) &&
@@ -108,6 +111,11 @@ static void quads_used(const tb_board *b, const struct tb_instr *in,
 		break;
 	case TB_OP_COPY_AREA:
 		*dst = *src = true;
+		break;
+	case TB_OP_COMPOSITE:
+		*dst = true;
+		*src = in->u.composite.src.kind == TB_CMP_QUAD ||
+		       in->u.composite.mask.kind == TB_CMP_QUAD;
 		break;
 	case TB_OP_DMA_READ:
 		*src = true;
@@ -239,6 +247,7 @@ static void written_rows(const struct tb_instr *in, int *y, int *h)
 	case TB_OP_PATTERN: r = &in->u.pattern.rect; break;
 	case TB_OP_SPHERE: r = &in->u.sphere.bbox; break;
 	case TB_OP_COMPUTE: r = &in->u.compute.rect; break;
+	case TB_OP_COMPOSITE: r = &in->u.composite.rect; break;
 	case TB_OP_TABLE_LOAD: r = &in->u.table.fp; break;
 	case TB_OP_DMA_WRITE:
 		if (in->u.dma.format == TB_DMA_3D_PHYSICAL) {

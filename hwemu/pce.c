@@ -258,6 +258,22 @@ void pce_chain_for(const tb_board *b, const struct tb_instr *in,
 			chain_add(c, TB_PCE_MEMOP_ZTEST);
 		chain_add(c, memop_for(pl));
 		break;
+	case TB_OP_COMPOSITE: /* ISA 3: one draw_compute per operand */
+		chain_add(c, TB_PCE_ADJUST_ID);
+		chain_add(c, TB_PCE_SCAN_LINE);
+		for (int k = 0; k < 2; k++) {
+			const struct tb_cmp_operand *o =
+				k ? &in->u.composite.mask : &in->u.composite.src;
+			if (o->kind == TB_CMP_DATA)
+				chain_add(c, TB_PCE_DRAW_DMA);
+			else if (o->kind == TB_CMP_QUAD)
+				chain_add(c, TB_PCE_DRAW_COPY);
+			else if (o->kind == TB_CMP_SOLID)
+				chain_add(c, TB_PCE_DRAW_FLAT);
+		}
+		chain_add(c, TB_PCE_COMPOSITE);
+		chain_add(c, TB_PCE_MEMOP_RMW); /* reads d */
+		break;
 	case TB_OP_PATTERN:
 		chain_add(c, TB_PCE_ADJUST_ID);
 		chain_add(c, TB_PCE_SCAN_BIDIRECT);

@@ -13,6 +13,9 @@ xlib_ops_sources = files(
   'xo_line.c',
   'xo_rect.c',
   'xo_render.c',
+  'xo_render_composite.c',
+  'xo_render_glyphs.c',
+  'xo_render_traps.c',
   'xo_screen.c',
   'xo_wid.c',
 )

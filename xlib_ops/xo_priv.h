@@ -68,6 +68,12 @@ typedef struct xo_screen {
 	AddTrapsProcPtr AddTraps;
 	AddTrianglesProcPtr AddTriangles;
 	RasterizeTrapezoidProcPtr RasterizeTrapezoid;
+	/* RENDER requests on windows by type (xo_render_priv.h): on the
+	 * board, on pixman; the fallback reasons logged so far */
+	uint64_t render_board[8], render_fallbacks[8];
+#define XO_RENDER_WHY_MAX 16
+	const char *render_why[XO_RENDER_WHY_MAX];
+	int render_nwhy;
 } xo_screen;
 
 typedef struct xo_gc {

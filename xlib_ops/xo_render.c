@@ -1,12 +1,46 @@
 /*
- * RENDER on windows: fb (pixman) draws into the rgba quadrant's data plane
- * directly, so each entry point that may touch window pixels is bracketed
- * with xo_prepare_access / xo_finish_access, EXA's PrepareAccess /
- * FinishAccess seam: the engine is flushed and waited for, and the board
- * counts a fallback (the DESIGN's "anything that must touch window pixels
- * directly ... is counted"). Pictures on pixmaps cost nothing.
+ * RENDER on windows (§4.5 compositing): Composite onto a window runs as
+ * the board's COMPOSITE packets (xo_render_composite.c); CompositeGlyphs
+ * is fbGlyphs' (the glyphs ADDed into a mask in system memory, then one
+ * Composite of the source through it, or one per glyph without a mask
+ * format: xo_render_glyphs.c) and FillRectangles mi's (core fills for Src
+ * and Clear, else Composite of a solid), so both reach the board through
+ * Composite.
+ * What the board cannot do exactly, and the trapezoid and triangle
+ * requests, go to fb (pixman), which draws into the rgba quadrant's data
+ * plane directly: bracketed with xo_prepare_access / xo_finish_access,
+ * EXA's PrepareAccess / FinishAccess seam (flushed, waited for, counted
+ * as a fallback, and counted here per request type). Pictures on pixmaps
+ * cost nothing. docs/render.md lists the cases.
  */
-#include "xo_priv.h"
+#include "xo_render_priv.h"
+
+/* not yet on the board: its rasterisation into the mask is pixman's */
+#define TRAP_WHY "trapezoid and triangle rasterisation not on the board"
+
+static const char *const req_names[XO_RQ_COUNT] = {
+	"Composite", "CompositeGlyphs", "FillRectangles", "Trapezoids",
+	"Triangles", "AddTraps", "AddTriangles", "RasterizeTrapezoid"
+};
+
+/* A request of type rq that touched window pixels went to pixman; the
+ * first time for each reason it is logged. */
+static void count_fallback(ScreenPtr screen, enum xo_render_req rq,
+			   const char *why)
+{
+	xo_screen *s = xo_scr(screen);
+
+	s->render_fallbacks[rq]++;
+	if (!why)
+		why = "not done by the board";
+	for (int k = 0; k < s->render_nwhy; k++)
+		if (s->render_why[k] == why)
+			return;
+	if (s->render_nwhy < XO_RENDER_WHY_MAX)
+		s->render_why[s->render_nwhy++] = why;
+	LogMessageVerb(X_INFO, 0, "Xtitan: RENDER %s on pixman (host fallback): "
+		   "%s\n", req_names[rq], why);
+}
 
 static Bool pict_in_engine(PicturePtr p)
 {
@@ -37,41 +71,81 @@ static void xo_Composite(CARD8 op, PicturePtr src, PicturePtr mask,
 			 INT16 xd, INT16 yd, CARD16 w, CARD16 h)
 {
 	ScreenPtr screen = dst->pDrawable->pScreen;
+	const char *why = "a window read into a pixmap";
+	Bool touch = pict_in_engine(src) || pict_in_engine(mask) ||
+		     pict_in_engine(dst);
 
-	BRACKET(screen, pict_in_engine(src) || pict_in_engine(mask) ||
-		pict_in_engine(dst),
+	if (pict_in_engine(dst)) {
+		if (xo_render_composite(op, src, mask, dst, xs, ys, xm, ym,
+					xd, yd, w, h, &why)) {
+			xo_scr(screen)->render_board[XO_RQ_COMPOSITE]++;
+			return;
+		}
+	}
+	if (touch)
+		count_fallback(screen, XO_RQ_COMPOSITE, why);
+	BRACKET(screen, touch,
 		PS_CALL(screen, Composite, (*ps_->Composite)(op, src, mask, dst,
 			xs, ys, xm, ym, xd, yd, w, h)));
 }
 
+/* On a window: fbGlyphs' compositing with the window's composites on the
+ * board (xo_render_glyphs.c). */
 static void xo_Glyphs(CARD8 op, PicturePtr src, PicturePtr dst,
 		      PictFormatPtr mf, INT16 xs, INT16 ys, int nlist,
 		      GlyphListPtr lists, GlyphPtr *glyphs)
 {
 	ScreenPtr screen = dst->pDrawable->pScreen;
 
-	BRACKET(screen, pict_in_engine(src) || pict_in_engine(dst),
+	Bool touch = pict_in_engine(src) || pict_in_engine(dst);
+	const char *why = "a window source onto a pixmap";
+
+	if (pict_in_engine(dst) &&
+	    xo_render_glyphs(op, src, dst, mf, xs, ys, nlist, lists, glyphs,
+			     &why)) {
+		xo_scr(screen)->render_board[XO_RQ_GLYPHS]++;
+		return;
+	}
+	if (touch)
+		count_fallback(screen, XO_RQ_GLYPHS, why);
+	BRACKET(screen, touch,
 		PS_CALL(screen, Glyphs, (*ps_->Glyphs)(op, src, dst, mf, xs, ys,
 			nlist, lists, glyphs)));
 }
 
+/* mi's: core fills (on the board) for Src and Clear, else Composite of a
+ * solid picture per rectangle (xo_Composite); fb's is mi's too. */
 static void xo_CompositeRects(CARD8 op, PicturePtr dst, xRenderColor *color,
 			      int n, xRectangle *rects)
 {
 	ScreenPtr screen = dst->pDrawable->pScreen;
 
-	BRACKET(screen, pict_in_engine(dst),
-		PS_CALL(screen, CompositeRects, (*ps_->CompositeRects)(op, dst,
-			color, n, rects)));
+	if (pict_in_engine(dst))
+		xo_scr(screen)->render_board[XO_RQ_FILL_RECTANGLES]++;
+	PS_CALL(screen, CompositeRects, (*ps_->CompositeRects)(op, dst,
+		color, n, rects));
 }
 
+/* On a window: fbTrapezoids' compositing, the mask rasterised by pixman
+ * and the composite on the board (xo_render_traps.c). */
 static void xo_Trapezoids(CARD8 op, PicturePtr src, PicturePtr dst,
 			  PictFormatPtr mf, INT16 xs, INT16 ys, int n,
 			  xTrapezoid *traps)
 {
 	ScreenPtr screen = dst->pDrawable->pScreen;
+	Bool touch = pict_in_engine(src) || pict_in_engine(dst);
 
-	BRACKET(screen, pict_in_engine(src) || pict_in_engine(dst),
+	if (pict_in_engine(dst) &&
+	    xo_render_trapezoids(op, src, dst, mf, xs, ys, n, traps)) {
+		xo_scr(screen)->render_board[XO_RQ_TRAPEZOIDS]++;
+		return;
+	}
+	if (touch)
+		count_fallback(screen, XO_RQ_TRAPEZOIDS, pict_in_engine(dst)
+			       ? "a4 mask, non-Porter-Duff operator or "
+				 "coordinates beyond 16 bits"
+			       : "a window source onto a pixmap");
+	BRACKET(screen, touch,
 		PS_CALL(screen, Trapezoids, (*ps_->Trapezoids)(op, src, dst, mf,
 			xs, ys, n, traps)));
 }
@@ -82,6 +156,8 @@ static void xo_Triangles(CARD8 op, PicturePtr src, PicturePtr dst,
 {
 	ScreenPtr screen = dst->pDrawable->pScreen;
 
+	if (pict_in_engine(src) || pict_in_engine(dst))
+		count_fallback(screen, XO_RQ_TRIANGLES, TRAP_WHY);
 	BRACKET(screen, pict_in_engine(src) || pict_in_engine(dst),
 		PS_CALL(screen, Triangles, (*ps_->Triangles)(op, src, dst, mf,
 			xs, ys, n, tris)));
@@ -91,6 +167,8 @@ static void xo_AddTraps(PicturePtr p, INT16 xo, INT16 yo, int n, xTrap *traps)
 {
 	ScreenPtr screen = p->pDrawable->pScreen;
 
+	if (pict_in_engine(p))
+		count_fallback(screen, XO_RQ_ADD_TRAPS, TRAP_WHY);
 	BRACKET(screen, pict_in_engine(p),
 		PS_CALL(screen, AddTraps, (*ps_->AddTraps)(p, xo, yo, n,
 			traps)));
@@ -101,6 +179,8 @@ static void xo_AddTriangles(PicturePtr p, INT16 xo, INT16 yo, int n,
 {
 	ScreenPtr screen = p->pDrawable->pScreen;
 
+	if (pict_in_engine(p))
+		count_fallback(screen, XO_RQ_ADD_TRIANGLES, TRAP_WHY);
 	BRACKET(screen, pict_in_engine(p),
 		PS_CALL(screen, AddTriangles, (*ps_->AddTriangles)(p, xo, yo, n,
 			tris)));
@@ -111,6 +191,8 @@ static void xo_RasterizeTrapezoid(PicturePtr p, xTrapezoid *trap, int xo,
 {
 	ScreenPtr screen = p->pDrawable->pScreen;
 
+	if (pict_in_engine(p))
+		count_fallback(screen, XO_RQ_RASTERIZE_TRAPEZOID, TRAP_WHY);
 	BRACKET(screen, pict_in_engine(p),
 		PS_CALL(screen, RasterizeTrapezoid, (*ps_->RasterizeTrapezoid)(
 			p, trap, xo, yo)));
@@ -147,6 +229,12 @@ void xo_render_fini(ScreenPtr screen)
 
 	if (!ps || ps->Composite != xo_Composite)
 		return;
+	for (int k = 0; k < XO_RQ_COUNT; k++)
+		if (s->render_board[k] || s->render_fallbacks[k])
+			LogMessage(X_INFO, "Xtitan: RENDER %s: %llu on the "
+				   "board, %llu on pixman\n", req_names[k],
+				   (unsigned long long)s->render_board[k],
+				   (unsigned long long)s->render_fallbacks[k]);
 	UNWRAP(Composite);
 	UNWRAP(Glyphs);
 	UNWRAP(CompositeRects);

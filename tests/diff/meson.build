@@ -2,5 +2,6 @@
 # run it through tests/diff/run, which starts both servers.
 xdiff_exe = executable('xdiff',
   'xdiff.c', 'target.c', 'scene.c', 'gcgen.c', 'ops.c', 'compare.c', 'png.c',
-  dependencies : [dependency('x11'), dependency('libpng'), m_dep],
+  'render.c',
+  dependencies : [dependency('x11'), dependency('xrender'), dependency('libpng'), m_dep],
   install : false)

@@ -16,6 +16,7 @@
 #include <string.h>
 
 #include "xdiff.h"
+#include "xdiff_render.h"
 
 typedef struct op {
 	xd_target *t;
@@ -621,6 +622,24 @@ static void op_poly_text16(op *p) { op_poly_text(p, true); }
 static void op_image_text8(op *p) { op_image_text(p, false); }
 static void op_image_text16(op *p) { op_image_text(p, true); }
 
+/* RENDER (render.c): the op's drawable, described in full */
+static void op_render(op *p, void (*fn)(xd_target *, xd_rng *, int, int, int,
+					char *, size_t))
+{
+	fn(p->t, p->r, p->dst, p->dw, p->dh, p->desc + p->o, p->len - p->o);
+	p->o += strlen(p->desc + p->o);
+}
+static void op_render_composite(op *p) { op_render(p, xd_render_composite); }
+static void op_render_glyphs(op *p) { op_render(p, xd_render_glyphs); }
+static void op_render_fill(op *p) { op_render(p, xd_render_fill); }
+static void op_render_traps(op *p) { op_render(p, xd_render_traps); }
+
+static bool is_render(void (*run)(op *))
+{
+	return run == op_render_composite || run == op_render_glyphs ||
+	       run == op_render_fill || run == op_render_traps;
+}
+
 static const family families[] = {
 	{ "PolyPoint", 5, op_poly_point },
 	{ "PolyLine", 10, op_poly_line },
@@ -640,7 +659,18 @@ static const family families[] = {
 	{ "ClearArea", 3, op_clear_area },
 	{ "Window", 6, op_window },
 	{ "GetImage", 2, op_get_image },
+	{ "RenderComposite", 6, op_render_composite },
+	{ "RenderCompositeGlyphs", 4, op_render_glyphs },
+	{ "RenderFillRectangles", 3, op_render_fill },
+	{ "RenderTrapezoids", 2, op_render_traps },
 };
+
+bool xd_render = true;
+
+static int weight(const family *f)
+{
+	return !xd_render && is_render(f->run) ? 0 : f->weight;
+}
 
 /* Runs one random op on target t from stream r and describes it. */
 void xd_op_run(xd_target *t, xd_rng *r, char *desc, size_t len)
@@ -649,15 +679,15 @@ void xd_op_run(xd_target *t, xd_rng *r, char *desc, size_t len)
 	desc[0] = 0;
 	int total = 0;
 	for (size_t i = 0; i < sizeof families / sizeof families[0]; i++)
-		total += families[i].weight;
+		total += weight(&families[i]);
 	int k = xd_range(r, 0, total - 1);
 	const family *f = families;
-	while (k >= f->weight)
-		k -= f->weight, f++;
+	while (k >= weight(f))
+		k -= weight(f), f++;
 	pick_target(&p);
 	f->run(&p);
 	bool uses_gc = f->run != op_clear_area && f->run != op_window && f->run != op_get_image &&
-		       p.dst != XD_BITMAP;
+		       !is_render(f->run) && p.dst != XD_BITMAP;
 	if (uses_gc)
 		say_gc(&p);
 }

@@ -70,7 +70,7 @@ static void usage(void)
 {
 	fprintf(stderr,
 		"usage: xdiff -a DISPLAY -b DISPLAY [-seeds SPEC] [-ops N] [-step] [-minimize] [-nobisect]\n"
-		"             [-only OPS] [-out DIR] [-list] [-save] [-noborders] [-v]\n"
+		"             [-only OPS] [-out DIR] [-list] [-save] [-noborders] [-norender] [-v]\n"
 		"  -seeds SPEC  seeds to run: 7, 1-200, 1,5,9-12 (default 1-50)\n"
 		"  -ops N       ops per seed (default 60)\n"
 		"  -step        compare images after every op (slower; names the first differing op at once)\n"
@@ -83,6 +83,7 @@ static void usage(void)
 		"  -save        also save the final image of every seed (DIR/seedN-a.png), to look at\n"
 		"  -retries N   straight runs per prefix when bisecting an intermittent difference (default 4)\n"
 		"  -noborders   force every window border width to 0 (to look past a known border bug)\n"
+		"  -norender    no RENDER requests (the core op streams of before)\n"
 		"  -v           print a line per seed\n");
 	exit(2);
 }
@@ -365,6 +366,7 @@ int main(int argc, char **argv)
 		else if (!strcmp(a, "-list")) o.list = true;
 		else if (!strcmp(a, "-save")) o.save = true;
 		else if (!strcmp(a, "-noborders")) xd_no_borders = true;
+		else if (!strcmp(a, "-norender")) xd_render = false;
 		else if (!strcmp(a, "-retries") && v) retries = atoi(v) > 0 ? atoi(v) : 1, i++;
 		else if (!strcmp(a, "-v")) o.verbose = true;
 		else {

@@ -93,6 +93,8 @@ extern const char *const xd_font_names[XD_NFONT];
 /* -noborders: every window border width forced to 0 (a debugging aid for
  * looking past a known border bug; the random streams stay the same). */
 extern bool xd_no_borders;
+/* -norender: no RENDER requests (render.c), the core streams of before */
+extern bool xd_render;
 extern const char *const xd_function_names[16];
 
 /* target.c: connecting, fonts, events and errors */

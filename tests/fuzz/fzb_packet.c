@@ -204,6 +204,52 @@ static size_t compute_small(fzb_in *in, fzb_buf *buf, uint32_t *w)
 	return TB_COMPUTE_WORDS;
 }
 
+/* COMPOSITE (ISA 3): a random operator over a small rectangle, the
+ * source and mask solid, in the data buffer (any format, repeat, offsets
+ * off the image) or a rectangle of SRC_QUAD; component alpha sometimes */
+static void composite_operand(fzb_in *in, fzb_buf *buf, uint32_t *byte,
+			      uint32_t *w, int mask)
+{
+	uint32_t kind = below(in, 4), fmt = below(in, TB_CFMT_COUNT);
+	uint32_t iw = 1 + below(in, 24), ih = 1 + below(in, 24);
+	if (!mask && kind == TB_CMP_NONE)
+		kind = TB_CMP_SOLID;
+	if (kind == TB_CMP_SOLID)
+		fmt = TB_CFMT_A8R8G8B8;
+	if (kind == TB_CMP_QUAD)
+		fmt = below(in, 2);
+	*byte = TB_COMPOSITE_OPERAND(kind, fmt, below(in, 2));
+	w[0] = w[1] = w[2] = 0;
+	w[3] = (uint32_t)((int32_t)below(in, 40) - 10);
+	w[4] = (uint32_t)((int32_t)below(in, 40) - 10);
+	if (kind == TB_CMP_SOLID) {
+		w[0] = fzb_u8(in) * 0x01010101u;
+	} else if (kind == TB_CMP_DATA) {
+		uint32_t row = fmt == TB_CFMT_A1 ? (iw + 7) / 8
+			       : fmt == TB_CFMT_A8 ? iw : 4 * iw;
+		w[1] = row;
+		w[0] = data_add(in, buf, (size_t)row * ih);
+		w[2] = iw | ih << 16;
+	} else if (kind == TB_CMP_QUAD) {
+		w[0] = below(in, TB_QUAD_W - 24);
+		w[1] = below(in, TB_QUAD_H - 24);
+		w[2] = iw | ih << 16;
+	}
+}
+
+static size_t composite_small(fzb_in *in, fzb_buf *buf, uint32_t *w)
+{
+	uint32_t sb, mb;
+	small_rect(in, w + 1);
+	composite_operand(in, buf, &sb, w + 6, 0);
+	composite_operand(in, buf, &mb, w + 11, 1);
+	w[5] = TB_COMPOSITE_FORMATS(below(in, 2), sb, mb,
+				    (mb & 3u) != TB_CMP_NONE && below(in, 2));
+	w[0] = TB_HDR(TB_OP_COMPOSITE, below(in, TB_RENDER_OP_COUNT),
+		      TB_COMPOSITE_WORDS);
+	return TB_COMPOSITE_WORDS;
+}
+
 static size_t table_load(fzb_in *in, fzb_buf *buf, uint32_t *w)
 {
 	w[1] = below(in, 8);                  /* pattern slot */
@@ -288,6 +334,8 @@ static size_t packet_valid(fzb_in *in, fzb_buf *buf, uint32_t *w,
 		return compute_small(in, buf, w);
 	case TB_OP_TABLE_LOAD:
 		return table_load(in, buf, w);
+	case TB_OP_COMPOSITE:
+		return composite_small(in, buf, w);
 	case TB_OP_SPHERE:
 		return sphere_small(in, w);
 	case TB_OP_POLYLINE:

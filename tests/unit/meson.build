@@ -21,3 +21,15 @@ test_model = executable('test_model',
   dependencies : [hwemu_dep, cmocka_dep, m_dep],
 )
 test('model', test_model, suite : 'unit', timeout : 300)
+
+# COMPOSITE (ISA 3) against pixman itself, the stock Xvfb's arithmetic.
+pixman_unit_dep = dependency('pixman-1', required : false)
+if pixman_unit_dep.found()
+  test_render_composite = executable('test_render_composite',
+    'test_render_composite.c', 'test_util.c',
+    include_directories : hwemu_priv_inc,
+    dependencies : [hwemu_dep, cmocka_dep, pixman_unit_dep],
+  )
+  test('render_composite', test_render_composite, suite : 'unit',
+       timeout : 300)
+endif

@@ -132,4 +132,27 @@ void tb_emit_sphere(tb_cmdbuf *cb, uint32_t flags, const tb_sphere *sp);
 tb_linfn tb_edge_through(int x0, int y0, int x1, int y1);
 tb_linfn tb_plane_through(const int xy[3][2], const int64_t v[3]);
 
+/* ISA version 3: a RENDER composite (TB_OP_COMPOSITE, titan/isa.h) of
+ * rectangle x, y, w, h of DST_QUAD in format dfmt, operands src and mask
+ * (mask NULL: none; ca: its component alpha). cmdbuf_composite.c. */
+typedef struct tb_cmp_image {
+	enum tb_cmp_kind kind;
+	enum tb_cmp_format fmt;
+	bool repeat;
+	uint32_t a0, a1; /* SOLID: pixel, 0; DATA: offset, stride; QUAD: x, y */
+	int w, h;        /* the image's size (SOLID: 0, 0) */
+	int32_t ox, oy;  /* the image pixel under the rectangle's corner */
+} tb_cmp_image;
+void tb_emit_composite(tb_cmdbuf *cb, enum tb_render_op op, int x, int y,
+		       int w, int h, enum tb_cmp_format dfmt,
+		       const tb_cmp_image *src, const tb_cmp_image *mask,
+		       bool ca);
+/* pixman's reduction of an operator when the source (source and mask)
+ * or the destination is opaque (formats without alpha, solids of alpha
+ * 0xffff): the same pixels, except for Saturate, which pixman computes
+ * in floating point only when it is not reduced; a host that wants
+ * pixman's pixels reduces before it emits. */
+enum tb_render_op tb_composite_reduce(enum tb_render_op op, bool src_opaque,
+				      bool dst_opaque);
+
 #endif

@@ -58,7 +58,8 @@ enum tb_opcode {
 	TB_OP_POLYLINE = 0x11,
 	TB_OP_PATTERN = 0x12,
 	TB_OP_DIAG = 0x13,
-	TB_OP_COUNT = 0x14
+	TB_OP_COMPOSITE = 0x14, /* ISA 3: RENDER compositing (below) */
+	TB_OP_COUNT = 0x15
 };
 
 /* Registers loaded by TB_OP_LOAD_REG. */
@@ -431,5 +432,51 @@ enum tb_pd_op {
 
 #define TB_POLYLINE_STYLE_WORD(slot, offset, repeat) \
 	((uint32_t)(slot) | (uint32_t)(offset) << 8 | (uint32_t)(repeat) << 16)
+
+/* TB_OP_COMPOSITE (ISA version 3; §4.5 compositing, §2.3 generalized
+ * alpha): X RENDER's Composite over a rectangle of DST_QUAD with pixman's
+ * 8-bit arithmetic (docs/isa.md, docs/render.md). flags = operator,
+ * enum tb_render_op; words after header:
+ *   x, y, w, h      destination rectangle
+ *   formats         bits 0-1 the destination's format (A8R8G8B8 or
+ *                   X8R8G8B8: its bits 24-31 read as 0xff and kept),
+ *                   bits 8-15 the source operand, bits 16-23 the mask
+ *                   operand (TB_COMPOSITE_OPERAND), bit 24 component
+ *                   alpha (the mask's four channels)
+ *   source          a0, a1, size, ox, oy (five words)
+ *   mask            the same
+ * An operand is an image of size = w | h << 16 pixels: SOLID (a0 the
+ * premultiplied a8r8g8b8 value, the others 0), DATA (rows in the data
+ * buffer: a0 byte offset, a1 stride in bytes) or QUAD (a rectangle of
+ * SRC_QUAD at a0, a1; A8R8G8B8 / X8R8G8B8 only), read in full before the
+ * packet writes. Destination pixel (x + i, y + j) reads the operand at
+ * (ox + i, oy + j) (ox, oy signed): with REPEAT taken modulo the size,
+ * else outside the image it is 0 (transparent). The mask operand may be
+ * NONE. */
+enum tb_render_op {
+	TB_RENDER_CLEAR = 0, TB_RENDER_SRC, TB_RENDER_DST, TB_RENDER_OVER,
+	TB_RENDER_OVER_REVERSE, TB_RENDER_IN, TB_RENDER_IN_REVERSE,
+	TB_RENDER_OUT, TB_RENDER_OUT_REVERSE, TB_RENDER_ATOP,
+	TB_RENDER_ATOP_REVERSE, TB_RENDER_XOR, TB_RENDER_ADD,
+	TB_RENDER_SATURATE, TB_RENDER_OP_COUNT
+};
+enum tb_cmp_kind {
+	TB_CMP_NONE = 0, TB_CMP_SOLID = 1, TB_CMP_DATA = 2, TB_CMP_QUAD = 3
+};
+enum tb_cmp_format {
+	TB_CFMT_A8R8G8B8 = 0, /* 32 bits, alpha in bits 24-31 */
+	TB_CFMT_X8R8G8B8 = 1, /* 32 bits, alpha 0xff */
+	TB_CFMT_A8 = 2,       /* 8 bits: alpha only */
+	TB_CFMT_A1 = 3,       /* 1 bit, LSB first: alpha 0 or 0xff */
+	TB_CFMT_COUNT = 4
+};
+#define TB_CMP_REPEAT 0x20u
+#define TB_COMPOSITE_OPERAND(kind, fmt, repeat) \
+	((uint32_t)(kind) | (uint32_t)(fmt) << 2 | ((repeat) ? TB_CMP_REPEAT : 0))
+#define TB_COMPOSITE_FORMATS(dst, src, mask, ca) \
+	((uint32_t)(dst) | (uint32_t)(src) << 8 | (uint32_t)(mask) << 16 | \
+	 ((ca) ? 1u << 24 : 0))
+#define TB_COMPOSITE_CA (1u << 24)
+#define TB_COMPOSITE_WORDS 16
 
 #endif

@@ -1,0 +1,8 @@
+# RENDER clients (tests/render/run): a cairo xlib client, when cairo is
+# there (Debian's libcairo2-dev, scripts/setup).
+cairo_dep = dependency('cairo-xlib', required : false)
+if cairo_dep.found()
+  executable('cairo_client', 'cairo_client.c',
+    dependencies : [cairo_dep, dependency('x11')],
+    install : false)
+endif
