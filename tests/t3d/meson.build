@@ -2,6 +2,8 @@
 if is_variable('libtitan3d_dep')
   executable('t3d_check', 't3d_check.c',
     dependencies : [libtitan3d_dep, m_dep])
-  executable('t3d_multipass_check', 't3d_multipass_check.c',
+  executable('t3d_multipass_check', 't3d_multipass_check.c', 'mp_common.c',
+    'mp_transparency.c', 'mp_fsaa.c', 'mp_shadows.c', 'mp_csg.c',
+    'mp_radiosity.c', 'mp_errors.c',
     dependencies : [libtitan3d_dep, m_dep])
 endif

@@ -1,0 +1,174 @@
+/*
+ * Shadows (§4.9): a box's shadow on a plane against the light's
+ * projection of its corners, inside, outside and across its edges.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "mp_check.h"
+
+/* ---- shadows (§4.9) ---- */
+
+static const double sh_box[6] = { 120, 170, 100, 150, -200, -140 };
+#define SH_PLANE (-200.0)
+
+static void sh_model(t3d_context *c, void *arg)
+{
+	(void)arg;
+	t3d_color3f(c, 0.8, 0.8, 0.8);
+	rect(c, -10, -10, W + 10, H + 10, SH_PLANE);
+	t3d_color3f(c, 0.2, 0.3, 0.9);
+	box_draw(c, sh_box);
+}
+
+static void sh_casters(t3d_context *c, void *arg)
+{
+	(void)arg;
+	double v[8][3];
+	box_verts(sh_box, v);
+	t3d_shadow_volume(c, (const double (*)[3])v, 8, box_tri, 12, 150);
+}
+
+/* signed distance of (x, y) to a convex polygon (counter-clockwise):
+ * > 0 inside */
+static double poly_dist(const double (*p)[2], int n, double x, double y)
+{
+	double d = 1e9;
+	for (int i = 0; i < n; i++) {
+		const double *a = p[i], *b = p[(i + 1) % n];
+		double ex = b[0] - a[0], ey = b[1] - a[1], l = hypot(ex, ey);
+		double s = (ex * (y - a[1]) - ey * (x - a[0])) / l;
+		d = s < d ? s : d;
+	}
+	return d;
+}
+
+/* convex hull (gift wrapping), counter-clockwise; returns the count */
+static int hull(const double (*p)[2], int n, double (*out)[2])
+{
+	int start = 0, m = 0;
+	for (int i = 1; i < n; i++)
+		if (p[i][0] < p[start][0] ||
+		    (p[i][0] == p[start][0] && p[i][1] < p[start][1]))
+			start = i;
+	int cur = start;
+	do {
+		out[m][0] = p[cur][0];
+		out[m][1] = p[cur][1];
+		m++;
+		int next = (cur + 1) % n;
+		for (int i = 0; i < n; i++) {
+			double cr = (p[next][0] - p[cur][0]) * (p[i][1] - p[cur][1]) -
+				    (p[next][1] - p[cur][1]) * (p[i][0] - p[cur][0]);
+			if (cr < 0)
+				next = i;
+		}
+		cur = next;
+	} while (cur != start && m < n);
+	return m;
+}
+
+void check_shadows(Display *dpy, t3d_conn *conn)
+{
+	Window w = make_window(dpy, 40, 320);
+	t3d_context *c = t3d_context_create(conn, w, T3D_BUFFER_Z);
+	if (!c) {
+		result(false, "shadow context: %s", t3d_conn_error(conn));
+		return;
+	}
+	/* looking straight down on the plane (ortho, depth 0..400) */
+	t3d_matrix_mode(c, T3D_PROJECTION);
+	t3d_load_identity(c);
+	t3d_ortho(c, 0, W, 0, H, 0, 400);
+	t3d_matrix_mode(c, T3D_MODELVIEW);
+	t3d_load_identity(c);
+	const double L[3] = { 0.6, 0.3, 1 }; /* towards the light */
+	t3d_light_directional(c, 0, L[0], L[1], L[2]);
+	t3d_shadow_params p = { .nlights = 1, .attenuation = 0.4,
+				.clear = { 0, 0, 0 } };
+	int rc = t3d_shadow_scene(c, &p, sh_model, sh_casters, NULL);
+	if (rc == T3D_OK)
+		rc = t3d_read_pixels(c, T3D_READ_COLOR, 0, 0, W, H, pix);
+	/* the shadow: the box's corners projected along the light onto the
+	 * plane, their hull; the box's top hides the plane inside its
+	 * footprint */
+	double v[8][3], q[8][2], hl[8][2];
+	box_verts(sh_box, v);
+	for (int i = 0; i < 8; i++) {
+		double t = (v[i][2] - SH_PLANE) / L[2];
+		q[i][0] = v[i][0] - L[0] * t;
+		q[i][1] = v[i][1] - L[1] * t;
+	}
+	int nh = hull((const double (*)[2])q, 8, hl);
+	const double foot[4][2] = { { sh_box[0], sh_box[2] }, { sh_box[1], sh_box[2] },
+				    { sh_box[1], sh_box[3] }, { sh_box[0], sh_box[3] } };
+	const int lit = 204, dark = (204 * 102 + 127) / 255, top = 230;
+	int n_in = 0, n_out = 0, n_edge = 0, n_top = 0, bad = 0;
+	for (int y = 0; y < H && rc == T3D_OK; y++)
+		for (int x = 0; x < W; x++) {
+			double ox = x + 0.5, oy = H - y - 0.5; /* object x, y */
+			double df = poly_dist(foot, 4, ox, oy);
+			double dh = poly_dist((const double (*)[2])hl, nh, ox, oy);
+			int g = chan(pix[y * W + x], 1), want;
+			const char *what;
+			if (df > 1.5) {
+				want = (int)lround(0.3 * 255), what = "box top";
+				n_top++;
+			} else if (df > -1.5) {
+				continue;
+			} else if (dh > 1.5) {
+				want = dark, what = "inside";
+				n_in++;
+			} else if (dh < -1.5) {
+				want = lit, what = "outside";
+				n_out++;
+			} else {
+				/* at the boundary: one or the other, never a
+				 * third value */
+				n_edge++;
+				if (g == lit || g == dark)
+					continue;
+				want = -1, what = "boundary";
+			}
+			(void)top;
+			if (g != want && bad++ < 4)
+				printf("  %s pixel %d,%d: green %d, want %d\n", what,
+				       x, y, g, want);
+		}
+	/* the boundary lies where the hull says: along the hull's edges,
+	 * two pixels in is dark and two pixels out is lit */
+	int moved = 0, probes = 0;
+	for (int i = 0; i < nh && rc == T3D_OK; i++) {
+		const double *a = hl[i], *b = hl[(i + 1) % nh];
+		double ex = b[0] - a[0], ey = b[1] - a[1], l = hypot(ex, ey);
+		for (double s = 0.2; s < 0.85; s += 0.1) {
+			double mx = a[0] + ex * s, my = a[1] + ey * s;
+			double nx = -ey / l, ny = ex / l; /* inwards */
+			int xi = (int)floor(mx + 2.5 * nx - 0.5 + 0.5),
+			    yi = (int)floor(H - (my + 2.5 * ny) - 0.5 + 0.5);
+			int xo = (int)floor(mx - 2.5 * nx - 0.5 + 0.5),
+			    yo = (int)floor(H - (my - 2.5 * ny) - 0.5 + 0.5);
+			if (xi < 0 || xo < 0 || xi >= W || xo >= W || yi < 0 ||
+			    yo < 0 || yi >= H || yo >= H ||
+			    poly_dist(foot, 4, mx, my) > -4)
+				continue;
+			probes++;
+			if (chan(pix[yi * W + xi], 1) != dark ||
+			    chan(pix[yo * W + xo], 1) != lit)
+				moved++;
+		}
+	}
+	result(rc == T3D_OK && bad == 0 && n_in > 500 && n_out > 5000 &&
+	       n_top > 500, "shadow volume: a box's shadow on a plane, %d "
+	       "samples inside the light's projection attenuated to %d, %d "
+	       "outside lit %d, %d on the box, %d at the boundary one or the "
+	       "other (%d wrong; %s)", n_in, dark, n_out, lit, n_top, n_edge,
+	       bad, t3d_error_message(c));
+	result(rc == T3D_OK && probes > 10 && moved == 0, "shadow volume: "
+	       "across each edge of the projected shadow, 2.5 pixels in is "
+	       "dark and 2.5 out is lit (%d probes, %d wrong)", probes, moved);
+	t3d_context_destroy(c);
+	XDestroyWindow(dpy, w);
+}
