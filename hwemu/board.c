@@ -2,8 +2,8 @@
  * The board: creation from a configuration, the register file's reset
  * state, and teardown (§3, Figure 3). All state lives in struct tb_board,
  * so several boards coexist in one process (the paper allows two per
- * system). Approximates: the engine runs synchronously inside tb_submit, so
- * tb_wait has nothing to wait for.
+ * system). Buffers queued with tb_cmdbuf_queue run on the board's engine
+ * thread (engine_thread.c); tb_wait waits for them.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -89,6 +89,11 @@ tb_board *tb_board_create(const tb_config *cfg, char *err, size_t errlen)
 		free(b);
 		return NULL;
 	}
+	if (!engine_init(b, err, errlen)) {
+		pixmem_fini(&b->pm);
+		free(b);
+		return NULL;
+	}
 	regs_reset(b->reg);
 	ramdac_init(&b->dac);
 	video_init(&b->video, cfg->refresh_hz);
@@ -99,6 +104,7 @@ void tb_board_destroy(tb_board *board)
 {
 	if (!board)
 		return;
+	engine_fini(board);
 	pixmem_fini(&board->pm);
 	free(board);
 }
@@ -110,12 +116,13 @@ const tb_config *tb_board_config(const tb_board *board)
 
 uint32_t tb_fence_value(const tb_board *board)
 {
+	engine_sync(board);
 	return board->fence;
 }
 
 void tb_wait(tb_board *board)
 {
-	/* Execution is synchronous: every submitted packet has already run.
-	 * Refresh events raised meanwhile are serviced now (board idle). */
+	engine_sync(board);
+	/* refresh events raised meanwhile are serviced now (board idle) */
 	pce_service_refresh(board);
 }

@@ -524,6 +524,17 @@ struct scan_stair {
 };
 void scan_stair_init(struct scan_stair *st, const struct tb_instr *in);
 void scan_stair_step(struct scan_stair *st);
+/* The staircase in closed form, when the packet's A, B, C are a
+ * Bresenham's (what every host line setup gives): with major / minor
+ * the axes' increments as positive steps (minor > 0, 0 <= major <=
+ * minor) and thr - minor < C <= thr, the k-th pixel lies k major steps
+ * and scan_stair_minor_steps(k) minor steps from the first. False for
+ * other packets, which are walked step by step. */
+struct stair_form {
+	int64_t major, minor, thr, c;
+};
+bool scan_stair_closed(const struct tb_instr *in, struct stair_form *sf);
+int64_t scan_stair_minor_steps(const struct stair_form *sf, int64_t k);
 /* Area copy direction (like a blitter): +1/-1 per axis. */
 void scan_copy_dirs(const struct tb_instr *in, bool same_quad, int *dx,
 		    int *dy);
@@ -650,6 +661,25 @@ void video_damage(tb_board *b, int quad, int y, int h);
 void video_damage_display(tb_board *b, int y, int h);
 void video_damage_all(tb_board *b);
 
+/* ---- the engine thread (engine_thread.c, §3 decoupling) ---- */
+
+struct tb_engine;
+bool engine_init(tb_board *b, char *err, size_t errlen);
+void engine_fini(tb_board *b); /* runs what is queued, then stops */
+/* Waits until every buffer queued by tb_cmdbuf_queue has run. Every
+ * public entry point that reads or writes board state (pixel memory,
+ * registers, tables, statistics, video, quadrants) calls it first; a new
+ * host access to pixel memory must too, before it touches anything in
+ * tb_board (the engine thread owns the board while buffers are queued).
+ * Code inside the engine (the blocks below iop_run) must never call it,
+ * nor any public tb_ function. */
+void engine_sync(const tb_board *b);
+/* The IOPs' parse / validate / dispatch loop over one buffer (iop.c), on
+ * whichever thread owns the board: tb_submit after engine_sync, or the
+ * engine thread. */
+bool iop_run(tb_board *board, const uint32_t *cmd, size_t ncmd, void *data,
+	     size_t ndata, tb_status *status);
+
 /* ---- the board ---- */
 
 struct tb_board {
@@ -663,6 +693,7 @@ struct tb_board {
 	uint32_t fence;
 	bool busy; /* inside tb_submit */
 	struct tb_tables tables; /* the table directory */
+	struct tb_engine *engine; /* engine_thread.c */
 };
 
 void tb_errorf(char *err, size_t errlen, const char *fmt, ...)

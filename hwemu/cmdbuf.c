@@ -45,6 +45,7 @@ void tb_cmdbuf_reset(tb_cmdbuf *cb)
 {
 	cb->ncmd = 0;
 	cb->ndata = 0;
+	cb->span_end = 0; /* no open SPANS packet (one has ncmd >= 2) */
 }
 
 bool tb_cmdbuf_flush(tb_cmdbuf *cb, tb_board *board, tb_status *status)
@@ -87,6 +88,18 @@ uint32_t tb_data_append(tb_cmdbuf *cb, const void *src, size_t n)
 	return off;
 }
 
+void tb_emit_nop(tb_cmdbuf *cb, uint32_t len)
+{
+	if (len < 1 || len > 0xffffu) {
+		fprintf(stderr, "tb_emit_nop: length %u outside 1..65535\n",
+			len);
+		abort();
+	}
+	uint32_t *w = words(cb, len);
+	w[0] = TB_HDR(TB_OP_NOP, 0, len);
+	memset(w + 1, 0, (len - 1) * sizeof(uint32_t));
+}
+
 void tb_emit_reg(tb_cmdbuf *cb, enum tb_reg reg, uint32_t value)
 {
 	uint32_t *w = words(cb, 3);
@@ -112,6 +125,31 @@ void tb_emit_fill_rect(tb_cmdbuf *cb, int x, int y, int wd, int h)
 
 /* The length field is 16 bits: longer lists go out as several packets. */
 #define SPANS_PER_PACKET ((0xffffu - 2) / 3)
+
+void tb_emit_span(tb_cmdbuf *cb, int x, int y, int wd)
+{
+	if (cb->span_end != 0 && cb->span_end == cb->ncmd &&
+	    cb->cmd[cb->span_hdr + 1] < SPANS_PER_PACKET) {
+		/* the open packet is still the last one: grow it */
+		uint32_t *w = words(cb, 3);
+		uint32_t *h = cb->cmd + cb->span_hdr;
+		h[1]++;
+		h[0] = TB_HDR(TB_OP_SPANS, 0, 2 + 3 * h[1]);
+		w[0] = (uint32_t)x;
+		w[1] = (uint32_t)y;
+		w[2] = (uint32_t)wd;
+		cb->span_end = cb->ncmd;
+		return;
+	}
+	uint32_t *w = words(cb, 5);
+	w[0] = TB_HDR(TB_OP_SPANS, 0, 5);
+	w[1] = 1;
+	w[2] = (uint32_t)x;
+	w[3] = (uint32_t)y;
+	w[4] = (uint32_t)wd;
+	cb->span_hdr = cb->ncmd - 5;
+	cb->span_end = cb->ncmd;
+}
 
 void tb_emit_spans(tb_cmdbuf *cb, const int32_t *xyw, uint32_t n)
 {

@@ -141,6 +141,13 @@ static bool run_packet(struct iop *c)
 bool tb_submit(tb_board *board, const uint32_t *cmd, size_t ncmd,
 	       void *data, size_t ndata, tb_status *status)
 {
+	engine_sync(board); /* after the queued buffers (engine_thread.c) */
+	return iop_run(board, cmd, ncmd, data, ndata, status);
+}
+
+bool iop_run(tb_board *board, const uint32_t *cmd, size_t ncmd, void *data,
+	     size_t ndata, tb_status *status)
+{
 	struct iop c = { .b = board, .data = data, .ndata = data ? ndata : 0,
 			 .st = status };
 	if (status)

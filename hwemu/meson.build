@@ -41,18 +41,19 @@ hwemu_lib = static_library('hwemu',
   'cycle_model.c',
   'cmdbuf.c',
   'cmdbuf_composite.c',
+  'engine_thread.c',
   'render_fast.c',
   'render_fast_poly.c',
   'render_fast_sphere.c',
   'render_fast_polyline.c',
   'render_ref.c',
   include_directories : hwemu_inc,
-  dependencies : [m_dep],
+  dependencies : [m_dep, thread_dep],
   c_args : cc.get_supported_arguments(['-O3']),
 )
 
 hwemu_dep = declare_dependency(
   include_directories : hwemu_inc,
   link_with : hwemu_lib,
-  dependencies : [m_dep],
+  dependencies : [m_dep, thread_dep],
 )

@@ -289,6 +289,7 @@ struct tb_plane pixmem_display(struct tb_pixmem *pm)
 int tb_quadrant_alloc(tb_board *board, enum tb_quad_use use, int partner,
 		      char *err, size_t errlen)
 {
+	engine_sync(board);
 	struct tb_pixmem *pm = &board->pm;
 	if ((int)use < 0 || use >= TB_QUAD_USE_COUNT) {
 		tb_errorf(err, errlen, "unknown quadrant use %d", (int)use);
@@ -332,6 +333,7 @@ int tb_quadrant_alloc(tb_board *board, enum tb_quad_use use, int partner,
 
 void tb_quadrant_free(tb_board *board, int quad)
 {
+	engine_sync(board);
 	struct tb_pixmem *pm = &board->pm;
 	if (!pixmem_valid(pm, quad))
 		return;
@@ -348,6 +350,7 @@ void tb_quadrant_free(tb_board *board, int quad)
 
 bool tb_quadrant_pin(tb_board *board, int quad, bool pin)
 {
+	engine_sync(board);
 	struct tb_pixmem *pm = &board->pm;
 	if (!pixmem_valid(pm, quad))
 		return false;
@@ -363,6 +366,7 @@ bool tb_quadrant_pin(tb_board *board, int quad, bool pin)
 
 int tb_quadrant_count_physical(const tb_board *board)
 {
+	engine_sync(board);
 	int n = 0;
 	for (int s = 0; s < board->pm.nslots; s++)
 		n += slot_allocatable(&board->pm, s);
@@ -371,7 +375,7 @@ int tb_quadrant_count_physical(const tb_board *board)
 
 uint32_t *tb_prepare_access(tb_board *board, int quad)
 {
-	tb_wait(board);
+	tb_wait(board); /* the queued buffers first (engine_thread.c) */
 	board->stats.fallbacks++;
 	video_damage(board, quad, 0, TB_QUAD_H); /* the host may write it */
 	if (!pixmem_valid(&board->pm, quad) ||
@@ -384,6 +388,7 @@ uint32_t *tb_prepare_access(tb_board *board, int quad)
 
 void tb_finish_access(tb_board *board, int quad)
 {
+	engine_sync(board);
 	if (pixmem_valid(&board->pm, quad) && board->pm.lq[quad].access > 0)
 		board->pm.lq[quad].access--;
 	video_damage(board, quad, 0, TB_QUAD_H);
@@ -391,6 +396,7 @@ void tb_finish_access(tb_board *board, int quad)
 
 const uint32_t *tb_quadrant_data(tb_board *board, int quad)
 {
+	engine_sync(board); /* a snapshot sees every queued packet */
 	if (!pixmem_valid(&board->pm, quad))
 		return NULL;
 	return pixmem_plane(&board->pm, quad).data;
@@ -398,6 +404,7 @@ const uint32_t *tb_quadrant_data(tb_board *board, int quad)
 
 const uint8_t *tb_quadrant_tags(tb_board *board, int quad)
 {
+	engine_sync(board);
 	if (!pixmem_valid(&board->pm, quad))
 		return NULL;
 	return pixmem_plane(&board->pm, quad).tags;

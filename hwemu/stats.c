@@ -10,10 +10,12 @@
 
 void tb_stats_get(const tb_board *board, tb_stats *out)
 {
+	engine_sync(board); /* exact: every queued packet counted */
 	*out = board->stats;
 }
 
 void tb_stats_reset(tb_board *board)
 {
+	engine_sync(board);
 	memset(&board->stats, 0, sizeof(board->stats));
 }

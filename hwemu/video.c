@@ -77,6 +77,7 @@ bool video_set_rate_mhz(struct tb_video *v, uint32_t mhz)
 
 unsigned tb_video_advance(tb_board *board, uint64_t now_ns)
 {
+	engine_sync(board); /* the engine thread's packets may set the rate */
 	struct tb_video *v = &board->video;
 	if (!v->started) {
 		v->started = true;
@@ -106,6 +107,7 @@ unsigned tb_video_advance(tb_board *board, uint64_t now_ns)
 
 void tb_video_set_auto_post(tb_board *board, int src_quad, bool enable)
 {
+	engine_sync(board);
 	board->video.auto_post = enable && pixmem_valid(&board->pm, src_quad);
 	board->video.post_quad = src_quad;
 	video_damage_all(board);
@@ -113,6 +115,7 @@ void tb_video_set_auto_post(tb_board *board, int src_quad, bool enable)
 
 uint64_t tb_video_frame_count(const tb_board *board)
 {
+	engine_sync(board);
 	return board->video.frames;
 }
 
@@ -169,6 +172,7 @@ static void charge_post_copy(tb_board *b, int dx, int dy, int w, int h,
 
 void tb_video_scanout(tb_board *board, uint32_t *out, size_t stride)
 {
+	engine_sync(board); /* the display as every queued packet left it */
 	struct tb_plane disp = pixmem_display(&board->pm);
 	for (int y = 0; y < board->cfg.height; y++) {
 		const uint32_t *d = disp.data + (size_t)y * TB_QUAD_W;

@@ -34,9 +34,13 @@ void xo_flush(xo_engine *eng)
 	tb_status st;
 
 	xo_wid_sync(eng); /* the monitor shows tags: they must be current */
-	if (eng->cb.ncmd != 0 &&
-	    !tb_cmdbuf_flush(&eng->cb, eng->board, &st)) {
-		eng->submit_errors++;
+	/* the board runs it on its engine thread while dix goes on (§3);
+	 * a buffer it refused is reported by a later flush */
+	if (eng->cb.ncmd != 0)
+		tb_cmdbuf_queue(&eng->cb, eng->board);
+	unsigned bad = tb_queue_errors(eng->board, &st);
+	if (bad) {
+		eng->submit_errors += bad;
 		ErrorF("Xtitan: engine rejected a command buffer: %s "
 		       "(%s, %llu so far)\n", st.message,
 		       tb_error_name(st.error),

@@ -95,15 +95,28 @@ typedef struct tb_status {
 /* Runs the packets of cmd (ncmd words) against data (ndata bytes; DMA
  * reads write into it). Stops at the first malformed packet: packets
  * before it have taken effect, none after it runs, and the board stays
- * usable. Returns true when every packet ran. Execution completes before
- * return (a later version may queue; tb_wait is the fence either way). */
+ * usable. Returns true when every packet ran. Runs after every buffer
+ * queued before it (tb_cmdbuf_queue, titan/cmdbuf.h) and completes before
+ * return. */
 bool tb_submit(tb_board *board, const uint32_t *cmd, size_t ncmd,
 	       void *data, size_t ndata, tb_status *status);
 
-/* The last sequence number a TB_OP_FENCE packet passed. */
+/* The last sequence number a TB_OP_FENCE packet passed (after the queued
+ * buffers have run). */
 uint32_t tb_fence_value(const tb_board *board);
-/* Blocks until every submitted packet has run. */
+/* Blocks until every submitted and queued packet has run. */
 void tb_wait(tb_board *board);
+/* Queued buffers that stopped at a malformed packet since the last call
+ * (their packets before it ran), with the first one's status in *first
+ * (may be NULL). Does not wait. */
+unsigned tb_queue_errors(tb_board *board, tb_status *first);
+/* Buffers queued since creation, how many of them ran at once on the
+ * host's thread (small ones while the board was idle, or all with
+ * TITAN_ENGINE_THREAD=0), and how often the host had to wait for the
+ * board to take one (both buffers in use). Waits for the queue. Each
+ * pointer may be NULL. */
+void tb_queue_stats(tb_board *board, uint64_t *queued, uint64_t *inline_runs,
+		    uint64_t *host_waits);
 
 const char *tb_opcode_name(uint32_t opcode);
 const char *tb_error_name(enum tb_error error);

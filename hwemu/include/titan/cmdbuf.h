@@ -23,6 +23,10 @@ typedef struct tb_cmdbuf {
 	size_t ncmd, cmd_cap;     /* words */
 	uint8_t *data;
 	size_t ndata, data_cap;   /* bytes */
+	/* tb_emit_span: the SPANS packet it may extend (its header's word
+	 * offset), valid while it is still the buffer's last packet
+	 * (ncmd == span_end) */
+	size_t span_hdr, span_end;
 } tb_cmdbuf;
 
 void tb_cmdbuf_init(tb_cmdbuf *cb);
@@ -30,6 +34,12 @@ void tb_cmdbuf_fini(tb_cmdbuf *cb);
 void tb_cmdbuf_reset(tb_cmdbuf *cb);
 /* Submits and resets; returns tb_submit's result. */
 bool tb_cmdbuf_flush(tb_cmdbuf *cb, tb_board *board, tb_status *status);
+/* Hands cb's buffers to the board's engine thread and gives cb an empty
+ * pair (double buffering, §3): returns at once unless the board still
+ * holds two buffers. Errors come later from tb_queue_errors; DMA reads
+ * into a queued data buffer are not seen by the caller. Every other
+ * board call waits for the queued buffers first. */
+bool tb_cmdbuf_queue(tb_cmdbuf *cb, tb_board *board);
 
 /* Appends n bytes to the data buffer (4-byte aligned); returns the offset
  * and, in *ptr, where to write them (valid until the next append). */
@@ -37,10 +47,16 @@ uint32_t tb_data_alloc(tb_cmdbuf *cb, size_t n, void **ptr);
 uint32_t tb_data_append(tb_cmdbuf *cb, const void *src, size_t n);
 
 /* One builder per opcode; each appends exactly one packet. */
+/* A NOP of len words (1..65535, the IOPs skip it): padding. */
+void tb_emit_nop(tb_cmdbuf *cb, uint32_t len);
 void tb_emit_reg(tb_cmdbuf *cb, enum tb_reg reg, uint32_t value);
 void tb_emit_fill_rect(tb_cmdbuf *cb, int x, int y, int w, int h);
 /* n spans of (x, y, w) triples */
 void tb_emit_spans(tb_cmdbuf *cb, const int32_t *xyw, uint32_t n);
+/* One span, added to the buffer's last packet when that is a SPANS packet
+ * with room (so consecutive small fills cost the board one packet); the
+ * same pixels as a FILL_RECT of height 1 in FG. */
+void tb_emit_span(tb_cmdbuf *cb, int x, int y, int w);
 void tb_emit_line(tb_cmdbuf *cb, uint32_t flags, int x, int y, uint32_t count,
 		  int32_t a, int32_t b, int32_t c);
 void tb_emit_polygon(tb_cmdbuf *cb, uint32_t flags, int x, int y, int w,
