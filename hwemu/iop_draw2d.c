@@ -62,8 +62,25 @@ bool iop_decode_line(struct iop *c)
 	if (count > major)
 		return iop_fail(c, TB_ERR_COORD, "line of %u pixels beyond "
 				"quadrant", count);
-	/* the staircase is walked once here so that a line leaving the
-	 * quadrant is rejected before any of it is drawn */
+	/* a line leaving the quadrant is rejected before any of it is
+	 * drawn: the staircase is monotone in x and y, so in closed form
+	 * its first and last pixels bound it; otherwise it is walked */
+	struct stair_form sf;
+	if (count > 0 && scan_stair_closed(&c->in, &sf)) {
+		bool ym = (c->in.flags & TB_LINE_YMAJOR) != 0;
+		int sx = (c->in.flags & TB_LINE_XNEG) ? -1 : 1;
+		int sy = (c->in.flags & TB_LINE_YNEG) ? -1 : 1;
+		int64_t k = count - 1, m = scan_stair_minor_steps(&sf, k);
+		int64_t x0 = c->in.u.line.x, y0 = c->in.u.line.y;
+		int64_t x1 = x0 + sx * (ym ? m : k), y1 = y0 + sy * (ym ? k : m);
+		if (x0 >= 0 && y0 >= 0 && x0 < TB_QUAD_W && y0 < TB_QUAD_H &&
+		    x1 >= 0 && y1 >= 0 && x1 < TB_QUAD_W && y1 < TB_QUAD_H) {
+			c->in.u.line.ymin = (int)(y0 < y1 ? y0 : y1);
+			c->in.u.line.ymax = (int)(y0 < y1 ? y1 : y0);
+			return true;
+		}
+		/* outside: the walk names the first pixel beyond */
+	}
 	struct scan_stair st;
 	scan_stair_init(&st, &c->in);
 	int ymin = TB_QUAD_H, ymax = -1;

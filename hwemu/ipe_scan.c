@@ -60,6 +60,26 @@ void scan_stair_step(struct scan_stair *st)
 	}
 }
 
+bool scan_stair_closed(const struct tb_instr *in, struct stair_form *sf)
+{
+	bool ymajor = (in->flags & TB_LINE_YMAJOR) != 0;
+	int64_t c = in->u.line.c;
+	sf->major = ymajor ? in->u.line.b : in->u.line.a;
+	sf->minor = ymajor ? -(int64_t)in->u.line.a : -(int64_t)in->u.line.b;
+	sf->thr = (in->flags & TB_LINE_STEP_ON_ZERO) ? -1 : 0;
+	sf->c = c;
+	/* after each step f stays in (thr - minor, thr]: at most one minor
+	 * step per major step, and m_k = ceil((c + k major - thr) / minor) */
+	return sf->minor > 0 && sf->major >= 0 && sf->major <= sf->minor &&
+	       c <= sf->thr && c > sf->thr - sf->minor;
+}
+
+int64_t scan_stair_minor_steps(const struct stair_form *sf, int64_t k)
+{
+	int64_t num = sf->c + k * sf->major - sf->thr;
+	return num <= 0 ? 0 : (num + sf->minor - 1) / sf->minor;
+}
+
 /* Like a blitter: scan away from the destination so that every source
  * pixel is read before the copy overwrites it. */
 void scan_copy_dirs(const struct tb_instr *in, bool same_quad, int *dx,

@@ -106,6 +106,77 @@ line_walk(struct tb_exec *e, enum line_mode mode, uint32_t fg,
 	}
 }
 
+/* The staircase in closed form (scan_stair_closed): the pixels with the
+ * same number of minor steps form a run along the major axis, so a line
+ * is drawn run by run with no decision per pixel. Run j + 1 starts at the
+ * first k with C + k major - thr > j minor, i.e. at
+ * floor((j minor + thr - C) / major) + 1, stepped by quotient and
+ * remainder (one divide per packet). The pixels per IPE are counted per
+ * run: x-major runs by run_count, y-major ones (a column) by their rows. */
+static inline __attribute__((always_inline)) void
+line_runs(struct tb_exec *e, const struct stair_form *sf, bool store,
+	  uint32_t fg, unsigned scanned[TB_NUM_IPES])
+{
+	const struct tb_instr *in = e->in;
+	const struct tb_pl *pl = &e->pl;
+	bool ym = (in->flags & TB_LINE_YMAJOR) != 0;
+	int sx = (in->flags & TB_LINE_XNEG) ? -1 : 1;
+	int sy = (in->flags & TB_LINE_YNEG) ? -1 : 1;
+	int64_t count = in->u.line.count;
+	int64_t mlast = scan_stair_minor_steps(sf, count - 1);
+	int x0 = in->u.line.x, y0 = in->u.line.y;
+	/* mlast > 0 implies major > 0 */
+	int64_t q = 0, r = 0, dq = 0, dr = 0;
+	if (mlast > 0) {
+		q = (sf->thr - sf->c) / sf->major;
+		r = (sf->thr - sf->c) % sf->major;
+		dq = sf->minor / sf->major;
+		dr = sf->minor % sf->major;
+	}
+	struct run_counts rc;
+	memset(&rc, 0, sizeof(rc));
+	int64_t k0 = 0;
+	for (int64_t j = 0; j <= mlast; j++) {
+		int64_t k1 = j == mlast ? count : q + 1;
+		int n = (int)(k1 - k0);
+		if (!ym) {
+			int y = y0 + sy * (int)j;
+			int xa = sx > 0 ? x0 + (int)k0 : x0 - (int)k1 + 1;
+			size_t i = (size_t)y * TB_QUAD_W + (size_t)xa;
+			for (int t = 0; t < n; t++) {
+				if (store)
+					pl->dst[i + (size_t)t] = fg;
+				else
+					pl_put(pl, i + (size_t)t, fg);
+			}
+			run_count(&rc, y, xa, n);
+		} else {
+			int x = x0 + sx * (int)j;
+			int ya = sy > 0 ? y0 + (int)k0 : y0 - (int)k1 + 1;
+			size_t i = (size_t)ya * TB_QUAD_W + (size_t)x;
+			for (int t = 0; t < n; t++, i += TB_QUAD_W) {
+				if (store)
+					pl->dst[i] = fg;
+				else
+					pl_put(pl, i, fg);
+			}
+			unsigned cy[TB_IPE_ROWS];
+			scan_counts_rows(ya, n, cy);
+			int col = x % TB_IPE_COLS;
+			for (int jj = 0; jj < TB_IPE_ROWS; jj++)
+				scanned[jj * TB_IPE_COLS + col] += cy[jj];
+		}
+		k0 = k1;
+		q += dq;
+		r += dr;
+		if (r >= sf->major) {
+			q++;
+			r -= sf->major;
+		}
+	}
+	run_counts_add(&rc, scanned);
+}
+
 static void fast_line(struct tb_exec *e)
 {
 	const struct tb_pl *pl = &e->pl;
@@ -124,7 +195,15 @@ static void fast_line(struct tb_exec *e)
 		mode = LINE_STORE;
 	else
 		mode = LINE_PUT;
-	switch (mode) {
+	struct stair_form sf;
+	if ((mode == LINE_STORE || mode == LINE_PUT) &&
+	    scan_stair_closed(e->in, &sf)) {
+		if (mode == LINE_STORE)
+			line_runs(e, &sf, true, fg, acc.scanned);
+		else
+			line_runs(e, &sf, false, fg, acc.scanned);
+		mode = LINE_STORE; /* counted: every pixel written */
+	} else switch (mode) {
 	case LINE_STORE:
 		line_walk(e, LINE_STORE, fg, acc.scanned, acc.written);
 		break;

@@ -12,6 +12,9 @@
 
 #include <string.h>
 
+/* Solid rectangles up to this many rows go out as spans. */
+#define XO_RECT_SPANS 4
+
 static int pmod(int a, int m)
 {
 	int r = a % m;
@@ -119,7 +122,14 @@ void xo_fill_rect(xo_engine *eng, GCPtr gc, DrawablePtr d, int x, int y,
 		return;
 	switch (gc->fillStyle) {
 	case FillSolid:
-		tb_emit_fill_rect(&eng->cb, x, y, w, h);
+		/* short rectangles as spans that join the buffer's last
+		 * SPANS packet: small fills cost the board no packet each */
+		if (h > XO_RECT_SPANS) {
+			tb_emit_fill_rect(&eng->cb, x, y, w, h);
+			break;
+		}
+		for (int r = 0; r < h; r++)
+			tb_emit_span(&eng->cb, x, y + r, w);
 		break;
 	case FillTiled:
 		fill_tiled(eng, gc->tile.pixmap, ox, oy, x, y, w, h);

@@ -17,6 +17,10 @@
 
 #include <stdlib.h>
 
+/* Vertical lines up to this long go out as one-pixel spans (a packet's
+ * fixed cost on the board is worth about that many span pixels). */
+#define XO_COLUMN_SPANS 16
+
 /* One TB_OP_LINE: Bresenham state (e, e1, e3) maps onto f = C, and the
  * major / minor increments onto A / B as the axis says. */
 static void emit_line(xo_engine *eng, int sdx, int sdy, int axis, int x,
@@ -26,6 +30,24 @@ static void emit_line(xo_engine *eng, int sdx, int sdy, int axis, int x,
 
 	if (len <= 0)
 		return;
+	if (e1 == 0) {
+		/* a horizontal or vertical line: the minor axis never steps
+		 * (e stays below zero), so the same pixels are one span, or a
+		 * column of them (consecutive ones share a SPANS packet) */
+		if (axis == X_AXIS) {
+			tb_emit_span(&eng->cb, sdx < 0 ? x - len + 1 : x, y,
+				     len);
+			return;
+		}
+		int y0 = sdy < 0 ? y - len + 1 : y;
+		if (len > XO_COLUMN_SPANS) {
+			tb_emit_fill_rect(&eng->cb, x, y0, 1, len);
+			return;
+		}
+		for (int k = 0; k < len; k++)
+			tb_emit_span(&eng->cb, x, y0 + k, 1);
+		return;
+	}
 	if (sdx < 0)
 		flags |= TB_LINE_XNEG;
 	if (sdy < 0)
@@ -292,8 +314,7 @@ static void polyline_one_box(xo_engine *eng, GCPtr gc, DrawablePtr d,
 			emit_line(eng, b.sdx, b.sdy, b.axis, b.x, b.y, b.e,
 				  b.e1, b.e3, len);
 			if (last && cap_last && p2 != first)
-				tb_emit_fill_rect(&eng->cb, x2 + xo, y2 + yo, 1,
-						  1);
+				tb_emit_span(&eng->cb, x2 + xo, y2 + yo, 1);
 		}
 	}
 }

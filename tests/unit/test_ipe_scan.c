@@ -241,6 +241,71 @@ static void test_bitmap_stipple_opaque(void **state)
 		}
 }
 
+/* The closed form of the staircase (scan_stair_closed) against the walk,
+ * pixel by pixel, over random packets: those in Bresenham form agree at
+ * every k; the form is refused for the others. And LINE packets that
+ * leave the quadrant at their last pixel are still refused undrawn. */
+static void test_staircase_closed_form(void **state)
+{
+	(void)state;
+	uint32_t r = 12345;
+	int closed = 0;
+	for (int n = 0; n < 20000; n++) {
+		r = tu_hash(r + (uint32_t)n);
+		struct tb_instr in;
+		memset(&in, 0, sizeof(in));
+		in.op = TB_OP_LINE;
+		in.flags = r & (TB_LINE_XNEG | TB_LINE_YNEG | TB_LINE_YMAJOR |
+				TB_LINE_STEP_ON_ZERO);
+		int32_t major = (int32_t)(tu_hash(r ^ 1) % 400);
+		int32_t minor = (int32_t)(tu_hash(r ^ 2) % 400) + 1;
+		if (n % 3 == 0) /* arbitrary functions too */
+			major = (int32_t)(tu_hash(r ^ 5) % 801) - 400;
+		int32_t c = -(int32_t)(tu_hash(r ^ 3) % (uint32_t)(minor + 2));
+		bool ym = (in.flags & TB_LINE_YMAJOR) != 0;
+		in.u.line.a = ym ? -minor : major;
+		in.u.line.b = ym ? major : -minor;
+		in.u.line.c = c;
+		in.u.line.x = 640;
+		in.u.line.y = 512;
+		in.u.line.count = 300;
+		struct stair_form sf;
+		if (!scan_stair_closed(&in, &sf))
+			continue;
+		closed++;
+		struct scan_stair st;
+		scan_stair_init(&st, &in);
+		int sx = (in.flags & TB_LINE_XNEG) ? -1 : 1;
+		int sy = (in.flags & TB_LINE_YNEG) ? -1 : 1;
+		for (int k = 0; k < 300; k++) {
+			int64_t m = scan_stair_minor_steps(&sf, k);
+			int64_t x = 640 + sx * (ym ? m : k);
+			int64_t y = 512 + sy * (ym ? k : m);
+			if (x != st.x || y != st.y)
+				fail_msg("packet %d (a %d b %d c %d flags 0x%x): "
+					 "pixel %d walked at %d,%d, closed form "
+					 "%lld,%lld", n, in.u.line.a,
+					 in.u.line.b, c, in.flags, k, st.x,
+					 st.y, (long long)x, (long long)y);
+			scan_stair_step(&st);
+		}
+	}
+	assert_true(closed > 5000);
+
+	tu_env t;
+	tu_open(&t, TB_PATH_FAST, false);
+	tb_emit_reg(&t.cb, TB_REG_FG, 0xff00ffu);
+	tu_emit_bres_line(&t.cb, 1270, 10, 1279, 20, true); /* inside */
+	tu_run(&t);
+	assert_int_equal(tu_px(&t, t.rgba, 1279, 20), 0xff00ffu);
+	/* one pixel more leaves the quadrant at its last pixel */
+	tb_emit_line(&t.cb, TB_LINE_STEP_ON_ZERO, 1270, 100, 11, 20, -22, -11);
+	tb_status st = tu_run_fail(&t, TB_ERR_COORD);
+	assert_non_null(strstr(st.message, "line pixel 10 at 1280"));
+	assert_int_equal(tu_px(&t, t.rgba, 1270, 100), 0);
+	tu_close(&t);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -248,6 +313,7 @@ int main(void)
 		cmocka_unit_test(test_ownership_rect_counts),
 		cmocka_unit_test(test_id_alignment),
 		cmocka_unit_test(test_staircase_vs_bresenham),
+		cmocka_unit_test(test_staircase_closed_form),
 		cmocka_unit_test(test_spans),
 		cmocka_unit_test(test_copy_every_direction),
 		cmocka_unit_test(test_bitmap_stipple_opaque),
