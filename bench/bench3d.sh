@@ -160,10 +160,10 @@ bench_3d() {
       echo
       echo "Multi-pass algorithms (§4.7-§4.11) through libtitan3d, 640x480 scenes like the demos';"
       grep '^#' <<<"$out_mp" | sed 's/^# /t3d_mp_bench: /'
-      printf '%-13s %12s %12s %8s %12s\n' algorithm host_ms model_ms passes pixels
+      printf '%-13s %12s %12s %8s %12s %9s\n' algorithm host_ms model_ms passes pixels page_ins
       awk '/^mp / && $2 != "readback" {
         for (i = 3; i <= NF; i++) { split($i, kv, "="); v[kv[1]] = kv[2] }
-        printf "%-13s %12.4g %12.4g %8.4g %12.4g\n", $2, v["host_ms"], v["model_ms"], v["passes"], v["pixels"] }' <<<"$out_mp"
+        printf "%-13s %12.4g %12.4g %8.4g %12.4g %9.4g\n", $2, v["host_ms"], v["model_ms"], v["passes"], v["pixels"], v["page_ins"] }' <<<"$out_mp"
       awk '/^mp readback/ {
         for (i = 3; i <= NF; i++) { split($i, kv, "="); v[kv[1]] = kv[2] }
         printf "hemi-cube read-back: host %.4g MCells/s, model %.4g MCells/s, paper %s MCells/s (host %.3gx the paper)\n",

@@ -4,12 +4,13 @@
  * algorithm a 640 x 480 scene like its demo's is drawn frame after frame
  * for about --ms milliseconds and it prints
  *
- *   mp NAME host_ms=T model_ms=T passes=N pixels=N
+ *   mp NAME host_ms=T model_ms=T passes=N pixels=N page_ins=N
  *
  * the host's wall-clock time per frame (through t3d_finish), the cycle
  * model's time for the real board (the context's board cycles, the
- * busiest IPE's, at 40 MHz), the draw phases per frame and the pixels the
- * board wrote. Radiosity's frame is one board pass of two hemi-cubes;
+ * busiest IPE's, at 40 MHz), the draw phases per frame, the pixels the
+ * board wrote and the quadrants paged in (§6: more buffers than physical
+ * quadrants). Radiosity's frame is one board pass of two hemi-cubes;
  * figure1's the demo's combined picture (3 x 3 samples, both contexts'
  * cycles and passes);
  * the hemi-cube read-back is measured on its own:
@@ -345,10 +346,11 @@ int main(int argc, char **argv)
 		} while ((t1 - t0) * 1e3 < ms || n < 3);
 		t3d_stats_get(c, &st1);
 		printf("mp %s host_ms=%.4g model_ms=%.4g passes=%.4g pixels=%.4g "
-		       "frames=%ld\n", names[k], (t1 - t0) * 1e3 / n,
+		       "page_ins=%.4g frames=%ld\n", names[k], (t1 - t0) * 1e3 / n,
 		       (double)(st1.cycles - st0.cycles) / CLOCK_HZ * 1e3 / n,
 		       (double)(st1.passes - st0.passes) / n,
-		       (double)(st1.pixels - st0.pixels) / n, n);
+		       (double)(st1.pixels - st0.pixels) / n,
+		       (double)(st1.page_ins - st0.page_ins) / n, n);
 	}
 	/* the Figure 1 scene: both contexts' board time and passes */
 	static struct fig g;
@@ -373,12 +375,14 @@ int main(int argc, char **argv)
 			       t3d_error_message(g.scene));
 		else
 			printf("mp figure1 host_ms=%.4g model_ms=%.4g passes=%.4g "
-			       "pixels=%.4g frames=%ld\n", (t1 - t0) * 1e3 / n,
+			       "pixels=%.4g page_ins=%.4g frames=%ld\n",
+			       (t1 - t0) * 1e3 / n,
 			       (double)(a1.cycles - a0.cycles + b1.cycles - b0.cycles) /
 				       CLOCK_HZ * 1e3 / n,
 			       (double)(a1.passes - a0.passes + b1.passes - b0.passes) / n,
 			       (double)(a1.pixels - a0.pixels + b1.pixels - b0.pixels) / n,
-			       n);
+			       (double)(a1.page_ins - a0.page_ins + b1.page_ins -
+					b0.page_ins) / n, n);
 	}
 	fig_fini(&g);
 	readback(dpy, c, ms);
