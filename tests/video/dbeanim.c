@@ -1,0 +1,186 @@
+/*
+ * tests/video: a double-buffered animation sampled on the monitor (§3.2,
+ * §5: what the viewer sees is the display buffer after the RAMDACs). A
+ * child process animates a 24-bit window: each frame fills the DBE back
+ * buffer with a colour that encodes the frame number, draws 40 small
+ * rectangles of a second colour one request at a time, then swaps. The
+ * parent samples the window's rows of the monitor image (TITAN-3D
+ * GetMonitorImage, one request: one moment) and checks every sample is
+ * one whole frame, pixel for pixel. With --single the child draws
+ * straight into the window instead: then half-drawn frames are expected
+ * to be seen (a check that the sampler can see them).
+ *
+ *   dbeanim DISPLAY [--single] [--samples N]
+ *
+ * Prints "N passed, N failed" (samples); --single inverts the verdict.
+ */
+#include <X11/Xlib.h>
+#include <X11/extensions/Xdbe.h>
+#include <signal.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "titan3d_client.h"
+
+#define WW 160
+#define WH 64 /* one GetMonitorImage request */
+#define NRECT 40
+
+static uint32_t back_colour(int f)
+{
+	return 0x200000u | (uint32_t)(f & 0xffff);
+}
+
+static uint32_t rect_colour(int f)
+{
+	return 0xd00000u | (uint32_t)(f & 0xffff);
+}
+
+static void rect_of(int f, int k, int *x, int *y)
+{
+	*x = (f * 13 + k * 37) % (WW - 6);
+	*y = (f * 5 + k * 11) % (WH - 6);
+}
+
+static void animate(const char *name, Window win, int single)
+{
+	Display *d = XOpenDisplay(name);
+	XdbeBackBuffer b;
+	Drawable dst;
+	GC gc;
+
+	if (!d)
+		_exit(2);
+	b = single ? 0 : XdbeAllocateBackBufferName(d, win, XdbeUndefined);
+	dst = single ? win : b;
+	gc = XCreateGC(d, dst, 0, NULL);
+	for (int f = 1;; f++) {
+		XSetForeground(d, gc, back_colour(f));
+		XFillRectangle(d, dst, gc, 0, 0, WW, WH);
+		XSetForeground(d, gc, rect_colour(f));
+		for (int k = 0; k < NRECT; k++) {
+			int x, y;
+
+			rect_of(f, k, &x, &y);
+			XFillRectangle(d, dst, gc, x, y, 6, 6);
+			XFlush(d);
+		}
+		if (!single) {
+			XdbeSwapInfo si = { win, XdbeUndefined };
+
+			XdbeSwapBuffers(d, &si, 1);
+		}
+		XSync(d, False);
+	}
+}
+
+/* Whether rows hold exactly frame f for some f (both colours carry f in
+ * their low 16 bits); *frame gets it. */
+static int whole_frame(const uint32_t *px, int stride, int *frame)
+{
+	uint32_t bg = px[0] & 0xffffff;
+	int f = (int)(bg & 0xffff);
+	static uint32_t want[WW * WH];
+
+	/* (0,0) is the frame's background or one of its rectangles */
+	if ((bg & 0xff0000) != 0x200000u && (bg & 0xff0000) != 0xd00000u)
+		f = -1;
+	*frame = f;
+	if (f < 0)
+		return 0;
+	for (int i = 0; i < WW * WH; i++)
+		want[i] = back_colour(f);
+	for (int k = 0; k < NRECT; k++) {
+		int x, y;
+
+		rect_of(f, k, &x, &y);
+		for (int j = 0; j < 6; j++)
+			for (int i = 0; i < 6; i++)
+				want[(y + j) * WW + x + i] = rect_colour(f);
+	}
+	for (int y = 0; y < WH; y++)
+		for (int x = 0; x < WW; x++)
+			if ((px[(size_t)y * stride + x] & 0xffffff) !=
+			    want[y * WW + x])
+				return 0;
+	return 1;
+}
+
+int main(int argc, char **argv)
+{
+	const char *name = argc > 1 ? argv[1] : NULL;
+	int single = 0, samples = 300, major, vmaj, vmin, screen = -1;
+	int whole = 0, torn = 0, frames_seen = 0, last = -1;
+	Display *d;
+	Window win;
+	XSetWindowAttributes a;
+	pid_t kid;
+	uint32_t *px;
+
+	for (int i = 2; i < argc; i++) {
+		if (!strcmp(argv[i], "--single"))
+			single = 1;
+		else if (!strcmp(argv[i], "--samples") && i + 1 < argc)
+			samples = atoi(argv[++i]);
+	}
+	d = titan3d_connect("dbeanim", name, &screen, &major, &vmaj, &vmin);
+	if (!d)
+		return 2;
+	if (!single && !XdbeQueryExtension(d, &vmaj, &vmin)) {
+		fprintf(stderr, "dbeanim: no DOUBLE-BUFFER extension\n");
+		return 2;
+	}
+	a.override_redirect = True;
+	a.background_pixel = 0;
+	win = XCreateWindow(d, RootWindow(d, screen), 0, 0, WW, WH, 0,
+			    CopyFromParent, InputOutput, CopyFromParent,
+			    CWOverrideRedirect | CWBackPixel, &a);
+	XMapRaised(d, win);
+	XSync(d, False);
+	px = malloc((size_t)DisplayWidth(d, screen) * WH * 4);
+	kid = fork();
+	if (kid == 0) {
+		/* the animator dies with the sampler */
+		signal(SIGALRM, SIG_DFL);
+		alarm(120);
+		animate(name, win, single);
+	}
+	usleep(100000);
+	for (int s = 0; s < samples; s++) {
+		int w, h, f;
+
+		if (!titan3d_get_monitor_rows(d, major, screen, 0, WH, px,
+					      (size_t)DisplayWidth(d, screen) *
+					      WH, &w, &h))
+			break;
+		if (whole_frame(px, w, &f)) {
+			whole++;
+			if (f != last)
+				frames_seen++;
+			last = f;
+		} else {
+			torn++;
+			if (!single && torn <= 3)
+				printf("FAIL sample %d: not one whole frame "
+				       "(frame %d's background at 0,0)\n", s, f);
+		}
+		usleep(3000);
+	}
+	kill(kid, SIGKILL);
+	waitpid(kid, NULL, 0);
+	printf("%d samples: %d whole frames (%d different), %d half-drawn\n",
+	       whole + torn, whole, frames_seen, torn);
+	if (single) {
+		/* the sampler must be able to see a frame being drawn */
+		printf("%d passed, %d failed\n", torn > 0, torn == 0);
+		return torn > 0 ? 0 : 1;
+	}
+	/* every sample whole, and the animation did move */
+	printf("%d passed, %d failed\n", whole + (frames_seen > 1),
+	       torn + (frames_seen <= 1));
+	return torn == 0 && frames_seen > 1 ? 0 : 1;
+}
