@@ -172,3 +172,112 @@ void check_shadows(Display *dpy, t3d_conn *conn)
 	t3d_context_destroy(c);
 	XDestroyWindow(dpy, w);
 }
+
+/* the shadow hull of sh_box for a light towards L, on the plane */
+static int shadow_hull(const double L[3], double (*hl)[2])
+{
+	double v[8][3], q[8][2];
+	box_verts(sh_box, v);
+	for (int i = 0; i < 8; i++) {
+		double t = (v[i][2] - SH_PLANE) / L[2];
+		q[i][0] = v[i][0] - L[0] * t;
+		q[i][1] = v[i][1] - L[1] * t;
+	}
+	return hull((const double (*)[2])q, 8, hl);
+}
+
+/* Two lit lights, each image attenuated in its own shadow and summed in
+ * the buildup buffer, with and without ambient thresholding; the plane's
+ * colours from the lighting equation here: ambient 0.8 x 0.2, each
+ * light's diffuse 0.8 x 0.5 x n.l */
+void check_shadow_lights(Display *dpy, t3d_conn *conn)
+{
+	Window w = make_window(dpy, 40, 320);
+	t3d_context *c = t3d_context_create(conn, w, T3D_BUFFER_Z |
+					    T3D_BUFFER_BUILDUP);
+	if (!c) {
+		result(false, "shadow context: %s", t3d_conn_error(conn));
+		return;
+	}
+	t3d_matrix_mode(c, T3D_PROJECTION);
+	t3d_load_identity(c);
+	t3d_ortho(c, 0, W, 0, H, 0, 400);
+	t3d_matrix_mode(c, T3D_MODELVIEW);
+	t3d_load_identity(c);
+	const double L[2][3] = { { 0.6, 0.3, 1 }, { -0.7, 0.2, 1 } };
+	const double half[3] = { 0.5, 0.5, 0.5 }, none[3] = { 0, 0, 0 };
+	for (int i = 0; i < 2; i++) {
+		t3d_light_directional(c, i, L[i][0], L[i][1], L[i][2]);
+		t3d_light_color(c, i, half, none);
+		t3d_light_enable(c, i, true);
+	}
+	t3d_ambient(c, 0.2, 0.2, 0.2);
+	t3d_lighting(c, true);
+	double hl[2][8][2];
+	int nh[2];
+	for (int i = 0; i < 2; i++)
+		nh[i] = shadow_hull(L[i], hl[i]);
+	const double foot[4][2] = { { sh_box[0], sh_box[2] }, { sh_box[1], sh_box[2] },
+				    { sh_box[1], sh_box[3] }, { sh_box[0], sh_box[3] } };
+	double dif[2];
+	for (int i = 0; i < 2; i++)
+		dif[i] = 255 * 0.8 * 0.5 * L[i][2] /
+			 sqrt(L[i][0] * L[i][0] + L[i][1] * L[i][1] + L[i][2] * L[i][2]);
+	const double amb = 255 * 0.8 * 0.2;
+	for (int variant = 0; variant < 2; variant++) {
+		/* 0.1 keeps 26/255: in both shadows the sum falls below the
+		 * ambient level, which the threshold then restores */
+		t3d_shadow_params p = { .nlights = 2, .attenuation = 0.1,
+					.flags = variant ? T3D_SHADOW_AMBIENT : 0 };
+		int rc = t3d_shadow_scene(c, &p, sh_model, sh_casters, NULL);
+		if (rc == T3D_OK)
+			rc = t3d_read_pixels(c, T3D_READ_COLOR, 0, 0, W, H, pix);
+		int n[4] = { 0 }, bad = 0, raised = 0;
+		for (int y = 0; y < H && rc == T3D_OK; y += 2)
+			for (int x = 0; x < W; x += 2) {
+				double ox = x + 0.5, oy = H - y - 0.5;
+				if (poly_dist(foot, 4, ox, oy) > -1.5)
+					continue;
+				bool in[2], edge = false;
+				for (int i = 0; i < 2; i++) {
+					double d = poly_dist((const double (*)[2])hl[i],
+							     nh[i], ox, oy);
+					in[i] = d > 0;
+					edge |= fabs(d) < 1.5;
+				}
+				if (edge)
+					continue;
+				/* each light's pass in 8 bits, attenuated
+				 * where its count is positive, added */
+				double img[2] = { dif[0] + (variant ? 0 : amb), dif[1] };
+				int sum = 0;
+				for (int i = 0; i < 2; i++) {
+					int v = (int)lround(img[i]);
+					if (in[i])
+						v = (v * 26 + 127) / 255;
+					sum += v;
+				}
+				if (variant && sum < (int)lround(amb)) {
+					sum = (int)lround(amb);
+					raised++;
+				}
+				sum = sum > 255 ? 255 : sum;
+				n[in[0] * 2 + in[1]]++;
+				int g = chan(pix[y * W + x], 1);
+				if (abs(g - sum) > 3 && bad++ < 3)
+					printf("  pixel %d,%d: %d, want %d (shadow of light "
+					       "0: %d, 1: %d)\n", x, y, g, sum, in[0], in[1]);
+			}
+		result(rc == T3D_OK && bad == 0 && n[0] > 1000 && n[1] > 100 &&
+		       n[2] > 100 && n[3] > 10 && (!variant || raised == n[3]),
+		       "shadows of two lights%s: %d samples lit by both, %d in "
+		       "light 1's shadow, %d in light 0's, %d in both (%d raised "
+		       "to the ambient level), within 3 of the lighting "
+		       "equation's sum of the attenuated passes (%d wrong; %s)",
+		       variant ? ", ambient thresholded by pixel max" :
+				 ", ambient with light 0", n[0], n[1], n[2], n[3],
+		       raised, bad, t3d_error_message(c));
+	}
+	t3d_context_destroy(c);
+	XDestroyWindow(dpy, w);
+}

@@ -44,6 +44,8 @@ int main(int argc, char **argv)
 		check_fsaa_edge(dpy, conn);
 	if (!only || !strcmp(only, "shadows"))
 		check_shadows(dpy, conn);
+	if (!only || !strcmp(only, "shadows"))
+		check_shadow_lights(dpy, conn);
 	if (!only || !strcmp(only, "csg"))
 		check_csg(dpy, conn);
 	if (!only || !strcmp(only, "radiosity"))
