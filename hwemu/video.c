@@ -10,7 +10,9 @@
  * as the full frame the board copies, but the host moves only the rows
  * written since the last one (packets, VIDEO post copies over the
  * display, host access through tb_prepare_access): the other rows of the
- * display already hold the same words.
+ * display already hold the same words. The scanout reads each pixel's
+ * word from the display buffer its tag's attribute entry selects (the
+ * tag itself always from display buffer 0).
  */
 #include <math.h>
 #include <stdint.h>
@@ -170,15 +172,43 @@ static void charge_post_copy(tb_board *b, int dx, int dy, int w, int h,
 	}
 }
 
+/* The display buffers the attribute table can select (§3.2: four display
+ * quadrants with 1M VRAM, one with 256K; a buffer that does not exist
+ * reads as zero words), and whether any Id selects one other than 0. */
+static void display_buffers(tb_board *b, const uint32_t **buf, bool *selects)
+{
+	for (int k = 0; k < TB_NUM_DISPLAY_BUFFERS; k++) {
+		int s = TB_PHYS_DISPLAY0 + k;
+		buf[k] = s < b->pm.nslots ? b->pm.phys[s].data : NULL;
+	}
+	*selects = false;
+	for (int w = 0; w < TB_NUM_WIDS; w++)
+		if (b->dac.wid_buffer[w] != 0)
+			*selects = true;
+}
+
 void tb_video_scanout(tb_board *board, uint32_t *out, size_t stride)
 {
 	engine_sync(board); /* the display as every queued packet left it */
 	struct tb_plane disp = pixmem_display(&board->pm);
+	const uint32_t *buf[TB_NUM_DISPLAY_BUFFERS];
+	bool selects = false;
+	display_buffers(board, buf, &selects);
 	for (int y = 0; y < board->cfg.height; y++) {
 		const uint32_t *d = disp.data + (size_t)y * TB_QUAD_W;
 		const uint8_t *t = disp.tags + (size_t)y * TB_QUAD_W;
 		uint32_t *o = out + (size_t)y * stride;
-		for (int x = 0; x < board->cfg.width; x++)
-			o[x] = ramdac_lookup(&board->dac, d[x], t[x]);
+		if (!selects) {
+			for (int x = 0; x < board->cfg.width; x++)
+				o[x] = ramdac_lookup(&board->dac, d[x], t[x]);
+			continue;
+		}
+		for (int x = 0; x < board->cfg.width; x++) {
+			/* the tag (display buffer 0's) picks the buffer */
+			unsigned b = board->dac.wid_buffer[t[x] & TB_TAG_MASK];
+			uint32_t w = b == 0 ? d[x] : buf[b] ?
+				buf[b][(size_t)y * TB_QUAD_W + x] : 0;
+			o[x] = ramdac_lookup(&board->dac, w, t[x]);
+		}
 	}
 }

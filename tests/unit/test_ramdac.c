@@ -7,6 +7,7 @@
 #include <stdlib.h>
 
 #include "test_util.h"
+#include "board_priv.h" /* the display buffers' planes, poked directly */
 
 static void test_identity_default(void **state)
 {
@@ -120,12 +121,65 @@ static void test_wid_attr_index8(void **state)
 	tu_close(&t);
 }
 
+/* The attribute entry's display buffer: a tag-3 pixel shows the word of
+ * the buffer its entry selects (1M VRAM: four display quadrants); with
+ * 256K VRAM buffer 1 does not exist and reads as zero. */
+static void scan_buffer(enum tb_vram vram, uint32_t want_b1)
+{
+	tu_env t;
+	tb_config cfg;
+	char err[160];
+
+	tb_config_defaults(&cfg);
+	cfg.vram = vram;
+	t.b = tb_board_create(&cfg, err, sizeof(err));
+	assert_non_null(t.b);
+	t.rgba = tb_quadrant_alloc(t.b, TB_QUAD_RGBA, -1, err, sizeof(err));
+	assert_true(t.rgba >= 0);
+	t.z = -1;
+	tb_cmdbuf_init(&t.cb);
+	tb_emit_reg(&t.cb, TB_REG_DST_QUAD, (uint32_t)t.rgba);
+	tb_emit_reg(&t.cb, TB_REG_SRC_QUAD, (uint32_t)t.rgba);
+	tb_emit_reg(&t.cb, TB_REG_FG, 0x112233u);
+	tb_emit_reg(&t.cb, TB_REG_WRITE_EN, TB_WE_DATA | TB_WE_TAG);
+	tb_emit_reg(&t.cb, TB_REG_TAG, 3);
+	tb_emit_fill_rect(&t.cb, 0, 0, 2, 1);
+	tb_emit_reg(&t.cb, TB_REG_TAG, 0);
+	tb_emit_fill_rect(&t.cb, 2, 0, 1, 1);
+	tb_emit_post_copy(&t.cb, 0, 0, 0, 0, 3, 1);
+	tb_emit_wid_attr(&t.cb, 3, 0, TB_PIXFMT_RGB24, 0, 1);
+	tu_run(&t);
+	if (vram == TB_VRAM_1M) {
+		t.b->pm.phys[TB_PHYS_DISPLAY0 + 1].data[0] = 0x445566u;
+		t.b->pm.phys[TB_PHYS_DISPLAY0 + 1].data[2] = 0x778899u;
+	}
+	uint32_t *img = calloc((size_t)TB_QUAD_W * TB_QUAD_H, 4);
+	tb_video_scanout(t.b, img, TB_QUAD_W);
+	assert_int_equal(img[0], want_b1);
+	assert_int_equal(img[1], 0);        /* buffer 1's word there */
+	assert_int_equal(img[2], 0x112233); /* tag 0: buffer 0 */
+	tb_emit_wid_attr(&t.cb, 3, 0, TB_PIXFMT_RGB24, 0, 0);
+	tu_run(&t);
+	tb_video_scanout(t.b, img, TB_QUAD_W);
+	assert_int_equal(img[0], 0x112233);
+	free(img);
+	tu_close(&t);
+}
+
+static void test_wid_attr_buffer(void **state)
+{
+	(void)state;
+	scan_buffer(TB_VRAM_1M, 0x445566);
+	scan_buffer(TB_VRAM_256K, 0);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_identity_default),
 		cmocka_unit_test(test_tables_and_wid_select),
 		cmocka_unit_test(test_wid_attr_index8),
+		cmocka_unit_test(test_wid_attr_buffer),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
