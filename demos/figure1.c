@@ -2,8 +2,9 @@
  * figure1: the paper's Figure 1 kind of picture, every advanced
  * algorithm in one frame. A room lit by global illumination (§4.11: its
  * walls solved by board hemi-cubes and progressive refinement, drawn
- * Gouraud shaded), a textured crate (§4.6) and a lit ball casting sharp
- * shadows of the ceiling lamp onto the floor (§4.9, shadow volumes),
+ * Gouraud shaded), a procedurally textured crate (§4.6) and a lit ball
+ * casting shadows of the ceiling lamp onto the floor (§4.9, shadow
+ * volumes of four lights at the lamp's corners: umbra and penumbra),
  * two tinted glass panes (§4.7, peeled layer by layer over the opaque
  * scene), and the whole picture anti-aliased (§4.8): this demo's own
  * context on the window accumulates the scene context's frames

@@ -12,6 +12,10 @@
 #include "figure1_scene.h"
 
 #define LAMP_Z 2.95
+/* the lamp's area light as four point lights at its corners, each a
+ * quarter of it: where a caster hides all four the umbra, where it hides
+ * some the penumbra (§4.9's volumes per light source, summed) */
+#define LAMP_LIGHTS 4
 
 static int room(t3d_patch *p)
 {
@@ -90,8 +94,17 @@ static void crate(t3d_context *c, const mesh *m)
 static void model(t3d_context *c, void *arg)
 {
 	struct fig *g = arg;
-	t3d_radiosity_draw(c, g->patches, g->np, 1.0);
-	crate(c, g->crate);
+	/* the room's radiosity, the lamp's light included, a quarter in each
+	 * corner light's pass, so each light's shadow takes away its share;
+	 * the crate's texel (not modulated by the board) in the first pass,
+	 * black in the others where only its depth matters */
+	t3d_radiosity_draw(c, g->patches, g->np, 1.0 / LAMP_LIGHTS);
+	if (t3d_shadow_pass(c) <= 0) {
+		crate(c, g->crate);
+	} else {
+		t3d_color3f(c, 0, 0, 0);
+		mesh_draw(c, g->crate);
+	}
 	t3d_lighting(c, true);
 	t3d_color3f(c, 0.95, 0.8, 0.3);
 	mesh_draw(c, g->ball);
@@ -135,7 +148,7 @@ void fig_sample(t3d_context *acc, void *arg)
 	double dx, dy;
 	t3d_get_subpixel_offset(acc, &dx, &dy);
 	t3d_subpixel_offset(c, dx, dy);
-	t3d_shadow_params p = { .nlights = 1, .attenuation = 0.45,
+	t3d_shadow_params p = { .nlights = LAMP_LIGHTS, .attenuation = 0.45,
 				.clear = { 0, 0, 0 } };
 	t3d_shadow_scene(c, &p, model, casters, g);
 	t3d_transparency_over(c, 4, glass, g);
@@ -187,8 +200,13 @@ void fig_frame(struct fig *g, long frame)
 	g->frame = frame;
 	t3d_load_identity(c);
 	t3d_look_at(c, 2, 0.05, 1.7, 2, 4, 1.0, 0, 0, 1);
-	t3d_light_point(c, 0, 2, 2, LAMP_Z, 1, 0, 0.05);
-	t3d_light_enable(c, 0, true);
+	const double d[3] = { 0.3, 0.3, 0.3 }, sp[3] = { 0.15, 0.15, 0.15 };
+	for (int i = 0; i < LAMP_LIGHTS; i++) {
+		t3d_light_point(c, i, i & 1 ? 2.6 : 1.4, i & 2 ? 2.6 : 1.4, LAMP_Z,
+				1, 0, 0.05);
+		t3d_light_color(c, i, d, sp);
+		t3d_light_enable(c, i, true);
+	}
 }
 
 void fig_fini(struct fig *g)

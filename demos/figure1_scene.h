@@ -1,6 +1,7 @@
 /*
  * The Figure 1 scene: a radiosity-lit room (§4.11) with a textured crate
- * (§4.6) and a lit ball casting shadow volumes (§4.9), glass panes
+ * (§4.6) and a lit ball casting shadow volumes of the lamp's four corner
+ * lights (§4.9: umbra and penumbra), glass panes
  * peeled over them (§4.7), drawn on a scene context of its own; each
  * call of fig_sample draws one sample at the sub-pixel offset of the
  * anti-aliasing context it is called for (§4.8).

@@ -100,6 +100,7 @@ static void defaults(t3d_context *ctx)
 	ctx->tex_slot = -1;
 	ctx->alpha = 1;
 	ctx->shadow_light = -1;
+	ctx->shadow_pass = -1;
 	ctx->item_alpha = -1;
 	t3d_pack_init(&ctx->pk);
 	ctx->pk.want.dst_buffer = TITAN3D_BUFFER_WINDOW;

@@ -91,6 +91,7 @@ struct t3d_context {
 	uint32_t cur_pass;  /* the operator of the polygon being packed */
 	uint64_t n_passes;  /* draw phases run by the multi-pass functions */
 	int shadow_light;   /* the light whose volumes are drawn, or -1 */
+	int shadow_pass;    /* the light of the shadow pass being drawn, -1 */
 	int z_offset;       /* z units subtracted from polygons (CSG stage) */
 	int item_alpha;     /* bits 24-31 of item-buffer polygons, or -1 */
 	bool z_invert;      /* polygons' depth as ~z (back-to-front peeling) */

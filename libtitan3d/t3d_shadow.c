@@ -89,7 +89,9 @@ static void light_pass(t3d_context *ctx, uint32_t bg, int light,
 		     0xffffffffu);
 	ctx->pk.want.zfunc = TB_Z_LEQUAL;
 	ctx->pk.want.write_en = TB_WE_DATA | TB_WE_Z;
+	ctx->shadow_pass = light;
 	model(ctx, arg);
+	ctx->shadow_pass = -1;
 	/* the shadow draw phase: counts only, against the model's depth */
 	bool lighting = ctx->lighting;
 	int cull = ctx->cull;
@@ -177,6 +179,11 @@ int t3d_shadow_scene(t3d_context *ctx, const t3d_shadow_params *p,
 	restore_lights(ctx, &s);
 	t3d_mp_copy(ctx, B, W);
 	return t3d_flush(ctx);
+}
+
+int t3d_shadow_pass(const t3d_context *ctx)
+{
+	return ctx->shadow_pass;
 }
 
 /* ---- the volume of a closed mesh ---- */

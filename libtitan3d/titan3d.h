@@ -298,6 +298,13 @@ typedef struct t3d_shadow_params {
 int t3d_shadow_scene(t3d_context *ctx, const t3d_shadow_params *p,
 		     void (*model)(t3d_context *ctx, void *arg),
 		     void (*casters)(t3d_context *ctx, void *arg), void *arg);
+/* inside the model callback: the light whose pass is being drawn
+ * (0..nlights-1), or -1 in the ambient-only pass. With several lights
+ * each pass adds up, so surfaces that do not depend on the lights
+ * (emissive: lighting off, texture) are drawn in colour in one pass and
+ * in black (for their depth) in the others, or at 1 / nlights of their
+ * colour in each. */
+int t3d_shadow_pass(const t3d_context *ctx);
 /* the shadow volume of a closed triangle mesh (vertices in the current
  * modelview's space, triangles counter-clockwise seen from outside) for
  * the light being drawn: its silhouette extruded `extent` away from the
