@@ -59,6 +59,8 @@ extern titan_args titan_opts;
 /* Adds the default screen when the command line named none. */
 void titan_args_finish(void);
 
+struct _Picture;
+
 typedef struct titan_screen {
 	int index;
 	titan_screen_args args;
@@ -86,6 +88,8 @@ typedef struct titan_screen {
 	DestroyWindowProcPtr destroy_window;
 	CreateWindowProcPtr create_window;
 	SetWindowPixmapProcPtr set_window_pixmap;
+	int (*create_picture)(struct _Picture *pict); /* RENDER's */
+	bool render8_warned;
 } titan_screen;
 
 titan_screen *titan_screen_get(ScreenPtr screen);
@@ -111,6 +115,9 @@ Bool titan_visuals_init(void);
 void titan_window_bpp_init(ScreenPtr screen);
 void titan_window_bpp_fini(ScreenPtr screen);
 enum tb_pixel_format titan_window_format(WindowPtr win);
+/* RENDER pictures on 8-bit windows in the quadrant are refused */
+void titan_render_guard_init(ScreenPtr screen);
+void titan_render_guard_fini(ScreenPtr screen);
 
 /* titan_video.c */
 void titan_video_start(titan_screen *ts);

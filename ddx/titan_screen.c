@@ -159,6 +159,7 @@ titan_close_screen(ScreenPtr screen)
 	titan_engine_flush(ts);
 	titan_cmap_screen_fini(screen);
 	titan_window_bpp_fini(screen);
+	titan_render_guard_fini(screen);
 	screen->BlockHandler = ts->block_handler;
 	screen->CloseScreen = ts->close_screen;
 	/* fb's CloseScreen does not free the screen pixmap it created */
@@ -211,6 +212,7 @@ titan_screen_init(ScreenPtr screen, int argc, char **argv)
 	if (titan_opts.render && !fbPictureInit(screen, NULL, 0))
 		return FALSE;
 	titan_window_bpp_init(screen);
+	titan_render_guard_init(screen);
 	if (!xo_screen_init(screen, &ts->eng))
 		return FALSE;
 	if (!titan_randr_init(screen))

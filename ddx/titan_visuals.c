@@ -13,12 +13,20 @@
  * them, so fb's reduced pixel values and xlib_ops' packets address one
  * word per pixel. A window's bitsPerPixel follows the pixmap it is drawn
  * in (a redirected window's own pixmap has its depth's format).
+ *
+ * RENDER has no picture format for such a window: its indexed formats are
+ * 8 bits a pixel, and CreatePicture gives a window's picture the
+ * drawable's 32 (pixman then has no way to read or write it). So a
+ * picture on a depth-8 window in the quadrant is refused with BadMatch,
+ * and the server says why once in its log; a redirected 8-bit window
+ * (its own 8 bpp pixmap) takes pictures as usual.
  */
 #ifdef HAVE_DIX_CONFIG_H
 #include <dix-config.h>
 #endif
 
 #include "micmap.h"
+#include "picturestr.h"
 #include "scrnintstr.h"
 #include "windowstr.h"
 
@@ -106,3 +114,64 @@ titan_window_format(WindowPtr win)
 					       : TB_PIXFMT_RGB24;
 }
 
+
+static Bool
+index_window_in_quadrant(DrawablePtr d)
+{
+	ScreenPtr screen = d->pScreen;
+
+	return d->type == DRAWABLE_WINDOW && d->depth == 8 &&
+	       d->bitsPerPixel == 32 &&
+	       (*screen->GetWindowPixmap)((WindowPtr)d) ==
+	       (*screen->GetScreenPixmap)(screen);
+}
+
+static int
+titan_create_picture(PicturePtr pict)
+{
+	ScreenPtr screen = pict->pDrawable ? pict->pDrawable->pScreen : NULL;
+	PictureScreenPtr ps = screen ? GetPictureScreen(screen) : NULL;
+	titan_screen *ts = screen ? titan_screen_get(screen) : NULL;
+	int err;
+
+	if (!ps)
+		return BadImplementation;
+	if (index_window_in_quadrant(pict->pDrawable)) {
+		if (!ts->render8_warned)
+			ErrorF("Xtitan: RENDER CreatePicture on 8-bit window "
+			       "0x%lx refused (BadMatch): the board holds its "
+			       "pixels one byte per 32-bit word, which no "
+			       "RENDER format describes\n",
+			       (unsigned long)pict->pDrawable->id);
+		ts->render8_warned = true;
+		return BadMatch;
+	}
+	ps->CreatePicture = ts->create_picture;
+	err = (*ps->CreatePicture)(pict);
+	ts->create_picture = ps->CreatePicture;
+	ps->CreatePicture = titan_create_picture;
+	return err;
+}
+
+void
+titan_render_guard_init(ScreenPtr screen)
+{
+	PictureScreenPtr ps = GetPictureScreenIfSet(screen);
+	titan_screen *ts = titan_screen_get(screen);
+
+	ts->create_picture = NULL;
+	if (!ps)
+		return;
+	ts->create_picture = ps->CreatePicture;
+	ps->CreatePicture = titan_create_picture;
+}
+
+void
+titan_render_guard_fini(ScreenPtr screen)
+{
+	PictureScreenPtr ps = GetPictureScreenIfSet(screen);
+	titan_screen *ts = titan_screen_get(screen);
+
+	if (ps && ps->CreatePicture == titan_create_picture)
+		ps->CreatePicture = ts->create_picture;
+}

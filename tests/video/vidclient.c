@@ -20,6 +20,9 @@
  *     This part models Xtitan's table allocation (ddx/titan_cmap.c: first
  *     free table, else the least recently installed map's).
  *
+ * Last, RENDER on an 8-bit window: drawn (Xvfb) or the picture refused
+ * with BadMatch (Xtitan), the server serving on either way.
+ *
  * The protocol checks pass on the stock Xvfb too (at depth 8 there,
  * MaxInstalledMaps 1). Prints PASS/FAIL lines and "N passed, N failed".
  *
@@ -28,6 +31,7 @@
 #include <X11/Xlib.h>
 #include <X11/Xutil.h>
 #include <X11/XWDFile.h>
+#include <X11/extensions/Xrender.h>
 #include <arpa/inet.h>
 #include <fcntl.h>
 #include <stdint.h>
@@ -512,6 +516,46 @@ static void store_step(int i, int k)
 	check_state(what, was);
 }
 
+static int render_err;
+
+static int count_error(Display *d, XErrorEvent *e)
+{
+	(void)d;
+	if (!render_err) /* the first: CreatePicture's, if any */
+		render_err = e->error_code;
+	return 0;
+}
+
+/* RENDER on an 8-bit window: the stock server composites it; Xtitan may
+ * refuse the picture (BadMatch), but must go on serving. */
+static void render_on_8bit(void)
+{
+	int ev, er;
+	XRenderPictFormat *f;
+	XRenderColor c = { 0xffff, 0, 0, 0xffff };
+	int (*old)(Display *, XErrorEvent *);
+	char what[160];
+
+	if (!XRenderQueryExtension(dpy, &ev, &er) || W[0].depth != 8 ||
+	    !(f = XRenderFindVisualFormat(dpy, W[0].vis)))
+		return;
+	old = XSetErrorHandler(count_error);
+	Picture p = XRenderCreatePicture(dpy, W[0].win, f, 0, NULL);
+	XRenderFillRectangle(dpy, PictOpSrc, p, &c, 0, 0, 8, 8);
+	XSync(dpy, False);
+	XSetErrorHandler(old);
+	snprintf(what, sizeof(what), "RENDER on an 8-bit window (%s): the "
+		 "server goes on serving",
+		 render_err == BadMatch ? "picture refused, BadMatch"
+					: render_err ? "an error" : "drawn");
+	XImage *im = XGetImage(dpy, W[0].win, 0, 0, 1, 1, AllPlanes, ZPixmap);
+	check(im != NULL && (render_err == 0 || render_err == BadMatch), what);
+	if (im)
+		XDestroyImage(im);
+	if (!render_err)
+		XRenderFreePicture(dpy, p);
+}
+
 int main(int argc, char **argv)
 {
 	const char *monpath = NULL;
@@ -613,6 +657,7 @@ int main(int argc, char **argv)
 	}
 	store_step(0, 22);
 	check_pixels("after every colormap operation");
+	render_on_8bit();
 	printf("%d passed, %d failed\n", npass, nfail);
 	XCloseDisplay(dpy);
 	return nfail ? 1 : 0;
