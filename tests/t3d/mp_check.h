@@ -38,6 +38,7 @@ void check_transparency(Display *dpy, t3d_conn *conn);
 void check_fsaa_edge(Display *dpy, t3d_conn *conn);
 void check_shadows(Display *dpy, t3d_conn *conn);
 void check_shadow_lights(Display *dpy, t3d_conn *conn);
+void check_shadow_specular(Display *dpy, t3d_conn *conn);
 void check_csg(Display *dpy, t3d_conn *conn);
 void check_radiosity(Display *dpy, t3d_conn *conn);
 void check_errors(Display *dpy, t3d_conn *conn);

@@ -1,6 +1,7 @@
 /*
  * Shadows (§4.9): a box's shadow on a plane against the light's
- * projection of its corners, inside, outside and across its edges.
+ * projection of its corners, inside, outside and across its edges; two
+ * lights summed; the specular pass against the lighting equation.
  */
 #include <math.h>
 #include <stdio.h>
@@ -278,6 +279,133 @@ void check_shadow_lights(Display *dpy, t3d_conn *conn)
 				 ", ambient with light 0", n[0], n[1], n[2], n[3],
 		       raised, bad, t3d_error_message(c));
 	}
+	t3d_context_destroy(c);
+	XDestroyWindow(dpy, w);
+}
+
+/* The plane as a grid of triangles whose vertices lie on pixel centres
+ * ((5 i + 0.5, 5 j + 0.5): window pixel 5 i, H - 1 - 5 j), so that the
+ * Gouraud-interpolated colour at those pixels is the vertex's own, and
+ * the box on it */
+#define SPEC_STEP 5
+
+static void spec_model(t3d_context *c, void *arg)
+{
+	(void)arg;
+	t3d_color3f(c, 0.8, 0.8, 0);
+	t3d_normal3f(c, 0, 0, 1);
+	t3d_begin(c, T3D_TRIANGLES);
+	for (int j = -1; j <= H / SPEC_STEP; j++)
+		for (int i = -1; i <= W / SPEC_STEP; i++) {
+			double x0 = SPEC_STEP * i + 0.5, y0 = SPEC_STEP * j + 0.5;
+			double x1 = x0 + SPEC_STEP, y1 = y0 + SPEC_STEP;
+			const double q[6][2] = { { x0, y0 }, { x1, y0 }, { x1, y1 },
+						 { x0, y0 }, { x1, y1 }, { x0, y1 } };
+			for (int k = 0; k < 6; k++)
+				t3d_vertex3f(c, q[k][0], q[k][1], SH_PLANE);
+		}
+	t3d_end(c);
+	t3d_color3f(c, 0.2, 0.3, 0);
+	box_draw(c, sh_box);
+}
+
+/* The specular pass (§4.9's option): light 0's specular term in a pass of
+ * its own, removed in shadow and added to the shadowed diffuse image.
+ * The light's specular colour is blue only and the material has no blue,
+ * so blue is the specular pass alone and red and green the diffuse pass;
+ * both against the Blinn-Phong equation evaluated here with the eye at
+ * the origin (N = +z, V = -p, H = L + V, (N.H)^30). */
+void check_shadow_specular(Display *dpy, t3d_conn *conn)
+{
+	Window w = make_window(dpy, 40, 320);
+	t3d_context *c = t3d_context_create(conn, w, T3D_BUFFER_Z |
+					    T3D_BUFFER_BUILDUP);
+	if (!c) {
+		result(false, "shadow context: %s", t3d_conn_error(conn));
+		return;
+	}
+	t3d_matrix_mode(c, T3D_PROJECTION);
+	t3d_load_identity(c);
+	t3d_ortho(c, 0, W, 0, H, 0, 400);
+	t3d_matrix_mode(c, T3D_MODELVIEW);
+	t3d_load_identity(c);
+	const double L[3] = { 0.6, 0.3, 1 };
+	const double dif[3] = { 0.5, 0.5, 0 }, spc[3] = { 0, 0, 1 };
+	const double one[3] = { 1, 1, 1 };
+	const double shin = 30;
+	t3d_light_directional(c, 0, L[0], L[1], L[2]);
+	t3d_light_color(c, 0, dif, spc);
+	t3d_light_enable(c, 0, true);
+	t3d_ambient(c, 0.2, 0.2, 0.2);
+	t3d_material(c, one, one, one, shin);
+	t3d_lighting(c, true);
+	t3d_shadow_params p = { .nlights = 1, .attenuation = 0.4,
+				.flags = T3D_SHADOW_SPECULAR };
+	int rc = t3d_shadow_scene(c, &p, spec_model, sh_casters, NULL);
+	if (rc == T3D_OK)
+		rc = t3d_read_pixels(c, T3D_READ_COLOR, 0, 0, W, H, pix);
+	double hl[8][2];
+	int nh = shadow_hull(L, hl);
+	const double foot[4][2] = { { sh_box[0], sh_box[2] }, { sh_box[1], sh_box[2] },
+				    { sh_box[1], sh_box[3] }, { sh_box[0], sh_box[3] } };
+	double ln = sqrt(L[0] * L[0] + L[1] * L[1] + L[2] * L[2]);
+	double Lu[3] = { L[0] / ln, L[1] / ln, L[2] / ln };
+	/* diffuse pass: ambient 0.2 x 0.8 + 0.5 x 0.8 x N.L, kept 102/255 in
+	 * shadow */
+	int diff = (int)lround(255 * (0.2 * 0.8 + 0.5 * 0.8 * Lu[2]));
+	int diff_dark = (diff * 102 + 127) / 255;
+	int n_lit = 0, n_dark = 0, n_dark_bright = 0, bad = 0, smin = 255,
+	    smax = 0;
+	for (int j = 0; j < H / SPEC_STEP && rc == T3D_OK; j++)
+		for (int i = 0; i < W / SPEC_STEP; i++) {
+			double ox = SPEC_STEP * i + 0.5, oy = SPEC_STEP * j + 0.5;
+			int x = SPEC_STEP * i, y = H - 1 - SPEC_STEP * j;
+			if (poly_dist(foot, 4, ox, oy) > -1.5)
+				continue;
+			double d = poly_dist((const double (*)[2])hl, nh, ox, oy);
+			if (fabs(d) < 1.5)
+				continue;
+			bool dark = d > 0;
+			double v[3] = { -ox, -oy, -SH_PLANE }, vn = 0;
+			for (int k = 0; k < 3; k++)
+				vn += v[k] * v[k];
+			vn = sqrt(vn);
+			double h[3], hn = 0;
+			for (int k = 0; k < 3; k++) {
+				h[k] = Lu[k] + v[k] / vn;
+				hn += h[k] * h[k];
+			}
+			double nh_ = h[2] / sqrt(hn);
+			double s = nh_ > 0 ? pow(nh_, shin) : 0;
+			int spec = (int)lround(255 * (s > 1 ? 1 : s));
+			int want_rg = dark ? diff_dark : diff;
+			int want_b = dark ? 0 : spec;
+			if (dark) {
+				n_dark++;
+				n_dark_bright += spec > 64;
+			} else {
+				n_lit++;
+				smin = spec < smin ? spec : smin;
+				smax = spec > smax ? spec : smax;
+			}
+			uint32_t px = pix[y * W + x];
+			int r = chan(px, 0), g = chan(px, 1), b = chan(px, 2);
+			bool ok = abs(r - want_rg) <= 2 && abs(g - want_rg) <= 2 &&
+				  (dark ? b == 0 : abs(b - want_b) <= 2);
+			if (!ok && bad++ < 4)
+				printf("  %s pixel %d,%d: %d %d %d, want %d %d %d\n",
+				       dark ? "shadowed" : "lit", x, y, r, g, b,
+				       want_rg, want_rg, want_b);
+		}
+	result(rc == T3D_OK && bad == 0 && n_lit > 1000 && n_dark > 50 &&
+	       n_dark_bright > 40 && smax - smin > 100,
+	       "shadows with the specular pass: %d lit samples with the "
+	       "specular term (N.H)^30 of the equation (%d..%d) within 2, %d "
+	       "shadowed samples with no specular at all (%d of them where "
+	       "the equation gives more than 64) and the diffuse pass "
+	       "attenuated to %d (%d lit) (%d wrong; %s)", n_lit, smin, smax,
+	       n_dark, n_dark_bright, diff_dark, diff, bad,
+	       t3d_error_message(c));
 	t3d_context_destroy(c);
 	XDestroyWindow(dpy, w);
 }

@@ -46,6 +46,8 @@ int main(int argc, char **argv)
 		check_shadows(dpy, conn);
 	if (!only || !strcmp(only, "shadows"))
 		check_shadow_lights(dpy, conn);
+	if (!only || !strcmp(only, "shadows"))
+		check_shadow_specular(dpy, conn);
 	if (!only || !strcmp(only, "csg"))
 		check_csg(dpy, conn);
 	if (!only || !strcmp(only, "radiosity"))
