@@ -80,40 +80,6 @@ uint32_t px_max(uint32_t s, uint32_t d)
  * mask (its alpha, or with component alpha each channel); Saturate goes
  * through pixman's single-precision path (saturate_float). */
 
-static inline uint32_t mul8(uint32_t a, uint32_t b)
-{
-	uint32_t t = a * b + 0x80;
-	return (t + (t >> 8)) >> 8;
-}
-
-/* x * a per channel, a one 8-bit factor */
-static uint32_t mul_1(uint32_t x, uint32_t a)
-{
-	uint32_t out = 0;
-	for (int k = 0; k < 32; k += 8)
-		out |= mul8(x >> k & 0xff, a) << k;
-	return out;
-}
-
-/* x * a per channel, a four factors */
-static uint32_t mul_4(uint32_t x, uint32_t a)
-{
-	uint32_t out = 0;
-	for (int k = 0; k < 32; k += 8)
-		out |= mul8(x >> k & 0xff, a >> k & 0xff) << k;
-	return out;
-}
-
-static uint32_t add_sat(uint32_t x, uint32_t y)
-{
-	uint32_t out = 0;
-	for (int k = 0; k < 32; k += 8) {
-		uint32_t v = (x >> k & 0xff) + (y >> k & 0xff);
-		out |= (v > 255 ? 255 : v) << k;
-	}
-	return out;
-}
-
 /* x * a + y * b, a and b per channel (four factors each) */
 static uint32_t mul_add_4(uint32_t x, uint32_t a, uint32_t y, uint32_t b)
 {

@@ -6,15 +6,62 @@
  * first, like an area copy, so overlap is correct in any scan order),
  * combines them with the destination word as pixman does
  * (compositing.c) and writes the result through the pixel logic's clip
- * mask. An X8R8G8B8 destination reads its bits 24-31 as 0xff and keeps
- * them. Two implementations that must agree bit for bit: rows at a time
- * (fast path) and each IPE's own pixels (reference path). Exact.
+ * mask. An X8R8G8B8 destination reads its bits 24-31 as 0xff (they are
+ * written with the result's alpha, as pixman's fast paths write them).
+ * Two implementations that must agree bit for bit: rows at a time, with
+ * loops of their own for the operations text and fills use most (fast
+ * path), and each IPE's own pixels (reference path). Exact.
  */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "render_composite.h"
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+
+/* MUL_UN8 on 16-bit lanes: (t * 257) >> 16 equals (t + (t >> 8)) >> 8
+ * for every t = c * a + 0x80 below 2^16 (checked over all of them) */
+static inline __m128i mul16(__m128i x, __m128i a)
+{
+	__m128i t = _mm_add_epi16(_mm_mullo_epi16(x, a), _mm_set1_epi16(0x80));
+	return _mm_mulhi_epu16(t, _mm_set1_epi16(0x101));
+}
+
+static inline __m128i alpha16(__m128i x) /* each pixel's alpha lane */
+{
+	x = _mm_shufflelo_epi16(x, _MM_SHUFFLE(3, 3, 3, 3));
+	return _mm_shufflehi_epi16(x, _MM_SHUFFLE(3, 3, 3, 3));
+}
+
+/* Four pixels of OVER: v = s' + d (255 - sa'), s' = s IN the mask's
+ * alpha (m NULL: none), as the scalar loop computes it. */
+static inline void over4(const uint32_t *d, __m128i sv, const uint32_t *m,
+			 uint32_t xa, uint32_t *v)
+{
+	const __m128i z = _mm_setzero_si128();
+	__m128i dv = _mm_or_si128(_mm_loadu_si128((const __m128i *)d),
+				  _mm_set1_epi32((int)xa));
+	__m128i slo = _mm_unpacklo_epi8(sv, z), shi = _mm_unpackhi_epi8(sv, z);
+	if (m) {
+		__m128i ma = _mm_srli_epi32(_mm_loadu_si128((const __m128i *)m),
+					    24);
+		ma = _mm_or_si128(ma, _mm_slli_epi32(ma, 8));
+		ma = _mm_or_si128(ma, _mm_slli_epi32(ma, 16));
+		slo = mul16(slo, _mm_unpacklo_epi8(ma, z));
+		shi = mul16(shi, _mm_unpackhi_epi8(ma, z));
+	}
+	const __m128i ff = _mm_set1_epi16(0xff);
+	__m128i dlo = mul16(_mm_unpacklo_epi8(dv, z),
+			    _mm_sub_epi16(ff, alpha16(slo)));
+	__m128i dhi = mul16(_mm_unpackhi_epi8(dv, z),
+			    _mm_sub_epi16(ff, alpha16(shi)));
+	__m128i r = _mm_adds_epu8(_mm_packus_epi16(slo, shi),
+				  _mm_packus_epi16(dlo, dhi));
+	_mm_storeu_si128((__m128i *)v, r);
+}
+#endif
 
 struct opnd {
 	const struct tb_cmp_operand *o;
@@ -79,22 +126,84 @@ static uint32_t fetch(const struct opnd *v, int64_t sx, int64_t sy)
 	return o->fmt == TB_CFMT_X8R8G8B8 ? p | 0xff000000u : p;
 }
 
-/* n pixels of the operand's row for destination (x, y) on. */
+/* n pixels of an image row from pixel x0 on, as a8r8g8b8 */
+static void convert(const struct opnd *v, int64_t sy, int64_t x0, int n,
+		    uint32_t *out)
+{
+	const struct tb_cmp_operand *o = v->o;
+	if (o->kind == TB_CMP_QUAD) {
+		const uint32_t *p = v->px + (size_t)sy * (size_t)o->w +
+				    (size_t)x0;
+		memcpy(out, p, (size_t)n * 4);
+	} else {
+		const uint8_t *row = v->data + (size_t)sy * o->a1;
+		switch (o->fmt) {
+		case TB_CFMT_A8:
+			for (int k = 0; k < n; k++)
+				out[k] = (uint32_t)row[x0 + k] << 24;
+			return;
+		case TB_CFMT_A1:
+			for (int k = 0; k < n; k++) {
+				int64_t b = x0 + k;
+				out[k] = (row[b >> 3] >> (b & 7) & 1)
+					 ? 0xff000000u : 0;
+			}
+			return;
+		default:
+			memcpy(out, row + (size_t)x0 * 4, (size_t)n * 4);
+			break;
+		}
+	}
+	if (o->fmt == TB_CFMT_X8R8G8B8)
+		for (int k = 0; k < n; k++)
+			out[k] |= 0xff000000u;
+}
+
+/* n pixels of the operand's row for destination (x, y) on: the image's
+ * row in runs (modulo its size with REPEAT, else 0 outside). */
 static void fetch_row(const struct opnd *v, const tb_rect *r, int x, int y,
 		      int n, uint32_t *out)
 {
 	const struct tb_cmp_operand *o = v->o;
 	int64_t sx = (int64_t)o->ox + (x - r->x), sy = (int64_t)o->oy +
 							(y - r->y);
-	if (o->kind == TB_CMP_DATA && !o->repeat && o->fmt == TB_CFMT_A8 &&
-	    sy >= 0 && sy < o->h && sx >= 0 && sx + n <= o->w) {
-		const uint8_t *row = v->data + (size_t)sy * o->a1 + sx;
+	if (o->kind == TB_CMP_SOLID) {
 		for (int k = 0; k < n; k++)
-			out[k] = (uint32_t)row[k] << 24;
+			out[k] = o->a0;
 		return;
 	}
-	for (int k = 0; k < n; k++)
-		out[k] = fetch(v, sx + k, sy);
+	if (o->repeat) {
+		sy %= o->h;
+		if (sy < 0)
+			sy += o->h;
+		sx %= o->w;
+		if (sx < 0)
+			sx += o->w;
+		if (o->w == 1) { /* a repeated column: one fetch */
+			uint32_t c;
+			convert(v, sy, 0, 1, &c);
+			for (int k = 0; k < n; k++)
+				out[k] = c;
+			return;
+		}
+		for (int k = 0; k < n;) {
+			int run = (int)(o->w - sx) < n - k ? (int)(o->w - sx)
+							   : n - k;
+			convert(v, sy, sx, run, out + k);
+			k += run;
+			sx = 0;
+		}
+		return;
+	}
+	if (sy < 0 || sy >= o->h || sx >= o->w || sx + n <= 0) {
+		memset(out, 0, (size_t)n * 4);
+		return;
+	}
+	int k0 = sx < 0 ? (int)-sx : 0;
+	int k1 = sx + n > o->w ? (int)(o->w - sx) : n;
+	memset(out, 0, (size_t)k0 * 4);
+	convert(v, sy, sx + k0, k1 - k0, out + k0);
+	memset(out + k1, 0, (size_t)(n - k1) * 4);
 }
 
 struct job {
@@ -115,49 +224,141 @@ static uint32_t pixel(const struct job *j, int x, int y)
 		     ? fetch(&j->mask, (int64_t)mo->ox + (x - r->x),
 			     (int64_t)mo->oy + (y - r->y))
 		     : 0;
-	uint32_t d0 = j->e->pl.dst[(size_t)y * TB_QUAD_W + (size_t)x];
-	uint32_t d = j->x8 ? d0 | 0xff000000u : d0;
-	uint32_t v = render_combine(j->op, s, m, j->has_mask, j->ca, d);
-	return j->x8 ? (v & 0xffffffu) | (d0 & 0xff000000u) : v;
+	uint32_t d = j->e->pl.dst[(size_t)y * TB_QUAD_W + (size_t)x];
+	if (j->x8)
+		d |= 0xff000000u;
+	return render_combine(j->op, s, m, j->has_mask, j->ca, d);
 }
 
 #define ROW_MAX 256
 
-/* Fast path: a scan line at a time, in runs of ROW_MAX pixels. */
+/* The operand's n pixels for destination (x, y) on, without a copy when
+ * they are one run of 32-bit pixels inside the image (else fetched into
+ * buf); NULL for a solid. */
+static const uint32_t *row_of(const struct opnd *v, const tb_rect *r, int x,
+			      int y, int n, uint32_t *buf)
+{
+	const struct tb_cmp_operand *o = v->o;
+	if (o->kind == TB_CMP_SOLID)
+		return NULL;
+	int64_t sx = (int64_t)o->ox + (x - r->x), sy = (int64_t)o->oy +
+							(y - r->y);
+	if (o->kind == TB_CMP_QUAD && o->fmt == TB_CFMT_A8R8G8B8 &&
+	    !o->repeat && sy >= 0 && sy < o->h && sx >= 0 && sx + n <= o->w)
+		return v->px + (size_t)sy * (size_t)o->w + (size_t)sx;
+	fetch_row(v, r, x, y, n, buf);
+	return buf;
+}
+
+/* The run's results v[0..n) from destination d[], sources s[] (NULL:
+ * the solid sc) and masks m[] (NULL: none); the operations text, fills
+ * and copies use most have loops of their own, the others go pixel by
+ * pixel through render_combine. */
+static void combine_run(const struct job *j, const uint32_t *d,
+			const uint32_t *s, uint32_t sc, const uint32_t *m,
+			int n, uint32_t *v)
+{
+	uint32_t xa = j->x8 ? 0xff000000u : 0;
+	switch (j->op) {
+	case TB_RENDER_SRC:
+		if (!m) {
+			for (int k = 0; k < n; k++)
+				v[k] = s ? s[k] : sc;
+			return;
+		}
+		break;
+	case TB_RENDER_OVER:
+		if (j->ca) { /* subpixel text: the mask per channel */
+			for (int k = 0; k < n; k++) {
+				uint32_t mv = m[k], dv = d[k] | xa;
+				if (mv == 0) {
+					v[k] = dv;
+					continue;
+				}
+				uint32_t sv = s ? s[k] : sc;
+				uint32_t ma = mul_1(mv, sv >> 24);
+				v[k] = add_sat(mul_4(dv, ~ma), mul_4(sv, mv));
+			}
+			return;
+		}
+		int i = 0;
+#if defined(__SSE2__)
+		for (; i + 4 <= n; i += 4)
+			over4(d + i, s ? _mm_loadu_si128((const __m128i *)(s + i))
+				       : _mm_set1_epi32((int)sc),
+			      m ? m + i : NULL, xa, v + i);
+#endif
+		for (int k = i; k < n; k++) {
+			uint32_t sv = s ? s[k] : sc, dv = d[k] | xa;
+			if (m) {
+				uint32_t ma = m[k] >> 24;
+				if (ma == 0) {
+					v[k] = dv;
+					continue;
+				}
+				if (ma != 0xff)
+					sv = mul_1(sv, ma);
+			}
+			uint32_t ia = 255 - (sv >> 24);
+			v[k] = ia == 0 ? sv
+			       : ia == 255 ? add_sat(dv, sv)
+			       : add_sat(mul_1(dv, ia), sv);
+		}
+		return;
+	case TB_RENDER_ADD:
+		if (j->ca)
+			break;
+		for (int k = 0; k < n; k++) {
+			uint32_t sv = s ? s[k] : sc;
+			if (m)
+				sv = mul_1(sv, m[k] >> 24);
+			v[k] = add_sat(d[k] | xa, sv);
+		}
+		return;
+	default:
+		break;
+	}
+	for (int k = 0; k < n; k++)
+		v[k] = render_combine(j->op, s ? s[k] : sc, m ? m[k] : 0,
+				      j->has_mask, j->ca, d[k] | xa);
+}
+
+/* Fast path: a scan line at a time, in runs of ROW_MAX pixels; with no
+ * per-pixel test in the pixel logic the results are stored in place. */
 static void run_fast(struct job *j)
 {
 	struct tb_exec *e = j->e;
 	const tb_rect *r = j->r;
-	uint32_t s[ROW_MAX], m[ROW_MAX], v[ROW_MAX];
+	uint32_t sb[ROW_MAX], mb[ROW_MAX], v[ROW_MAX];
 	struct pce_acc acc;
 	memset(&acc, 0, sizeof(acc));
 	pce_account_rows(e, r->x, r->y, r->w, r->h, true);
-	bool solid = j->src.o->kind == TB_CMP_SOLID;
+	bool direct = pl_simple(&e->pl) && e->pl.we_data && !e->pl.we_tag &&
+		      !e->pl.we_z;
+	uint32_t sc = j->src.o->a0;
 	for (int y = r->y; y < r->y + r->h; y++) {
-		const uint32_t *drow = e->pl.dst + (size_t)y * TB_QUAD_W;
+		uint32_t *drow = e->pl.dst + (size_t)y * TB_QUAD_W;
 		for (int x = r->x; x < r->x + r->w; x += ROW_MAX) {
 			int n = r->x + r->w - x;
 			if (n > ROW_MAX)
 				n = ROW_MAX;
-			if (!solid)
-				fetch_row(&j->src, r, x, y, n, s);
-			if (j->has_mask)
-				fetch_row(&j->mask, r, x, y, n, m);
-			for (int k = 0; k < n; k++) {
-				uint32_t d0 = drow[x + k];
-				uint32_t d = j->x8 ? d0 | 0xff000000u : d0;
-				uint32_t sv = solid ? j->src.o->a0 : s[k];
-				uint32_t c = render_combine(j->op, sv,
-							    j->has_mask ? m[k]
-									: 0,
-							    j->has_mask, j->ca,
-							    d);
-				v[k] = j->x8 ? (c & 0xffffffu) |
-						       (d0 & 0xff000000u)
-					     : c;
+			const uint32_t *s = row_of(&j->src, r, x, y, n, sb);
+			const uint32_t *m = j->has_mask
+					    ? row_of(&j->mask, r, x, y, n, mb)
+					    : NULL;
+			if (j->has_mask && !m) { /* a solid mask */
+				for (int k = 0; k < n; k++)
+					mb[k] = j->mask.o->a0;
+				m = mb;
 			}
 			unsigned cnt[TB_IPE_COLS] = { 0 };
-			pl_row(&e->pl, x, y, n, v, 0, NULL, NULL, cnt);
+			if (direct) {
+				combine_run(j, drow + x, s, sc, m, n, drow + x);
+				scan_counts_cols(x, n, cnt);
+			} else {
+				combine_run(j, drow + x, s, sc, m, n, v);
+				pl_row(&e->pl, x, y, n, v, 0, NULL, NULL, cnt);
+			}
 			for (int i = 0; i < TB_IPE_COLS; i++)
 				acc.written[(y & 3) * TB_IPE_COLS + i] += cnt[i];
 		}

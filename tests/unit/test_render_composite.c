@@ -168,8 +168,9 @@ static int one_case(tu_env *tp, enum tb_path path, uint32_t seed)
 			uint32_t got = tu_px(&t, t.rgba, bx + xx, by + yy);
 			uint32_t want = ref[yy * DW + xx];
 			uint32_t keep = dfmt ? 0xffffffu : 0xffffffffu;
-			if ((got & keep) != (want & keep) ||
-			    (dfmt && got >> 24 != dst[yy * DW + xx] >> 24)) {
+			/* an X8R8G8B8 destination's bits 24-31 are
+			 * undefined (pixman's paths differ there) */
+			if ((got & keep) != (want & keep)) {
 				if (!bad++)
 					printf("seed %u (%s): op %u dfmt %u src "
 					       "%u/%u mask %s%u/%u%s at %d,%d: "

@@ -439,7 +439,7 @@ enum tb_pd_op {
  * enum tb_render_op; words after header:
  *   x, y, w, h      destination rectangle
  *   formats         bits 0-1 the destination's format (A8R8G8B8 or
- *                   X8R8G8B8: its bits 24-31 read as 0xff and kept),
+ *                   X8R8G8B8: its bits 24-31 read as 0xff),
  *                   bits 8-15 the source operand, bits 16-23 the mask
  *                   operand (TB_COMPOSITE_OPERAND), bit 24 component
  *                   alpha (the mask's four channels)
