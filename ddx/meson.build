@@ -7,6 +7,7 @@ titan3d_inc = include_directories('../proto')
 xtitan_sources = files(
   'titan_args.c',
   'titan_cmap.c',
+  'titan_dbe.c',
   'titan_input.c',
   'titan_monitor.c',
   'titan_output.c',

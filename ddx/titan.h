@@ -60,6 +60,7 @@ extern titan_args titan_opts;
 void titan_args_finish(void);
 
 struct _Picture;
+struct _DbeSwapInfoRec;
 
 typedef struct titan_screen {
 	int index;
@@ -90,6 +91,10 @@ typedef struct titan_screen {
 	SetWindowPixmapProcPtr set_window_pixmap;
 	int (*create_picture)(struct _Picture *pict); /* RENDER's */
 	bool render8_warned;
+	/* DBE (titan_dbe.c): the wrapped SwapBuffers, windows swapped */
+	int (*dbe_swap)(ClientPtr client, int *nwin, struct _DbeSwapInfoRec *);
+	bool dbe_hooked;
+	uint64_t dbe_swaps_copy;
 } titan_screen;
 
 titan_screen *titan_screen_get(ScreenPtr screen);
@@ -118,6 +123,11 @@ enum tb_pixel_format titan_window_format(WindowPtr win);
 /* RENDER pictures on 8-bit windows in the quadrant are refused */
 void titan_render_guard_init(ScreenPtr screen);
 void titan_render_guard_fini(ScreenPtr screen);
+
+/* titan_dbe.c: counts DBE swaps (by copy); hooked at the first block
+ * handler, after DbeExtensionInit */
+void titan_dbe_hook(ScreenPtr screen);
+void titan_dbe_unhook(ScreenPtr screen);
 
 /* titan_video.c */
 void titan_video_start(titan_screen *ts);

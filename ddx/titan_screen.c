@@ -148,6 +148,7 @@ titan_block_handler(ScreenPtr screen, void *timeout)
 	screen->BlockHandler = titan_block_handler;
 	/* after the wrapped handlers: the sprite redraws the cursor there */
 	titan_engine_flush(ts);
+	titan_dbe_hook(screen); /* once: DBE initialises after the screens */
 }
 
 static Bool
@@ -160,6 +161,7 @@ titan_close_screen(ScreenPtr screen)
 	titan_cmap_screen_fini(screen);
 	titan_window_bpp_fini(screen);
 	titan_render_guard_fini(screen);
+	titan_dbe_unhook(screen);
 	screen->BlockHandler = ts->block_handler;
 	screen->CloseScreen = ts->close_screen;
 	/* fb's CloseScreen does not free the screen pixmap it created */

@@ -111,6 +111,7 @@ enum titan3d_stat {
 	TITAN3D_STAT_FALLBACKS,       /* host accesses to window pixels */
 	TITAN3D_STAT_SUBMIT_ERRORS,   /* command buffers the DDX saw fail */
 	TITAN3D_STAT_FRAMES,          /* video frames scanned */
+	TITAN3D_STAT_DBE_SWAPS_COPY,  /* DBE windows swapped by copy */
 	TITAN3D_STAT_COUNT
 };
 

@@ -56,6 +56,7 @@ print_stats(const titan3d_stats *s)
 		[TITAN3D_STAT_FALLBACKS] = "fallbacks (host access to window pixels)",
 		[TITAN3D_STAT_SUBMIT_ERRORS] = "command buffers refused",
 		[TITAN3D_STAT_FRAMES] = "video frames",
+		[TITAN3D_STAT_DBE_SWAPS_COPY] = "DBE swaps by copy",
 	};
 	uint64_t total = 0;
 

@@ -123,6 +123,7 @@ ProcTitan3DGetStatistics(ClientPtr client)
 	scalar[TITAN3D_STAT_FALLBACKS] = st.fallbacks;
 	scalar[TITAN3D_STAT_SUBMIT_ERRORS] = ts->eng.submit_errors;
 	scalar[TITAN3D_STAT_FRAMES] = tb_video_frame_count(ts->board);
+	scalar[TITAN3D_STAT_DBE_SWAPS_COPY] = ts->dbe_swaps_copy;
 	w = put64s(w, scalar, TITAN3D_STAT_COUNT);
 	w = put64s(w, st.instructions, TB_OP_COUNT);
 	w = put64s(w, st.pce_runs, TB_PCE_COUNT);
@@ -161,6 +162,7 @@ ProcTitan3DResetStatistics(ClientPtr client)
 	titan_engine_flush(ts); /* pending work belongs to the old count */
 	tb_stats_reset(ts->board);
 	ts->eng.submit_errors = 0;
+	ts->dbe_swaps_copy = 0;
 	return Success;
 }
 

@@ -8,7 +8,9 @@
  * GetMonitorImage, one request: one moment) and checks every sample is
  * one whole frame, pixel for pixel. With --single the child draws
  * straight into the window instead: then half-drawn frames are expected
- * to be seen (a check that the sampler can see them).
+ * to be seen (a check that the sampler can see them). The statistics'
+ * DBE swaps by copy must count at least every frame seen (none without
+ * DBE).
  *
  *   dbeanim DISPLAY [--single] [--samples N]
  *
@@ -110,6 +112,30 @@ static int whole_frame(const uint32_t *px, int stride, int *frame)
 	return 1;
 }
 
+/* Before the animator's first swap the window is its black background. */
+static int f_before_first(const uint32_t *px, int stride)
+{
+	for (int y = 0; y < WH; y++)
+		for (int x = 0; x < WW; x++)
+			if (px[(size_t)y * stride + x] & 0xffffff)
+				return 0;
+	return 1;
+}
+
+/* The statistics' DBE swaps by copy (TITAN-3D GetStatistics). */
+static long long swaps_by_copy(Display *d, int major, int screen)
+{
+	titan3d_stats st;
+	long long n;
+
+	if (!titan3d_get_stats(d, major, screen, &st))
+		return -1000000;
+	n = st.num_scalars > TITAN3D_STAT_DBE_SWAPS_COPY
+		? (long long)st.scalar[TITAN3D_STAT_DBE_SWAPS_COPY] : -1000000;
+	titan3d_stats_free(&st);
+	return n;
+}
+
 int main(int argc, char **argv)
 {
 	const char *name = argc > 1 ? argv[1] : NULL;
@@ -120,6 +146,8 @@ int main(int argc, char **argv)
 	XSetWindowAttributes a;
 	pid_t kid;
 	uint32_t *px;
+	long long swaps0, swaps;
+	int statbad, waited = 0;
 
 	for (int i = 2; i < argc; i++) {
 		if (!strcmp(argv[i], "--single"))
@@ -142,6 +170,7 @@ int main(int argc, char **argv)
 	XMapRaised(d, win);
 	XSync(d, False);
 	px = malloc((size_t)DisplayWidth(d, screen) * WH * 4);
+	swaps0 = swaps_by_copy(d, major, screen);
 	kid = fork();
 	if (kid == 0) {
 		/* the animator dies with the sampler */
@@ -157,6 +186,12 @@ int main(int argc, char **argv)
 					      (size_t)DisplayWidth(d, screen) *
 					      WH, &w, &h))
 			break;
+		if (last < 0 && f_before_first(px, w) && waited++ < 5000) {
+			/* the first frame is not swapped in yet */
+			s--;
+			usleep(1000);
+			continue;
+		}
 		if (whole_frame(px, w, &f)) {
 			whole++;
 			if (f != last)
@@ -172,15 +207,25 @@ int main(int argc, char **argv)
 	}
 	kill(kid, SIGKILL);
 	waitpid(kid, NULL, 0);
-	printf("%d samples: %d whole frames (%d different), %d half-drawn\n",
-	       whole + torn, whole, frames_seen, torn);
+	XSync(d, False);
+	swaps = swaps_by_copy(d, major, screen) - swaps0;
+	printf("%d samples: %d whole frames (%d different), %d half-drawn; "
+	       "%lld DBE swaps by copy in the statistics\n",
+	       whole + torn, whole, frames_seen, torn, swaps);
+	/* every frame seen was swapped in; without DBE nothing was */
+	statbad = single ? swaps != 0 : swaps < frames_seen;
+	if (statbad)
+		printf("FAIL the statistics count %lld swaps by copy, want %s "
+		       "%d\n", swaps, single ? "exactly" : "at least",
+		       single ? 0 : frames_seen);
 	if (single) {
 		/* the sampler must be able to see a frame being drawn */
-		printf("%d passed, %d failed\n", torn > 0, torn == 0);
-		return torn > 0 ? 0 : 1;
+		printf("%d passed, %d failed\n", (torn > 0) + !statbad,
+		       (torn == 0) + statbad);
+		return torn > 0 && !statbad ? 0 : 1;
 	}
-	/* every sample whole, and the animation did move */
-	printf("%d passed, %d failed\n", whole + (frames_seen > 1),
-	       torn + (frames_seen <= 1));
-	return torn == 0 && frames_seen > 1 ? 0 : 1;
+	/* every sample whole, the animation did move, every swap counted */
+	printf("%d passed, %d failed\n", whole + (frames_seen > 1) + !statbad,
+	       torn + (frames_seen <= 1) + statbad);
+	return torn == 0 && frames_seen > 1 && !statbad ? 0 : 1;
 }
