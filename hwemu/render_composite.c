@@ -66,29 +66,49 @@ static inline void over4(const uint32_t *d, __m128i sv, const uint32_t *m,
 struct opnd {
 	const struct tb_cmp_operand *o;
 	const uint8_t *data; /* DATA: the image's first row */
-	uint32_t *px;        /* QUAD: the image, read first (w * h) */
+	const uint32_t *px;  /* QUAD: the image's first pixel */
+	size_t pstride;      /* its words per row */
+	uint32_t *copy;      /* the image read first, when it overlaps */
 };
+
+/* Whether the QUAD image may overlap what the packet writes: in the
+ * same quadrant and meeting the rectangle. */
+static bool overlaps(const struct tb_exec *e, const struct tb_cmp_operand *o)
+{
+	const tb_rect *r = &e->in->u.composite.rect;
+	if (e->pl.src != e->pl.dst)
+		return false;
+	return (int64_t)o->a0 < r->x + r->w && r->x < (int64_t)o->a0 + o->w &&
+	       (int64_t)o->a1 < r->y + r->h && r->y < (int64_t)o->a1 + o->h;
+}
 
 static void opnd_init(struct tb_exec *e, const struct tb_cmp_operand *o,
 		      struct opnd *v)
 {
 	v->o = o;
 	v->data = NULL;
-	v->px = NULL;
+	v->px = v->copy = NULL;
+	v->pstride = 0;
 	if (o->kind == TB_CMP_DATA) {
 		v->data = e->data + o->a0;
+	} else if (o->kind == TB_CMP_QUAD && !overlaps(e, o)) {
+		/* nothing the packet writes: read in place */
+		v->px = e->pl.src + (size_t)o->a1 * TB_QUAD_W + o->a0;
+		v->pstride = TB_QUAD_W;
 	} else if (o->kind == TB_CMP_QUAD) {
-		v->px = malloc((size_t)o->w * (size_t)o->h * 4);
-		if (!v->px) {
+		v->copy = malloc((size_t)o->w * (size_t)o->h * 4);
+		if (!v->copy) {
 			fprintf(stderr, "hwemu: out of memory for a COMPOSITE "
 				"operand\n");
 			abort();
 		}
 		for (int row = 0; row < o->h; row++)
-			memcpy(v->px + (size_t)row * (size_t)o->w,
+			memcpy(v->copy + (size_t)row * (size_t)o->w,
 			       e->pl.src + (size_t)(o->a1 + (uint32_t)row) *
 						   TB_QUAD_W + o->a0,
 			       (size_t)o->w * 4);
+		v->px = v->copy;
+		v->pstride = (size_t)o->w;
 	}
 }
 
@@ -110,7 +130,7 @@ static uint32_t fetch(const struct opnd *v, int64_t sx, int64_t sy)
 	}
 	uint32_t p;
 	if (o->kind == TB_CMP_QUAD) {
-		p = v->px[(size_t)sy * (size_t)o->w + (size_t)sx];
+		p = v->px[(size_t)sy * v->pstride + (size_t)sx];
 	} else {
 		const uint8_t *row = v->data + (size_t)sy * o->a1;
 		switch (o->fmt) {
@@ -132,7 +152,7 @@ static void convert(const struct opnd *v, int64_t sy, int64_t x0, int n,
 {
 	const struct tb_cmp_operand *o = v->o;
 	if (o->kind == TB_CMP_QUAD) {
-		const uint32_t *p = v->px + (size_t)sy * (size_t)o->w +
+		const uint32_t *p = v->px + (size_t)sy * v->pstride +
 				    (size_t)x0;
 		memcpy(out, p, (size_t)n * 4);
 	} else {
@@ -245,7 +265,7 @@ static const uint32_t *row_of(const struct opnd *v, const tb_rect *r, int x,
 							(y - r->y);
 	if (o->kind == TB_CMP_QUAD && o->fmt == TB_CFMT_A8R8G8B8 &&
 	    !o->repeat && sy >= 0 && sy < o->h && sx >= 0 && sx + n <= o->w)
-		return v->px + (size_t)sy * (size_t)o->w + (size_t)sx;
+		return v->px + (size_t)sy * v->pstride + (size_t)sx;
 	fetch_row(v, r, x, y, n, buf);
 	return buf;
 }
@@ -424,6 +444,6 @@ void composite_run(struct tb_exec *e)
 		run_ref(&j);
 	else
 		run_fast(&j);
-	free(j.src.px);
-	free(j.mask.px);
+	free(j.src.copy);
+	free(j.mask.copy);
 }

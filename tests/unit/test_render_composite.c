@@ -236,9 +236,11 @@ static void test_paths_agree(void **state)
 			if (mask.bits)
 				mask.o.a0 = tb_data_append(&t.cb, mask.bits,
 					(size_t)mask.stride * mask.o.h);
-			/* a QUAD source overlapping the destination */
+			/* a QUAD source overlapping the destination (read
+			 * first) or apart from it (read in place) */
 			tb_cmp_image q = { .kind = TB_CMP_QUAD,
-					   .fmt = rnd(&s) % 2, .a0 = 100,
+					   .fmt = rnd(&s) % 2,
+					   .a0 = rnd(&s) % 2 ? 100 : 300,
 					   .a1 = 90, .w = 70, .h = 60,
 					   .repeat = rnd(&s) % 2,
 					   .ox = (int32_t)(rnd(&s) % 20) - 5,
