@@ -88,6 +88,8 @@ struct t3d_context {
 	uint32_t pass_op;   /* enum tb_pass_op */
 	bool pass_facing;   /* COUNT_INC on front faces, COUNT_DEC on back */
 	bool pass_alpha;    /* premultiplied colour and alpha (ALPHA mode) */
+	bool pass_opaque;   /* only opaque polygons: the transparency stages'
+			     * depth bound (t3d_transparency.c) */
 	uint32_t cur_pass;  /* the operator of the polygon being packed */
 	uint64_t n_passes;  /* draw phases run by the multi-pass functions */
 	int shadow_light;   /* the light whose volumes are drawn, or -1 */

@@ -64,7 +64,7 @@ static uint32_t line_flags(const t3d_context *ctx)
 static void segment(t3d_context *ctx, t3d_cvert a, t3d_cvert b, double bias,
 		    const double *rgb)
 {
-	if (!t3d_clip_line(&a, &b))
+	if (ctx->pass_opaque || !t3d_clip_line(&a, &b))
 		return;
 	t3d_svert s[2];
 	t3d_project(&ctx->vp, &a, &s[0]);
@@ -193,8 +193,11 @@ static void fill(t3d_context *ctx, const t3d_cvert *in, int n)
 	t3d_svert s[T3D_CLIP_MAX_VERTS];
 	unsigned codes = 0;
 
-	for (int i = 0; i < n; i++)
+	for (int i = 0; i < n; i++) {
 		codes |= t3d_clip_code(in[i].clip);
+		if (ctx->pass_opaque && in[i].alpha < 1)
+			return; /* transmits some light: not a bound */
+	}
 	const t3d_cvert *v = in;
 	if (codes) {
 		n = t3d_clip_polygon(in, n, clipped);

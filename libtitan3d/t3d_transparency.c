@@ -4,10 +4,13 @@
  * compute phase". Surfaces carry a transmission coefficient t
  * (t3d_transmission; 0 opaque). Per stage k:
  *
- *  - draw phase: the window and the Z buffer are cleared, the scene is
- *    drawn with the two-depth visibility test (the PEEL operator: z less
- *    than this phase's closest so far in Z, and greater than the previous
- *    layer's depth in the BUILDUP buffer), each pixel the layer's
+ *  - draw phase: the window and the Z buffer are cleared, the opaque
+ *    polygons (t = 0) are drawn first into Z alone, one depth unit
+ *    farther than they are: the bound "until an opaque surface"; then
+ *    the scene is drawn with the two-depth visibility test (the PEEL
+ *    operator: z less than this phase's closest so far in Z, and greater
+ *    than the previous layer's depth in the BUILDUP buffer), so nothing
+ *    behind the nearest opaque surface is found, each pixel the layer's
  *    reflected light c·(1 - t) with the opacity 1 - t in bits 24-31;
  *    then the Z buffer is copied into BUILDUP for the next stage;
  *  - integration: the IPE's multiply scales the layer by the light the
@@ -17,9 +20,11 @@
  *    opacity in front (a + a_k (1 - a)).
  *
  * A pixel whose layers reached an opaque surface (t = 0) has opacity 255
- * and takes no more light; the stages stop after max_layers or when a
- * draw phase draws nothing (the context's pixel count, one round trip per
- * stage). The background shows through what is left (COMPOSITE
+ * and no layer left within its bound; the stages stop after max_layers
+ * or when a draw phase draws nothing (the context's pixel count, one
+ * round trip per stage), which is the stage after every pixel reached
+ * its opaque surface or its last layer: the passes are the transparent
+ * layers in front of the opaque surfaces, plus one for those surfaces. The background shows through what is left (COMPOSITE
  * OVER_REVERSE of the FG register), and BUILDUP2 is copied to the window.
  * Approximates: surfaces at exactly the depth of the previous layer are
  * skipped (the test is strict); the arithmetic is the board's 8 bits.
@@ -64,6 +69,19 @@ static int64_t pixels_written(t3d_context *ctx)
 	return (int64_t)st.pixels;
 }
 
+/* The nearest opaque polygon's depth plus one unit into Z: the layers'
+ * LESS test then finds the opaque surface itself and nothing behind it */
+static void opaque_bound(t3d_context *ctx,
+			 void (*draw)(t3d_context *ctx, void *arg), void *arg)
+{
+	ctx->pk.want.write_en = TB_WE_Z;
+	ctx->pass_opaque = true;
+	ctx->z_offset = -1;
+	draw(ctx, arg);
+	ctx->z_offset = 0;
+	ctx->pass_opaque = false;
+}
+
 int t3d_transparency_scene(t3d_context *ctx, int max_layers, double bg_r,
 			   double bg_g, double bg_b,
 			   void (*draw)(t3d_context *ctx, void *arg), void *arg)
@@ -92,15 +110,18 @@ int t3d_transparency_scene(t3d_context *ctx, int max_layers, double bg_r,
 	for (k = 0; k < max_layers; k++) {
 		t3d_mp_clear(ctx, TITAN3D_BUFFER_WINDOW, true, 0,
 			     TITAN3D_BUFFER_Z, far);
-		int64_t before = pixels_written(ctx);
-		if (before < 0)
-			break;
 		ctx->pk.want.dst_buffer = TITAN3D_BUFFER_WINDOW;
 		ctx->pk.want.zfunc = TB_Z_LESS;
-		ctx->pk.want.write_en = TB_WE_DATA | TB_WE_Z;
 		ctx->pk.want.buildup = TITAN3D_BUFFER_BUILDUP;
+		ctx->pass_alpha = true; /* the same triangles as the layers */
+		opaque_bound(ctx, draw, arg);
+		int64_t before = ctx->in_begin ? -1 : pixels_written(ctx);
+		if (before < 0) {
+			ctx->pass_alpha = false;
+			break;
+		}
+		ctx->pk.want.write_en = TB_WE_DATA | TB_WE_Z;
 		ctx->pass_op = k ? TB_PASS_PEEL : TB_PASS_NONE;
-		ctx->pass_alpha = true;
 		draw(ctx, arg);
 		ctx->pass_op = TB_PASS_NONE;
 		ctx->pass_alpha = false;
@@ -130,6 +151,9 @@ int t3d_transparency_scene(t3d_context *ctx, int max_layers, double bg_r,
 	save.buildup = ctx->pk.want.buildup;
 	save.buildup2 = ctx->pk.want.buildup2;
 	ctx->pk.want = save;
+	if (ctx->in_begin)
+		return t3d_fail(ctx, T3D_ESTATE, "the draw callback left a "
+				"t3d_begin open");
 	int rc = t3d_flush(ctx);
 	return rc ? rc : k;
 }

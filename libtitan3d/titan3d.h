@@ -252,14 +252,18 @@ void t3d_subpixel_offset(t3d_context *ctx, double dx, double dy);
 void t3d_get_subpixel_offset(const t3d_context *ctx, double *dx, double *dy);
 
 /* Transparency (§4.7): draw(ctx, arg) draws the scene (without
- * clearing) once per layer; its surfaces carry the transmission set with
+ * clearing) twice per layer (first its opaque polygons alone, the depth
+ * bound of the layers); its surfaces carry the transmission set with
  * t3d_transmission (0 opaque, the default, .. 1 clear). Each draw phase
  * finds the next closest layer by the two-depth visibility test against
  * the previous layer's depth in the buildup buffer, and a shading
  * integration phase (the MAC's multiply by the light let through, the
  * pixel add) adds it into the second buildup word; the colour (r, g, b)
  * shows through what is left. Stops after max_layers (1..255) draw phases
- * or when one draws nothing. Needs T3D_BUFFER_Z, T3D_BUFFER_BUILDUP and
+ * or when one draws nothing: nothing behind the nearest opaque polygon is
+ * a layer, so the phases are the transparent layers in front of the
+ * opaque surfaces plus one (lines and spheres are neither layers nor
+ * bounds). Needs T3D_BUFFER_Z, T3D_BUFFER_BUILDUP and
  * T3D_BUFFER_BUILDUP2; lighting, texture and the depth test as usual.
  * Returns the number of layers drawn (the statistics' passes), or a
  * negative T3D_E* code. */

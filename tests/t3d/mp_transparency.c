@@ -57,6 +57,70 @@ static void model(const struct tscene *s, const double bg[3], double x,
 		out[k] += through * bg[k];
 }
 
+/* the two panes in front of an opaque wall covering the window, and a
+ * third pane behind the wall, drawn in a mixed order */
+static const double wall_rgb[3] = { 0.7, 0.7, 0.3 };
+
+static void walled_draw(t3d_context *c, void *arg)
+{
+	t3d_color3f(c, 0.9, 0.9, 0.9);
+	t3d_transmission(c, 0.5);
+	rect(c, 20, 20, 300, 220, -9); /* behind the wall */
+	t3d_transmission(c, 0);
+	t3d_color3f(c, wall_rgb[0], wall_rgb[1], wall_rgb[2]);
+	rect(c, 0, 0, W, H, -8);
+	tdraw(c, arg);
+}
+
+/* §4.7's stages "until an opaque surface": the passes are the transparent
+ * layers in front of the opaque wall (two) and the wall itself, none for
+ * the pane behind it; the picture is the panes over the wall */
+static void check_opaque_bound(t3d_context *c, struct tscene *s, uint32_t *px)
+{
+	s->reversed = false;
+	s->l[1].t = 0.25;
+	t3d_stats st0, st1;
+	t3d_stats_get(c, &st0);
+	int layers = t3d_transparency_scene(c, 8, 0, 0, 0, walled_draw, s);
+	t3d_stats_get(c, &st1);
+	int rc = layers >= 0 ? t3d_read_pixels(c, T3D_READ_COLOR, 0, 0, W, H,
+					       px) : layers;
+	int bad = 0, n = 0;
+	for (int y = 0; y < H && rc == T3D_OK; y += 3)
+		for (int x = 0; x < W; x += 3) {
+			double ox = x + 0.5, oy = H - y - 0.5, want[3];
+			bool edge = false;
+			for (int i = 0; i < 2; i++) {
+				const double *r = s->l[i].rect;
+				if (fabs(ox - r[0]) < 3 || fabs(ox - r[2]) < 3 ||
+				    fabs(oy - r[1]) < 3 || fabs(oy - r[3]) < 3)
+					edge = true;
+			}
+			if (edge)
+				continue;
+			model(s, wall_rgb, ox, oy, want);
+			uint32_t p = px[y * W + x];
+			n++;
+			for (int k = 0; k < 3; k++)
+				if (abs(chan(p, k) - (int)lround(255 * want[k])) > 3) {
+					if (bad++ < 3)
+						printf("  pixel %d,%d %06x, want %.1f "
+						       "%.1f %.1f\n", x, y, p & 0xffffff,
+						       255 * want[0], 255 * want[1],
+						       255 * want[2]);
+					break;
+				}
+		}
+	uint64_t passes = st1.passes - st0.passes;
+	result(rc == T3D_OK && bad == 0 && n > 1000 && layers == 3 &&
+	       passes == 3, "transparency stops at the opaque surface: two "
+	       "panes in front of an opaque wall and one behind it take %d "
+	       "stages and %llu passes (want 2 transparent layers + 1 for the "
+	       "wall = 3); %d samples within 3 of the panes over the wall "
+	       "(%d wrong) (%s)", layers, (unsigned long long)passes, n, bad,
+	       t3d_error_message(c));
+}
+
 void check_transparency(Display *dpy, t3d_conn *conn)
 {
 	Window w = make_window(dpy, 360, 40);
@@ -111,14 +175,18 @@ void check_transparency(Display *dpy, t3d_conn *conn)
 		static const char *what[3] = { "back quad drawn first",
 					       "front quad drawn first",
 					       "the front quad opaque" };
-		result(rc == T3D_OK && bad == 0 && n > 1000 && layers == 2 &&
-		       st1.passes - st0.passes == 2,
+		/* the opaque front quad bounds the stages: the back quad
+		 * behind it is no layer, so one stage finds everything */
+		int want = variant == 2 ? 1 : 2;
+		result(rc == T3D_OK && bad == 0 && n > 1000 && layers == want &&
+		       st1.passes - st0.passes == (uint64_t)want,
 		       "transparency, %s: %d samples within 3 of the "
 		       "transmission model (%d wrong), %d layers, %llu passes "
-		       "counted (%s)", what[variant], n, bad, layers,
-		       (unsigned long long)(st1.passes - st0.passes),
+		       "counted (want %d) (%s)", what[variant], n, bad, layers,
+		       (unsigned long long)(st1.passes - st0.passes), want,
 		       t3d_error_message(c));
 	}
+	check_opaque_bound(c, &s, pix);
 	/* over an opaque scene already drawn: glass between a far opaque
 	 * wall (the "background") and a near opaque bar that hides it */
 	const double wall[3] = { 0.7, 0.7, 0.3 };
