@@ -61,6 +61,27 @@ static inline void over4(const uint32_t *d, __m128i sv, const uint32_t *m,
 				  _mm_packus_epi16(dlo, dhi));
 	_mm_storeu_si128((__m128i *)v, r);
 }
+
+/* Four pixels of component-alpha OVER: v = s m + d (255 - m sa) per
+ * channel. */
+static inline void over4_ca(const uint32_t *d, __m128i sv, const uint32_t *m,
+			    uint32_t xa, uint32_t *v)
+{
+	const __m128i z = _mm_setzero_si128(), ff = _mm_set1_epi16(0xff);
+	__m128i dv = _mm_or_si128(_mm_loadu_si128((const __m128i *)d),
+				  _mm_set1_epi32((int)xa));
+	__m128i mv = _mm_loadu_si128((const __m128i *)m);
+	__m128i slo = _mm_unpacklo_epi8(sv, z), shi = _mm_unpackhi_epi8(sv, z);
+	__m128i mlo = _mm_unpacklo_epi8(mv, z), mhi = _mm_unpackhi_epi8(mv, z);
+	__m128i alo = mul16(mlo, alpha16(slo)), ahi = mul16(mhi, alpha16(shi));
+	slo = mul16(slo, mlo);
+	shi = mul16(shi, mhi);
+	__m128i dlo = mul16(_mm_unpacklo_epi8(dv, z), _mm_sub_epi16(ff, alo));
+	__m128i dhi = mul16(_mm_unpackhi_epi8(dv, z), _mm_sub_epi16(ff, ahi));
+	__m128i r = _mm_adds_epu8(_mm_packus_epi16(slo, shi),
+				  _mm_packus_epi16(dlo, dhi));
+	_mm_storeu_si128((__m128i *)v, r);
+}
 #endif
 
 struct opnd {
@@ -289,7 +310,15 @@ static void combine_run(const struct job *j, const uint32_t *d,
 		break;
 	case TB_RENDER_OVER:
 		if (j->ca) { /* subpixel text: the mask per channel */
-			for (int k = 0; k < n; k++) {
+			int i = 0;
+#if defined(__SSE2__)
+			for (; i + 4 <= n; i += 4)
+				over4_ca(d + i,
+					 s ? _mm_loadu_si128((const __m128i *)(s + i))
+					   : _mm_set1_epi32((int)sc),
+					 m + i, xa, v + i);
+#endif
+			for (int k = i; k < n; k++) {
 				uint32_t mv = m[k], dv = d[k] | xa;
 				if (mv == 0) {
 					v[k] = dv;
