@@ -322,8 +322,10 @@ int t3d_shadow_volume(t3d_context *ctx, const double (*v)[3], int nv,
  * arg) draws (triangles or quads counter-clockwise seen from outside,
  * without clearing). One four-phase stage per primitive (first object
  * draw, rest of objects draw with the CSG flags, boolean phase, union);
- * the result is depth-buffered into the window and the Z buffer like any
- * other drawing (clear them before). Needs T3D_BUFFER_Z, T3D_BUFFER_BUILDUP
+ * the composite builds up in BUILDUP (starting as a copy of the window)
+ * and the Z buffer and is copied to the window at the end: depth-buffered
+ * over what the window and Z buffer hold, like any other drawing (clear
+ * them before for a scene of its own). Needs T3D_BUFFER_Z, T3D_BUFFER_BUILDUP
  * and T3D_BUFFER_BUILDUP2. */
 typedef struct t3d_csg_prim {
 	void (*draw)(t3d_context *ctx, void *arg);

@@ -149,9 +149,17 @@ static int reloc_dst_buffer(const walk *w)
 	return (int)w->regs->buf[0];
 }
 
+/* Per clip box: a window without an Id of its own, and drawing into a
+ * context's own buffer that writes the shared Z buffer (the screen's,
+ * under other windows too; the window-Id clip tests the destination's
+ * tags only), e.g. CSG's union into the buildup area (§4.10) or the back
+ * buffer with the depth test. */
 static bool reloc_clipped_by_boxes(const walk *w)
 {
-	return reloc_dst_buffer(w) == TITAN3D_BUFFER_WINDOW && w->t->wid <= 0;
+	if (reloc_dst_buffer(w) == TITAN3D_BUFFER_WINDOW)
+		return w->t->wid <= 0;
+	return w->regs->buf[2] == TITAN3D_BUFFER_Z &&
+	       (w->regs->write_en & TB_WE_Z);
 }
 
 int reloc_nclips(const walk *w)

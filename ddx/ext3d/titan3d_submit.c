@@ -30,8 +30,8 @@
 
 #include "titan3d_ctx.h"
 
-/* The window as the checker sees it: origin, extent on the quadrant, and
- * its window Id, or its clip boxes when it cannot have one. */
+/* The window as the checker sees it: origin, extent on the quadrant, its
+ * window Id (or 0 when it cannot have one) and its clip boxes. */
 static bool
 window_target(t3d_context *ctx, t3d_target *t, t3d_rect **boxes_out)
 {
@@ -51,7 +51,9 @@ window_target(t3d_context *ctx, t3d_target *t, t3d_rect **boxes_out)
 	if (t->extent.y2 > TB_QUAD_H)
 		t->extent.y2 = TB_QUAD_H;
 	t->wid = xo_wid_acquire(win);
-	if (t->wid <= 0) {
+	/* the clip list, also with an Id: Z writes into the shared Z buffer
+	 * from another destination are clipped by box (titan3d_reloc.c) */
+	{
 		int n = RegionNumRects(&win->clipList);
 		BoxPtr b = RegionRects(&win->clipList);
 

@@ -1,7 +1,8 @@
 /*
  * CSG (§4.10): a sphere minus a box (the cavity's floor), a sphere
- * intersected with a box, a union of two products, and the face
- * selection (culling) the phases rely on.
+ * intersected with a box, a union of two products, ordinary drawing kept
+ * outside the CSG object, no depth written under a window on top, and
+ * the face selection (culling) the phases rely on.
  */
 #include <math.h>
 #include <stdio.h>
@@ -61,6 +62,126 @@ static void csg_box2_draw(t3d_context *c, void *arg)
 	(void)arg;
 	t3d_color3f(c, 0.2, 0.8, 0.3);
 	box_draw(c, b2);
+}
+
+/* Ordinary drawing before the CSG call (a core X fill, depth-buffered
+ * bars in front of and behind the sphere) is what the composite starts
+ * from (§4.10's union into the buildup area, then to the window): outside
+ * the sphere's pixels colours and depths are untouched, the nearer bar
+ * still hides the sphere, the sphere hides the farther one. */
+static void check_csg_keeps_window(Display *dpy, Window w, t3d_context *c)
+{
+	static uint32_t before[W * H], zbefore[W * H], depth[W * H];
+	GC gc = XCreateGC(dpy, w, 0, NULL);
+	t3d_clear(c, T3D_CLEAR_COLOR | T3D_CLEAR_DEPTH, 0, 0, 0, 1);
+	t3d_flush(c);
+	XSetForeground(dpy, gc, 0x808000);
+	XFillRectangle(dpy, w, gc, 0, 0, 60, 60);
+	XSync(dpy, False);
+	t3d_color3f(c, 0.3, 0.9, 0.9);
+	rect(c, 100, 0, 130, H, -50);   /* in front of the sphere */
+	t3d_color3f(c, 0.9, 0.3, 0.9);
+	rect(c, 200, 0, 230, H, -390);  /* behind it */
+	int rc = t3d_read_pixels(c, T3D_READ_COLOR, 0, 0, W, H, before);
+	if (rc == T3D_OK)
+		rc = t3d_read_pixels(c, T3D_READ_DEPTH, 0, 0, W, H, zbefore);
+	t3d_csg_prim prims[2] = { { sphere_draw, NULL, false, 0 },
+				  { csg_box_draw, NULL, true, 0 } };
+	if (rc == T3D_OK)
+		rc = t3d_csg_scene(c, prims, 2);
+	if (rc == T3D_OK)
+		rc = t3d_read_pixels(c, T3D_READ_COLOR, 0, 0, W, H, pix);
+	if (rc == T3D_OK)
+		rc = t3d_read_pixels(c, T3D_READ_DEPTH, 0, 0, W, H, depth);
+	const uint32_t sphere = 0xe6991a, box = 0x1a80e6;
+	int n_out = 0, n_front = 0, n_csg = 0, n_core = 0, bad = 0;
+	for (int y = 0; y < H && rc == T3D_OK; y++)
+		for (int x = 0; x < W; x++) {
+			double ox = x + 0.5, oy = H - y - 0.5;
+			double r = hypot(ox - sph_c[0], oy - sph_c[1]);
+			size_t i = (size_t)y * W + x;
+			uint32_t p = pix[i] & 0xffffff, b = before[i] & 0xffffff;
+			bool ok;
+			const char *what;
+			if (r > SPH_R + 1.5) {
+				what = "outside the sphere";
+				ok = p == b && depth[i] == zbefore[i];
+				n_out++;
+				n_core += x < 60 && y < 60;
+			} else if (r < SPH_R - 2 && ox > 102 && ox < 128) {
+				what = "under the nearer bar";
+				ok = p == b && depth[i] == zbefore[i];
+				n_front++;
+			} else if (r < SPH_R - 2 && (ox < 98 || ox > 132) &&
+				   fabs(ox - csg_box[0]) > 2 &&
+				   fabs(ox - csg_box[1]) > 2 &&
+				   fabs(oy - csg_box[2]) > 2 &&
+				   fabs(oy - csg_box[3]) > 2) {
+				what = "on the CSG object";
+				ok = p == sphere || p == box;
+				n_csg++;
+			} else {
+				continue;
+			}
+			if (!ok && bad++ < 4)
+				printf("  pixel %d,%d %s: %06x depth %08x, before "
+				       "%06x depth %08x\n", x, y, what, p, depth[i],
+				       b, zbefore[i]);
+		}
+	result(rc == T3D_OK && bad == 0 && n_out > 40000 && n_core == 3600 &&
+	       n_front > 2000 && n_csg > 10000, "CSG over ordinary drawing: "
+	       "%d pixels outside the sphere (%d of a core X fill) keep their "
+	       "colour and depth, %d under a nearer bar keep it, %d show the "
+	       "sphere minus box over a farther bar (%d wrong) (%s)", n_out,
+	       n_core, n_front, n_csg, bad, t3d_error_message(c));
+	XFreeGC(dpy, gc);
+}
+
+/* The union writes the Z buffer, which is the screen's, from the buildup
+ * area: a window on top of the CSG window keeps its depths where it
+ * covers the sphere (the server clips those writes to the CSG window's
+ * clip list), while the uncovered half shows the sphere. */
+static void check_csg_z_contained(Display *dpy, t3d_conn *conn)
+{
+	static uint32_t za[W * H];
+	Window a = make_window(dpy, 700, 40);
+	Window b = make_window(dpy, 700 + W / 2, 40); /* on top, right half */
+	t3d_context *ca = t3d_context_create(conn, a, T3D_BUFFER_Z |
+		T3D_BUFFER_BUILDUP | T3D_BUFFER_BUILDUP2);
+	t3d_context *cb = t3d_context_create(conn, b, T3D_BUFFER_Z);
+	if (!ca || !cb) {
+		result(false, "CSG containment contexts: %s", t3d_conn_error(conn));
+		return;
+	}
+	t3d_clear(cb, T3D_CLEAR_COLOR | T3D_CLEAR_DEPTH, 0, 0, 0, 1);
+	t3d_flush(cb);
+	t3d_matrix_mode(ca, T3D_PROJECTION);
+	t3d_load_identity(ca);
+	t3d_ortho(ca, 0, W, 0, H, 0, 400);
+	t3d_matrix_mode(ca, T3D_MODELVIEW);
+	t3d_load_identity(ca);
+	t3d_depth_test(ca, true);
+	t3d_clear(ca, T3D_CLEAR_COLOR | T3D_CLEAR_DEPTH, 0, 0, 0, 1);
+	t3d_csg_prim prims[2] = { { sphere_draw, NULL, false, 0 },
+				  { csg_box_draw, NULL, true, 0 } };
+	int rc = t3d_csg_scene(ca, prims, 2);
+	uint32_t left = 0;
+	if (rc == T3D_OK) /* the sphere's left side, uncovered */
+		rc = t3d_read_pixels(ca, T3D_READ_COLOR, 100, H / 2, 1, 1, &left);
+	if (rc == T3D_OK) /* b's left half lies over a's right half */
+		rc = t3d_read_pixels(cb, T3D_READ_DEPTH, 0, 0, W / 2, H, za);
+	int moved = 0;
+	for (int i = 0; i < W / 2 * H && rc == T3D_OK; i++)
+		moved += za[i] != 0xffffffffu;
+	result(rc == T3D_OK && moved == 0 && (left & 0xffffff) == 0xe6991a,
+	       "CSG's union into the buildup area writes no depth under a "
+	       "window on top (%d of %d depths of the covering window moved; "
+	       "the uncovered sphere %06x) (%s)", moved, W / 2 * H,
+	       left & 0xffffff, t3d_error_message(ca));
+	t3d_context_destroy(cb);
+	t3d_context_destroy(ca);
+	XDestroyWindow(dpy, b);
+	XDestroyWindow(dpy, a);
 }
 
 void check_csg(Display *dpy, t3d_conn *conn)
@@ -175,8 +296,10 @@ void check_csg(Display *dpy, t3d_conn *conn)
 		       "%06x (%06x) and sphere %06x (%06x) (%s)", got[0], got[1],
 		       box2, got[2], box, got[3], sphere, t3d_error_message(c));
 	}
+	check_csg_keeps_window(dpy, w, c);
 	t3d_context_destroy(c);
 	XDestroyWindow(dpy, w);
+	check_csg_z_contained(dpy, conn);
 }
 
 /* ---- face selection, which CSG's phases and shadow volumes rely on ---- */
