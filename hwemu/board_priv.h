@@ -111,6 +111,10 @@ struct tb_instr {
 			uint32_t count;
 			int32_t a, b, c;
 			int ymin, ymax; /* rows touched (decode) */
+			/* TB_LINE_LIST: n lines of 7 words from list (the
+			 * fields above: the first line's) */
+			const uint32_t *list;
+			uint32_t n;
 		} line;
 		struct {
 			tb_rect bbox;
@@ -660,6 +664,11 @@ void video_auto_post(tb_board *b, const struct tb_plane *src, unsigned times);
 void video_damage(tb_board *b, int quad, int y, int h);
 void video_damage_display(tb_board *b, int y, int h);
 void video_damage_all(tb_board *b);
+
+/* Line k of a LINE packet as a single-line instruction (flags and fields
+ * from its words; for a plain LINE, the packet itself). */
+void line_list_item(const struct tb_instr *in, uint32_t k,
+		    struct tb_instr *out);
 
 /* ---- the engine thread (engine_thread.c, §3 decoupling) ---- */
 

@@ -46,6 +46,7 @@ void tb_cmdbuf_reset(tb_cmdbuf *cb)
 	cb->ncmd = 0;
 	cb->ndata = 0;
 	cb->span_end = 0; /* no open SPANS packet (one has ncmd >= 2) */
+	cb->line_end = 0;
 }
 
 bool tb_cmdbuf_flush(tb_cmdbuf *cb, tb_board *board, tb_status *status)
@@ -176,6 +177,36 @@ void tb_emit_line(tb_cmdbuf *cb, uint32_t flags, int x, int y, uint32_t count,
 	w[4] = (uint32_t)a;
 	w[5] = (uint32_t)b;
 	w[6] = (uint32_t)c;
+}
+
+#define LINES_PER_LIST ((0xffffu - 2) / 7)
+
+void tb_emit_line_join(tb_cmdbuf *cb, uint32_t flags, int x, int y,
+		       uint32_t count, int32_t a, int32_t b, int32_t c)
+{
+	uint32_t *w;
+	if (cb->line_end != 0 && cb->line_end == cb->ncmd &&
+	    cb->cmd[cb->line_hdr + 1] < LINES_PER_LIST) {
+		w = words(cb, 7);
+		uint32_t *h = cb->cmd + cb->line_hdr;
+		h[1]++;
+		h[0] = TB_HDR(TB_OP_LINE, TB_LINE_LIST,
+			      TB_LINE_LIST_WORDS(h[1]));
+	} else {
+		w = words(cb, 9);
+		w[0] = TB_HDR(TB_OP_LINE, TB_LINE_LIST, TB_LINE_LIST_WORDS(1));
+		w[1] = 1;
+		cb->line_hdr = cb->ncmd - 9;
+		w += 2;
+	}
+	w[0] = flags;
+	w[1] = (uint32_t)x;
+	w[2] = (uint32_t)y;
+	w[3] = count;
+	w[4] = (uint32_t)a;
+	w[5] = (uint32_t)b;
+	w[6] = (uint32_t)c;
+	cb->line_end = cb->ncmd;
 }
 
 static uint32_t *emit_linfn(uint32_t *w, const tb_linfn *f)

@@ -4,6 +4,8 @@
  * quadrant is rejected undrawn), BITMAP, COPY_AREA and CLEAR. Each
  * checks the whole packet and records the rows it touches. Exact.
  */
+#include <stdio.h>
+
 #include "iop_priv.h"
 
 bool iop_decode_fill(struct iop *c)
@@ -44,58 +46,129 @@ bool iop_decode_spans(struct iop *c)
 	return true;
 }
 
+#define LINE_FLAGS (TB_LINE_XNEG | TB_LINE_YNEG | TB_LINE_YMAJOR | \
+		    TB_LINE_STEP_ON_ZERO)
+
+static void line_fields(struct tb_instr *in, uint32_t flags,
+			const uint32_t *w)
+{
+	in->flags = flags;
+	in->u.line.x = (int32_t)w[0];
+	in->u.line.y = (int32_t)w[1];
+	in->u.line.count = w[2];
+	in->u.line.a = (int32_t)w[3];
+	in->u.line.b = (int32_t)w[4];
+	in->u.line.c = (int32_t)w[5];
+}
+
+void line_list_item(const struct tb_instr *in, uint32_t k,
+		    struct tb_instr *out)
+{
+	*out = *in;
+	if (!(in->flags & TB_LINE_LIST))
+		return;
+	const uint32_t *w = in->u.line.list + 7 * (size_t)k;
+	line_fields(out, w[0], w + 1);
+}
+
+static bool check_line(struct iop *c, struct tb_instr *in, int item);
+
+/* TB_LINE_LIST: every line checked (as a LINE packet is) before any is
+ * drawn; the rows touched are the union of theirs. */
+static bool decode_line_list(struct iop *c)
+{
+	if (c->len < 2)
+		return iop_check_len(c, 2);
+	uint32_t n = c->p[0];
+	if (n == 0 || (uint64_t)c->len != TB_LINE_LIST_WORDS((uint64_t)n))
+		return iop_fail(c, TB_ERR_LENGTH, "length %u, a LINE list of "
+				"%u lines takes %llu words (n >= 1)", c->len,
+				n, (unsigned long long)TB_LINE_LIST_WORDS(
+					(uint64_t)n));
+	int ymin = TB_QUAD_H, ymax = -1;
+	const uint32_t *w = c->p + 1;
+	for (uint32_t k = 0; k < n; k++, w += 7) {
+		if (w[0] & ~LINE_FLAGS)
+			return iop_fail(c, TB_ERR_PARAM, "line %u: flags "
+					"0x%x (XNEG, YNEG, YMAJOR, "
+					"STEP_ON_ZERO only)", k, w[0]);
+		struct tb_instr one = c->in;
+		line_fields(&one, w[0], w + 1);
+		if (!check_line(c, &one, (int)k))
+			return false;
+		if (one.u.line.count == 0)
+			continue;
+		ymin = one.u.line.ymin < ymin ? one.u.line.ymin : ymin;
+		ymax = one.u.line.ymax > ymax ? one.u.line.ymax : ymax;
+	}
+	line_fields(&c->in, c->in.flags, c->p + 2);
+	c->in.u.line.list = c->p + 1;
+	c->in.u.line.n = n;
+	c->in.u.line.ymin = ymin;
+	c->in.u.line.ymax = ymax;
+	return true;
+}
+
 bool iop_decode_line(struct iop *c)
 {
+	if (c->in.flags == TB_LINE_LIST)
+		return decode_line_list(c);
 	if (!iop_check_len(c, TB_LINE_WORDS) ||
-	    !iop_check_flags(c, TB_LINE_XNEG | TB_LINE_YNEG |
-					TB_LINE_YMAJOR | TB_LINE_STEP_ON_ZERO))
+	    !iop_check_flags(c, LINE_FLAGS))
 		return false;
-	c->in.u.line.x = iop_sword(c, 0);
-	c->in.u.line.y = iop_sword(c, 1);
-	c->in.u.line.count = c->p[2];
-	c->in.u.line.a = iop_sword(c, 3);
-	c->in.u.line.b = iop_sword(c, 4);
-	c->in.u.line.c = iop_sword(c, 5);
-	uint32_t count = c->in.u.line.count;
-	uint32_t major = (c->in.flags & TB_LINE_YMAJOR) ? TB_QUAD_H
-							: TB_QUAD_W;
+	line_fields(&c->in, c->in.flags, c->p);
+	c->in.u.line.list = NULL;
+	c->in.u.line.n = 1;
+	return check_line(c, &c->in, -1);
+}
+
+/* One line's count and pixels inside the quadrant; sets its rows. In a
+ * list (item >= 0) the messages name the line. */
+static bool check_line(struct iop *c, struct tb_instr *in, int item)
+{
+	char who[24] = "line";
+	if (item >= 0)
+		snprintf(who, sizeof(who), "list line %d", item);
+	uint32_t count = in->u.line.count;
+	uint32_t major = (in->flags & TB_LINE_YMAJOR) ? TB_QUAD_H
+						       : TB_QUAD_W;
 	if (count > major)
-		return iop_fail(c, TB_ERR_COORD, "line of %u pixels beyond "
-				"quadrant", count);
+		return iop_fail(c, TB_ERR_COORD, "%s of %u pixels beyond "
+				"quadrant", who, count);
 	/* a line leaving the quadrant is rejected before any of it is
 	 * drawn: the staircase is monotone in x and y, so in closed form
 	 * its first and last pixels bound it; otherwise it is walked */
 	struct stair_form sf;
-	if (count > 0 && scan_stair_closed(&c->in, &sf)) {
-		bool ym = (c->in.flags & TB_LINE_YMAJOR) != 0;
-		int sx = (c->in.flags & TB_LINE_XNEG) ? -1 : 1;
-		int sy = (c->in.flags & TB_LINE_YNEG) ? -1 : 1;
+	if (count > 0 && scan_stair_closed(in, &sf)) {
+		bool ym = (in->flags & TB_LINE_YMAJOR) != 0;
+		int sx = (in->flags & TB_LINE_XNEG) ? -1 : 1;
+		int sy = (in->flags & TB_LINE_YNEG) ? -1 : 1;
 		int64_t k = count - 1, m = scan_stair_minor_steps(&sf, k);
-		int64_t x0 = c->in.u.line.x, y0 = c->in.u.line.y;
+		int64_t x0 = in->u.line.x, y0 = in->u.line.y;
 		int64_t x1 = x0 + sx * (ym ? m : k), y1 = y0 + sy * (ym ? k : m);
 		if (x0 >= 0 && y0 >= 0 && x0 < TB_QUAD_W && y0 < TB_QUAD_H &&
 		    x1 >= 0 && y1 >= 0 && x1 < TB_QUAD_W && y1 < TB_QUAD_H) {
-			c->in.u.line.ymin = (int)(y0 < y1 ? y0 : y1);
-			c->in.u.line.ymax = (int)(y0 < y1 ? y1 : y0);
+			in->u.line.ymin = (int)(y0 < y1 ? y0 : y1);
+			in->u.line.ymax = (int)(y0 < y1 ? y1 : y0);
 			return true;
 		}
 		/* outside: the walk names the first pixel beyond */
 	}
 	struct scan_stair st;
-	scan_stair_init(&st, &c->in);
+	scan_stair_init(&st, in);
 	int ymin = TB_QUAD_H, ymax = -1;
 	for (uint32_t k = 0; k < count; k++) {
 		if (st.x < 0 || st.y < 0 || st.x >= TB_QUAD_W ||
 		    st.y >= TB_QUAD_H)
-			return iop_fail(c, TB_ERR_COORD, "line pixel %u at "
-					"%d,%d beyond quadrant", k, st.x,
+			return iop_fail(c, TB_ERR_COORD, "%s pixel %u at "
+					"%d,%d beyond quadrant", who, k, st.x,
 					st.y);
 		ymin = st.y < ymin ? st.y : ymin;
 		ymax = st.y > ymax ? st.y : ymax;
 		scan_stair_step(&st);
 	}
-	c->in.u.line.ymin = ymin;
-	c->in.u.line.ymax = ymax;
+	in->u.line.ymin = ymin;
+	in->u.line.ymax = ymax;
 	return true;
 }
 

@@ -290,8 +290,10 @@ void pce_chain_for(const tb_board *b, const struct tb_instr *in,
 void pce_begin(struct tb_exec *e)
 {
 	tb_stats *st = &e->b->stats;
-	/* a POLYLINE runs its chain once per segment */
-	uint64_t times = e->in->op == TB_OP_POLYLINE ? e->in->u.polyline.n : 1;
+	/* a POLYLINE runs its chain once per segment, a LINE list once per
+	 * line */
+	uint64_t times = e->in->op == TB_OP_POLYLINE ? e->in->u.polyline.n
+			 : e->in->op == TB_OP_LINE ? e->in->u.line.n : 1;
 	for (int k = 0; k < e->chain.n; k++)
 		st->pce_runs[e->chain.pce[k]] += times;
 	/* broadcast mode (§3.1): each IPE parses the packet's parameters

@@ -177,14 +177,45 @@ line_runs(struct tb_exec *e, const struct stair_form *sf, bool store,
 	run_counts_add(&rc, scanned);
 }
 
+/* One line of the packet (e->in is that line). */
+static void fast_line_one(struct tb_exec *e, enum line_mode mode,
+			  uint32_t fg, struct pce_acc *acc)
+{
+	if (e->in->u.line.count == 0)
+		return;
+	struct stair_form sf;
+	if ((mode == LINE_STORE || mode == LINE_PUT) &&
+	    scan_stair_closed(e->in, &sf)) {
+		if (mode == LINE_STORE)
+			line_runs(e, &sf, true, fg, acc->scanned);
+		else
+			line_runs(e, &sf, false, fg, acc->scanned);
+		return;
+	}
+	switch (mode) {
+	case LINE_STORE:
+		line_walk(e, LINE_STORE, fg, acc->scanned, acc->written);
+		break;
+	case LINE_PUT:
+		line_walk(e, LINE_PUT, fg, acc->scanned, acc->written);
+		break;
+	case LINE_NONE:
+		line_walk(e, LINE_NONE, fg, acc->scanned, acc->written);
+		break;
+	case LINE_TEST:
+		line_walk(e, LINE_TEST, fg, acc->scanned, acc->written);
+		break;
+	}
+}
+
+/* LINE, and each line of a TB_LINE_LIST, with the pixel logic's mode
+ * chosen once; the per-IPE counts charged once per packet. */
 static void fast_line(struct tb_exec *e)
 {
 	const struct tb_pl *pl = &e->pl;
 	uint32_t fg = e->b->reg[TB_REG_FG];
 	struct pce_acc acc;
 	memset(&acc, 0, sizeof(acc));
-	if (e->in->u.line.count == 0)
-		return;
 	enum line_mode mode;
 	if (!pl_simple(pl))
 		mode = LINE_TEST;
@@ -195,27 +226,17 @@ static void fast_line(struct tb_exec *e)
 		mode = LINE_STORE;
 	else
 		mode = LINE_PUT;
-	struct stair_form sf;
-	if ((mode == LINE_STORE || mode == LINE_PUT) &&
-	    scan_stair_closed(e->in, &sf)) {
-		if (mode == LINE_STORE)
-			line_runs(e, &sf, true, fg, acc.scanned);
-		else
-			line_runs(e, &sf, false, fg, acc.scanned);
-		mode = LINE_STORE; /* counted: every pixel written */
-	} else switch (mode) {
-	case LINE_STORE:
-		line_walk(e, LINE_STORE, fg, acc.scanned, acc.written);
-		break;
-	case LINE_PUT:
-		line_walk(e, LINE_PUT, fg, acc.scanned, acc.written);
-		break;
-	case LINE_NONE:
-		line_walk(e, LINE_NONE, fg, acc.scanned, acc.written);
-		break;
-	case LINE_TEST:
-		line_walk(e, LINE_TEST, fg, acc.scanned, acc.written);
-		break;
+	const struct tb_instr *packet = e->in;
+	if (!(packet->flags & TB_LINE_LIST)) {
+		fast_line_one(e, mode, fg, &acc);
+	} else {
+		for (uint32_t k = 0; k < packet->u.line.n; k++) {
+			struct tb_instr one;
+			line_list_item(packet, k, &one);
+			e->in = &one;
+			fast_line_one(e, mode, fg, &acc);
+		}
+		e->in = packet;
 	}
 	/* every pixel is drawn; without a per-pixel test every one is
 	 * written when any plane is */

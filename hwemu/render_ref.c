@@ -81,16 +81,23 @@ static void ref_spans(struct tb_exec *e)
 static void ref_line(struct tb_exec *e)
 {
 	uint32_t fg = e->b->reg[TB_REG_FG];
-	/* every IPE walks the staircase; each draws the steps it owns */
-	for (int ipe = 0; ipe < TB_NUM_IPES; ipe++) {
-		struct scan_stair st;
-		scan_stair_init(&st, e->in);
-		for (uint32_t k = 0; k < e->in->u.line.count; k++) {
-			if (ipe_index(st.x, st.y) == ipe) {
-				bool w = pl_pixel(&e->pl, st.x, st.y, fg, 0, 0);
-				pce_account_pixel(e, st.x, st.y, true, w);
+	/* the lines of a TB_LINE_LIST one after the other, each as a LINE:
+	 * every IPE walks the staircase; each draws the steps it owns */
+	for (uint32_t n = 0; n < e->in->u.line.n; n++) {
+		struct tb_instr one;
+		line_list_item(e->in, n, &one);
+		for (int ipe = 0; ipe < TB_NUM_IPES; ipe++) {
+			struct scan_stair st;
+			scan_stair_init(&st, &one);
+			for (uint32_t k = 0; k < one.u.line.count; k++) {
+				if (ipe_index(st.x, st.y) == ipe) {
+					bool w = pl_pixel(&e->pl, st.x, st.y,
+							  fg, 0, 0);
+					pce_account_pixel(e, st.x, st.y, true,
+							  w);
+				}
+				scan_stair_step(&st);
 			}
-			scan_stair_step(&st);
 		}
 	}
 }

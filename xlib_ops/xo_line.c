@@ -52,11 +52,14 @@ static void emit_line(xo_engine *eng, int sdx, int sdy, int axis, int x,
 		flags |= TB_LINE_XNEG;
 	if (sdy < 0)
 		flags |= TB_LINE_YNEG;
+	/* consecutive lines share one LINE list packet */
 	if (axis == X_AXIS) {
-		tb_emit_line(&eng->cb, flags, x, y, (uint32_t)len, e1, e3, e);
+		tb_emit_line_join(&eng->cb, flags, x, y, (uint32_t)len, e1, e3,
+				  e);
 	} else {
 		flags |= TB_LINE_YMAJOR;
-		tb_emit_line(&eng->cb, flags, x, y, (uint32_t)len, e3, e1, e);
+		tb_emit_line_join(&eng->cb, flags, x, y, (uint32_t)len, e3, e1,
+				  e);
 	}
 }
 

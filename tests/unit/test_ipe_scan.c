@@ -303,6 +303,26 @@ static void test_staircase_closed_form(void **state)
 	tb_status st = tu_run_fail(&t, TB_ERR_COORD);
 	assert_non_null(strstr(st.message, "line pixel 10 at 1280"));
 	assert_int_equal(tu_px(&t, t.rgba, 1270, 100), 0);
+	/* a LINE list: checked whole before any line is drawn */
+	tb_emit_line_join(&t.cb, TB_LINE_STEP_ON_ZERO, 10, 200, 5, 0, -8, -4);
+	tb_emit_line_join(&t.cb, TB_LINE_STEP_ON_ZERO, 1270, 100, 11, 20,
+			  -22, -11);
+	st = tu_run_fail(&t, TB_ERR_COORD);
+	assert_non_null(strstr(st.message, "list line 1 pixel 10 at 1280"));
+	assert_int_equal(tu_px(&t, t.rgba, 10, 200), 0);
+	tb_emit_line_join(&t.cb, 0x20, 10, 200, 5, 0, -8, -4);
+	st = tu_run_fail(&t, TB_ERR_PARAM);
+	assert_non_null(strstr(st.message, "line 0: flags 0x20"));
+	const uint32_t empty[2] = { TB_HDR(TB_OP_LINE, TB_LINE_LIST, 2), 0 };
+	assert_false(tb_submit(t.b, empty, 2, NULL, 0, &st));
+	assert_int_equal(st.error, TB_ERR_LENGTH);
+	tb_emit_line_join(&t.cb, TB_LINE_STEP_ON_ZERO, 10, 200, 5, 0, -8, -4);
+	tb_emit_line_join(&t.cb, TB_LINE_STEP_ON_ZERO | TB_LINE_YMAJOR, 20,
+			  200, 5, 0, -8, -4);
+	tu_run(&t);
+	assert_int_equal(tu_px(&t, t.rgba, 14, 200), 0xff00ffu);
+	assert_int_equal(tu_px(&t, t.rgba, 20, 204), 0xff00ffu);
+	assert_int_equal(tu_px(&t, t.rgba, 15, 200), 0);
 	tu_close(&t);
 }
 

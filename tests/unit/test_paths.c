@@ -308,6 +308,18 @@ static const char *rand_instr(tb_cmdbuf *cb, struct pair *p)
 	}
 	case 2: {
 		int x1, y1;
+		if (rr(0, 1)) {
+			/* a LINE list (TB_LINE_LIST) of 1..4 lines, as the
+			 * X server sends them */
+			int n = rr(1, 4);
+			for (int k = 0; k < n; k++) {
+				rand_point(&x, &y);
+				rand_point(&x1, &y1);
+				tu_emit_bres_line_join(cb, x, y, x1, y1,
+						       rr(0, 1));
+			}
+			return "LINE list";
+		}
 		rand_point(&x, &y);
 		rand_point(&x1, &y1);
 		tu_emit_bres_line(cb, x, y, x1, y1, rr(0, 1));

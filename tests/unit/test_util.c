@@ -135,9 +135,12 @@ int tu_bres_pixels(int x0, int y0, int x1, int y1, bool on_zero,
 	return n;
 }
 
-void tu_emit_bres_line(tb_cmdbuf *cb, int x0, int y0, int x1, int y1,
-		       bool on_zero)
+static void bres_line(tb_cmdbuf *cb, int x0, int y0, int x1, int y1,
+		      bool on_zero, bool join)
 {
+	void (*emit)(tb_cmdbuf *, uint32_t, int, int, uint32_t, int32_t,
+		     int32_t, int32_t) = join ? tb_emit_line_join
+					      : tb_emit_line;
 	int dx = abs(x1 - x0), dy = abs(y1 - y0);
 	uint32_t flags = on_zero ? TB_LINE_STEP_ON_ZERO : 0;
 	if (x1 < x0)
@@ -147,12 +150,24 @@ void tu_emit_bres_line(tb_cmdbuf *cb, int x0, int y0, int x1, int y1,
 	if (dx >= dy) {
 		/* f = d - 2*minor before each step: C = -major, the major
 		 * increment 2*minor, the minor one -2*major */
-		tb_emit_line(cb, flags, x0, y0, (uint32_t)dx + 1, 2 * dy,
-			     -2 * dx, -dx);
+		emit(cb, flags, x0, y0, (uint32_t)dx + 1, 2 * dy, -2 * dx,
+		     -dx);
 	} else {
-		tb_emit_line(cb, flags | TB_LINE_YMAJOR, x0, y0,
-			     (uint32_t)dy + 1, -2 * dy, 2 * dx, -dy);
+		emit(cb, flags | TB_LINE_YMAJOR, x0, y0, (uint32_t)dy + 1,
+		     -2 * dy, 2 * dx, -dy);
 	}
+}
+
+void tu_emit_bres_line(tb_cmdbuf *cb, int x0, int y0, int x1, int y1,
+		       bool on_zero)
+{
+	bres_line(cb, x0, y0, x1, y1, on_zero, false);
+}
+
+void tu_emit_bres_line_join(tb_cmdbuf *cb, int x0, int y0, int x1, int y1,
+			    bool on_zero)
+{
+	bres_line(cb, x0, y0, x1, y1, on_zero, true);
 }
 
 /* the edges through v[], interior positive, and the vertices' extent */

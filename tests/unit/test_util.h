@@ -44,6 +44,9 @@ int tu_bres_pixels(int x0, int y0, int x1, int y1, bool on_zero,
 /* The same line as a TB_OP_LINE packet (the mapping of docs/isa.md). */
 void tu_emit_bres_line(tb_cmdbuf *cb, int x0, int y0, int x1, int y1,
 		       bool on_zero);
+/* The same as a line of a LINE list (tb_emit_line_join). */
+void tu_emit_bres_line_join(tb_cmdbuf *cb, int x0, int y0, int x1, int y1,
+			    bool on_zero);
 /* A triangle (n = 3) or convex quad (n = 4) through v[], interior positive
  * whatever the winding, bbox = the vertices' extent; r/g/b/z per vertex
  * (colours 0..255, z 32-bit) interpolated over the first three vertices. */

@@ -27,6 +27,7 @@ typedef struct tb_cmdbuf {
 	 * offset), valid while it is still the buffer's last packet
 	 * (ncmd == span_end) */
 	size_t span_hdr, span_end;
+	size_t line_hdr, line_end; /* the same for tb_emit_line_join */
 } tb_cmdbuf;
 
 void tb_cmdbuf_init(tb_cmdbuf *cb);
@@ -59,6 +60,11 @@ void tb_emit_spans(tb_cmdbuf *cb, const int32_t *xyw, uint32_t n);
 void tb_emit_span(tb_cmdbuf *cb, int x, int y, int w);
 void tb_emit_line(tb_cmdbuf *cb, uint32_t flags, int x, int y, uint32_t count,
 		  int32_t a, int32_t b, int32_t c);
+/* The same line added to the buffer's last packet when that is a LINE
+ * list (TB_LINE_LIST) with room, else as a new list of one: consecutive
+ * lines cost the board one instruction. */
+void tb_emit_line_join(tb_cmdbuf *cb, uint32_t flags, int x, int y,
+		       uint32_t count, int32_t a, int32_t b, int32_t c);
 void tb_emit_polygon(tb_cmdbuf *cb, uint32_t flags, int x, int y, int w,
 		     int h, const tb_linfn *edges, int nedges,
 		     const tb_linfn *r, const tb_linfn *g, const tb_linfn *b,

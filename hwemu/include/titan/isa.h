@@ -134,6 +134,15 @@ enum tb_clip_mode {
 #define TB_LINE_YMAJOR 0x04u
 #define TB_LINE_STEP_ON_ZERO 0x08u
 #define TB_LINE_WORDS 7
+/* ISA 2: flag LIST, a list of lines in one packet (the X server's
+ * PolySegment / PolyLine: one instruction's setup for many lines):
+ *   n             lines, >= 1
+ *   n * (flags, x, y, count, A, B, C)   each line as above, its own flags
+ *                 (XNEG, YNEG, YMAJOR, STEP_ON_ZERO only)
+ * 2 + 7n words; drawn in order, the same pixels as n LINE packets; one
+ * line leaving the quadrant rejects the packet undrawn. */
+#define TB_LINE_LIST 0x10u
+#define TB_LINE_LIST_WORDS(n) (2u + 7u * (n))
 
 /* A linear function f(x, y) = (A*x + B*y + C) >> frac as three int64s,
  * each sent low word first. Edges use frac 0; colours 16 (8.16 value
