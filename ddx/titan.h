@@ -117,6 +117,8 @@ void titan_cmap_wid_changed(ScreenPtr screen, WindowPtr win, int wid);
 /* titan_visuals.c: depth 24 and depth 8 visuals; windows drawn in the
  * rgba quadrant are 32-bit drawables whatever their depth */
 Bool titan_visuals_init(void);
+int titan_visuals_hide_cc(void);
+void titan_visuals_restore_cc(int cc);
 void titan_window_bpp_init(ScreenPtr screen);
 void titan_window_bpp_fini(ScreenPtr screen);
 enum tb_pixel_format titan_window_format(WindowPtr win);

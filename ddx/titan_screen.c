@@ -194,6 +194,8 @@ titan_screen_init(ScreenPtr screen, int argc, char **argv)
 	titan_screen *ts = &screens[screen->myNum];
 	int dpi = monitorResolution ? monitorResolution : 100;
 	uint32_t *bits;
+	int cc;
+	Bool ok;
 
 	ts->index = screen->myNum;
 	ts->args = titan_opts.screen[screen->myNum];
@@ -208,8 +210,11 @@ titan_screen_init(ScreenPtr screen, int argc, char **argv)
 		return FALSE;
 	if (!miSetPixmapDepths())
 		return FALSE;
-	if (!fbScreenInit(screen, bits, ts->args.width, ts->args.height,
-			  dpi, dpi, TB_QUAD_W, 32))
+	cc = titan_visuals_hide_cc();
+	ok = fbScreenInit(screen, bits, ts->args.width, ts->args.height,
+			  dpi, dpi, TB_QUAD_W, 32);
+	titan_visuals_restore_cc(cc);
+	if (!ok)
 		return FALSE;
 	if (titan_opts.render && !fbPictureInit(screen, NULL, 0))
 		return FALSE;

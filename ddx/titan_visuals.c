@@ -25,6 +25,7 @@
 #include <dix-config.h>
 #endif
 
+#include "globals.h"
 #include "micmap.h"
 #include "picturestr.h"
 #include "scrnintstr.h"
@@ -44,6 +45,26 @@ titan_visuals_init(void)
 					8, TrueColor, 0xff0000, 0x00ff00,
 					0x0000ff) &&
 	       miSetVisualTypesAndMasks(8, DEPTH8_CLASSES, 8, -1, 0, 0, 0);
+}
+
+/* -cc CLASS picks the default visual among the root depth's, as on Xvfb
+ * at depth 24, which has no 8-bit class to pick: it must not make an
+ * 8-bit visual the root's. Returns the option, to be put back after
+ * fbScreenInit. */
+int
+titan_visuals_hide_cc(void)
+{
+	int cc = defaultColorVisualClass;
+
+	if (cc >= 0 && cc != TrueColor && cc != DirectColor)
+		defaultColorVisualClass = -1;
+	return cc;
+}
+
+void
+titan_visuals_restore_cc(int cc)
+{
+	defaultColorVisualClass = cc;
 }
 
 static void
