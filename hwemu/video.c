@@ -165,6 +165,7 @@ static void charge_post_copy(tb_board *b, int dx, int dy, int w, int h,
 	e.pl.pm = 0xffffffffu;
 	e.pl.we_data = e.pl.we_tag = e.pl.any_write = true;
 	pce_chain_for(b, &in, &e.pl, &e.chain);
+	b->stats.post_copy_pixels += (uint64_t)w * (uint64_t)h * times;
 	for (unsigned t = 0; t < times; t++) {
 		pce_begin(&e);
 		pce_account_rows(&e, dx, dy, w, h, true);

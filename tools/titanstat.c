@@ -57,11 +57,18 @@ print_stats(const titan3d_stats *s)
 		[TITAN3D_STAT_SUBMIT_ERRORS] = "command buffers refused",
 		[TITAN3D_STAT_FRAMES] = "video frames",
 		[TITAN3D_STAT_DBE_SWAPS_COPY] = "DBE swaps by copy",
+		[TITAN3D_STAT_POST_COPY_PIXELS] = "post-rendering copy pixels",
 	};
 	uint64_t total = 0;
 
 	for (int k = 0; k < TITAN3D_STAT_COUNT; k++)
 		printf("%-42s %15" PRIu64 "\n", scalar_names[k], s->scalar[k]);
+	/* times the refresh rate (-refresh HZ): the copy's pixels a second */
+	if (s->scalar[TITAN3D_STAT_REFRESH_EVENTS])
+		printf("%-42s %15" PRIu64 "\n",
+		       "post-rendering copy pixels per refresh",
+		       s->scalar[TITAN3D_STAT_POST_COPY_PIXELS] /
+		       s->scalar[TITAN3D_STAT_REFRESH_EVENTS]);
 
 	printf("\ninstructions by opcode:\n");
 	for (int op = 0; op < s->num_opcodes; op++)

@@ -124,6 +124,7 @@ ProcTitan3DGetStatistics(ClientPtr client)
 	scalar[TITAN3D_STAT_SUBMIT_ERRORS] = ts->eng.submit_errors;
 	scalar[TITAN3D_STAT_FRAMES] = tb_video_frame_count(ts->board);
 	scalar[TITAN3D_STAT_DBE_SWAPS_COPY] = ts->dbe_swaps_copy;
+	scalar[TITAN3D_STAT_POST_COPY_PIXELS] = st.post_copy_pixels;
 	w = put64s(w, scalar, TITAN3D_STAT_COUNT);
 	w = put64s(w, st.instructions, TB_OP_COUNT);
 	w = put64s(w, st.pce_runs, TB_PCE_COUNT);

@@ -92,6 +92,12 @@ static void test_auto_post_copy(void **state)
 	assert_int_equal(st.ipe_cycles[0], 40 + (12 + 8 + 4 + 2) +
 			 256 * 256 * 5);
 	assert_int_equal(st.ipe_pixels[0], 256 * 256);
+	/* the post-rendering copy's own count: one full frame per event */
+	assert_int_equal(st.post_copy_pixels, (uint64_t)TB_QUAD_W * TB_QUAD_H);
+	assert_int_equal(tb_video_advance(t.b, 3 * SEC / 60 + 1), 2);
+	tb_stats_get(t.b, &st);
+	assert_int_equal(st.post_copy_pixels,
+			 3 * (uint64_t)TB_QUAD_W * TB_QUAD_H);
 	tb_video_set_auto_post(t.b, t.rgba, false);
 	tb_emit_fill_rect(&t.cb, 0, 0, 1, 1);
 	tu_run(&t);

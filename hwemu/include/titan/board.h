@@ -195,6 +195,9 @@ typedef struct tb_stats {
 	uint64_t dma_bytes_out;  /* pixel memory -> system memory */
 	uint64_t page_ins, page_outs;
 	uint64_t refresh_events;
+	/* pixels the post-rendering copy moved draw -> display (§5), as the
+	 * board copies them: a full frame per refresh event with auto post */
+	uint64_t post_copy_pixels;
 	uint64_t fallbacks;      /* tb_prepare_access calls */
 	/* ISA version 2: the cycle model (docs/cycle-model.md) */
 	uint64_t cmd_words;      /* command words read over the S_bus */
