@@ -284,9 +284,17 @@ static const uint32_t *row_of(const struct opnd *v, const tb_rect *r, int x,
 		return NULL;
 	int64_t sx = (int64_t)o->ox + (x - r->x), sy = (int64_t)o->oy +
 							(y - r->y);
-	if (o->kind == TB_CMP_QUAD && o->fmt == TB_CFMT_A8R8G8B8 &&
-	    !o->repeat && sy >= 0 && sy < o->h && sx >= 0 && sx + n <= o->w)
+	bool inside = !o->repeat && sy >= 0 && sy < o->h && sx >= 0 &&
+		      sx + n <= o->w;
+	if (o->kind == TB_CMP_QUAD && o->fmt == TB_CFMT_A8R8G8B8 && inside)
 		return v->px + (size_t)sy * v->pstride + (size_t)sx;
+	/* the data buffer's rows are 32-bit aligned when offset and stride
+	 * are (tb_data_alloc's offsets are): read them in place too */
+	if (o->kind == TB_CMP_DATA && o->fmt == TB_CFMT_A8R8G8B8 && inside &&
+	    ((uintptr_t)v->data & 3) == 0 && (o->a1 & 3) == 0)
+		return (const uint32_t *)(const void *)(v->data +
+							(size_t)sy * o->a1) +
+		       sx;
 	fetch_row(v, r, x, y, n, buf);
 	return buf;
 }
