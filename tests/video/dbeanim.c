@@ -50,8 +50,12 @@ static void rect_of(int f, int k, int *x, int *y)
 
 static void animate(const char *name, Window win, int single)
 {
-	Display *d = XOpenDisplay(name);
+	Display *d = NULL;
 	XdbeBackBuffer b;
+
+	for (int tries = 0; tries < 20 && !d; tries++)
+		if (!(d = XOpenDisplay(name)))
+			usleep(500000);
 	Drawable dst;
 	GC gc;
 
@@ -155,7 +159,14 @@ int main(int argc, char **argv)
 		else if (!strcmp(argv[i], "--samples") && i + 1 < argc)
 			samples = atoi(argv[++i]);
 	}
-	d = titan3d_connect("dbeanim", name, &screen, &major, &vmaj, &vmin);
+	/* a loaded host's fresh server may not accept at once */
+	for (int tries = 0; tries < 20; tries++) {
+		d = titan3d_connect("dbeanim", name, &screen, &major, &vmaj,
+				    &vmin);
+		if (d)
+			break;
+		usleep(500000);
+	}
 	if (!d)
 		return 2;
 	if (!single && !XdbeQueryExtension(d, &vmaj, &vmin)) {
