@@ -1,71 +1,9 @@
 /*
- * What the multi-pass checks share (mp_check.h): the PASS/FAIL lines,
- * windows, the orthographic setup whose object units are window pixels,
- * and the closed box mesh of the shadow and CSG checks.
+ * What the multi-pass checks share (mp_check.h) beyond check_common.h:
+ * an axis-aligned quad and the closed box mesh of the shadow and CSG
+ * checks.
  */
-#include <math.h>
-#include <stdarg.h>
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
-
 #include "mp_check.h"
-
-int passed, failed;
-uint32_t pix[W * H];
-
-void result(bool ok, const char *fmt, ...)
-{
-	va_list ap;
-
-	printf("%s ", ok ? "PASS" : "FAIL");
-	va_start(ap, fmt);
-	vprintf(fmt, ap);
-	va_end(ap);
-	printf("\n");
-	if (ok)
-		passed++;
-	else
-		failed++;
-}
-
-Window make_window_sized(Display *dpy, int x, int y, int w, int h)
-{
-	XSetWindowAttributes a;
-	a.background_pixel = 0x203040;
-	a.event_mask = StructureNotifyMask;
-	Window win = XCreateWindow(dpy, DefaultRootWindow(dpy), x, y,
-				   (unsigned)w, (unsigned)h, 0, 24, InputOutput,
-				   CopyFromParent, CWBackPixel | CWEventMask, &a);
-	XMapWindow(dpy, win);
-	XEvent ev;
-	do
-		XNextEvent(dpy, &ev);
-	while (ev.type != MapNotify);
-	XSync(dpy, False);
-	return win;
-}
-
-Window make_window(Display *dpy, int x, int y)
-{
-	return make_window_sized(dpy, x, y, W, H);
-}
-
-int chan(uint32_t p, int k)
-{
-	return (int)(p >> (16 - 8 * k)) & 255;
-}
-
-/* x 0..W, y 0..H (y up) onto the window: window x = x - 0.5, window
- * y = H - y - 0.5; eye z 0..-10 is window depth 0..1 */
-void ortho_setup(t3d_context *c)
-{
-	t3d_matrix_mode(c, T3D_PROJECTION);
-	t3d_load_identity(c);
-	t3d_ortho(c, 0, W, 0, H, 0, 10);
-	t3d_matrix_mode(c, T3D_MODELVIEW);
-	t3d_load_identity(c);
-}
 
 void rect(t3d_context *c, double x0, double y0, double x1, double y1,
 		 double z)

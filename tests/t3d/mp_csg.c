@@ -155,11 +155,7 @@ static void check_csg_z_contained(Display *dpy, t3d_conn *conn)
 	}
 	t3d_clear(cb, T3D_CLEAR_COLOR | T3D_CLEAR_DEPTH, 0, 0, 0, 1);
 	t3d_flush(cb);
-	t3d_matrix_mode(ca, T3D_PROJECTION);
-	t3d_load_identity(ca);
-	t3d_ortho(ca, 0, W, 0, H, 0, 400);
-	t3d_matrix_mode(ca, T3D_MODELVIEW);
-	t3d_load_identity(ca);
+	ortho_depth(ca, 400);
 	t3d_depth_test(ca, true);
 	t3d_clear(ca, T3D_CLEAR_COLOR | T3D_CLEAR_DEPTH, 0, 0, 0, 1);
 	t3d_csg_prim prims[2] = { { sphere_draw, NULL, false, 0 },
@@ -194,11 +190,7 @@ void check_csg(Display *dpy, t3d_conn *conn)
 		return;
 	}
 	static uint32_t depth[W * H];
-	t3d_matrix_mode(c, T3D_PROJECTION);
-	t3d_load_identity(c);
-	t3d_ortho(c, 0, W, 0, H, 0, 400);
-	t3d_matrix_mode(c, T3D_MODELVIEW);
-	t3d_load_identity(c);
+	ortho_depth(c, 400);
 	t3d_depth_test(c, true);
 	for (int variant = 0; variant < 2; variant++) {
 		bool diff = variant == 0;

@@ -80,11 +80,7 @@ void check_shadows(Display *dpy, t3d_conn *conn)
 		return;
 	}
 	/* looking straight down on the plane (ortho, depth 0..400) */
-	t3d_matrix_mode(c, T3D_PROJECTION);
-	t3d_load_identity(c);
-	t3d_ortho(c, 0, W, 0, H, 0, 400);
-	t3d_matrix_mode(c, T3D_MODELVIEW);
-	t3d_load_identity(c);
+	ortho_depth(c, 400);
 	const double L[3] = { 0.6, 0.3, 1 }; /* towards the light */
 	t3d_light_directional(c, 0, L[0], L[1], L[2]);
 	t3d_shadow_params p = { .nlights = 1, .attenuation = 0.4,
@@ -200,11 +196,7 @@ void check_shadow_lights(Display *dpy, t3d_conn *conn)
 		result(false, "shadow context: %s", t3d_conn_error(conn));
 		return;
 	}
-	t3d_matrix_mode(c, T3D_PROJECTION);
-	t3d_load_identity(c);
-	t3d_ortho(c, 0, W, 0, H, 0, 400);
-	t3d_matrix_mode(c, T3D_MODELVIEW);
-	t3d_load_identity(c);
+	ortho_depth(c, 400);
 	const double L[2][3] = { { 0.6, 0.3, 1 }, { -0.7, 0.2, 1 } };
 	const double half[3] = { 0.5, 0.5, 0.5 }, none[3] = { 0, 0, 0 };
 	for (int i = 0; i < 2; i++) {
@@ -324,11 +316,7 @@ void check_shadow_specular(Display *dpy, t3d_conn *conn)
 		result(false, "shadow context: %s", t3d_conn_error(conn));
 		return;
 	}
-	t3d_matrix_mode(c, T3D_PROJECTION);
-	t3d_load_identity(c);
-	t3d_ortho(c, 0, W, 0, H, 0, 400);
-	t3d_matrix_mode(c, T3D_MODELVIEW);
-	t3d_load_identity(c);
+	ortho_depth(c, 400);
 	const double L[3] = { 0.6, 0.3, 1 };
 	const double dif[3] = { 0.5, 0.5, 0 }, spc[3] = { 0, 0, 1 };
 	const double one[3] = { 1, 1, 1 };

@@ -57,6 +57,34 @@ static void model(const struct tscene *s, const double bg[3], double x,
 		out[k] += through * bg[k];
 }
 
+/* within 3 pixels of a pane's edge, where sampling is not exact */
+static bool near_pane_edge(const struct tscene *s, double ox, double oy)
+{
+	for (int i = 0; i < 2; i++) {
+		const double *r = s->l[i].rect;
+		if (fabs(ox - r[0]) < 3 || fabs(ox - r[2]) < 3 ||
+		    fabs(oy - r[1]) < 3 || fabs(oy - r[3]) < 3)
+			return true;
+	}
+	return false;
+}
+
+/* pixel p at x, y more than 3 from the model's colour want in a channel:
+ * counted in *bad, the first three printed */
+static void check_model_pixel(uint32_t p, const double want[3], int x,
+			      int y, int *bad)
+{
+	for (int k = 0; k < 3; k++)
+		if (abs(chan(p, k) - (int)lround(255 * want[k])) > 3) {
+			if ((*bad)++ < 3)
+				printf("  pixel %d,%d %06x, want %.1f %.1f "
+				       "%.1f\n", x, y, p & 0xffffff,
+				       255 * want[0], 255 * want[1],
+				       255 * want[2]);
+			return;
+		}
+}
+
 /* the two panes in front of an opaque wall covering the window, and a
  * third pane behind the wall, drawn in a mixed order */
 static const double wall_rgb[3] = { 0.7, 0.7, 0.3 };
@@ -89,27 +117,11 @@ static void check_opaque_bound(t3d_context *c, struct tscene *s, uint32_t *px)
 	for (int y = 0; y < H && rc == T3D_OK; y += 3)
 		for (int x = 0; x < W; x += 3) {
 			double ox = x + 0.5, oy = H - y - 0.5, want[3];
-			bool edge = false;
-			for (int i = 0; i < 2; i++) {
-				const double *r = s->l[i].rect;
-				if (fabs(ox - r[0]) < 3 || fabs(ox - r[2]) < 3 ||
-				    fabs(oy - r[1]) < 3 || fabs(oy - r[3]) < 3)
-					edge = true;
-			}
-			if (edge)
+			if (near_pane_edge(s, ox, oy))
 				continue;
 			model(s, wall_rgb, ox, oy, want);
-			uint32_t p = px[y * W + x];
 			n++;
-			for (int k = 0; k < 3; k++)
-				if (abs(chan(p, k) - (int)lround(255 * want[k])) > 3) {
-					if (bad++ < 3)
-						printf("  pixel %d,%d %06x, want %.1f "
-						       "%.1f %.1f\n", x, y, p & 0xffffff,
-						       255 * want[0], 255 * want[1],
-						       255 * want[2]);
-					break;
-				}
+			check_model_pixel(px[y * W + x], want, x, y, &bad);
 		}
 	uint64_t passes = st1.passes - st0.passes;
 	result(rc == T3D_OK && bad == 0 && n > 1000 && layers == 3 &&
@@ -150,27 +162,11 @@ void check_transparency(Display *dpy, t3d_conn *conn)
 		for (int y = 0; y < H && rc == T3D_OK; y += 3)
 			for (int x = 0; x < W; x += 3) {
 				double ox = x + 0.5, oy = H - y - 0.5, want[3];
-				bool edge = false;
-				for (int i = 0; i < 2; i++) {
-					const double *r = s.l[i].rect;
-					if (fabs(ox - r[0]) < 3 || fabs(ox - r[2]) < 3 ||
-					    fabs(oy - r[1]) < 3 || fabs(oy - r[3]) < 3)
-						edge = true;
-				}
-				if (edge)
+				if (near_pane_edge(&s, ox, oy))
 					continue;
 				model(&s, bg, ox, oy, want);
-				uint32_t p = pix[y * W + x];
 				n++;
-				for (int k = 0; k < 3; k++)
-					if (abs(chan(p, k) - (int)lround(255 * want[k])) > 3) {
-						if (bad++ < 3)
-							printf("  pixel %d,%d %06x, want "
-							       "%.1f %.1f %.1f\n", x, y,
-							       p & 0xffffff, 255 * want[0],
-							       255 * want[1], 255 * want[2]);
-						break;
-					}
+				check_model_pixel(pix[y * W + x], want, x, y, &bad);
 			}
 		static const char *what[3] = { "back quad drawn first",
 					       "front quad drawn first",
@@ -205,14 +201,8 @@ void check_transparency(Display *dpy, t3d_conn *conn)
 	for (int y = 0; y < H && rc == T3D_OK; y += 3)
 		for (int x = 0; x < W; x += 3) {
 			double ox = x + 0.5, oy = H - y - 0.5, want[3];
-			bool edge = fabs(ox - 150) < 3 || fabs(ox - 180) < 3;
-			for (int i = 0; i < 2; i++) {
-				const double *r = s.l[i].rect;
-				if (fabs(ox - r[0]) < 3 || fabs(ox - r[2]) < 3 ||
-				    fabs(oy - r[1]) < 3 || fabs(oy - r[3]) < 3)
-					edge = true;
-			}
-			if (edge)
+			if (fabs(ox - 150) < 3 || fabs(ox - 180) < 3 ||
+			    near_pane_edge(&s, ox, oy))
 				continue;
 			uint32_t p = pix[y * W + x];
 			if (ox > 150 && ox < 180 && oy > 20 && oy < 220) {
@@ -224,15 +214,7 @@ void check_transparency(Display *dpy, t3d_conn *conn)
 			}
 			model(&s, wall, ox, oy, want);
 			n++;
-			for (int k = 0; k < 3; k++)
-				if (abs(chan(p, k) - (int)lround(255 * want[k])) > 3) {
-					if (bad++ < 3)
-						printf("  pixel %d,%d %06x, want %.1f %.1f "
-						       "%.1f\n", x, y, p & 0xffffff,
-						       255 * want[0], 255 * want[1],
-						       255 * want[2]);
-					break;
-				}
+			check_model_pixel(p, want, x, y, &bad);
 		}
 	result(rc == T3D_OK && bad == 0 && n > 1000 && hidden > 100 &&
 	       layers == 2, "transparency over an opaque scene (peeled from "

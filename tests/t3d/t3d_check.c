@@ -9,7 +9,6 @@
  * PASS/FAIL lines and "N passed, N failed"; exits 1 on any failure.
  */
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -17,62 +16,7 @@
 #include <X11/Xlib.h>
 #include <X11/Xutil.h>
 
-#include "titan3d.h"
-
-#define W 320
-#define H 240
-
-static int passed, failed;
-
-static void result(bool ok, const char *fmt, ...)
-{
-	va_list ap;
-
-	printf("%s ", ok ? "PASS" : "FAIL");
-	va_start(ap, fmt);
-	vprintf(fmt, ap);
-	va_end(ap);
-	printf("\n");
-	if (ok)
-		passed++;
-	else
-		failed++;
-}
-
-static Window make_window(Display *dpy, int x, int y)
-{
-	XSetWindowAttributes a;
-	a.background_pixel = 0x203040;
-	a.event_mask = StructureNotifyMask | ExposureMask;
-	Window w = XCreateWindow(dpy, DefaultRootWindow(dpy), x, y, W, H, 0,
-				 24, InputOutput, CopyFromParent,
-				 CWBackPixel | CWEventMask, &a);
-	XMapWindow(dpy, w);
-	XEvent ev;
-	do
-		XNextEvent(dpy, &ev);
-	while (ev.type != MapNotify);
-	XSync(dpy, False);
-	return w;
-}
-
-static uint32_t pix[W * H];
-
-static int chan(uint32_t p, int k)
-{
-	return (int)(p >> (16 - 8 * k)) & 255;
-}
-
-/* window coordinates of a point under an ortho projection that maps
- * x 0..W, y 0..H (y up) onto the window: x - 0.5, H - y - 0.5 */
-static void ortho_setup(t3d_context *c)
-{
-	t3d_matrix_mode(c, T3D_PROJECTION);
-	t3d_load_identity(c);
-	t3d_ortho(c, 0, W, 0, H, 0, 10);
-	t3d_matrix_mode(c, T3D_MODELVIEW);
-	t3d_load_identity(c);
-}
+#include "check_common.h"
 
 static void check_gouraud(t3d_context *c)
 {
