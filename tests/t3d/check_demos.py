@@ -12,26 +12,9 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import demo_check  # noqa: E402
+from demo_check import c8, px, result  # noqa: E402
 from pngread import load  # noqa: E402
-
-failed = 0
-
-
-def result(ok, text):
-    global failed
-    print(("PASS " if ok else "FAIL ") + text)
-    failed += 0 if ok else 1
-
-
-def px(img, x, y):
-    w, h, rows = img
-    r = rows[y]
-    return r[3 * x], r[3 * x + 1], r[3 * x + 2]
-
-
-def c8(v):
-    return int(math.floor(v * 255 + 0.5))
-
 
 def teapot(img):
     w, h, _ = img
@@ -206,7 +189,7 @@ def main():
     wireframe(load(os.path.join(d, "wireframe.png")), load(os.path.join(d, "wireframe-nocue.png")))
     texture(load(os.path.join(d, "texture.png")))
     lookup2d(load(os.path.join(d, "lookup2d.png")), frames)
-    return 1 if failed else 0
+    return 1 if demo_check.failures else 0
 
 
 if __name__ == "__main__":

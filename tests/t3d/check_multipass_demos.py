@@ -16,25 +16,9 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import demo_check  # noqa: E402
+from demo_check import c8, px, result  # noqa: E402
 from pngread import load  # noqa: E402
-
-failed = 0
-
-
-def result(ok, text):
-    global failed
-    print(("PASS " if ok else "FAIL ") + text)
-    failed += 0 if ok else 1
-
-
-def px(img, x, y):
-    r = img[2][y]
-    return r[3 * x], r[3 * x + 1], r[3 * x + 2]
-
-
-def c8(v):
-    return int(math.floor(v * 255 + 0.5))
-
 
 def sub(a, b):
     return [a[i] - b[i] for i in range(3)]
@@ -234,7 +218,7 @@ def main():
     csg(ld("csg.png"))
     radiosity(ld("radiosity.png"))
     figure1(ld("figure1.png"), ld("figure1-noaa.png"))
-    return 1 if failed else 0
+    return 1 if demo_check.failures else 0
 
 
 if __name__ == "__main__":
