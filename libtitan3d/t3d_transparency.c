@@ -82,9 +82,10 @@ static void opaque_bound(t3d_context *ctx,
 	ctx->pass_opaque = false;
 }
 
-int t3d_transparency_scene(t3d_context *ctx, int max_layers, double bg_r,
-			   double bg_g, double bg_b,
-			   void (*draw)(t3d_context *ctx, void *arg), void *arg)
+/* the checks both algorithms make before drawing: the buffers, the
+ * layer count, a draw callback, outside t3d_begin and into the window */
+static int check_args(t3d_context *ctx, const char *fn, int max_layers,
+		      void (*draw)(t3d_context *ctx, void *arg))
 {
 	unsigned need = T3D_BUFFER_Z | T3D_BUFFER_BUILDUP | T3D_BUFFER_BUILDUP2;
 
@@ -96,10 +97,33 @@ int t3d_transparency_scene(t3d_context *ctx, int max_layers, double bg_r,
 		return t3d_fail(ctx, T3D_EARG, "transparency with %d layers "
 				"(1..255) or no draw function", max_layers);
 	if (ctx->in_begin || ctx->pk.want.dst_buffer != TITAN3D_BUFFER_WINDOW)
-		return t3d_fail(ctx, T3D_ESTATE, "t3d_transparency_scene inside "
-				"t3d_begin or with the back buffer drawn");
-	if (ctx->err)
-		return ctx->err;
+		return t3d_fail(ctx, T3D_ESTATE, "%s inside t3d_begin or with "
+				"the back buffer drawn", fn);
+	return ctx->err;
+}
+
+/* both algorithms' end: the state as before but for the buildup buffers
+ * the stages chose, and the stage count k unless the draw callback left
+ * a t3d_begin open or the flush failed */
+static int finish(t3d_context *ctx, t3d_hwstate save, int k)
+{
+	save.buildup = ctx->pk.want.buildup;
+	save.buildup2 = ctx->pk.want.buildup2;
+	ctx->pk.want = save;
+	if (ctx->in_begin)
+		return t3d_fail(ctx, T3D_ESTATE, "the draw callback left a "
+				"t3d_begin open");
+	int rc = t3d_flush(ctx);
+	return rc ? rc : k;
+}
+
+int t3d_transparency_scene(t3d_context *ctx, int max_layers, double bg_r,
+			   double bg_g, double bg_b,
+			   void (*draw)(t3d_context *ctx, void *arg), void *arg)
+{
+	int err = check_args(ctx, "t3d_transparency_scene", max_layers, draw);
+	if (err)
+		return err;
 	t3d_hwstate save = ctx->pk.want;
 	const uint32_t far = 0xffffffffu;
 	/* the partial shading (nothing, opacity 0) and the previous layer's
@@ -148,35 +172,18 @@ int t3d_transparency_scene(t3d_context *ctx, int max_layers, double bg_r,
 	t3d_mp_compute(ctx, TB_COMPUTE_COMPOSITE, TB_SRC_FG, 0,
 		       TITAN3D_BUFFER_BUILDUP2, TB_PD_OVER_REVERSE);
 	t3d_mp_copy(ctx, TITAN3D_BUFFER_BUILDUP2, TITAN3D_BUFFER_WINDOW);
-	save.buildup = ctx->pk.want.buildup;
-	save.buildup2 = ctx->pk.want.buildup2;
-	ctx->pk.want = save;
-	if (ctx->in_begin)
-		return t3d_fail(ctx, T3D_ESTATE, "the draw callback left a "
-				"t3d_begin open");
-	int rc = t3d_flush(ctx);
-	return rc ? rc : k;
+	return finish(ctx, save, k);
 }
 
 int t3d_transparency_over(t3d_context *ctx, int max_layers,
 			  void (*draw)(t3d_context *ctx, void *arg), void *arg)
 {
-	unsigned need = T3D_BUFFER_Z | T3D_BUFFER_BUILDUP | T3D_BUFFER_BUILDUP2;
 	const uint32_t WIN = TITAN3D_BUFFER_WINDOW, BU = TITAN3D_BUFFER_BUILDUP;
 	const uint32_t BU2 = TITAN3D_BUFFER_BUILDUP2;
 
-	if ((ctx->buffers & need) != need)
-		return t3d_fail(ctx, T3D_ESTATE, "transparency needs "
-				"T3D_BUFFER_Z, T3D_BUFFER_BUILDUP and "
-				"T3D_BUFFER_BUILDUP2");
-	if (!draw || max_layers < 1 || max_layers > 255)
-		return t3d_fail(ctx, T3D_EARG, "transparency with %d layers "
-				"(1..255) or no draw function", max_layers);
-	if (ctx->in_begin || ctx->pk.want.dst_buffer != WIN)
-		return t3d_fail(ctx, T3D_ESTATE, "t3d_transparency_over inside "
-				"t3d_begin or with the back buffer drawn");
-	if (ctx->err)
-		return ctx->err;
+	int err = check_args(ctx, "t3d_transparency_over", max_layers, draw);
+	if (err)
+		return err;
 	t3d_hwstate save = ctx->pk.want;
 	bool blend = ctx->blend;
 	/* the bound: the opaque depth, inverted */
@@ -228,12 +235,5 @@ int t3d_transparency_over(t3d_context *ctx, int max_layers,
 	}
 	ctx->z_invert = false;
 	ctx->blend = blend;
-	save.buildup = ctx->pk.want.buildup;
-	save.buildup2 = ctx->pk.want.buildup2;
-	ctx->pk.want = save;
-	if (ctx->in_begin)
-		return t3d_fail(ctx, T3D_ESTATE, "the draw callback left a "
-				"t3d_begin open");
-	int rc = t3d_flush(ctx);
-	return rc ? rc : k;
+	return finish(ctx, save, k);
 }
