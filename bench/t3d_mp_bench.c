@@ -35,6 +35,7 @@
 
 #include "figure1_scene.h"
 #include "shapes.h"
+#include "t3d_reply.h"
 #include "titan3d.h"
 #include "titan3dproto.h"
 
@@ -58,41 +59,38 @@ struct scene {
 
 /* ---- the scenes ---- */
 
-static void glass(t3d_context *c, void *arg)
+/* the checkered floor and the orange sphere every scene stands on */
+static void floor_sphere(t3d_context *c, const struct scene *s)
 {
-	const struct scene *s = arg;
 	static const double a[3] = { 0.85, 0.85, 0.8 }, b[3] = { 0.25, 0.3, 0.4 };
-	t3d_transmission(c, 0);
 	floor_draw(c, -5, 5, -5, 5, 0, 10, a, b);
 	t3d_color3f(c, 1.0, 0.55, 0.1);
 	mesh_draw(c, s->sphere);
+}
+
+static void glass(t3d_context *c, void *arg)
+{
+	const struct scene *s = arg;
+	t3d_transmission(c, 0);
+	floor_sphere(c, s);
 	t3d_color3f(c, 0.9, 0.9, 1.0);
 	t3d_transmission(c, 0.6);
 	mesh_draw(c, s->cube);
 	t3d_transmission(c, 0);
 }
 
-static void opaque(t3d_context *c, void *arg)
+static void model(t3d_context *c, void *arg)
 {
 	const struct scene *s = arg;
-	static const double a[3] = { 0.85, 0.85, 0.8 }, b[3] = { 0.25, 0.3, 0.4 };
-	t3d_clear(c, T3D_CLEAR_COLOR | T3D_CLEAR_DEPTH, 0.05, 0.05, 0.1, 1);
-	floor_draw(c, -5, 5, -5, 5, 0, 10, a, b);
-	t3d_color3f(c, 1.0, 0.55, 0.1);
-	mesh_draw(c, s->sphere);
+	floor_sphere(c, s);
 	t3d_color3f(c, 0.3, 0.5, 0.9);
 	mesh_draw(c, s->box);
 }
 
-static void model(t3d_context *c, void *arg)
+static void opaque(t3d_context *c, void *arg)
 {
-	const struct scene *s = arg;
-	static const double a[3] = { 0.85, 0.85, 0.8 }, b[3] = { 0.25, 0.3, 0.4 };
-	floor_draw(c, -5, 5, -5, 5, 0, 10, a, b);
-	t3d_color3f(c, 1.0, 0.55, 0.1);
-	mesh_draw(c, s->sphere);
-	t3d_color3f(c, 0.3, 0.5, 0.9);
-	mesh_draw(c, s->box);
+	t3d_clear(c, T3D_CLEAR_COLOR | T3D_CLEAR_DEPTH, 0.05, 0.05, 0.1, 1);
+	model(c, arg);
 }
 
 static void casters(t3d_context *c, void *arg)
@@ -220,22 +218,9 @@ static bool board_stats(Display *dpy, int major, uint64_t *dma_out,
 	req->reqType = (CARD8)major;
 	req->titanReqType = X_Titan3DGetStatistics;
 	req->screen = (CARD16)DefaultScreen(dpy);
-	if (!_XReply(dpy, (xReply *)&rep, 0, xFalse)) {
-		UnlockDisplay(dpy);
-		SyncHandle();
+	uint32_t *buf = t3d_reply_read(dpy, (xReply *)&rep);
+	if (!buf)
 		return false;
-	}
-	size_t words = rep.length;
-	uint32_t *buf = malloc(words * 4 + 4);
-	if (!buf) {
-		_XEatDataWords(dpy, rep.length);
-		UnlockDisplay(dpy);
-		SyncHandle();
-		return false;
-	}
-	_XRead(dpy, (char *)buf, (long)(words * 4));
-	UnlockDisplay(dpy);
-	SyncHandle();
 #define CTR(i) ((uint64_t)buf[2 * (i)] << 32 | buf[2 * (i) + 1])
 	*dma_out = CTR(TITAN3D_STAT_DMA_BYTES_OUT);
 	size_t at = (size_t)rep.numScalars + rep.numOpcodes + rep.numPces +

@@ -14,6 +14,7 @@
 #include <X11/extensions/XShm.h>
 
 #include "t3d_raw.h"
+#include "t3d_reply.h"
 #include "titan/cmdbuf.h"
 #include "titan3dproto.h"
 
@@ -237,28 +238,16 @@ bool t3d_raw_stats(t3d_raw *r, uint64_t *out, int max, int *n, char *msg,
 	req->reqType = (CARD8)r->major;
 	req->titanReqType = X_Titan3DGetContextStatistics;
 	req->context = (CARD32)r->ctx;
-	if (!_XReply(dpy, (xReply *)&rep, 0, xFalse)) {
-		UnlockDisplay(dpy);
-		SyncHandle();
+	uint32_t *buf = t3d_reply_read(dpy, (xReply *)&rep);
+	if (!buf)
 		return false;
-	}
-	size_t words = rep.length;
-	uint32_t *buf = malloc(words * 4 + 4);
-	if (!buf) {
-		_XEatDataWords(dpy, rep.length);
-		UnlockDisplay(dpy);
-		SyncHandle();
-		return false;
-	}
-	_XRead(dpy, (char *)buf, (long)(words * 4));
-	UnlockDisplay(dpy);
-	SyncHandle();
 	int nc = rep.numCounters;
 	*n = nc < max ? nc : max;
 	for (int i = 0; i < *n; i++)
 		out[i] = (uint64_t)buf[2 * i] << 32 | buf[2 * i + 1];
 	if (msg_len) {
 		size_t ml = rep.messageLength;
+		size_t words = rep.length;
 		size_t avail = words * 4 > (size_t)nc * 8 ? words * 4 - (size_t)nc * 8 : 0;
 		ml = ml < avail ? ml : avail;
 		ml = ml < msg_len - 1 ? ml : msg_len - 1;

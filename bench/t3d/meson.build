@@ -4,7 +4,7 @@
 if is_variable('libtitan3d_dep')
   xext_bench = dependency('xext', required : false)
   t3d_bench = executable('t3d_bench',
-    '../t3d_bench.c', '../t3d_raw.c', '../t3d_scene.c',
+    '../t3d_bench.c', '../t3d_raw.c', '../t3d_reply.c', '../t3d_scene.c',
     '../t3d_scene_lib.c', '../t3d_scene_pkt.c',
     include_directories : include_directories('../../proto'),
     dependencies : [libtitan3d_dep, hwemu_dep, xext_bench, m_dep],
@@ -12,7 +12,7 @@ if is_variable('libtitan3d_dep')
   # the multi-pass algorithms of §4.7-§4.11 (issue 9), with the demos'
   # closed meshes
   t3d_mp_bench = executable('t3d_mp_bench',
-    '../t3d_mp_bench.c', '../../demos/shapes.c',
+    '../t3d_mp_bench.c', '../t3d_reply.c', '../../demos/shapes.c',
     '../../demos/figure1_scene.c',
     include_directories : include_directories('../../proto', '../../demos'),
     dependencies : [libtitan3d_dep, x11_t3d, m_dep],
