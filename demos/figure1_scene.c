@@ -63,18 +63,6 @@ static void make_texture(uint32_t *t)
 		}
 }
 
-static void crate_face(t3d_context *c, const double p[4][3])
-{
-	static const double st[4][2] = { { 0, 0 }, { 0.999, 0 }, { 0.999, 0.999 },
-					 { 0, 0.999 } };
-	t3d_begin(c, T3D_QUADS);
-	for (int i = 0; i < 4; i++) {
-		t3d_texcoord2f(c, st[i][0], st[i][1]);
-		t3d_vertex3f(c, p[i][0], p[i][1], p[i][2]);
-	}
-	t3d_end(c);
-}
-
 static void crate(t3d_context *c, const mesh *m)
 {
 	/* the box mesh's six faces as quads (corner order of shapes.c) */
@@ -86,7 +74,7 @@ static void crate(t3d_context *c, const mesh *m)
 		double p[4][3];
 		for (int k = 0; k < 4; k++)
 			memcpy(p[k], m->v[f[i][k]], sizeof(p[k]));
-		crate_face(c, p);
+		texture_quad(c, p);
 	}
 	t3d_texture(c, -1);
 }
@@ -130,12 +118,7 @@ static void glass(t3d_context *c, void *arg)
 		t3d_rotate(c, at[i][2] + sway, 0, 0, 1);
 		t3d_color3f(c, tint[i][0], tint[i][1], tint[i][2]);
 		t3d_transmission(c, 0.55);
-		t3d_begin(c, T3D_QUADS);
-		t3d_vertex3f(c, -0.45, 0, 0.02);
-		t3d_vertex3f(c, 0.45, 0, 0.02);
-		t3d_vertex3f(c, 0.45, 0, 1.45);
-		t3d_vertex3f(c, -0.45, 0, 1.45);
-		t3d_end(c);
+		pane_quad(c, -0.45, 0.45, 0.02, 1.45);
 		t3d_pop_matrix(c);
 	}
 	t3d_transmission(c, 0);

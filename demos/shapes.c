@@ -173,3 +173,25 @@ void floor_draw(t3d_context *c, double x0, double x1, double y0, double y1,
 		}
 	t3d_end(c);
 }
+
+void texture_quad(t3d_context *c, const double p[4][3])
+{
+	static const double st[4][2] = { { 0, 0 }, { 0.999, 0 }, { 0.999, 0.999 },
+					 { 0, 0.999 } };
+	t3d_begin(c, T3D_QUADS);
+	for (int i = 0; i < 4; i++) {
+		t3d_texcoord2f(c, st[i][0], st[i][1]);
+		t3d_vertex3f(c, p[i][0], p[i][1], p[i][2]);
+	}
+	t3d_end(c);
+}
+
+void pane_quad(t3d_context *c, double x0, double x1, double z0, double z1)
+{
+	t3d_begin(c, T3D_QUADS);
+	t3d_vertex3f(c, x0, 0, z0);
+	t3d_vertex3f(c, x1, 0, z0);
+	t3d_vertex3f(c, x1, 0, z1);
+	t3d_vertex3f(c, x0, 0, z1);
+	t3d_end(c);
+}

@@ -2,7 +2,8 @@
  * Closed meshes shared by the multi-pass demos (shadows, CSG,
  * transparency, figure1): vertices shared between faces (the shadow
  * volume's silhouette is found from shared edges), triangles
- * counter-clockwise seen from outside, and how to draw them lit.
+ * counter-clockwise seen from outside, and how to draw them lit; and
+ * the floor and quads several demos draw.
  */
 #ifndef SHAPES_H
 #define SHAPES_H
@@ -36,5 +37,10 @@ void mesh_shadow(t3d_context *c, const mesh *m, double extent);
  * in a checkerboard, normal +z */
 void floor_draw(t3d_context *c, double x0, double x1, double y0, double y1,
 		double z, int n, const double a[3], const double b[3]);
+/* a quad of corners p (counter-clockwise) with the whole texture on it,
+ * texture coordinates 0..0.999 from p[0] */
+void texture_quad(t3d_context *c, const double p[4][3]);
+/* an upright quad in the plane y = 0, x0..x1, z0..z1 (the glass panes) */
+void pane_quad(t3d_context *c, double x0, double x1, double z0, double z1);
 
 #endif

@@ -10,6 +10,7 @@
 #include <stdlib.h>
 
 #include "demo.h"
+#include "shapes.h"
 
 static void make_texture(uint32_t *t)
 {
@@ -23,18 +24,6 @@ static void make_texture(uint32_t *t)
 				r = g = b = 20;
 			t[v * 256 + u] = (uint32_t)(r << 16 | g << 8 | b);
 		}
-}
-
-static void face(t3d_context *c, const double p[4][3])
-{
-	static const double st[4][2] = { { 0, 0 }, { 0.999, 0 }, { 0.999, 0.999 },
-					 { 0, 0.999 } };
-	t3d_begin(c, T3D_QUADS);
-	for (int i = 0; i < 4; i++) {
-		t3d_texcoord2f(c, st[i][0], st[i][1]);
-		t3d_vertex3f(c, p[i][0], p[i][1], p[i][2]);
-	}
-	t3d_end(c);
 }
 
 static void cube(t3d_context *c)
@@ -51,7 +40,7 @@ static void cube(t3d_context *c)
 			p[k][1] = v & 2 ? 1 : -1;
 			p[k][2] = v & 4 ? 1 : -1;
 		}
-		face(c, p);
+		texture_quad(c, p);
 	}
 }
 
@@ -95,7 +84,7 @@ int main(int argc, char **argv)
 						   { 2.0 * i + 2, 2.0 * j, 0 },
 						   { 2.0 * i + 2, 2.0 * j + 2, 0 },
 						   { 2.0 * i, 2.0 * j + 2, 0 } };
-				face(c, p);
+				texture_quad(c, p);
 			}
 		t3d_push_matrix(c);
 		t3d_translate(c, 0, 2, 1.2);

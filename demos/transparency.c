@@ -26,12 +26,7 @@ static void pane(t3d_context *c, double ang, const double rgb[3], double t)
 	t3d_color3f(c, rgb[0], rgb[1], rgb[2]);
 	t3d_transmission(c, t);
 	t3d_normal3f(c, 0, -1, 0);
-	t3d_begin(c, T3D_QUADS);
-	t3d_vertex3f(c, -1.1, 0, 0.1);
-	t3d_vertex3f(c, 1.1, 0, 0.1);
-	t3d_vertex3f(c, 1.1, 0, 2.3);
-	t3d_vertex3f(c, -1.1, 0, 2.3);
-	t3d_end(c);
+	pane_quad(c, -1.1, 1.1, 0.1, 2.3);
 	t3d_pop_matrix(c);
 }
 
