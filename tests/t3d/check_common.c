@@ -46,6 +46,16 @@ Window make_window(Display *dpy, int x, int y)
 	return make_window_sized(dpy, x, y, W, H);
 }
 
+t3d_context *window_context(Display *dpy, t3d_conn *conn, Window *w, int x,
+			    int y, const char *what, unsigned buffers)
+{
+	*w = make_window(dpy, x, y);
+	t3d_context *c = t3d_context_create(conn, *w, buffers);
+	if (!c)
+		result(false, "%s context: %s", what, t3d_conn_error(conn));
+	return c;
+}
+
 int chan(uint32_t p, int k)
 {
 	return (int)(p >> (16 - 8 * k)) & 255;

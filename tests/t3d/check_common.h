@@ -23,6 +23,10 @@ extern uint32_t pix[W * H]; /* read-back scratch */
 void result(bool ok, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 Window make_window_sized(Display *dpy, int x, int y, int w, int h);
 Window make_window(Display *dpy, int x, int y); /* W x H */
+/* a W x H window at x, y into *w and a context on it with the
+ * T3D_BUFFER_* set buffers; NULL after a FAIL line "<what> context: ..." */
+t3d_context *window_context(Display *dpy, t3d_conn *conn, Window *w, int x,
+			    int y, const char *what, unsigned buffers);
 int chan(uint32_t p, int k); /* 0 r, 1 g, 2 b */
 /* x 0..W, y 0..H (y up) onto the window: window x = x - 0.5, window
  * y = H - y - 0.5; eye z 0..-far is window depth 0..1 */

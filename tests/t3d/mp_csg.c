@@ -182,13 +182,12 @@ static void check_csg_z_contained(Display *dpy, t3d_conn *conn)
 
 void check_csg(Display *dpy, t3d_conn *conn)
 {
-	Window w = make_window(dpy, 360, 320);
-	t3d_context *c = t3d_context_create(conn, w, T3D_BUFFER_Z |
-		T3D_BUFFER_BUILDUP | T3D_BUFFER_BUILDUP2);
-	if (!c) {
-		result(false, "CSG context: %s", t3d_conn_error(conn));
+	Window w;
+	t3d_context *c = window_context(dpy, conn, &w, 360, 320, "CSG",
+					T3D_BUFFER_Z | T3D_BUFFER_BUILDUP |
+					T3D_BUFFER_BUILDUP2);
+	if (!c)
 		return;
-	}
 	static uint32_t depth[W * H];
 	ortho_depth(c, 400);
 	t3d_depth_test(c, true);
@@ -298,12 +297,10 @@ void check_csg(Display *dpy, t3d_conn *conn)
 
 void check_facing(Display *dpy, t3d_conn *conn)
 {
-	Window w = make_window(dpy, 700, 40);
-	t3d_context *c = t3d_context_create(conn, w, 0);
-	if (!c) {
-		result(false, "facing context: %s", t3d_conn_error(conn));
+	Window w;
+	t3d_context *c = window_context(dpy, conn, &w, 700, 40, "facing", 0);
+	if (!c)
 		return;
-	}
 	ortho_setup(c);
 	uint32_t got[3];
 	static const int modes[3] = { T3D_CULL_NONE, T3D_CULL_BACK, T3D_CULL_FRONT };

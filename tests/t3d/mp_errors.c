@@ -64,12 +64,11 @@ void check_errors(Display *dpy, t3d_conn *conn)
 	       "rounding of the kernel's normalised value and summing to one, "
 	       "widths beyond 4 and grids beyond 8 refused (%d wrong)", sets, bad);
 
-	Window w = make_window(dpy, 700, 40);
-	t3d_context *c = t3d_context_create(conn, w, T3D_BUFFER_Z);
-	if (!c) {
-		result(false, "error context: %s", t3d_conn_error(conn));
+	Window w;
+	t3d_context *c = window_context(dpy, conn, &w, 700, 40, "error",
+					T3D_BUFFER_Z);
+	if (!c)
 		return;
-	}
 	struct { int rc, want; const char *what; } e[6];
 	int n = 0;
 	e[n].rc = t3d_transparency_scene(c, 4, 0, 0, 0, noop_draw, NULL);

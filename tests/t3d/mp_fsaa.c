@@ -56,13 +56,12 @@ static double coverage(int f, double width, double cx, double cy)
 
 void check_fsaa_edge(Display *dpy, t3d_conn *conn)
 {
-	Window w = make_window(dpy, 700, 320);
-	t3d_context *c = t3d_context_create(conn, w, T3D_BUFFER_BUILDUP |
-					    T3D_BUFFER_BUILDUP2);
-	if (!c) {
-		result(false, "anti-aliasing context: %s", t3d_conn_error(conn));
+	Window w;
+	t3d_context *c = window_context(dpy, conn, &w, 700, 320, "anti-aliasing",
+					T3D_BUFFER_BUILDUP |
+					T3D_BUFFER_BUILDUP2);
+	if (!c)
 		return;
-	}
 	ortho_setup(c);
 	static const struct { int f; double width; int grid; int tol; } k[3] = {
 		{ T3D_FILTER_BOX, 1, 4, 20 },

@@ -73,12 +73,11 @@ static int hull(const double (*p)[2], int n, double (*out)[2])
 
 void check_shadows(Display *dpy, t3d_conn *conn)
 {
-	Window w = make_window(dpy, 40, 320);
-	t3d_context *c = t3d_context_create(conn, w, T3D_BUFFER_Z);
-	if (!c) {
-		result(false, "shadow context: %s", t3d_conn_error(conn));
+	Window w;
+	t3d_context *c = window_context(dpy, conn, &w, 40, 320, "shadow",
+					T3D_BUFFER_Z);
+	if (!c)
 		return;
-	}
 	/* looking straight down on the plane (ortho, depth 0..400) */
 	ortho_depth(c, 400);
 	const double L[3] = { 0.6, 0.3, 1 }; /* towards the light */
@@ -189,13 +188,11 @@ static int shadow_hull(const double L[3], double (*hl)[2])
  * light's diffuse 0.8 x 0.5 x n.l */
 void check_shadow_lights(Display *dpy, t3d_conn *conn)
 {
-	Window w = make_window(dpy, 40, 320);
-	t3d_context *c = t3d_context_create(conn, w, T3D_BUFFER_Z |
-					    T3D_BUFFER_BUILDUP);
-	if (!c) {
-		result(false, "shadow context: %s", t3d_conn_error(conn));
+	Window w;
+	t3d_context *c = window_context(dpy, conn, &w, 40, 320, "shadow",
+					T3D_BUFFER_Z | T3D_BUFFER_BUILDUP);
+	if (!c)
 		return;
-	}
 	ortho_depth(c, 400);
 	const double L[2][3] = { { 0.6, 0.3, 1 }, { -0.7, 0.2, 1 } };
 	const double half[3] = { 0.5, 0.5, 0.5 }, none[3] = { 0, 0, 0 };
@@ -309,13 +306,11 @@ static void spec_model(t3d_context *c, void *arg)
  * the origin (N = +z, V = -p, H = L + V, (N.H)^30). */
 void check_shadow_specular(Display *dpy, t3d_conn *conn)
 {
-	Window w = make_window(dpy, 40, 320);
-	t3d_context *c = t3d_context_create(conn, w, T3D_BUFFER_Z |
-					    T3D_BUFFER_BUILDUP);
-	if (!c) {
-		result(false, "shadow context: %s", t3d_conn_error(conn));
+	Window w;
+	t3d_context *c = window_context(dpy, conn, &w, 40, 320, "shadow",
+					T3D_BUFFER_Z | T3D_BUFFER_BUILDUP);
+	if (!c)
 		return;
-	}
 	ortho_depth(c, 400);
 	const double L[3] = { 0.6, 0.3, 1 };
 	const double dif[3] = { 0.5, 0.5, 0 }, spc[3] = { 0, 0, 1 };

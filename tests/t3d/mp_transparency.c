@@ -135,13 +135,12 @@ static void check_opaque_bound(t3d_context *c, struct tscene *s, uint32_t *px)
 
 void check_transparency(Display *dpy, t3d_conn *conn)
 {
-	Window w = make_window(dpy, 360, 40);
-	t3d_context *c = t3d_context_create(conn, w, T3D_BUFFER_Z |
-		T3D_BUFFER_BUILDUP | T3D_BUFFER_BUILDUP2);
-	if (!c) {
-		result(false, "transparency context: %s", t3d_conn_error(conn));
+	Window w;
+	t3d_context *c = window_context(dpy, conn, &w, 360, 40, "transparency",
+					T3D_BUFFER_Z | T3D_BUFFER_BUILDUP |
+					T3D_BUFFER_BUILDUP2);
+	if (!c)
 		return;
-	}
 	ortho_setup(c);
 	const double bg[3] = { 0.2, 0.6, 0.2 };
 	struct tscene s = { .l = {

@@ -310,13 +310,11 @@ static void check_spheres(Display *dpy, t3d_conn *conn)
 {
 	/* ortho: one object unit is one pixel, so a sphere of radius 50 at
 	 * window pixel (160, 120) is the disc of radius 50 there */
-	Window w = make_window(dpy, 500, 320);
-	t3d_context *c = t3d_context_create(conn, w, T3D_BUFFER_Z |
-					    T3D_BUFFER_TABLE);
-	if (!c) {
-		result(false, "sphere context: %s", t3d_conn_error(conn));
+	Window w;
+	t3d_context *c = window_context(dpy, conn, &w, 500, 320, "sphere",
+					T3D_BUFFER_Z | T3D_BUFFER_TABLE);
+	if (!c)
 		return;
-	}
 	t3d_matrix_mode(c, T3D_PROJECTION);
 	t3d_ortho(c, 0, W, 0, H, 0, 200);
 	t3d_matrix_mode(c, T3D_MODELVIEW);
@@ -397,13 +395,12 @@ static void check_texture(Display *dpy, t3d_conn *conn)
 	 * pixel shows which texel it sampled; the ray through the pixel's
 	 * centre meets the square's plane at the texture coordinates
 	 * computed here */
-	Window w = make_window(dpy, 40, 320);
-	t3d_context *c = t3d_context_create(conn, w, T3D_BUFFER_Z |
-					    T3D_BUFFER_TABLE | T3D_BUFFER_TEXTURE);
-	if (!c) {
-		result(false, "texture context: %s", t3d_conn_error(conn));
+	Window w;
+	t3d_context *c = window_context(dpy, conn, &w, 40, 320, "texture",
+					T3D_BUFFER_Z | T3D_BUFFER_TABLE |
+					T3D_BUFFER_TEXTURE);
+	if (!c)
 		return;
-	}
 	uint32_t *tex = malloc(256 * 256 * sizeof(uint32_t));
 	for (int v = 0; v < 256; v++)
 		for (int u = 0; u < 256; u++)
@@ -506,12 +503,11 @@ static void check_lookup2d(Display *dpy, t3d_conn *conn)
 {
 	/* a table whose entry is its own index: each pixel shows the two
 	 * interpolated attributes, compared with barycentric interpolation */
-	Window w = make_window(dpy, 380, 320);
-	t3d_context *c = t3d_context_create(conn, w, T3D_BUFFER_TABLE);
-	if (!c) {
-		result(false, "lookup2d context: %s", t3d_conn_error(conn));
+	Window w;
+	t3d_context *c = window_context(dpy, conn, &w, 380, 320, "lookup2d",
+					T3D_BUFFER_TABLE);
+	if (!c)
 		return;
-	}
 	uint32_t *lut = malloc(65536 * sizeof(uint32_t));
 	for (uint32_t i = 0; i < 65536; i++)
 		lut[i] = i;
@@ -562,13 +558,11 @@ static void check_double_buffer(Display *dpy, t3d_conn *conn)
 {
 	/* drawing into the back buffer leaves the window alone until the
 	 * swap copies it in */
-	Window w = make_window(dpy, 700, 40);
-	t3d_context *c = t3d_context_create(conn, w, T3D_BUFFER_Z |
-					    T3D_BUFFER_BUILDUP);
-	if (!c) {
-		result(false, "back-buffer context: %s", t3d_conn_error(conn));
+	Window w;
+	t3d_context *c = window_context(dpy, conn, &w, 700, 40, "back-buffer",
+					T3D_BUFFER_Z | T3D_BUFFER_BUILDUP);
+	if (!c)
 		return;
-	}
 	uint32_t before, back, after, z;
 	ortho_setup(c);
 	t3d_depth_test(c, true);
@@ -635,13 +629,12 @@ static void check_fsaa(Display *dpy, t3d_conn *conn)
 	/* four passes with the viewport moved by each sample's offset, the
 	 * MAC summing them at 1/4 each, then normalised: a pixel shows
 	 * (k ((16384 * 255) >> 8) + 128) >> 8 for the k samples inside */
-	Window w = make_window(dpy, 700, 320);
-	t3d_context *c = t3d_context_create(conn, w, T3D_BUFFER_Z |
-		T3D_BUFFER_BUILDUP | T3D_BUFFER_BUILDUP2);
-	if (!c) {
-		result(false, "anti-aliasing context: %s", t3d_conn_error(conn));
+	Window w;
+	t3d_context *c = window_context(dpy, conn, &w, 700, 320, "anti-aliasing",
+					T3D_BUFFER_Z | T3D_BUFFER_BUILDUP |
+					T3D_BUFFER_BUILDUP2);
+	if (!c)
 		return;
-	}
 	double off[4][2];
 	ortho_setup(c);
 	t3d_depth_test(c, true);
