@@ -71,15 +71,24 @@ static int hull(const double (*p)[2], int n, double (*out)[2])
 	return m;
 }
 
+/* the shadow checks' window and context, looking straight down on the
+ * plane (ortho, depth 0..400) */
+static t3d_context *shadow_context(Display *dpy, t3d_conn *conn, Window *w,
+				   unsigned buffers)
+{
+	t3d_context *c = window_context(dpy, conn, w, 40, 320, "shadow",
+					buffers);
+	if (c)
+		ortho_depth(c, 400);
+	return c;
+}
+
 void check_shadows(Display *dpy, t3d_conn *conn)
 {
 	Window w;
-	t3d_context *c = window_context(dpy, conn, &w, 40, 320, "shadow",
-					T3D_BUFFER_Z);
+	t3d_context *c = shadow_context(dpy, conn, &w, T3D_BUFFER_Z);
 	if (!c)
 		return;
-	/* looking straight down on the plane (ortho, depth 0..400) */
-	ortho_depth(c, 400);
 	const double L[3] = { 0.6, 0.3, 1 }; /* towards the light */
 	t3d_light_directional(c, 0, L[0], L[1], L[2]);
 	t3d_shadow_params p = { .nlights = 1, .attenuation = 0.4,
@@ -189,11 +198,10 @@ static int shadow_hull(const double L[3], double (*hl)[2])
 void check_shadow_lights(Display *dpy, t3d_conn *conn)
 {
 	Window w;
-	t3d_context *c = window_context(dpy, conn, &w, 40, 320, "shadow",
-					T3D_BUFFER_Z | T3D_BUFFER_BUILDUP);
+	t3d_context *c = shadow_context(dpy, conn, &w, T3D_BUFFER_Z |
+						T3D_BUFFER_BUILDUP);
 	if (!c)
 		return;
-	ortho_depth(c, 400);
 	const double L[2][3] = { { 0.6, 0.3, 1 }, { -0.7, 0.2, 1 } };
 	const double half[3] = { 0.5, 0.5, 0.5 }, none[3] = { 0, 0, 0 };
 	for (int i = 0; i < 2; i++) {
@@ -307,11 +315,10 @@ static void spec_model(t3d_context *c, void *arg)
 void check_shadow_specular(Display *dpy, t3d_conn *conn)
 {
 	Window w;
-	t3d_context *c = window_context(dpy, conn, &w, 40, 320, "shadow",
-					T3D_BUFFER_Z | T3D_BUFFER_BUILDUP);
+	t3d_context *c = shadow_context(dpy, conn, &w, T3D_BUFFER_Z |
+						T3D_BUFFER_BUILDUP);
 	if (!c)
 		return;
-	ortho_depth(c, 400);
 	const double L[3] = { 0.6, 0.3, 1 };
 	const double dif[3] = { 0.5, 0.5, 0 }, spc[3] = { 0, 0, 1 };
 	const double one[3] = { 1, 1, 1 };
