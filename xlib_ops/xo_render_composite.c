@@ -194,6 +194,21 @@ static Bool operand_place(xo_engine *eng, operand *o, const BoxRec *e, int sx,
 	return TRUE;
 }
 
+/* Whether a screen operand reads pixels the composite writes. pixman
+ * walks the clip boxes and, in each, the rows top down, so a source
+ * overlapping its destination sees the rows it has already composited;
+ * the board reads its operand as it was, so such a case stays on
+ * pixman to stay exact. */
+static Bool quad_overlaps(const operand *o, RegionPtr region)
+{
+	if (o->img.kind != TB_CMP_QUAD)
+		return FALSE;
+	BoxRec r = { .x1 = (short)o->img.a0, .y1 = (short)o->img.a1,
+		     .x2 = (short)(o->img.a0 + o->img.w),
+		     .y2 = (short)(o->img.a1 + o->img.h) };
+	return RegionContainsRect(region, &r) != rgnOUT;
+}
+
 Bool xo_render_composite(CARD8 op, PicturePtr src, PicturePtr mask,
 			 PicturePtr dst, INT16 xs, INT16 ys, INT16 xm,
 			 INT16 ym, INT16 xd, INT16 yd, CARD16 w, CARD16 h,
@@ -262,6 +277,11 @@ Bool xo_render_composite(CARD8 op, PicturePtr src, PicturePtr mask,
 	    !operand_place(eng, &mo, e, msx, msy)) {
 		RegionUninit(&region);
 		*why = "operand too large";
+		return FALSE;
+	}
+	if (quad_overlaps(&so, &region) || quad_overlaps(&mo, &region)) {
+		RegionUninit(&region);
+		*why = "window operand overlapping the destination";
 		return FALSE;
 	}
 	/* several boxes of a window holding an Id: one packet over the
