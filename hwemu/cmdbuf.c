@@ -41,8 +41,24 @@ void tb_cmdbuf_fini(tb_cmdbuf *cb)
 	memset(cb, 0, sizeof(*cb));
 }
 
+/* A buffer grown past this for one large operand (a 4 M-pixel RENDER
+ * image, a big PutImage) gives the memory back when it is emptied, so a
+ * server that lives for days does not keep its largest request's size
+ * in every buffer of the ring. */
+#define TB_CMDBUF_KEEP_BYTES ((size_t)4 << 20)
+
 void tb_cmdbuf_reset(tb_cmdbuf *cb)
 {
+	if (cb->data_cap > TB_CMDBUF_KEEP_BYTES) {
+		free(cb->data);
+		cb->data = NULL;
+		cb->data_cap = 0;
+	}
+	if (cb->cmd_cap * sizeof(*cb->cmd) > TB_CMDBUF_KEEP_BYTES) {
+		free(cb->cmd);
+		cb->cmd = NULL;
+		cb->cmd_cap = 0;
+	}
 	cb->ncmd = 0;
 	cb->ndata = 0;
 	cb->span_end = 0; /* no open SPANS packet (one has ncmd >= 2) */
