@@ -3,7 +3,8 @@
  * §5: what the viewer sees is the display buffer after the RAMDACs). A
  * child process animates a 24-bit window: each frame fills the DBE back
  * buffer with a colour that encodes the frame number, draws 40 small
- * rectangles of a second colour one request at a time, then swaps. The
+ * rectangles of a second colour one request (and one round trip) at a
+ * time, then swaps. The
  * parent samples the window's rows of the monitor image (TITAN-3D
  * GetMonitorImage, one request: one moment) and checks every sample is
  * one whole frame, pixel for pixel. With --single the child draws
@@ -73,7 +74,10 @@ static void animate(const char *name, Window win, int single)
 
 			rect_of(f, k, &x, &y);
 			XFillRectangle(d, dst, gc, x, y, 6, 6);
-			XFlush(d);
+			/* a round trip a rectangle: the server goes idle
+			 * between them, so its refresh (block handler) and
+			 * the sampler's request can fall inside a frame */
+			XSync(d, False);
 		}
 		if (!single) {
 			XdbeSwapInfo si = { win, XdbeUndefined };
