@@ -2,10 +2,15 @@
 """Compares the monitor image (a titanshot PNG) with an xwd dump of the root
 window: on a TrueColor screen with identity RAMDAC tables the monitor shows
 exactly what pixel memory holds. Also refuses a blank image, so a screenshot
-of nothing cannot pass. Decodes PNG and XWD itself (no imaging library)."""
+of nothing cannot pass. Decodes PNG itself and XWD with
+tests/common/xwdread.py (no imaging library)."""
+import os
 import struct
 import sys
 import zlib
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'common'))
+from xwdread import read_xwd  # noqa: E402
 
 
 def read_png(path):
@@ -46,21 +51,6 @@ def read_png(path):
         rows.append(bytes(line))
         prev = line
     return w, h, [[(r[3 * x] << 16) | (r[3 * x + 1] << 8) | r[3 * x + 2] for x in range(w)] for r in rows]
-
-
-def read_xwd(path):
-    data = open(path, 'rb').read()
-    hdr = struct.unpack('>25I', data[:100])
-    hsize, w, h, bpp, bpl, ncolors = hdr[0], hdr[4], hdr[5], hdr[11], hdr[12], hdr[19]
-    order = '<' if hdr[7] == 0 else '>'  # byte_order LSBFirst = 0
-    if bpp != 32:
-        sys.exit(f'{path}: expected 32 bits per pixel, got {bpp}')
-    pix = hsize + ncolors * 12
-    rows = []
-    for y in range(h):
-        line = data[pix + y * bpl:pix + y * bpl + 4 * w]
-        rows.append([v & 0xffffff for v in struct.unpack(f'{order}{w}I', line)])
-    return w, h, rows
 
 
 def main():

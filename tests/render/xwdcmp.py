@@ -4,20 +4,11 @@ pixel on the 24 colour bits, and refuses an image with too few colours so
 a screenshot of nothing cannot pass. Prints the first difference.
 
     xwdcmp.py REF.xwd TEST.xwd [MIN_COLOURS]"""
-import struct
+import os
 import sys
 
-
-def read_xwd(path):
-    data = open(path, 'rb').read()
-    hdr = struct.unpack('>25I', data[:100])
-    hsize, w, h, bpp, bpl, ncolors = hdr[0], hdr[4], hdr[5], hdr[11], hdr[12], hdr[19]
-    order = '<' if hdr[7] == 0 else '>'
-    if bpp != 32:
-        sys.exit(f'{path}: expected 32 bits per pixel, got {bpp}')
-    pix = hsize + ncolors * 12
-    return w, h, [[v & 0xffffff for v in struct.unpack(
-        f'{order}{w}I', data[pix + y * bpl:pix + y * bpl + 4 * w])] for y in range(h)]
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'common'))
+from xwdread import read_xwd  # noqa: E402
 
 
 def main():
