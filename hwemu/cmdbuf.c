@@ -81,7 +81,9 @@ static uint32_t *words(tb_cmdbuf *cb, size_t n)
 	return w;
 }
 
-uint32_t tb_data_alloc(tb_cmdbuf *cb, size_t n, void **ptr)
+/* Reserves n bytes at the next 4-byte boundary; only the alignment gap is
+ * zeroed, so the caller decides whether the bytes themselves need it. */
+static uint32_t data_reserve(tb_cmdbuf *cb, size_t n, void **ptr)
 {
 	size_t off = (cb->ndata + 3) & ~(size_t)3;
 	if (off + n > UINT32_MAX) {
@@ -89,17 +91,28 @@ uint32_t tb_data_alloc(tb_cmdbuf *cb, size_t n, void **ptr)
 		abort();
 	}
 	cb->data = grow(cb->data, &cb->data_cap, off + n, 1);
-	memset(cb->data + cb->ndata, 0, off + n - cb->ndata);
+	memset(cb->data + cb->ndata, 0, off - cb->ndata);
 	cb->ndata = off + n;
-	if (ptr)
-		*ptr = cb->data + off;
+	*ptr = cb->data + off;
 	return (uint32_t)off;
 }
 
+uint32_t tb_data_alloc(tb_cmdbuf *cb, size_t n, void **ptr)
+{
+	void *p;
+	uint32_t off = data_reserve(cb, n, &p);
+	memset(p, 0, n);
+	if (ptr)
+		*ptr = p;
+	return off;
+}
+
+/* Copies straight in: zeroing bytes about to be overwritten doubled the
+ * host's cost of every DMA operand. */
 uint32_t tb_data_append(tb_cmdbuf *cb, const void *src, size_t n)
 {
 	void *p;
-	uint32_t off = tb_data_alloc(cb, n, &p);
+	uint32_t off = data_reserve(cb, n, &p);
 	if (n)
 		memcpy(p, src, n);
 	return off;
