@@ -71,6 +71,8 @@ struct tb_ramdac {
 	uint8_t wid_format[TB_NUM_WIDS];   /* enum tb_pixel_format */
 	uint8_t wid_byte[TB_NUM_WIDS];     /* INDEX8: which byte of the word */
 	uint8_t wid_buffer[TB_NUM_WIDS];   /* display buffer scanned */
+	/* 12-bit pseudo colour (§4.2): 0 off, else 0x10 | table 0..15 */
+	uint8_t wid_pseudo[TB_NUM_WIDS];
 };
 
 struct tb_video {
@@ -648,6 +650,10 @@ void ramdac_init(struct tb_ramdac *dac);
 void wid_attr_init(struct tb_ramdac *dac);
 /* w: wid, table, format, byte, buffer (already range-checked) */
 void wid_attr_load(struct tb_ramdac *dac, const uint32_t *w);
+/* w: wid, on, table (already range-checked) */
+void wid_attr_load_pseudo(struct tb_ramdac *dac, const uint32_t *w);
+/* The pseudo-colour table window Id wid's entry selects, or -1 (off). */
+int wid_attr_pseudo_table(const struct tb_ramdac *dac, unsigned wid);
 uint32_t ramdac_lookup(const struct tb_ramdac *dac, uint32_t pixel,
 		       uint8_t wid);
 void video_init(struct tb_video *v, double hz);

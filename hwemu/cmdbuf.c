@@ -414,6 +414,15 @@ void tb_emit_wid_attr(tb_cmdbuf *cb, int wid, int table,
 	w[5] = (uint32_t)buffer;
 }
 
+void tb_emit_wid_pseudo(tb_cmdbuf *cb, int wid, bool on, int table)
+{
+	uint32_t *w = words(cb, 4);
+	w[0] = TB_HDR(TB_OP_VIDEO, TB_VIDEO_WID_PSEUDO, 4);
+	w[1] = (uint32_t)wid;
+	w[2] = on ? 1u : 0u;
+	w[3] = (uint32_t)table;
+}
+
 void tb_emit_post_copy(tb_cmdbuf *cb, int sx, int sy, int dx, int dy, int wd,
 		       int h)
 {

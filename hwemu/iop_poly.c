@@ -57,6 +57,11 @@ static bool mode_ok(struct iop *c, uint32_t mode)
 	if (TB_POLY_MODE_PASS_OF(mode) >= TB_PASS_COUNT)
 		return iop_fail(c, TB_ERR_PARAM, "unknown draw-phase operator "
 				"%u", TB_POLY_MODE_PASS_OF(mode));
+	if ((mode & TB_POLY_MODE_PSEUDO_WID) &&
+	    (TB_POLY_MODE_SHADE(mode) != TB_SHADE_PSEUDO || (mode & 0xf0u)))
+		return iop_fail(c, TB_ERR_PARAM, "PSEUDO_WID needs the PSEUDO "
+				"shading mode and table bits 4-7 clear (mode "
+				"0x%x)", mode);
 	return true;
 }
 

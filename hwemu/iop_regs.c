@@ -69,7 +69,7 @@ bool iop_decode_fence(struct iop *c)
 
 bool iop_decode_video(struct iop *c)
 {
-	static const uint32_t lens[TB_VIDEO_OP_COUNT] = { 5, 3, 7, 2, 6 };
+	static const uint32_t lens[TB_VIDEO_OP_COUNT] = { 5, 3, 7, 2, 6, 4 };
 	uint32_t sub = c->in.flags;
 	if (sub >= TB_VIDEO_OP_COUNT)
 		return iop_fail(c, TB_ERR_PARAM, "unknown VIDEO operation %u",
@@ -118,6 +118,14 @@ bool iop_decode_video(struct iop *c)
 					w[3], w[4], TB_PIXFMT_COUNT - 1,
 					TB_NUM_DISPLAY_BUFFERS - 1);
 		return true;
+	case TB_VIDEO_WID_PSEUDO:
+		if (w[0] >= TB_NUM_WIDS || w[1] > 1 ||
+		    w[2] >= TB_TABLE_SLOTS_MAX)
+			return iop_fail(c, TB_ERR_PARAM, "window Id %u 12-bit "
+					"pseudo colour %u table %u out of range "
+					"(0..15, 0..1, 0..15)", w[0], w[1],
+					w[2]);
+		return true;
 	}
 	return true;
 }
@@ -146,6 +154,9 @@ void iop_run_video(struct iop *c, struct tb_exec *e)
 	case TB_VIDEO_WID_ATTR:
 		wid_attr_load(&b->dac, w);
 		video_damage_all(b);
+		break;
+	case TB_VIDEO_WID_PSEUDO: /* a drawing attribute: no scanout change */
+		wid_attr_load_pseudo(&b->dac, w);
 		break;
 	}
 }

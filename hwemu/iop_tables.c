@@ -5,8 +5,10 @@
  * the IPEs) and PATTERN (a rectangle patterned from one of the eight
  * 32 x 32 pattern arrays with an offset and a repeat count), and the
  * binding of the tables an instruction reads: each must be loaded, its
- * quadrant allocated and paged in. Exact; every bad field has its named
- * error and nothing takes effect before all checks pass.
+ * quadrant allocated and paged in; a PSEUDO_WID polygon's pseudo-colour
+ * table is the one its window Id's attribute entry selects (§4.2). Exact;
+ * every bad field has its named error and nothing takes effect before all
+ * checks pass.
  */
 #include "iop_priv.h"
 
@@ -131,6 +133,8 @@ static int tables_used(const struct tb_instr *in, const struct tb_pl *pl,
 		uint32_t m = in->u.poly.mode;
 		switch (TB_POLY_MODE_SHADE(m)) {
 		case TB_SHADE_PSEUDO:
+			/* PSEUDO_WID: resolved from the window's entry by
+			 * pseudo_window_table before this is read */
 			kind[0] = TB_TABLE_PSEUDO;
 			slot[0] = (m >> 4) & 15;
 			return 1;
@@ -152,11 +156,33 @@ static int tables_used(const struct tb_instr *in, const struct tb_pl *pl,
 	}
 }
 
+/* A PSEUDO_WID polygon's table (§4.2, per window): the one the
+ * attribute entry of the registered destination window Id selects. */
+static bool pseudo_window_table(struct iop *c, const struct tb_pl *pl,
+				uint32_t *slot)
+{
+	int t = wid_attr_pseudo_table(&c->b->dac, pl->wid);
+	if (t < 0)
+		return iop_fail(c, TB_ERR_TABLE, "window Id %u has 12-bit "
+				"pseudo colour off (VIDEO WID_PSEUDO)",
+				(unsigned)pl->wid);
+	if (!c->b->tables.ent[TB_TABLE_PSEUDO][t].loaded)
+		return iop_fail(c, TB_ERR_TABLE, "pseudo-colour table %d "
+				"(window Id %u's) is not loaded", t,
+				(unsigned)pl->wid);
+	*slot = (uint32_t)t;
+	return true;
+}
+
 bool iop_bind_tables(struct iop *c, struct tb_exec *e)
 {
 	uint32_t kind[TB_EXEC_TABLES], slot[TB_EXEC_TABLES];
 	int n = tables_used(&c->in, &e->pl, kind, slot);
 	tb_board *b = c->b;
+	if ((c->in.op == TB_OP_TRIANGLE || c->in.op == TB_OP_QUAD) &&
+	    (c->in.u.poly.mode & TB_POLY_MODE_PSEUDO_WID) &&
+	    !pseudo_window_table(c, &e->pl, &slot[0]))
+		return false;
 	for (int k = 0; k < n; k++) {
 		e->tab[k].base = NULL;
 		if (kind[k] == TB_TABLE_KIND_COUNT)

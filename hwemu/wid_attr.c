@@ -5,7 +5,10 @@
  * format (24-bit RGB or an 8-bit pseudo-colour index, and then which byte
  * of the 32-bit word holds it) and which display buffer the word is read
  * from. The table select is the older WID_SELECT's field; WID_ATTR loads a
- * whole entry. Approximates: an entry takes effect at once (the next
+ * whole entry. The entry's 12-bit pseudo-colour register (§4.2: "sixteen
+ * unique color tables that are selected on a per window basis") is a
+ * drawing attribute, not a scanout one: WID_PSEUDO loads it, WID_ATTR
+ * leaves it, and PSEUDO_WID polygons read it (iop_tables.c). Approximates: an entry takes effect at once (the next
  * scanout), not at the next vertical blank.
  */
 #include "board_priv.h"
@@ -17,6 +20,7 @@ void wid_attr_init(struct tb_ramdac *dac)
 		dac->wid_format[w] = TB_PIXFMT_RGB24;
 		dac->wid_byte[w] = 0;
 		dac->wid_buffer[w] = 0;
+		dac->wid_pseudo[w] = 0;
 	}
 }
 
@@ -26,4 +30,16 @@ void wid_attr_load(struct tb_ramdac *dac, const uint32_t *w)
 	dac->wid_format[w[0]] = (uint8_t)w[2];
 	dac->wid_byte[w[0]] = (uint8_t)w[3];
 	dac->wid_buffer[w[0]] = (uint8_t)w[4];
+}
+
+void wid_attr_load_pseudo(struct tb_ramdac *dac, const uint32_t *w)
+{
+	dac->wid_pseudo[w[0]] = w[1] ? (uint8_t)(0x10u | w[2]) : 0;
+}
+
+int wid_attr_pseudo_table(const struct tb_ramdac *dac, unsigned wid)
+{
+	uint8_t v = dac->wid_pseudo[wid & (TB_NUM_WIDS - 1)];
+
+	return v ? (int)(v & 15u) : -1;
 }

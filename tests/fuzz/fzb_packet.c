@@ -401,7 +401,7 @@ static size_t packet_valid(fzb_in *in, fzb_buf *buf, uint32_t *w,
 		return TB_FENCE_WORDS;
 	case TB_OP_VIDEO: {
 		uint32_t sub = below(in, TB_VIDEO_OP_COUNT);
-		static const uint32_t len[TB_VIDEO_OP_COUNT] = { 5, 3, 7, 2, 6 };
+		static const uint32_t len[TB_VIDEO_OP_COUNT] = { 5, 3, 7, 2, 6, 4 };
 
 		w[1] = below(in, 3);
 		w[2] = below(in, TB_NUM_CMAPS);

@@ -246,11 +246,11 @@ static void test_bad_modes(void **state)
 	tu_open(&t, TB_PATH_FAST, false);
 	tb_linfn e[4];
 	rect_edges(e);
-	tb_emit_polygon_ext(&t.cb, 0xf, 0x10000, X0, Y0, 5, 5, e, 4, NULL,
+	tb_emit_polygon_ext(&t.cb, 0xf, 0x20000, X0, Y0, 5, 5, e, 4, NULL,
 			    NULL, NULL, NULL, NULL);
 	tb_status st = tu_run_fail(&t, TB_ERR_PARAM);
 	assert_string_equal(st.message, "packet 0 (QUAD) at offset 0x0: "
-			    "unknown polygon mode bits 0x10000");
+			    "unknown polygon mode bits 0x20000");
 	tb_emit_polygon_ext(&t.cb, 0xf, TB_POLY_MODE_PASS(7), X0, Y0, 5, 5, e,
 			    4, NULL, NULL, NULL, NULL, NULL);
 	st = tu_run_fail(&t, TB_ERR_PARAM);

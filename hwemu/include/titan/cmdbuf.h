@@ -101,6 +101,9 @@ void tb_emit_wid_select(tb_cmdbuf *cb, int wid, int table);
 /* A whole window-Id attribute entry (TB_VIDEO_WID_ATTR). */
 void tb_emit_wid_attr(tb_cmdbuf *cb, int wid, int table,
 		      enum tb_pixel_format format, int byte, int buffer);
+/* Window Id wid's 12-bit pseudo-colour register (§4.2): on with table
+ * 0..15, or off; read by PSEUDO_WID polygons. */
+void tb_emit_wid_pseudo(tb_cmdbuf *cb, int wid, bool on, int table);
 void tb_emit_post_copy(tb_cmdbuf *cb, int sx, int sy, int dx, int dy, int w,
 		       int h);
 

@@ -219,7 +219,13 @@ enum tb_pass_op {
 };
 #define TB_POLY_MODE_PASS(op) ((uint32_t)(op) << 13)
 #define TB_POLY_MODE_PASS_OF(m) (((m) >> 13) & 7u)
-#define TB_POLY_MODE_MASK 0xffffu
+/* bit 16 PSEUDO_WID (§4.2, "sixteen unique color tables that are selected
+ * on a per window basis"): with PSEUDO, the table is the one the window-Id
+ * attribute entry of the WINDOW_ID register names (TB_VIDEO_WID_PSEUDO),
+ * not bits 4-7 (which must be 0); TB_ERR_TABLE when that entry has 12-bit
+ * pseudo colour off or its table is not loaded */
+#define TB_POLY_MODE_PSEUDO_WID 0x10000u
+#define TB_POLY_MODE_MASK 0x1ffffu
 #define TB_INV_FRAC 24 /* inverse table entry i holds 2^24 / i */
 
 /* TB_OP_BITMAP: words after header:
@@ -265,14 +271,18 @@ enum tb_dma_format {
  *   TB_VIDEO_POST_COPY:    sx, sy, dx, dy, w, h   (SRC_QUAD -> display 0)
  *   TB_VIDEO_REFRESH_RATE: millihertz
  *   TB_VIDEO_WID_ATTR:     wid(0..15), table(0..4), format (tb_pixel_format),
- *                          byte(0..3), display buffer(0..3)   (§3, §4.4) */
+ *                          byte(0..3), display buffer(0..3)   (§3, §4.4)
+ *   TB_VIDEO_WID_PSEUDO:   wid(0..15), on(0..1), pseudo-colour table(0..15):
+ *                          the entry's 12-bit pseudo-colour register (§4.2),
+ *                          read by PSEUDO_WID polygons; WID_ATTR leaves it */
 enum tb_video_op {
 	TB_VIDEO_RAMDAC_STORE = 0,
 	TB_VIDEO_WID_SELECT = 1,
 	TB_VIDEO_POST_COPY = 2,
 	TB_VIDEO_REFRESH_RATE = 3,
 	TB_VIDEO_WID_ATTR = 4,
-	TB_VIDEO_OP_COUNT = 5
+	TB_VIDEO_WID_PSEUDO = 5,
+	TB_VIDEO_OP_COUNT = 6
 };
 
 /* The window-Id attribute table's pixel formats: how the RAMDACs read a
