@@ -264,6 +264,13 @@ void sphere_shade(const struct tb_exec *e, int64_t h2, int64_t zc,
 /* The pattern word of pixel (x, y) of a PATTERN packet, and whether the
  * style draws it (with the colour it draws in *colour). */
 bool pattern_pixel(const struct tb_exec *e, int x, int y, uint32_t *colour);
+/* The pattern words of w pixels of row y from x of a PATTERN packet (the
+ * attribute scan of one scan line), in p. */
+void pattern_row(const struct tb_exec *e, int x, int y, int w, uint32_t *p);
+/* The statistics of the pattern arrays as a cache: a TABLE_LOAD of array
+ * slot (before the directory records it), a use of it. */
+void pattern_note_load(tb_board *b, uint32_t slot);
+void pattern_note_use(tb_board *b, uint32_t slot);
 
 /* ---- pixel logic (pixel_logic.c, §3.3 "pixel logic") ---- */
 
@@ -709,6 +716,8 @@ struct tb_board {
 	bool busy; /* inside tb_submit */
 	struct tb_tables tables; /* the table directory */
 	struct tb_engine *engine; /* engine_thread.c */
+	/* pattern arrays used since their last load (pattern.c) */
+	bool pattern_used[TB_PATTERN_SLOTS];
 };
 
 void tb_errorf(char *err, size_t errlen, const char *fmt, ...)

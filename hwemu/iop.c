@@ -98,9 +98,14 @@ static void execute(struct iop *c, struct tb_exec *e)
 	case TB_OP_DMA_READ: impl->dma_read(e); break;
 	case TB_OP_TABLE_LOAD:
 		impl->table_load(e);
+		if (in->u.table.kind == TB_TABLE_PATTERN)
+			pattern_note_load(b, in->u.table.slot);
 		tables_register(b, in);
 		break;
-	case TB_OP_PATTERN: impl->pattern(e); break;
+	case TB_OP_PATTERN:
+		pattern_note_use(b, in->u.pattern.slot);
+		impl->pattern(e);
+		break;
 	case TB_OP_POLYLINE: impl->polyline(e); break;
 	case TB_OP_SPHERE: impl->sphere(e); break;
 	case TB_OP_COMPUTE:

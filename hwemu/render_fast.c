@@ -497,29 +497,40 @@ static void fast_table_load(struct tb_exec *e)
 	pce_account_rect_written(e, fp->x, fp->y, fp->w, fp->h);
 }
 
-/* PATTERN: each row's pattern words looked up, the drawn runs (all of the
- * row but for a transparent stipple's 0 words) through pl_row. */
+/* PATTERN: each row's pattern words by pattern_row; tiled and opaque
+ * stippled rows are drawn whole through pl_row, a transparent stipple's
+ * runs of non-zero words only. */
 static void fast_pattern(struct tb_exec *e)
 {
 	const tb_rect *r = &e->in->u.pattern.rect;
+	uint32_t flags = e->in->flags;
+	uint32_t fg = e->b->reg[TB_REG_FG], bg = e->b->reg[TB_REG_BG];
 	uint32_t colour[TB_QUAD_W];
-	bool drawn[TB_QUAD_W];
-	pce_account_rows(e, r->x, r->y, r->w, r->h, false);
+	pce_account_rows(e, r->x, r->y, r->w, r->h,
+			 flags != TB_PATTERN_STIPPLED);
 	for (int y = r->y; y < r->y + r->h; y++) {
-		for (int k = 0; k < r->w; k++)
-			drawn[k] = pattern_pixel(e, r->x + k, y, &colour[k]);
 		unsigned cnt[TB_IPE_COLS] = { 0 };
+		pattern_row(e, r->x, y, r->w, colour);
+		if (flags == TB_PATTERN_OPAQUE_STIPPLED)
+			for (int k = 0; k < r->w; k++)
+				colour[k] = colour[k] ? fg : bg;
+		if (flags != TB_PATTERN_STIPPLED) {
+			pl_row(&e->pl, r->x, y, r->w, colour, 0, NULL, NULL,
+			       cnt);
+			pce_account_written(e, y, cnt);
+			continue;
+		}
 		for (int k = 0; k < r->w;) {
-			if (!drawn[k]) {
+			if (!colour[k]) {
 				k++;
 				continue;
 			}
 			int k0 = k;
-			while (k < r->w && drawn[k])
+			while (k < r->w && colour[k])
 				k++;
 			pce_account_row_drawn(e, r->x + k0, y, k - k0);
-			pl_row(&e->pl, r->x + k0, y, k - k0, colour + k0, 0,
-			       NULL, NULL, cnt);
+			pl_row(&e->pl, r->x + k0, y, k - k0, NULL, fg, NULL,
+			       NULL, cnt);
 		}
 		pce_account_written(e, y, cnt);
 	}

@@ -11,6 +11,7 @@ xlib_ops_sources = files(
   'xo_glyph.c',
   'xo_image.c',
   'xo_line.c',
+  'xo_pattern.c',
   'xo_rect.c',
   'xo_render.c',
   'xo_render_composite.c',

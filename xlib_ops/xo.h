@@ -29,6 +29,11 @@ typedef struct xo_engine {
 	uint32_t xo_regs_valid; /* bit per enum tb_reg */
 	int xo_access_depth;
 	struct xo_wids *xo_wids; /* window-Id state (xo_wid.c) */
+	/* the pattern arrays as a cache (xo_pattern.c), and how many times
+	 * xlib_ops loaded one: other users of the board's table directory
+	 * (TITAN-3D contexts) reload theirs when this has changed */
+	struct xo_patterns *xo_patterns;
+	uint64_t xo_pattern_loads;
 } xo_engine;
 
 /* Called by the DDX right after fbScreenInit and fbPictureInit (and before

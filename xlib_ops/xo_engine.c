@@ -13,9 +13,16 @@
  * difference that depends on how ops share a command buffer shows. */
 Bool xo_flush_always;
 
-void xo_invalidate_regs(xo_engine *eng)
+static void forget_regs(xo_engine *eng)
 {
 	eng->xo_regs_valid = 0;
+}
+
+void xo_invalidate_regs(xo_engine *eng)
+{
+	forget_regs(eng);
+	/* other submitters may have loaded tables of their own */
+	xo_pattern_forget(eng);
 }
 
 void xo_reg(xo_engine *eng, enum tb_reg reg, uint32_t value)
@@ -47,8 +54,9 @@ void xo_flush(xo_engine *eng)
 		       (unsigned long long)eng->submit_errors);
 	}
 	/* Other submitters (TITAN-3D, colormaps) may load registers
-	 * between our buffers. */
-	xo_invalidate_regs(eng);
+	 * between our buffers (they call xo_invalidate_regs when they
+	 * may have loaded tables too). */
+	forget_regs(eng);
 }
 
 void xo_maybe_flush(xo_engine *eng)

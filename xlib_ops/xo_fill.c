@@ -5,8 +5,10 @@
  * opaque stippled by BITMAP packets built from the stipple (§4.4 "bitmap",
  * "primitive patterning"). The tile and stipple origin is the GC's ts
  * origin plus the drawable's, as in fb.
- * Approximates: the paper's 32x32 pattern tables are not used yet; the
- * pattern is expanded by the host into the data buffer instead.
+ * A tile or stipple of at most 32 x 32 is one of the board's pattern
+ * arrays (xo_pattern.c) and a fill one PATTERN packet (§4.4: "pattern
+ * table selection and ... offset and repeat count in the pattern
+ * domain"); larger ones are expanded by the host into the data buffer.
  */
 #include "xo_priv.h"
 
@@ -113,13 +115,50 @@ static void fill_stippled(xo_engine *eng, PixmapPtr stip, int ox, int oy,
 	}
 }
 
+/* One PATTERN packet from array slot: the pixel at (x, y) reads the
+ * pattern at ((x - ox) mod pw, (y - oy) mod ph), which is the array's
+ * (x + (-ox mod pw)) mod pw. */
+static void fill_pattern(xo_engine *eng, int slot, PixmapPtr pix,
+			 enum tb_pattern_style style, int ox, int oy, int x,
+			 int y, int w, int h)
+{
+	int pw = pix->drawable.width, ph = pix->drawable.height;
+
+	tb_emit_pattern(&eng->cb, style, x, y, w, h, (uint32_t)slot,
+			(uint32_t)pmod(-ox, pw), (uint32_t)pmod(-oy, ph),
+			(uint32_t)pw, (uint32_t)ph);
+}
+
 void xo_fill_rect(xo_engine *eng, GCPtr gc, DrawablePtr d, int x, int y,
 		  int w, int h)
 {
 	int ox = gc->patOrg.x + d->x, oy = gc->patOrg.y + d->y;
+	int slot;
 
 	if (w <= 0 || h <= 0)
 		return;
+	switch (gc->fillStyle) {
+	case FillTiled:
+		slot = xo_pattern_tile(eng, gc->tile.pixmap);
+		if (slot >= 0) {
+			fill_pattern(eng, slot, gc->tile.pixmap,
+				     TB_PATTERN_TILED, ox, oy, x, y, w, h);
+			return;
+		}
+		break;
+	case FillStippled:
+	case FillOpaqueStippled:
+		slot = xo_pattern_stipple(eng, gc->stipple);
+		if (slot >= 0) {
+			fill_pattern(eng, slot, gc->stipple,
+				     gc->fillStyle == FillStippled
+					     ? TB_PATTERN_STIPPLED
+					     : TB_PATTERN_OPAQUE_STIPPLED,
+				     ox, oy, x, y, w, h);
+			return;
+		}
+		break;
+	}
 	switch (gc->fillStyle) {
 	case FillSolid:
 		/* short rectangles as spans that join the buffer's last

@@ -172,6 +172,24 @@ void xo_span_init(xo_spanbuf *sb, xo_engine *eng);
 void xo_span_add(xo_spanbuf *sb, int x, int y, int w);
 void xo_span_flush(xo_spanbuf *sb);
 
+/* ---- pattern arrays (xo_pattern.c, §4.4) ---- */
+
+enum xo_pat_kind { XO_PAT_TILE, XO_PAT_STIPPLE, XO_PAT_DASH };
+/* The pattern array (0..7) holding pix as a tile (its pixels) or a
+ * stipple (1 and 0 words), loaded into the least recently used array
+ * when none holds it yet; -1 when it does not fit an array (wider or
+ * taller than 32) or the board has no table quadrant for them. */
+int xo_pattern_tile(xo_engine *eng, PixmapPtr pix);
+int xo_pattern_stipple(xo_engine *eng, PixmapPtr pix);
+/* The same for gc's dash pattern as a line style: fbDashInit's on/off
+ * sequence from offset 0, *period words long (at most 1024: word i at
+ * P[i / 32][i % 32]). */
+int xo_pattern_dash(xo_engine *eng, GCPtr gc, int *period);
+/* The arrays' contents are no longer known (another submitter ran). */
+void xo_pattern_forget(xo_engine *eng);
+/* Frees the arrays' quadrant (CloseScreen). */
+void xo_pattern_fini(xo_engine *eng);
+
 /* ---- bitmaps (xo_bitmap.c) ---- */
 
 /* Draws a 1-bit image (LSB-first bits, stride bytes per row, first pixel

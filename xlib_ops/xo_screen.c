@@ -38,6 +38,7 @@ static Bool xo_CloseScreen(ScreenPtr screen)
 	xo_screen *s = xo_scr(screen);
 
 	xo_flush(s->eng);
+	xo_pattern_fini(s->eng);
 	xo_render_fini(screen);
 	xo_wid_fini(screen);
 	screen->CloseScreen = s->CloseScreen;

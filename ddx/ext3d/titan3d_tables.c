@@ -20,8 +20,11 @@
 
 #include "titan3d_ctx.h"
 
-/* The context whose tables the directory holds, per screen (by XID). */
+/* The context whose tables the directory holds, per screen (by XID),
+ * and how many pattern arrays core drawing (xlib_ops) had loaded then:
+ * its loads replace directory entries too. */
 static XID table_owner[MAXSCREENS];
+static uint64_t owner_xo_loads[MAXSCREENS];
 
 static int
 screen_of(const t3d_context *ctx)
@@ -49,7 +52,9 @@ t3d_tables_restore(t3d_context *ctx)
 	tb_status st;
 	bool any = false, ok = true;
 
-	if (!ctx->has_tables || table_owner[screen_of(ctx)] == ctx->id)
+	if (!ctx->has_tables ||
+	    (table_owner[screen_of(ctx)] == ctx->id &&
+	     owner_xo_loads[screen_of(ctx)] == ctx->ts->eng.xo_pattern_loads))
 		return true;
 	tb_cmdbuf_init(&cb);
 	for (int k = 0; k < TB_TABLE_KIND_COUNT; k++)
@@ -73,6 +78,7 @@ t3d_tables_restore(t3d_context *ctx)
 		       (unsigned long)ctx->id, st.message);
 	tb_cmdbuf_fini(&cb);
 	table_owner[screen_of(ctx)] = ctx->id;
+	owner_xo_loads[screen_of(ctx)] = ctx->ts->eng.xo_pattern_loads;
 	return ok;
 }
 
@@ -112,5 +118,6 @@ t3d_tables_record(t3d_context *ctx, const tb_cmdbuf *out, uint32_t nrun)
 		t->loaded = true;
 		ctx->has_tables = true;
 		table_owner[screen_of(ctx)] = ctx->id;
+		owner_xo_loads[screen_of(ctx)] = ctx->ts->eng.xo_pattern_loads;
 	}
 }

@@ -202,6 +202,11 @@ typedef struct tb_stats {
 	/* ISA version 2: the cycle model (docs/cycle-model.md) */
 	uint64_t cmd_words;      /* command words read over the S_bus */
 	uint64_t model_ps;       /* the board's time for the work, in ps */
+	/* the eight pattern arrays (§4.4) as the host's cache of tiles,
+	 * stipples and line styles: TABLE_LOADs of a pattern array, those
+	 * that replaced a loaded one, and uses (PATTERN packets, styled
+	 * lines) of an array already used since its load */
+	uint64_t pattern_loads, pattern_evictions, pattern_hits;
 } tb_stats;
 
 void tb_stats_get(const tb_board *board, tb_stats *out);

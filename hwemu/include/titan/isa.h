@@ -345,6 +345,8 @@ enum tb_pattern_style {
 	TB_PATTERN_STYLE_COUNT = 3
 };
 #define TB_PATTERN_WORDS 8
+#define TB_PATTERN_SLOTS 8 /* the eight 32 x 32 pattern arrays */
+#define TB_PATTERN_SIZE 32
 
 /* TB_OP_POLYLINE (ISA 2; §4.1, §4.4): depth-cued, wide, styled and
  * anti-aliased line segments; words after header:

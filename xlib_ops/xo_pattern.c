@@ -1,0 +1,189 @@
+/*
+ * The board's eight 32 x 32 pattern arrays (§4.4 "primitive patterning:
+ * line style, tiles, and stipples are table oriented operations") as a
+ * cache of the GCs' tiles, stipples and dash patterns. A pattern is known
+ * by its contents (the words the array would hold), not by the pixmap:
+ * fb draws into pixmaps without telling anyone, so each use compares the
+ * pixmap's current pixels with the array's copy here. A hit costs the
+ * board nothing; a miss loads the least recently used array by
+ * TABLE_LOAD. The arrays live in a table quadrant of the server's own,
+ * allocated at the first use (array k at (32 k, 0)).
+ * The board counts loads, evictions and hits (tb_stats). Another
+ * submitter (TITAN-3D) may load its own tables between our buffers, so
+ * xo_invalidate_regs forgets the arrays too.
+ */
+#include "xo_priv.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#define PAT_WORDS (TB_PATTERN_SIZE * TB_PATTERN_SIZE)
+
+typedef struct xo_pat_slot {
+	Bool valid;
+	int kind, w, h; /* enum xo_pat_kind; a line style is w x 1 */
+	uint64_t last_use;
+	uint32_t key[PAT_WORDS]; /* w * h words, row by row */
+} xo_pat_slot;
+
+struct xo_patterns {
+	int quad; /* the table quadrant; -1 before the first use */
+	Bool failed; /* no quadrant could be had: patterns stay on the host */
+	uint64_t clock;
+	xo_pat_slot slot[TB_PATTERN_SLOTS];
+};
+
+static struct xo_patterns *patterns(xo_engine *eng)
+{
+	struct xo_patterns *p = eng->xo_patterns;
+	char err[128];
+
+	if (!p) {
+		p = calloc(1, sizeof(*p));
+		if (!p)
+			return NULL;
+		p->quad = -1;
+		eng->xo_patterns = p;
+	}
+	if (p->quad < 0 && !p->failed) {
+		p->quad = tb_quadrant_alloc(eng->board, TB_QUAD_TABLE, -1, err,
+					    sizeof(err));
+		if (p->quad < 0) {
+			p->failed = TRUE;
+			ErrorF("Xtitan: no table quadrant for the pattern "
+			       "arrays (%s); tiles and stipples stay on the "
+			       "host's path\n", err);
+		}
+	}
+	return p->failed ? NULL : p;
+}
+
+void xo_pattern_forget(xo_engine *eng)
+{
+	struct xo_patterns *p = eng->xo_patterns;
+
+	if (p)
+		for (int k = 0; k < TB_PATTERN_SLOTS; k++)
+			p->slot[k].valid = FALSE;
+}
+
+void xo_pattern_fini(xo_engine *eng)
+{
+	struct xo_patterns *p = eng->xo_patterns;
+
+	if (!p)
+		return;
+	xo_flush(eng); /* the buffer may still name the quadrant */
+	if (p->quad >= 0)
+		tb_quadrant_free(eng->board, p->quad);
+	free(p);
+	eng->xo_patterns = NULL;
+}
+
+/* The array holding key (w x h words), loaded now when none does. */
+static int lookup(xo_engine *eng, int kind, int w, int h,
+		  const uint32_t *key)
+{
+	struct xo_patterns *p = patterns(eng);
+	size_t n = (size_t)w * h;
+	int victim = 0;
+	uint32_t *table;
+	uint32_t off;
+
+	if (!p)
+		return -1;
+	p->clock++;
+	for (int k = 0; k < TB_PATTERN_SLOTS; k++) {
+		xo_pat_slot *s = &p->slot[k];
+
+		if (s->valid && s->kind == kind && s->w == w && s->h == h &&
+		    memcmp(s->key, key, n * 4) == 0) {
+			s->last_use = p->clock;
+			return k;
+		}
+		if (!s->valid || (p->slot[victim].valid &&
+				  s->last_use < p->slot[victim].last_use))
+			victim = k;
+	}
+	xo_pat_slot *s = &p->slot[victim];
+	s->valid = TRUE;
+	s->kind = kind;
+	s->w = w;
+	s->h = h;
+	s->last_use = p->clock;
+	memcpy(s->key, key, n * 4);
+	/* the array: a tile or stipple at P[r][c], a line style's word i at
+	 * P[i / 32][i % 32]; the rest 0 */
+	off = tb_data_alloc(&eng->cb, PAT_WORDS * 4, (void **)&table);
+	if (kind == XO_PAT_DASH)
+		memcpy(table, key, n * 4);
+	else
+		for (int r = 0; r < h; r++)
+			memcpy(table + (size_t)r * TB_PATTERN_SIZE,
+			       key + (size_t)r * w, (size_t)w * 4);
+	tb_emit_table_load(&eng->cb, TB_TABLE_PATTERN, (uint32_t)victim,
+			   p->quad, TB_PATTERN_SIZE * victim, 0, off);
+	eng->xo_pattern_loads++;
+	return victim;
+}
+
+int xo_pattern_tile(xo_engine *eng, PixmapPtr pix)
+{
+	int w = pix->drawable.width, h = pix->drawable.height;
+	uint32_t key[PAT_WORDS];
+
+	if (w > TB_PATTERN_SIZE || h > TB_PATTERN_SIZE)
+		return -1;
+	for (int r = 0; r < h; r++) {
+		const uint8_t *row = (const uint8_t *)pix->devPrivate.ptr +
+				     (size_t)r * pix->devKind;
+		uint32_t *d = key + (size_t)r * w;
+
+		/* a depth-8 tile's bytes widen to words (xo_depth8.c) */
+		if (pix->drawable.bitsPerPixel == 8)
+			for (int c = 0; c < w; c++)
+				d[c] = row[c];
+		else
+			memcpy(d, row, (size_t)w * 4);
+	}
+	return lookup(eng, XO_PAT_TILE, w, h, key);
+}
+
+int xo_pattern_stipple(xo_engine *eng, PixmapPtr pix)
+{
+	int w = pix->drawable.width, h = pix->drawable.height;
+	uint32_t key[PAT_WORDS];
+
+	if (w > TB_PATTERN_SIZE || h > TB_PATTERN_SIZE)
+		return -1;
+	for (int r = 0; r < h; r++) {
+		const uint8_t *row = (const uint8_t *)pix->devPrivate.ptr +
+				     (size_t)r * pix->devKind;
+
+		for (int c = 0; c < w; c++)
+			key[(size_t)r * w + c] = (row[c >> 3] >> (c & 7)) & 1;
+	}
+	return lookup(eng, XO_PAT_STIPPLE, w, h, key);
+}
+
+int xo_pattern_dash(xo_engine *eng, GCPtr gc, int *period)
+{
+	FbGCPrivPtr fp = fbGetGCPrivate(gc);
+	uint32_t key[PAT_WORDS];
+	/* fbDashInit's sequence from offset 0: an odd list's second round
+	 * has the dashes' parities swapped */
+	int len = (int)fp->dashLength * (gc->numInDashList & 1 ? 2 : 1);
+	int n = 0;
+	Bool even = TRUE;
+
+	if (len <= 0 || len > PAT_WORDS)
+		return -1;
+	while (n < len)
+		for (int i = 0; i < gc->numInDashList && n < len; i++) {
+			for (int k = 0; k < gc->dash[i]; k++)
+				key[n++] = even;
+			even = !even;
+		}
+	*period = len;
+	return lookup(eng, XO_PAT_DASH, len, 1, key);
+}
