@@ -499,41 +499,94 @@ static void fast_table_load(struct tb_exec *e)
 
 /* PATTERN: each row's pattern words by pattern_row; tiled and opaque
  * stippled rows are drawn whole through pl_row, a transparent stipple's
- * runs of non-zero words only. */
+ * non-zero words pixel by pixel (as BITMAP's 1 bits), counted per IPE
+ * and charged once per packet. */
 static void fast_pattern(struct tb_exec *e)
 {
 	const tb_rect *r = &e->in->u.pattern.rect;
+	const struct tb_pl *pl = &e->pl;
 	uint32_t flags = e->in->flags;
 	uint32_t fg = e->b->reg[TB_REG_FG], bg = e->b->reg[TB_REG_BG];
+	bool simple = pl_simple(pl);
+	bool store = simple && pl->we_data && !pl->we_tag && !pl->we_z &&
+		     pl->rop == TB_ROP_COPY && pl->pm == 0xffffffffu;
 	uint32_t colour[TB_QUAD_W];
+	struct pce_acc acc;
 	pce_account_rows(e, r->x, r->y, r->w, r->h,
 			 flags != TB_PATTERN_STIPPLED);
+	if (store && flags != TB_PATTERN_STIPPLED) {
+		/* a plain store: one period of the row, then the row copied
+		 * from itself in doubling pieces (every pixel written) */
+		int per = (int)e->in->u.pattern.rx;
+		per = per < r->w ? per : r->w;
+		for (int y = r->y; y < r->y + r->h; y++) {
+			uint32_t *d = pl->dst + (size_t)y * TB_QUAD_W +
+				      (size_t)r->x;
+			pattern_row(e, r->x, y, per, d);
+			if (flags == TB_PATTERN_OPAQUE_STIPPLED)
+				for (int k = 0; k < per; k++)
+					d[k] = d[k] ? fg : bg;
+			for (int n = per; n < r->w;) {
+				int c = n < r->w - n ? n : r->w - n;
+				memcpy(d + n, d, (size_t)c * 4);
+				n += c;
+			}
+		}
+		pce_account_rect_written(e, r->x, r->y, r->w, r->h);
+		return;
+	}
+	memset(&acc, 0, sizeof(acc));
 	for (int y = r->y; y < r->y + r->h; y++) {
-		unsigned cnt[TB_IPE_COLS] = { 0 };
+		unsigned cnt[TB_IPE_COLS] = { 0 }, drawn[TB_IPE_COLS] = { 0 };
+		int j = (y & 3) * TB_IPE_COLS;
 		pattern_row(e, r->x, y, r->w, colour);
 		if (flags == TB_PATTERN_OPAQUE_STIPPLED)
 			for (int k = 0; k < r->w; k++)
 				colour[k] = colour[k] ? fg : bg;
 		if (flags != TB_PATTERN_STIPPLED) {
-			pl_row(&e->pl, r->x, y, r->w, colour, 0, NULL, NULL,
-			       cnt);
-			pce_account_written(e, y, cnt);
+			pl_row(pl, r->x, y, r->w, colour, 0, NULL, NULL, cnt);
+			for (int i = 0; i < TB_IPE_COLS; i++)
+				acc.written[j + i] += cnt[i];
 			continue;
 		}
-		for (int k = 0; k < r->w;) {
-			if (!colour[k]) {
-				k++;
-				continue;
+		size_t base = (size_t)y * TB_QUAD_W + (size_t)r->x;
+		int col = r->x % TB_IPE_COLS;
+		if (store) {
+			uint32_t *d = pl->dst + base;
+			for (int k = 0; k < r->w; k++) {
+				if (colour[k]) {
+					d[k] = fg;
+					drawn[col]++;
+				}
+				if (++col == TB_IPE_COLS)
+					col = 0;
 			}
-			int k0 = k;
-			while (k < r->w && colour[k])
-				k++;
-			pce_account_row_drawn(e, r->x + k0, y, k - k0);
-			pl_row(&e->pl, r->x + k0, y, k - k0, NULL, fg, NULL,
-			       NULL, cnt);
+			for (int i = 0; i < TB_IPE_COLS; i++) {
+				acc.drawn[j + i] += drawn[i];
+				acc.written[j + i] += drawn[i];
+			}
+			continue;
 		}
-		pce_account_written(e, y, cnt);
+		for (int k = 0; k < r->w; k++) {
+			if (colour[k]) {
+				drawn[col]++;
+				if (!simple) {
+					if (pl_pixel(pl, r->x + k, y, fg, 0, 0))
+						cnt[col]++;
+				} else if (pl->any_write) {
+					pl_put(pl, base + (size_t)k, fg);
+					cnt[col]++;
+				}
+			}
+			if (++col == TB_IPE_COLS)
+				col = 0;
+		}
+		for (int i = 0; i < TB_IPE_COLS; i++) {
+			acc.drawn[j + i] += drawn[i];
+			acc.written[j + i] += cnt[i];
+		}
 	}
+	pce_acc_flush(e, &acc);
 }
 
 /* COMPUTE: the kernel over the rectangle a scan line at a time. */

@@ -23,7 +23,10 @@ typedef struct xo_pat_slot {
 	Bool valid;
 	int kind, w, h; /* enum xo_pat_kind; a line style is w x 1 */
 	uint64_t last_use;
-	uint32_t key[PAT_WORDS]; /* w * h words, row by row */
+	int nkey;
+	/* a tile's w * h pixels row by row, a stipple's h rows of bits, a
+	 * line style's w words */
+	uint32_t key[PAT_WORDS];
 } xo_pat_slot;
 
 struct xo_patterns {
@@ -80,12 +83,11 @@ void xo_pattern_fini(xo_engine *eng)
 	eng->xo_patterns = NULL;
 }
 
-/* The array holding key (w x h words), loaded now when none does. */
+/* The array holding key (n words), loaded now when none does. */
 static int lookup(xo_engine *eng, int kind, int w, int h,
-		  const uint32_t *key)
+		  const uint32_t *key, int n)
 {
 	struct xo_patterns *p = patterns(eng);
-	size_t n = (size_t)w * h;
 	int victim = 0;
 	uint32_t *table;
 	uint32_t off;
@@ -97,7 +99,7 @@ static int lookup(xo_engine *eng, int kind, int w, int h,
 		xo_pat_slot *s = &p->slot[k];
 
 		if (s->valid && s->kind == kind && s->w == w && s->h == h &&
-		    memcmp(s->key, key, n * 4) == 0) {
+		    memcmp(s->key, key, (size_t)n * 4) == 0) {
 			s->last_use = p->clock;
 			return k;
 		}
@@ -111,16 +113,21 @@ static int lookup(xo_engine *eng, int kind, int w, int h,
 	s->w = w;
 	s->h = h;
 	s->last_use = p->clock;
-	memcpy(s->key, key, n * 4);
-	/* the array: a tile or stipple at P[r][c], a line style's word i at
-	 * P[i / 32][i % 32]; the rest 0 */
+	memcpy(s->key, key, (size_t)n * 4);
+	/* the array: a tile or stipple at P[r][c] (a stipple's 1 bits as
+	 * words 1), a line style's word i at P[i / 32][i % 32]; the rest 0 */
 	off = tb_data_alloc(&eng->cb, PAT_WORDS * 4, (void **)&table);
+	for (int r = 0; r < h; r++) {
+		uint32_t *d = table + (size_t)r * TB_PATTERN_SIZE;
+
+		if (kind == XO_PAT_STIPPLE)
+			for (int c = 0; c < w; c++)
+				d[c] = key[r] >> c & 1;
+		else if (kind == XO_PAT_TILE)
+			memcpy(d, key + (size_t)r * w, (size_t)w * 4);
+	}
 	if (kind == XO_PAT_DASH)
-		memcpy(table, key, n * 4);
-	else
-		for (int r = 0; r < h; r++)
-			memcpy(table + (size_t)r * TB_PATTERN_SIZE,
-			       key + (size_t)r * w, (size_t)w * 4);
+		memcpy(table, key, (size_t)n * 4);
 	tb_emit_table_load(&eng->cb, TB_TABLE_PATTERN, (uint32_t)victim,
 			   p->quad, TB_PATTERN_SIZE * victim, 0, off);
 	eng->xo_pattern_loads++;
@@ -146,7 +153,7 @@ int xo_pattern_tile(xo_engine *eng, PixmapPtr pix)
 		else
 			memcpy(d, row, (size_t)w * 4);
 	}
-	return lookup(eng, XO_PAT_TILE, w, h, key);
+	return lookup(eng, XO_PAT_TILE, w, h, key, w * h);
 }
 
 int xo_pattern_stipple(xo_engine *eng, PixmapPtr pix)
@@ -156,14 +163,18 @@ int xo_pattern_stipple(xo_engine *eng, PixmapPtr pix)
 
 	if (w > TB_PATTERN_SIZE || h > TB_PATTERN_SIZE)
 		return -1;
+	/* a row's bits, LSB first as fb keeps them (FbBits of a depth-1
+	 * pixmap), masked to the width */
 	for (int r = 0; r < h; r++) {
 		const uint8_t *row = (const uint8_t *)pix->devPrivate.ptr +
 				     (size_t)r * pix->devKind;
+		uint32_t v = 0;
 
-		for (int c = 0; c < w; c++)
-			key[(size_t)r * w + c] = (row[c >> 3] >> (c & 7)) & 1;
+		for (int b = 0; b < (w + 7) / 8; b++)
+			v |= (uint32_t)row[b] << (8 * b);
+		key[r] = w == 32 ? v : v & ((1u << w) - 1);
 	}
-	return lookup(eng, XO_PAT_STIPPLE, w, h, key);
+	return lookup(eng, XO_PAT_STIPPLE, w, h, key, h);
 }
 
 int xo_pattern_dash(xo_engine *eng, GCPtr gc, int *period)
@@ -185,5 +196,5 @@ int xo_pattern_dash(xo_engine *eng, GCPtr gc, int *period)
 			even = !even;
 		}
 	*period = len;
-	return lookup(eng, XO_PAT_DASH, len, 1, key);
+	return lookup(eng, XO_PAT_DASH, len, 1, key, len);
 }
