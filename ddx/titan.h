@@ -95,6 +95,15 @@ typedef struct titan_screen {
 	int (*dbe_swap)(ClientPtr client, int *nwin, struct _DbeSwapInfoRec *);
 	bool dbe_hooked;
 	uint64_t dbe_swaps_copy;
+	/* the display buffer (§3.2) each Id's attribute entry selects, as
+	 * the DBE flip (titan_dbe.c) set it for the window holding the Id */
+	uint8_t wid_display[TB_NUM_WIDS];
+	WindowPtr wid_display_window[TB_NUM_WIDS];
+	/* display buffers 1..3 as logical quadrants (1M VRAM), made once */
+	int display_quad[TB_NUM_DISPLAY_BUFFERS];
+	bool display_quad_made[TB_NUM_DISPLAY_BUFFERS];
+	bool display_quad_failed[TB_NUM_DISPLAY_BUFFERS];
+	uint64_t dbe_swaps_select;
 } titan_screen;
 
 titan_screen *titan_screen_get(ScreenPtr screen);
@@ -126,10 +135,23 @@ enum tb_pixel_format titan_window_format(WindowPtr win);
 void titan_render_guard_init(ScreenPtr screen);
 void titan_render_guard_fini(ScreenPtr screen);
 
-/* titan_dbe.c: counts DBE swaps (by copy); hooked at the first block
- * handler, after DbeExtensionInit */
+/* titan_dbe.c: DBE swaps by copy (256K VRAM) or by display-buffer select
+ * (1M VRAM), counted; hooked at the first block handler, after
+ * DbeExtensionInit */
 void titan_dbe_hook(ScreenPtr screen);
 void titan_dbe_unhook(ScreenPtr screen);
+
+/* The display-buffer word of Id wid's attribute entry (TB_VIDEO_WID_ATTR)
+ * for win: the DBE flip buffer win set (titan_dbe.c), buffer 0 for
+ * another window. titan_video_wid_given forgets it when the Id changes
+ * hands; titan_cmap_reload_wid reloads Id wid's entry (titan_cmap.c). */
+int titan_video_wid_buffer(titan_screen *ts, int wid, WindowPtr win);
+void titan_video_wid_given(titan_screen *ts, int wid);
+void titan_cmap_reload_wid(ScreenPtr screen, int wid);
+/* Display buffer 'buffer' (1..3) as a logical quadrant, made on first
+ * use; -1 (the reason logged once) on a 256K board or when it cannot be
+ * had. */
+int titan_video_display_quad(titan_screen *ts, int buffer);
 
 /* titan_video.c */
 void titan_video_start(titan_screen *ts);

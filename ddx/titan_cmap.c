@@ -72,8 +72,8 @@ table_for_window(titan_screen *ts, ScreenPtr screen, WindowPtr win, int wid)
 }
 
 /* Loads Id wid's attribute entry (§4.4): the table, the pixel format of
- * win's depth (an 8-bit pixel in the low byte of the word), display
- * buffer 0. */
+ * win's depth (an 8-bit pixel in the low byte of the word), the display
+ * buffer (0, or win's DBE flip buffer: titan_video_wid_buffer). */
 static void
 load_wid_attr(titan_screen *ts, ScreenPtr screen, int wid, WindowPtr win)
 {
@@ -81,8 +81,17 @@ load_wid_attr(titan_screen *ts, ScreenPtr screen, int wid, WindowPtr win)
 
 	ts->wid_sel[wid] = t;
 	ts->wid_sel_window[wid] = win;
-	tb_emit_wid_attr(&ts->eng.cb, wid, t, titan_window_format(win), 0, 0);
+	tb_emit_wid_attr(&ts->eng.cb, wid, t, titan_window_format(win), 0,
+			 titan_video_wid_buffer(ts, wid, win));
 	ts->cmap_serial++;
+}
+
+void
+titan_cmap_reload_wid(ScreenPtr screen, int wid)
+{
+	titan_screen *ts = titan_screen_get(screen);
+
+	load_wid_attr(ts, screen, wid, ts->wid_window[wid]);
 }
 
 static void
@@ -327,6 +336,7 @@ titan_cmap_wid_changed(ScreenPtr screen, WindowPtr win, int wid)
 	if (wid < 0 || wid >= TB_NUM_WIDS)
 		return;
 	ts->wid_window[wid] = win;
+	titan_video_wid_given(ts, wid);
 	load_wid_attr(ts, screen, wid, win);
 }
 

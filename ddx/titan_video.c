@@ -103,3 +103,39 @@ titan_video_snapshot(titan_screen *ts)
 	tb_video_scanout(ts->board, ts->scan, (size_t)ts->args.width);
 	return ts->scan;
 }
+
+int
+titan_video_wid_buffer(titan_screen *ts, int wid, WindowPtr win)
+{
+	if (!win || ts->wid_display_window[wid] != win)
+		return 0;
+	return ts->wid_display[wid];
+}
+
+void
+titan_video_wid_given(titan_screen *ts, int wid)
+{
+	ts->wid_display[wid] = 0;
+	ts->wid_display_window[wid] = NULL;
+}
+
+int
+titan_video_display_quad(titan_screen *ts, int buffer)
+{
+	char err[256];
+
+	if (ts->display_quad_made[buffer])
+		return ts->display_quad[buffer];
+	ts->display_quad[buffer] = tb_quadrant_alloc_display(ts->board, buffer,
+							     err, sizeof(err));
+	if (ts->display_quad[buffer] < 0) {
+		/* tried again at the next use; said once */
+		if (!ts->display_quad_failed[buffer])
+			LogMessage(X_WARNING, "Xtitan: screen %d: display buffer %d: "
+				   "%s\n", ts->index, buffer, err);
+		ts->display_quad_failed[buffer] = true;
+		return -1;
+	}
+	ts->display_quad_made[buffer] = true;
+	return ts->display_quad[buffer];
+}

@@ -331,6 +331,44 @@ int tb_quadrant_alloc(tb_board *board, enum tb_quad_use use, int partner,
 	return q;
 }
 
+int tb_quadrant_alloc_display(tb_board *board, int buffer, char *err,
+			      size_t errlen)
+{
+	engine_sync(board);
+	struct tb_pixmem *pm = &board->pm;
+	int s = TB_PHYS_DISPLAY0 + buffer;
+	if (buffer < 1 || s >= pm->nslots) {
+		tb_errorf(err, errlen, "display buffer %d does not exist with "
+			  "%s VRAM", buffer, pm->nslots == TB_PHYS_MAX ? "1M"
+			  : "256K");
+		return -1;
+	}
+	int o = pm->owner[s];
+	if (o >= 0 && !evictable(pm, s)) {
+		tb_errorf(err, errlen, "display buffer %d holds quadrant %d "
+			  "(%s), which is pinned or in use", buffer, o,
+			  use_names[pm->lq[o].use]);
+		return -1;
+	}
+	int q = tb_quadrant_alloc(board, TB_QUAD_PIXMAP, -1, err, errlen);
+	if (q < 0)
+		return -1;
+	struct tb_logical *l = &pm->lq[q];
+	if (l->slot >= 0) { /* placed in a free slot: move it */
+		pm->owner[l->slot] = -1;
+		l->slot = -1;
+	}
+	if (!page_out(board, s)) {
+		tb_errorf(err, errlen, "out of system memory paging out "
+			  "quadrant %d", pm->owner[s]);
+		tb_quadrant_free(board, q);
+		return -1;
+	}
+	place(pm, q, s);
+	l->pinned = true;
+	return q;
+}
+
 void tb_quadrant_free(tb_board *board, int quad)
 {
 	engine_sync(board);

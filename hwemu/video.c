@@ -12,7 +12,8 @@
  * display, host access through tb_prepare_access): the other rows of the
  * display already hold the same words. The scanout reads each pixel's
  * word from the display buffer its tag's attribute entry selects (the
- * tag itself always from display buffer 0).
+ * tag itself always from display buffer 0), and the post copy writes the
+ * word into that buffer as well as into buffer 0 (docs/video.md).
  */
 #include <math.h>
 #include <stdint.h>
@@ -136,10 +137,37 @@ static void copy_rows(tb_board *b, const struct tb_plane *src, int sx, int sy,
 static void charge_post_copy(tb_board *b, int dx, int dy, int w, int h,
 			     unsigned times);
 
+/* The post copy writes a pixel's word into the display buffer its Id's
+ * attribute entry selects as well as into display buffer 0 (which holds
+ * every tag and is the default), so that drawing into a window whose Id
+ * shows another buffer (the DDX's DBE flip) reaches the monitor at the
+ * next refresh, like any window's (docs/video.md). */
+static void mirror_rows(tb_board *b, int x0, int y0, int w, int r0, int r1)
+{
+	bool any = false;
+	for (int k = 0; k < TB_NUM_WIDS; k++)
+		if (b->dac.wid_buffer[k] != 0)
+			any = true;
+	if (!any)
+		return;
+	struct tb_plane disp = pixmem_display(&b->pm);
+	for (int r = r0; r < r1; r++) {
+		size_t o = (size_t)(y0 + r) * TB_QUAD_W + (size_t)x0;
+		for (int x = 0; x < w; x++) {
+			unsigned k = b->dac.wid_buffer[disp.tags[o + x] &
+						       TB_TAG_MASK];
+			int s = TB_PHYS_DISPLAY0 + (int)k;
+			if (k != 0 && s < b->pm.nslots)
+				b->pm.phys[s].data[o + x] = disp.data[o + x];
+		}
+	}
+}
+
 void video_post_copy(tb_board *b, const struct tb_plane *src, int sx, int sy,
 		     int dx, int dy, int w, int h, unsigned times)
 {
 	copy_rows(b, src, sx, sy, dx, dy, w, 0, h);
+	mirror_rows(b, dx, dy, w, 0, h);
 	video_damage_display(b, dy, h);
 	charge_post_copy(b, dx, dy, w, h, times);
 }
@@ -151,6 +179,7 @@ void video_auto_post(tb_board *b, const struct tb_plane *src, unsigned times)
 	int r0 = v->dirty_y0 > 0 ? v->dirty_y0 : 0;
 	int r1 = v->dirty_y1 < h ? v->dirty_y1 : h;
 	copy_rows(b, src, 0, 0, 0, 0, b->cfg.width, r0, r1);
+	mirror_rows(b, 0, 0, b->cfg.width, r0, r1);
 	v->dirty_y0 = v->dirty_y1 = 0;
 	/* the board copies every row of every event all the same */
 	charge_post_copy(b, 0, 0, b->cfg.width, h, times);

@@ -58,6 +58,7 @@ print_stats(const titan3d_stats *s)
 		[TITAN3D_STAT_FRAMES] = "video frames",
 		[TITAN3D_STAT_DBE_SWAPS_COPY] = "DBE swaps by copy",
 		[TITAN3D_STAT_POST_COPY_PIXELS] = "post-rendering copy pixels",
+		[TITAN3D_STAT_DBE_SWAPS_SELECT] = "DBE swaps by display-buffer select",
 	};
 	uint64_t total = 0;
 

@@ -3,7 +3,7 @@ cmocka_dep = dependency('cmocka')
 hwemu_priv_inc = include_directories('../../hwemu')
 
 unit_parts = ['board', 'pixmem', 'iop', 'dma', 'ipe_scan', 'ipe_interp',
-  'pixel_logic', 'pce', 'ramdac', 'video', 'cmdbuf', 'paths', 'tables', 'texture', 'ipe_shade', 'ipe_line', 'ipe_sphere', 'compositing', 'multipass', 'engine', 'wid_pseudo', 'pattern']
+  'pixel_logic', 'pce', 'ramdac', 'video', 'cmdbuf', 'paths', 'tables', 'texture', 'ipe_shade', 'ipe_line', 'ipe_sphere', 'compositing', 'multipass', 'engine', 'wid_pseudo', 'pattern', 'display_buffers']
 
 foreach part : unit_parts
   exe = executable('test_' + part,

@@ -10,10 +10,11 @@
  * one whole frame, pixel for pixel. With --single the child draws
  * straight into the window instead: then half-drawn frames are expected
  * to be seen (a check that the sampler can see them). The statistics'
- * DBE swaps by copy must count at least every frame seen (none without
- * DBE).
+ * DBE swaps must count at least every frame seen (none without DBE): by
+ * copy, or with --select (a -vram 1m server, §3.2) by display-buffer
+ * select, and then none by copy.
  *
- *   dbeanim DISPLAY [--single] [--samples N]
+ *   dbeanim DISPLAY [--single] [--select] [--samples N]
  *
  * Prints "N passed, N failed" (samples); --single inverts the verdict.
  */
@@ -130,16 +131,16 @@ static int f_before_first(const uint32_t *px, int stride)
 	return 1;
 }
 
-/* The statistics' DBE swaps by copy (TITAN-3D GetStatistics). */
-static long long swaps_by_copy(Display *d, int major, int screen)
+/* A statistics scalar (TITAN-3D GetStatistics): DBE swaps by copy or by
+ * select. */
+static long long stat_scalar(Display *d, int major, int screen, int k)
 {
 	titan3d_stats st;
 	long long n;
 
 	if (!titan3d_get_stats(d, major, screen, &st))
 		return -1000000;
-	n = st.num_scalars > TITAN3D_STAT_DBE_SWAPS_COPY
-		? (long long)st.scalar[TITAN3D_STAT_DBE_SWAPS_COPY] : -1000000;
+	n = st.num_scalars > k ? (long long)st.scalar[k] : -1000000;
 	titan3d_stats_free(&st);
 	return n;
 }
@@ -147,19 +148,24 @@ static long long swaps_by_copy(Display *d, int major, int screen)
 int main(int argc, char **argv)
 {
 	const char *name = argc > 1 ? argv[1] : NULL;
-	int single = 0, samples = 300, major, vmaj, vmin, screen = -1;
+	int single = 0, select = 0, samples = 300, major, vmaj, vmin;
+	int screen = -1;
 	int whole = 0, torn = 0, frames_seen = 0, last = -1;
 	Display *d;
 	Window win;
 	XSetWindowAttributes a;
 	pid_t kid;
 	uint32_t *px;
-	long long swaps0, swaps;
+	long long swaps0, swaps, other0, other;
+	int kind = TITAN3D_STAT_DBE_SWAPS_COPY;
+	int other_kind = TITAN3D_STAT_DBE_SWAPS_SELECT;
 	int statbad, waited = 0;
 
 	for (int i = 2; i < argc; i++) {
 		if (!strcmp(argv[i], "--single"))
 			single = 1;
+		else if (!strcmp(argv[i], "--select"))
+			select = 1;
 		else if (!strcmp(argv[i], "--samples") && i + 1 < argc)
 			samples = atoi(argv[++i]);
 	}
@@ -185,7 +191,12 @@ int main(int argc, char **argv)
 	XMapRaised(d, win);
 	XSync(d, False);
 	px = malloc((size_t)DisplayWidth(d, screen) * WH * 4);
-	swaps0 = swaps_by_copy(d, major, screen);
+	if (select) {
+		kind = TITAN3D_STAT_DBE_SWAPS_SELECT;
+		other_kind = TITAN3D_STAT_DBE_SWAPS_COPY;
+	}
+	swaps0 = stat_scalar(d, major, screen, kind);
+	other0 = stat_scalar(d, major, screen, other_kind);
 	kid = fork();
 	if (kid == 0) {
 		/* the animator dies with the sampler */
@@ -223,15 +234,22 @@ int main(int argc, char **argv)
 	kill(kid, SIGKILL);
 	waitpid(kid, NULL, 0);
 	XSync(d, False);
-	swaps = swaps_by_copy(d, major, screen) - swaps0;
+	swaps = stat_scalar(d, major, screen, kind) - swaps0;
+	other = stat_scalar(d, major, screen, other_kind) - other0;
 	printf("%d samples: %d whole frames (%d different), %d half-drawn; "
-	       "%lld DBE swaps by copy in the statistics\n",
-	       whole + torn, whole, frames_seen, torn, swaps);
-	/* every frame seen was swapped in; without DBE nothing was */
-	statbad = single ? swaps != 0 : swaps < frames_seen;
+	       "%lld DBE swaps by %s, %lld by %s in the statistics\n",
+	       whole + torn, whole, frames_seen, torn, swaps,
+	       select ? "select" : "copy", other, select ? "copy" : "select");
+	/* every frame seen was swapped in, all of one kind; without DBE
+	 * nothing was */
+	statbad = single ? swaps != 0 || other != 0
+			 : swaps < frames_seen || other != 0;
 	if (statbad)
-		printf("FAIL the statistics count %lld swaps by copy, want %s "
-		       "%d\n", swaps, single ? "exactly" : "at least",
+		printf("FAIL the statistics count %lld swaps by %s and %lld by "
+		       "%s, want %s %d and 0\n", swaps,
+		       select ? "select" : "copy", other,
+		       select ? "copy" : "select",
+		       single ? "exactly" : "at least",
 		       single ? 0 : frames_seen);
 	if (single) {
 		/* the sampler must be able to see a frame being drawn */

@@ -68,6 +68,15 @@ void tb_quadrant_free(tb_board *board, int quad);
  * is already pinned. */
 bool tb_quadrant_pin(tb_board *board, int quad, bool pin);
 int tb_quadrant_count_physical(const tb_board *board);
+/* A logical quadrant (use TB_QUAD_PIXMAP) fixed in display buffer 'buffer'
+ * (1..3, 1M VRAM only, §3.2): pinned there, so that packets draw into the
+ * display quadrant the window-Id attribute table can select for scanout
+ * (the DDX's DBE flip buffer). Its previous occupant
+ * is paged to system memory. -1 with err when the buffer does not exist,
+ * is already fixed, or its occupant cannot be paged out. Freed by
+ * tb_quadrant_free, which gives the slot back to paging. */
+int tb_quadrant_alloc_display(tb_board *board, int buffer, char *err,
+			      size_t errlen);
 
 /* ---- command submission (§3, §3.1) ---- */
 
