@@ -17,6 +17,8 @@ xlib_ops_sources = files(
   'xo_render_composite.c',
   'xo_render_glyphs.c',
   'xo_render_traps.c',
+  'xo_reqnames.c',
+  'xo_reqstats.c',
   'xo_screen.c',
   'xo_wid.c',
 )

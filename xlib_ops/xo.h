@@ -67,4 +67,31 @@ int xo_wid_acquire(WindowPtr win);
  * packets on the board since xlib_ops' last flush. */
 void xo_invalidate_regs(xo_engine *eng);
 
+/* X requests that drew, by type and by the path they took (xo_reqstats.c;
+ * TITAN-3D GetRequestStatistics): on the board by its own packets, by mi
+ * decomposition into drawing that ran on the board, by host fallback on
+ * window pixels, or by fb on pixmaps in system memory. */
+enum xo_path {
+	XO_PATH_BOARD, XO_PATH_MI, XO_PATH_FALLBACK, XO_PATH_PIXMAP,
+	XO_PATH_COUNT
+};
+typedef struct xo_reqstat {
+	uint8_t major;  /* 0: drawing outside any request */
+	uint16_t minor; /* extension requests */
+	char name[48];
+	uint64_t count[XO_PATH_COUNT];
+} xo_reqstat;
+typedef struct xo_reqreason {
+	uint8_t major;
+	uint16_t minor;
+	const char *why;
+	uint64_t count; /* requests that fell back for it */
+} xo_reqreason;
+#define XO_REQSTAT_MAX_ROWS 192
+#define XO_REQSTAT_MAX_REASONS 32
+/* The rows with a count, core requests by major opcode first. */
+int xo_reqstats_rows(ScreenPtr screen, xo_reqstat *out, int max);
+int xo_reqstats_reasons(ScreenPtr screen, xo_reqreason *out, int max);
+void xo_reqstats_reset(ScreenPtr screen);
+
 #endif

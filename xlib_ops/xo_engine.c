@@ -68,6 +68,7 @@ void xo_maybe_flush(xo_engine *eng)
 
 void xo_prepare_access(xo_engine *eng)
 {
+	xo_reqstats_fallback();
 	if (eng->xo_access_depth++ == 0) {
 		xo_flush(eng);
 		/* waits for the engine and counts the fallback */

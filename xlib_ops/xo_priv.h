@@ -250,4 +250,18 @@ void xo_CopyWindow(WindowPtr, DDXPointRec, RegionPtr);
 Bool xo_render_init(ScreenPtr screen);
 void xo_render_fini(ScreenPtr screen);
 
+/* ---- per-request-type counts (xo_reqstats.c, xo_reqnames.c) ---- */
+
+/* After xo_ops_init and xo_render_init: shims on the GC ops, GetImage,
+ * CopyWindow and the RENDER hooks, and the request vectors wrapped at the
+ * first block handler. fini before xo_render_fini. */
+Bool xo_reqstats_init(ScreenPtr screen);
+void xo_reqstats_fini(ScreenPtr screen);
+/* xo_prepare_access: the drawing in progress touched window pixels on
+ * the host. */
+void xo_reqstats_fallback(void);
+/* A RENDER fallback's reason, counted once per request that had it. */
+void xo_reqstats_reason(ScreenPtr screen, const char *why);
+void xo_request_name(int major, int minor, char *buf, size_t len);
+
 #endif

@@ -33,6 +33,7 @@ static void count_fallback(ScreenPtr screen, enum xo_render_req rq,
 	s->render_fallbacks[rq]++;
 	if (!why)
 		why = "not done by the board";
+	xo_reqstats_reason(screen, why);
 	for (int k = 0; k < s->render_nwhy; k++)
 		if (s->render_why[k] == why)
 			return;

@@ -39,6 +39,7 @@ static Bool xo_CloseScreen(ScreenPtr screen)
 
 	xo_flush(s->eng);
 	xo_pattern_fini(s->eng);
+	xo_reqstats_fini(screen);
 	xo_render_fini(screen);
 	xo_wid_fini(screen);
 	screen->CloseScreen = s->CloseScreen;
@@ -80,5 +81,6 @@ Bool xo_screen_init(ScreenPtr screen, xo_engine *eng)
 	screen->GetSpans = xo_GetSpans;
 	s->CopyWindow = screen->CopyWindow;
 	screen->CopyWindow = xo_CopyWindow;
-	return xo_wid_init(screen) && xo_render_init(screen);
+	return xo_wid_init(screen) && xo_render_init(screen) &&
+	       xo_reqstats_init(screen);
 }
