@@ -17,6 +17,7 @@ xtitan_sources = files(
   'titan_visuals.c',
   'ext3d/titan3d.c',
   'ext3d/titan3d_context.c',
+  'ext3d/titan3d_pseudo.c',
   'ext3d/titan3d_query.c',
   'ext3d/titan3d_reloc.c',
   'ext3d/titan3d_reloc_2d.c',

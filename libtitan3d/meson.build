@@ -31,6 +31,7 @@ if x11_t3d.found() and xext_t3d.found()
     't3d_linetab.c',
     't3d_sphere.c',
     't3d_texture.c',
+    't3d_pseudo.c',
     't3d_composite.c',
     't3d_antialias.c',
     't3d_multipass.c',

@@ -175,6 +175,7 @@ void t3d_context_destroy(t3d_context *ctx)
 	t3d_wire_destroy_context(&c->w, ctx->xid);
 	t3d_pack_fini(&ctx->pk);
 	free(ctx->lut);
+	t3d_pseudo_free(ctx);
 	free(ctx);
 }
 

@@ -74,6 +74,14 @@ struct t3d_context {
 	int inv_x, inv_y, lut_x, lut_y;
 	bool lookup2d, lut_loaded;
 	uint32_t *lut;         /* the application's table, for reloads */
+	/* 12-bit pseudo colour (t3d_pseudo.c, §4.2): the application's
+	 * tables (for reloads), which are on the board, the 4 x 4 block of
+	 * 64 x 64 footprints in the TABLE quadrant, the mode */
+	uint32_t *pseudo_tab[TB_TABLE_SLOTS_MAX];
+	uint32_t pseudo_loaded;
+	int pseudo_x, pseudo_y;
+	bool pseudo;
+	double index;
 	/* compositing (t3d_composite.c) */
 	double alpha;
 	bool blend;
@@ -128,6 +136,10 @@ int t3d_linetab_load(t3d_context *ctx);
 int t3d_lookup2d_ready(t3d_context *ctx);
 /* loads the inverse table if it is not (or no longer) in place */
 int t3d_texture_ready(t3d_context *ctx);
+/* loads the pseudo-colour tables the x^2+y^2 table overwrote */
+int t3d_pseudo_ready(t3d_context *ctx);
+/* frees the pseudo-colour tables' copies */
+void t3d_pseudo_free(t3d_context *ctx);
 /* places the tables in the TABLE quadrant for a screen of this size */
 void t3d_table_layout(t3d_context *ctx, int screen_w, int screen_h);
 

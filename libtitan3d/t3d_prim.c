@@ -167,6 +167,20 @@ static void triangle(t3d_context *ctx, const t3d_svert *a,
 		ctx->n_tri++;
 		return;
 	}
+	if (ctx->pseudo) {
+		/* the index in the r interpolator, 12 fraction bits (§4.2);
+		 * the board takes the window's table (PSEUDO_WID) */
+		if (t3d_pseudo_ready(ctx))
+			return;
+		double val[3] = { v[0].uv[0], v[1].uv[0], v[2].uv[0] };
+		s.r = t3d_linear_function(&v[0], &v[1], &v[2], val, 1 << 12);
+		s.r.c += 1 << 11;
+		t3d_pack_polygon_ext(&ctx->pk, &s, TB_SHADE_PSEUDO |
+				     TB_POLY_MODE_PSEUDO_WID |
+				     TB_POLY_MODE_PASS(ctx->cur_pass));
+		ctx->n_tri++;
+		return;
+	}
 	if (ctx->blend) {
 		t3d_setup_alpha(v, &s);
 		t3d_pack_polygon_ext(&ctx->pk, &s, TB_SHADE_RGB |
@@ -218,7 +232,8 @@ static void fill(t3d_context *ctx, const t3d_cvert *in, int n)
 							TB_PASS_COUNT_DEC;
 	t3d_poly_setup q;
 	if (n == 4 && !codes && ctx->tex_slot < 0 && !ctx->blend &&
-	    !ctx->lookup2d && !ctx->pass_alpha && ctx->item_alpha < 0 &&
+	    !ctx->lookup2d && !ctx->pseudo && !ctx->pass_alpha &&
+	    ctx->item_alpha < 0 &&
 	    t3d_setup_quad(&ctx->vp, s, &q)) {
 		z_offset(ctx, &q);
 		if (ctx->cur_pass)
@@ -375,6 +390,8 @@ void t3d_vertex3f(t3d_context *ctx, double x, double y, double z)
 	double size = ctx->lookup2d ? 255 : ctx->tex_slot == 0 ? 256 : 64;
 	v.uv[0] = ctx->texcoord[0] * size;
 	v.uv[1] = ctx->texcoord[1] * size;
+	if (ctx->pseudo && ctx->tex_slot < 0 && !ctx->lookup2d)
+		v.uv[0] = ctx->index; /* the pseudo-colour index (§4.2) */
 	t3d_mat_apply(t3d_mstack_top(&ctx->stack[T3D_PROJECTION]), eye, v.clip);
 	assemble(ctx, &v);
 	t3d_maybe_flush(ctx);

@@ -43,6 +43,8 @@ void t3d_table_layout(t3d_context *ctx, int screen_w, int screen_h)
 		ctx->sph_dy = 0;
 		ctx->inv_x = 256 + 3 * 64;
 		ctx->inv_y = 0;
+		ctx->pseudo_x = 512;
+		ctx->pseudo_y = 0;
 	} else if (screen_w <= TB_QUAD_W - 64 - 256) {
 		ctx->sph_x = TB_QUAD_W - 64;
 		ctx->sph_y = 0;
@@ -54,6 +56,8 @@ void t3d_table_layout(t3d_context *ctx, int screen_w, int screen_h)
 		ctx->inv_y = 3 * 64;
 		ctx->lut_x = ctx->cue_x;
 		ctx->lut_y = 256;
+		ctx->pseudo_x = ctx->cue_x;
+		ctx->pseudo_y = 512;
 	} else if (screen_h <= TB_QUAD_H - 256) {
 		ctx->sph_x = 0;
 		ctx->sph_y = TB_QUAD_H - 64;
@@ -65,6 +69,8 @@ void t3d_table_layout(t3d_context *ctx, int screen_w, int screen_h)
 		ctx->inv_y = ctx->sph_y;
 		ctx->lut_x = 512;
 		ctx->lut_y = TB_QUAD_H - 256;
+		ctx->pseudo_x = 768;
+		ctx->pseudo_y = TB_QUAD_H - 256;
 	} else {
 		/* no room beside the x^2 + y^2 table: no spheres */
 		ctx->sphere_room = false;
@@ -73,6 +79,8 @@ void t3d_table_layout(t3d_context *ctx, int screen_w, int screen_h)
 		ctx->inv_y = 0;
 		ctx->lut_x = 0;
 		ctx->lut_y = 256;
+		ctx->pseudo_x = 512;
+		ctx->pseudo_y = 0;
 	}
 }
 
@@ -108,6 +116,7 @@ static int load_tables(t3d_context *ctx, const t3d_lightsrc *ls)
 			ctx->table_dirty = true;
 			ctx->inv_loaded = false;
 			ctx->lut_loaded = false;
+			ctx->pseudo_loaded = 0;
 		}
 	}
 	uint32_t *t = malloc(TAB * sizeof(uint32_t));

@@ -201,7 +201,8 @@ static const char *request_name(int minor)
 	static const char *const names[TITAN3D_NUM_REQUESTS] = {
 		"QueryVersion", "GetStatistics", "ResetStatistics",
 		"GetMonitorImage", "CreateContext", "DestroyContext", "Submit",
-		"SubmitShm", "QueryFence", "ReadPixels", "GetContextStatistics"
+		"SubmitShm", "QueryFence", "ReadPixels", "GetContextStatistics",
+		"PseudoColorWindow"
 	};
 	return minor >= 0 && minor < TITAN3D_NUM_REQUESTS ? names[minor] : "?";
 }
@@ -282,6 +283,33 @@ int t3d_wire_create_context(t3d_wire *w, Window win, uint32_t buffers,
 	SyncHandle();
 	XSync(dpy, False);
 	*out = id;
+	return check_sync(w, serial, NULL);
+}
+
+int t3d_wire_pseudocolor_window(t3d_wire *w, XID ctx, bool on, int table)
+{
+	Display *dpy = w->dpy;
+	xTitan3DPseudoColorWindowReq *req;
+
+	if (!dpy)
+		return T3D_ENOEXT;
+	if (w->version_minor < 1) {
+		snprintf(w->msg, sizeof(w->msg), "%s %d.%d on the server has "
+			 "no PseudoColorWindow (1.1)", TITAN3D_NAME,
+			 w->version_major, w->version_minor);
+		return T3D_ENOEXT;
+	}
+	LockDisplay(dpy);
+	unsigned long serial = NextRequest(dpy);
+	GetReq(Titan3DPseudoColorWindow, req);
+	req->reqType = (CARD8)w->codes->major_opcode;
+	req->titanReqType = X_Titan3DPseudoColorWindow;
+	req->context = (CARD32)ctx;
+	req->enable = on;
+	req->table = on ? (CARD8)table : 0;
+	UnlockDisplay(dpy);
+	SyncHandle();
+	XSync(dpy, False);
 	return check_sync(w, serial, NULL);
 }
 

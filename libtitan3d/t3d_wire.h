@@ -54,6 +54,9 @@ void t3d_wire_close(t3d_wire *w);
 int t3d_wire_create_context(t3d_wire *w, Window win, uint32_t buffers,
 			    XID *out);
 void t3d_wire_destroy_context(t3d_wire *w, XID ctx);
+/* PseudoColorWindow (1.1): the context's window's 12-bit pseudo-colour
+ * table, or off */
+int t3d_wire_pseudocolor_window(t3d_wire *w, XID ctx, bool on, int table);
 /* SubmitShm when the buffers fit the segment, else Submit; *err gets the
  * server's error (its value: the refused packet's byte offset). */
 int t3d_wire_submit(t3d_wire *w, XID ctx, const uint32_t *cmd, size_t nwords,

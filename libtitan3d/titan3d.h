@@ -186,6 +186,21 @@ void t3d_texcoord2f(t3d_context *ctx, double s, double t);
 int t3d_lookup2d_table(t3d_context *ctx, const uint32_t *rgb);
 int t3d_lookup2d(t3d_context *ctx, bool on);
 
+/* 12-bit pseudo colour (§4.2), selected per window: up to 16 tables of
+ * 4096 colours (0xRRGGBB) in the context's TABLE buffer
+ * (t3d_pseudocolor_table, slot 0..15); t3d_pseudocolor_window sets the
+ * window's table (-1: off) for every context drawing into it, kept while
+ * the window lives (TITAN-3D 1.1); with t3d_pseudocolor on, polygons
+ * (fill mode) take each vertex's t3d_index1f (0..4095), interpolated,
+ * as the index into the window's table: lighting and vertex colours do
+ * not apply, texture and 2D lookup take precedence. A polygon drawn while
+ * the window's mode is off, or whose table this context did not load, is
+ * refused (T3D_EPACKET). Needs T3D_BUFFER_TABLE. */
+int t3d_pseudocolor_table(t3d_context *ctx, int slot, const uint32_t *rgb);
+int t3d_pseudocolor_window(t3d_context *ctx, int slot);
+int t3d_pseudocolor(t3d_context *ctx, bool on);
+void t3d_index1f(t3d_context *ctx, double index);
+
 /* Compositing (§4.5). t3d_blend: polygons that follow are composited
  * over the window's pixels (Porter-Duff OVER on premultiplied colours)
  * with the alpha of their vertices (t3d_alpha, 0..1, default 1), written

@@ -19,7 +19,7 @@
 
 #define TITAN3D_NAME "TITAN-3D"
 #define TITAN3D_MAJOR_VERSION 1
-#define TITAN3D_MINOR_VERSION 0
+#define TITAN3D_MINOR_VERSION 1 /* 1.1: PseudoColorWindow */
 
 #define X_Titan3DQueryVersion 0
 #define X_Titan3DGetStatistics 1
@@ -32,7 +32,8 @@
 #define X_Titan3DQueryFence 8
 #define X_Titan3DReadPixels 9
 #define X_Titan3DGetContextStatistics 10
-#define TITAN3D_NUM_REQUESTS 11
+#define X_Titan3DPseudoColorWindow 11 /* version 1.1 */
+#define TITAN3D_NUM_REQUESTS 12
 
 /* Errors, added to the extension's first error. BadContext: the context
  * XID names no context of this extension. BadPacket: a packet of a
@@ -113,8 +114,6 @@ enum titan3d_stat {
 	TITAN3D_STAT_FRAMES,          /* video frames scanned */
 	TITAN3D_STAT_DBE_SWAPS_COPY,  /* DBE windows swapped by copy */
 	TITAN3D_STAT_POST_COPY_PIXELS, /* draw -> display post copy (§5) */
-	TITAN3D_STAT_DBE_SWAPS_SELECT, /* DBE windows swapped by display-
-					* buffer select (1M VRAM, §3.2) */
 	TITAN3D_STAT_COUNT
 };
 
@@ -287,6 +286,23 @@ typedef struct {
 	CARD32 pad1, pad2, pad3;
 } xTitan3DGetContextStatisticsReply;
 #define sz_xTitan3DGetContextStatisticsReply 32
+
+/* Version 1.1: the 12-bit pseudo-colour mode (§4.2) of the context's
+ * window, selected per window through its window-Id attribute entry: on
+ * with table 0..15 (the PSEUDO table slot the window's contexts load), or
+ * off. It belongs to the window (every context on it sees it) and is kept
+ * while the window lives, across losing and regaining its Id. Polygons in
+ * PSEUDO mode with the PSEUDO_WID mode bit use it. */
+typedef struct {
+	CARD8 reqType;
+	CARD8 titanReqType; /* X_Titan3DPseudoColorWindow */
+	CARD16 length;      /* 3 */
+	CARD32 context;
+	CARD8 enable;       /* 0 off, 1 on */
+	CARD8 table;        /* 0..15 (0 when off) */
+	CARD16 pad;
+} xTitan3DPseudoColorWindowReq;
+#define sz_xTitan3DPseudoColorWindowReq 12
 
 enum titan3d_ctx_stat {
 	TITAN3D_CTX_SUBMITS = 0,   /* command buffers submitted */

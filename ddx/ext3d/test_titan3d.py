@@ -34,10 +34,10 @@ def enum_count(header, enum, last):
     return names.index(last)
 
 
-STAT_COUNT, IPES, IOPS = 13, 20, 4
+STAT_COUNT, IPES, IOPS = 12, 20, 4
 OP_COUNT = enum_count('isa.h', 'tb_opcode', 'TB_OP_COUNT')
 PCE_COUNT = enum_count('board.h', 'tb_pce', 'TB_PCE_COUNT')
-NUM_REQUESTS = 11
+NUM_REQUESTS = 12
 
 failures = []
 
@@ -138,8 +138,8 @@ def run_client(display, order, fresh):
 
     c.request(major, 0, struct.pack(e + 'HH', 0, 1))
     kind, head, _ = c.reply()
-    check(kind == 'reply' and c.u16(head, 8) == 1 and c.u16(head, 10) == 0,
-          '%s: QueryVersion reply 1.0' % tag)
+    check(kind == 'reply' and c.u16(head, 8) == 1 and c.u16(head, 10) == 1,
+          '%s: QueryVersion reply 1.1' % tag)
 
     kind, head, data, vals = stats(c, major)
     n = STAT_COUNT + OP_COUNT + PCE_COUNT + 2 * IPES + IOPS
@@ -361,6 +361,42 @@ def contexts(c, major, tag):
     err = next_error()
     check(err is not None and err[0] == BAD_MATCH, '%s: ReadPixels past the '
           'window -> BadMatch' % tag)
+
+    # PseudoColorWindow (1.1): the window's 12-bit pseudo-colour table
+    for body, code, what in [
+            (struct.pack(e + 'I', ctx), BAD_LENGTH, 'short'),
+            (struct.pack(e + 'IBBxxI', ctx, 1, 0, 0), BAD_LENGTH, 'long'),
+            (struct.pack(e + 'IBBxx', ctx, 2, 0), BAD_VALUE, 'enable 2'),
+            (struct.pack(e + 'IBBxx', ctx, 1, 16), BAD_VALUE, 'table 16'),
+            (struct.pack(e + 'IBBxx', ctx, 0, 5), BAD_VALUE,
+             'off with table 5'),
+            (struct.pack(e + 'IBBxx', base + 0x1ff, 1, 0), bad_context,
+             'no context')]:
+        c.request(major, 11, body)
+        err = next_error()
+        check(err is not None and err[0] == code, '%s: PseudoColorWindow '
+              '%s -> error %d (got %s)' % (tag, what, code, err))
+    # a PSEUDO_WID triangle (mode PSEUDO | bit 16) with the mode off, then
+    # on with a table the context never loaded: refused, named
+    ptri = [hdr(OP_TRIANGLE, 0x87, 54), 0, 0, WIN_W, WIN_H, 0x10001] + \
+        linfn(1, 0, -10) + linfn(0, 1, -10) + linfn(-1, -1, 60) + \
+        linfn(0, 0, 0) * 5
+    for enable, table, want in [(0, 0, 'pseudo colour off'),
+                                (1, 3, 'pseudo-colour table 3')]:
+        c.request(major, 11, struct.pack(e + 'IBBxx', ctx, enable, table))
+        check(next_error() is None, '%s: PseudoColorWindow %d, table %d' %
+              (tag, enable, table))
+        submit(ctx, ptri)
+        err = next_error()
+        c.request(major, 10, struct.pack(e + 'I', ctx))
+        kind, head, data = c.reply()
+        msg = data[64:64 + c.u16(head, 10)].decode(errors='replace') \
+            if kind == 'reply' else ''
+        check(err == (bad_packet, 0) and want in msg, '%s: a PSEUDO_WID '
+              'triangle -> BadPacket naming "%s" (got %s, %r)' %
+              (tag, want, err, msg))
+    c.request(major, 11, struct.pack(e + 'IBBxx', ctx, 0, 0))
+    check(next_error() is None, '%s: PseudoColorWindow off' % tag)
 
     # tables: a pattern array in the context's TABLE buffer, tiled in
     # window coordinates; a second context on a second window loads another

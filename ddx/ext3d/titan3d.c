@@ -125,7 +125,6 @@ ProcTitan3DGetStatistics(ClientPtr client)
 	scalar[TITAN3D_STAT_FRAMES] = tb_video_frame_count(ts->board);
 	scalar[TITAN3D_STAT_DBE_SWAPS_COPY] = ts->dbe_swaps_copy;
 	scalar[TITAN3D_STAT_POST_COPY_PIXELS] = st.post_copy_pixels;
-	scalar[TITAN3D_STAT_DBE_SWAPS_SELECT] = ts->dbe_swaps_select;
 	w = put64s(w, scalar, TITAN3D_STAT_COUNT);
 	w = put64s(w, st.instructions, TB_OP_COUNT);
 	w = put64s(w, st.pce_runs, TB_PCE_COUNT);
@@ -163,10 +162,8 @@ ProcTitan3DResetStatistics(ClientPtr client)
 		return rc;
 	titan_engine_flush(ts); /* pending work belongs to the old count */
 	tb_stats_reset(ts->board);
-	xo_reqstats_reset(screenInfo.screens[stuff->screen]);
 	ts->eng.submit_errors = 0;
 	ts->dbe_swaps_copy = 0;
-	ts->dbe_swaps_select = 0;
 	return Success;
 }
 
@@ -253,6 +250,8 @@ ProcTitan3DDispatch(ClientPtr client)
 		return ProcTitan3DReadPixels(client);
 	case X_Titan3DGetContextStatistics:
 		return ProcTitan3DGetContextStatistics(client);
+	case X_Titan3DPseudoColorWindow:
+		return ProcTitan3DPseudoColorWindow(client);
 	default:
 		return BadRequest;
 	}

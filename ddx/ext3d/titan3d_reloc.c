@@ -183,10 +183,15 @@ t3d_rect reloc_clip(const walk *w, int k)
 	return c;
 }
 
+bool reloc_by_id(const walk *w)
+{
+	return reloc_dst_buffer(w) == TITAN3D_BUFFER_WINDOW && w->t->wid > 0;
+}
+
 /* The clip registers the destination calls for. */
 static void reloc_force_clip(walk *w)
 {
-	bool by_id = reloc_dst_buffer(w) == TITAN3D_BUFFER_WINDOW && w->t->wid > 0;
+	bool by_id = reloc_by_id(w);
 
 	reloc_emit_reg(w, TB_REG_CLIP_MODE, by_id ? TB_CLIP_DST : TB_CLIP_NONE);
 	if (by_id)
@@ -343,6 +348,15 @@ static void emit_state(walk *w)
 			reloc_emit_reg(w, quad_regs[k],
 				 (uint32_t)w->t->quad[r->buf[k]]);
 	reloc_force_clip(w);
+	/* the window's pseudo-colour register into the entry of the Id it
+	 * holds now (§4.2), whoever held that Id before */
+	if (w->t->wid > 0) {
+		uint32_t *p = reloc_emit(w, TB_OP_VIDEO, TB_VIDEO_WID_PSEUDO, 4);
+
+		p[1] = (uint32_t)w->t->wid;
+		p[2] = w->t->pseudo >= 0;
+		p[3] = w->t->pseudo >= 0 ? (uint32_t)w->t->pseudo : 0;
+	}
 }
 
 static bool op_load_reg(walk *w)

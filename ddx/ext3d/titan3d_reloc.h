@@ -34,6 +34,10 @@ typedef struct t3d_target {
 	/* with a window Id (>= 1) the board clips to the window (§4.4);
 	 * else each packet is drawn once per clip box, clipped */
 	int wid;
+	/* the window's 12-bit pseudo-colour table (§4.2, PseudoColorWindow),
+	 * -1 when off: loaded into the Id's attribute entry, or written into
+	 * PSEUDO_WID polygons where the board cannot see the Id */
+	int pseudo;
 	const t3d_rect *boxes;
 	int nboxes;
 	bool swapped;      /* data words in the other byte order */

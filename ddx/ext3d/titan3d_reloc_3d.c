@@ -9,10 +9,27 @@
 
 #include "titan3d_reloc_walk.h"
 
+/* A PSEUDO_WID polygon (§4.2, the window's table) where the board cannot
+ * see the window's Id (none, or a destination other than the window):
+ * the table goes into the mode word, as its attribute entry would give. */
+static bool pseudo_for_window(walk *w, uint32_t *mode)
+{
+	uint32_t m = *mode;
+
+	if (!(m & TB_POLY_MODE_PSEUDO_WID) || reloc_by_id(w) ||
+	    TB_POLY_MODE_SHADE(m) != TB_SHADE_PSEUDO || (m & 0xf0u))
+		return true; /* the board resolves it, or names the error */
+	if (w->t->pseudo < 0)
+		return reloc_refuse(w, "PSEUDO_WID polygon: the window has 12-bit pseudo colour off (PseudoColorWindow)");
+	*mode = (m & ~TB_POLY_MODE_PSEUDO_WID) |
+		TB_POLY_MODE_PSEUDO_TABLE(w->t->pseudo);
+	return true;
+}
+
 bool reloc_op_polygon(walk *w, int nedges)
 {
 	const uint32_t *p = w->p;
-	uint32_t flags = TB_HDR_FLAGS(p[0]);
+	uint32_t flags = TB_HDR_FLAGS(p[0]), mode;
 	bool ext = flags & TB_POLY_EXT;
 	uint32_t words = ext ? TB_POLY_EXT_WORDS(nedges) : TB_POLY_WORDS(nedges);
 	uint32_t fn0 = ext ? 6 : 5, nfn = (uint32_t)nedges + (ext ? 5 : 4);
@@ -23,10 +40,13 @@ bool reloc_op_polygon(walk *w, int nedges)
 	if (!reloc_need(w, words) || !reloc_check_size(w, (int32_t)p[3], (int32_t)p[4]) ||
 	    !reloc_depth_ok(w, uses_z))
 		return false;
+	mode = ext ? p[5] : 0;
 	for (uint32_t f = 0; f < nfn; f++)
 		if (!reloc_move_linfn(w, p + fn0 + f * TB_LINFN_WORDS,
 				moved + f * TB_LINFN_WORDS, (int)f))
 			return false;
+	if (ext && !pseudo_for_window(w, &mode))
+		return false;
 	for (int k = 0; k < reloc_nclips(w); k++) {
 		int32_t out[4], dx, dy;
 		uint32_t *q;
@@ -34,6 +54,8 @@ bool reloc_op_polygon(walk *w, int nedges)
 		if (!reloc_clipped_box(w, k, out, &dx, &dy))
 			continue;
 		q = reloc_emit_boxed(w, words, out);
+		if (ext)
+			q[5] = mode;
 		memcpy(q + fn0, moved, nfn * TB_LINFN_WORDS * sizeof(*q));
 	}
 	return true;

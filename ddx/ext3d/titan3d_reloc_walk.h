@@ -39,6 +39,9 @@ bool reloc_depth_ok(walk *w, bool uses_z);
 uint32_t *reloc_emit(walk *w, uint32_t op, uint32_t flags, uint32_t len);
 uint32_t *reloc_emit_boxed(walk *w, uint32_t words, const int32_t out[4]);
 
+/* whether the board clips by the window's Id (WINDOW_ID is the window's) */
+bool reloc_by_id(const walk *w);
+
 /* clip k of reloc_nclips(): a clip box of the window, or its extent */
 int reloc_nclips(const walk *w);
 t3d_rect reloc_clip(const walk *w, int k);

@@ -157,6 +157,17 @@ SProcTitan3DGetContextStatistics(ClientPtr client)
 	return ProcTitan3DGetContextStatistics(client);
 }
 
+static int
+SProcTitan3DPseudoColorWindow(ClientPtr client)
+{
+	REQUEST(xTitan3DPseudoColorWindowReq);
+
+	swaps(&stuff->length);
+	REQUEST_SIZE_MATCH(xTitan3DPseudoColorWindowReq);
+	swapl(&stuff->context);
+	return ProcTitan3DPseudoColorWindow(client);
+}
+
 int
 SProcTitan3DDispatch(ClientPtr client)
 {
@@ -185,6 +196,8 @@ SProcTitan3DDispatch(ClientPtr client)
 		return SProcTitan3DReadPixels(client);
 	case X_Titan3DGetContextStatistics:
 		return SProcTitan3DGetContextStatistics(client);
+	case X_Titan3DPseudoColorWindow:
+		return SProcTitan3DPseudoColorWindow(client);
 	default:
 		return BadRequest;
 	}

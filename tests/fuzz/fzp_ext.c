@@ -92,6 +92,12 @@ static void body(fzp_conn *c, fzp_rng *r, int minor)
 		fzp_put16(c, fzp_below(r, 4) ? fzp_below(r, 64) : field(r));
 		fzp_put16(c, fzp_below(r, 4) ? fzp_below(r, 64) : field(r));
 		break;
+	case X_Titan3DPseudoColorWindow:
+		fzp_put32(c, context(c, r));
+		fzp_put8(c, fzp_below(r, 3));
+		fzp_put8(c, fzp_below(r, 20));
+		fzp_put16(c, 0);
+		break;
 	case X_Titan3DGetMonitorImage:
 		fzp_put16(c, field(r));
 		fzp_put16(c, field(r));
