@@ -114,6 +114,8 @@ enum titan3d_stat {
 	TITAN3D_STAT_FRAMES,          /* video frames scanned */
 	TITAN3D_STAT_DBE_SWAPS_COPY,  /* DBE windows swapped by copy */
 	TITAN3D_STAT_POST_COPY_PIXELS, /* draw -> display post copy (§5) */
+	TITAN3D_STAT_DBE_SWAPS_SELECT, /* DBE windows swapped by display-
+					* buffer select (1M VRAM, §3.2) */
 	TITAN3D_STAT_COUNT
 };
 

@@ -125,6 +125,7 @@ ProcTitan3DGetStatistics(ClientPtr client)
 	scalar[TITAN3D_STAT_FRAMES] = tb_video_frame_count(ts->board);
 	scalar[TITAN3D_STAT_DBE_SWAPS_COPY] = ts->dbe_swaps_copy;
 	scalar[TITAN3D_STAT_POST_COPY_PIXELS] = st.post_copy_pixels;
+	scalar[TITAN3D_STAT_DBE_SWAPS_SELECT] = ts->dbe_swaps_select;
 	w = put64s(w, scalar, TITAN3D_STAT_COUNT);
 	w = put64s(w, st.instructions, TB_OP_COUNT);
 	w = put64s(w, st.pce_runs, TB_PCE_COUNT);
@@ -162,8 +163,10 @@ ProcTitan3DResetStatistics(ClientPtr client)
 		return rc;
 	titan_engine_flush(ts); /* pending work belongs to the old count */
 	tb_stats_reset(ts->board);
+	xo_reqstats_reset(screenInfo.screens[stuff->screen]);
 	ts->eng.submit_errors = 0;
 	ts->dbe_swaps_copy = 0;
+	ts->dbe_swaps_select = 0;
 	return Success;
 }
 
