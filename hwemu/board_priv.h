@@ -117,6 +117,9 @@ struct tb_instr {
 			 * fields above: the first line's) */
 			const uint32_t *list;
 			uint32_t n;
+			/* pattern arrays the list's styled lines read, a bit
+			 * per slot (line_style.c) */
+			uint32_t style_slots;
 		} line;
 		struct {
 			tb_rect bbox;
@@ -271,6 +274,17 @@ void pattern_row(const struct tb_exec *e, int x, int y, int w, uint32_t *p);
  * slot (before the directory records it), a use of it. */
 void pattern_note_load(tb_board *b, uint32_t slot);
 void pattern_note_use(tb_board *b, uint32_t slot);
+
+/* ---- line style (line_style.c, §4.4) ---- */
+
+/* The styled lines' pattern arrays bound for a LINE list: each must be
+ * loaded (else TB_ERR_TABLE) and its quadrant is paged in (else
+ * TB_ERR_QUADRANT), with the reason in err; a use counted per array. */
+enum tb_error line_style_bind(tb_board *b, const struct tb_instr *in,
+			      char *err, size_t errlen);
+/* The array a styled line (its flags word) reads: word i of its style
+ * sequence is base[(i >> 5) * TB_QUAD_W + (i & 31)]. Bound first. */
+const uint32_t *line_style_base(tb_board *b, uint32_t flags);
 
 /* ---- pixel logic (pixel_logic.c, §3.3 "pixel logic") ---- */
 

@@ -73,6 +73,28 @@ void line_list_item(const struct tb_instr *in, uint32_t k,
 
 static bool check_line(struct iop *c, struct tb_instr *in, int item);
 
+/* A list line's flags: the direction bits, and a line style (§4.4) with
+ * its array, phase and repeat count; the arrays used gather in *slots. */
+static bool check_style(struct iop *c, uint32_t k, uint32_t f,
+			uint32_t *slots)
+{
+	uint32_t style = TB_LINE_STYLE | TB_LINE_STYLE_DOUBLE |
+			 TB_LINE_STYLE_BITS(7, 1023, 1024);
+	if (!(f & TB_LINE_STYLE) ? (f & ~LINE_FLAGS) != 0
+				 : (f & ~(LINE_FLAGS | style)) != 0)
+		return iop_fail(c, TB_ERR_PARAM, "line %u: flags 0x%x "
+				"(XNEG, YNEG, YMAJOR, STEP_ON_ZERO, and "
+				"the style bits with STYLE only)", k, f);
+	if (!(f & TB_LINE_STYLE))
+		return true;
+	if (TB_LINE_STYLE_PHASE(f) >= TB_LINE_STYLE_REPEAT(f))
+		return iop_fail(c, TB_ERR_PARAM, "line %u: style phase %u "
+				"not below its repeat count %u", k,
+				TB_LINE_STYLE_PHASE(f), TB_LINE_STYLE_REPEAT(f));
+	*slots |= 1u << TB_LINE_STYLE_SLOT(f);
+	return true;
+}
+
 /* TB_LINE_LIST: every line checked (as a LINE packet is) before any is
  * drawn; the rows touched are the union of theirs. */
 static bool decode_line_list(struct iop *c)
@@ -86,12 +108,11 @@ static bool decode_line_list(struct iop *c)
 				n, (unsigned long long)TB_LINE_LIST_WORDS(
 					(uint64_t)n));
 	int ymin = TB_QUAD_H, ymax = -1;
+	uint32_t slots = 0;
 	const uint32_t *w = c->p + 1;
 	for (uint32_t k = 0; k < n; k++, w += 7) {
-		if (w[0] & ~LINE_FLAGS)
-			return iop_fail(c, TB_ERR_PARAM, "line %u: flags "
-					"0x%x (XNEG, YNEG, YMAJOR, "
-					"STEP_ON_ZERO only)", k, w[0]);
+		if (!check_style(c, k, w[0], &slots))
+			return false;
 		struct tb_instr one = c->in;
 		line_fields(&one, w[0], w + 1);
 		if (!check_line(c, &one, (int)k))
@@ -104,6 +125,7 @@ static bool decode_line_list(struct iop *c)
 	line_fields(&c->in, c->in.flags, c->p + 2);
 	c->in.u.line.list = c->p + 1;
 	c->in.u.line.n = n;
+	c->in.u.line.style_slots = slots;
 	c->in.u.line.ymin = ymin;
 	c->in.u.line.ymax = ymax;
 	return true;
@@ -119,6 +141,7 @@ bool iop_decode_line(struct iop *c)
 	line_fields(&c->in, c->in.flags, c->p);
 	c->in.u.line.list = NULL;
 	c->in.u.line.n = 1;
+	c->in.u.line.style_slots = 0;
 	return check_line(c, &c->in, -1);
 }
 

@@ -217,6 +217,12 @@ bool iop_bind_quads(struct iop *c, struct tb_exec *e)
 		e->pl.dst = p.data;
 		e->pl.dtag = p.tags;
 	}
+	if (c->in.op == TB_OP_LINE && c->in.u.line.style_slots) {
+		enum tb_error err = line_style_bind(b, &c->in, why,
+						    sizeof(why));
+		if (err != TB_OK)
+			return iop_fail(c, err, "%s", why);
+	}
 	return bind_buildup(c, e) && iop_bind_tables(c, e);
 }
 

@@ -145,6 +145,10 @@ void pce_chain_for(const tb_board *b, const struct tb_instr *in,
 			     : in->op == TB_OP_SPANS ? TB_PCE_SCAN_LINE
 			     : TB_PCE_SCAN_STAIRCASE);
 		chain_add(c, TB_PCE_DRAW_FLAT);
+		/* a LINE list with styled lines (§4.4): the pattern word
+		 * read per scanned pixel, charged to the list's every line */
+		if (in->op == TB_OP_LINE && in->u.line.style_slots)
+			chain_add(c, TB_PCE_PATTERN_TILE);
 		chain_add(c, memop_for(pl));
 		break;
 	case TB_OP_TRIANGLE:

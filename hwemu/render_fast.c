@@ -177,6 +177,51 @@ line_runs(struct tb_exec *e, const struct stair_form *sf, bool store,
 	run_counts_add(&rc, scanned);
 }
 
+/* A styled line (line_style.c): the staircase walked with the style
+ * sequence's index stepped along; scanned, drawn and written counted. */
+static void line_walk_styled(struct tb_exec *e, enum line_mode mode,
+			     struct pce_acc *acc)
+{
+	const struct tb_instr *in = e->in;
+	const struct tb_pl *pl = &e->pl;
+	uint32_t fg = e->b->reg[TB_REG_FG], bg = e->b->reg[TB_REG_BG];
+	const uint32_t *pat = line_style_base(e->b, in->flags);
+	uint32_t rep = TB_LINE_STYLE_REPEAT(in->flags);
+	uint32_t i = TB_LINE_STYLE_PHASE(in->flags);
+	bool dbl = (in->flags & TB_LINE_STYLE_DOUBLE) != 0;
+	struct scan_stair st;
+	scan_stair_init(&st, in);
+	for (uint32_t k = in->u.line.count; k > 0; k--) {
+		int ipe = (st.y & 3) * TB_IPE_COLS + st.x % TB_IPE_COLS;
+		uint32_t p = pat[(i >> 5) * TB_QUAD_W + (i & 31)];
+		if (++i == rep)
+			i = 0;
+		acc->scanned[ipe]++;
+		if (p || dbl) {
+			uint32_t c = p ? fg : bg;
+			size_t at = (size_t)st.y * TB_QUAD_W + (size_t)st.x;
+			acc->drawn[ipe]++;
+			switch (mode) {
+			case LINE_STORE:
+				pl->dst[at] = c;
+				acc->written[ipe]++;
+				break;
+			case LINE_PUT:
+				pl_put(pl, at, c);
+				acc->written[ipe]++;
+				break;
+			case LINE_NONE:
+				break;
+			case LINE_TEST:
+				if (pl_pixel(pl, st.x, st.y, c, 0, 0))
+					acc->written[ipe]++;
+				break;
+			}
+		}
+		scan_stair_step(&st);
+	}
+}
+
 /* One line of the packet (e->in is that line). */
 static void fast_line_one(struct tb_exec *e, enum line_mode mode,
 			  uint32_t fg, struct pce_acc *acc)
@@ -227,6 +272,9 @@ static void fast_line(struct tb_exec *e)
 	else
 		mode = LINE_PUT;
 	const struct tb_instr *packet = e->in;
+	struct pce_acc sty; /* the styled lines' own counts */
+	if (packet->u.line.style_slots)
+		memset(&sty, 0, sizeof(sty));
 	if (!(packet->flags & TB_LINE_LIST)) {
 		fast_line_one(e, mode, fg, &acc);
 	} else {
@@ -234,18 +282,29 @@ static void fast_line(struct tb_exec *e)
 			struct tb_instr one;
 			line_list_item(packet, k, &one);
 			e->in = &one;
-			fast_line_one(e, mode, fg, &acc);
+			if (one.flags & TB_LINE_STYLE) {
+				if (one.u.line.count != 0)
+					line_walk_styled(e, mode, &sty);
+			} else {
+				fast_line_one(e, mode, fg, &acc);
+			}
 		}
 		e->in = packet;
 	}
-	/* every pixel is drawn; without a per-pixel test every one is
-	 * written when any plane is */
+	/* every unstyled pixel is drawn; without a per-pixel test every one
+	 * is written when any plane is */
 	bool all_written = mode == LINE_STORE || mode == LINE_PUT;
 	for (int k = 0; k < TB_NUM_IPES; k++) {
 		acc.drawn[k] = acc.scanned[k];
 		if (all_written)
 			acc.written[k] = acc.scanned[k];
 	}
+	if (packet->u.line.style_slots)
+		for (int k = 0; k < TB_NUM_IPES; k++) {
+			acc.scanned[k] += sty.scanned[k];
+			acc.drawn[k] += sty.drawn[k];
+			acc.written[k] += sty.written[k];
+		}
 	pce_acc_flush(e, &acc);
 }
 

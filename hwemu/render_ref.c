@@ -80,21 +80,37 @@ static void ref_spans(struct tb_exec *e)
 
 static void ref_line(struct tb_exec *e)
 {
-	uint32_t fg = e->b->reg[TB_REG_FG];
+	uint32_t fg = e->b->reg[TB_REG_FG], bg = e->b->reg[TB_REG_BG];
 	/* the lines of a TB_LINE_LIST one after the other, each as a LINE:
-	 * every IPE walks the staircase; each draws the steps it owns */
+	 * every IPE walks the staircase; each draws the steps it owns, a
+	 * styled line's where its pattern word says (line_style.c) */
 	for (uint32_t n = 0; n < e->in->u.line.n; n++) {
 		struct tb_instr one;
 		line_list_item(e->in, n, &one);
+		bool styled = (one.flags & TB_LINE_STYLE) != 0;
+		const uint32_t *pat = styled ? line_style_base(e->b, one.flags)
+					     : NULL;
+		uint32_t rep = TB_LINE_STYLE_REPEAT(one.flags);
+		uint32_t ph = TB_LINE_STYLE_PHASE(one.flags);
 		for (int ipe = 0; ipe < TB_NUM_IPES; ipe++) {
 			struct scan_stair st;
 			scan_stair_init(&st, &one);
 			for (uint32_t k = 0; k < one.u.line.count; k++) {
 				if (ipe_index(st.x, st.y) == ipe) {
-					bool w = pl_pixel(&e->pl, st.x, st.y,
-							  fg, 0, 0);
-					pce_account_pixel(e, st.x, st.y, true,
-							  w);
+					uint32_t c = fg;
+					bool d = true;
+					if (styled) {
+						uint32_t i = (ph + k) % rep;
+						uint32_t p = pat[(i >> 5) *
+								 TB_QUAD_W +
+								 (i & 31)];
+						c = p ? fg : bg;
+						d = p || (one.flags &
+							  TB_LINE_STYLE_DOUBLE);
+					}
+					bool w = d && pl_pixel(&e->pl, st.x,
+							       st.y, c, 0, 0);
+					pce_account_pixel(e, st.x, st.y, d, w);
 				}
 				scan_stair_step(&st);
 			}

@@ -8,7 +8,9 @@
  * dash pattern carried along the polyline. So the pixels are those of
  * fbSegment / fbPolyline32, including fbPolyline32's rule of not drawing
  * the closing point of a closed polyline twice.
- * Dashes are cut into one LINE packet per dash; tiled and stippled lines
+ * Solid-filled dashed lines are styled lines (§4.4) reading the dash
+ * pattern from a pattern array, or one LINE packet per dash when the
+ * pattern is longer than an array; tiled and stippled lines
  * are filled pixel by pixel (fbBresFill), which is what fb does too.
  */
 #include "xo_priv.h"
@@ -120,6 +122,42 @@ static void dash_advance(GCPtr gc, dash *ds, int n)
 	}
 }
 
+/* fbBresDash as one styled line (§4.4 line style): the GC's dash
+ * sequence in a pattern array (xo_pattern.c) and the line's phase in it,
+ * fbDashInit's offset modulo the dash length (so that an odd list's
+ * second round, which that offset never starts in, is read only along the
+ * line). False when the sequence does not fit an array. */
+static Bool styled_line(xo_engine *eng, GCPtr gc, int dashoff, const bres *b,
+			int len)
+{
+	FbGCPrivPtr fp = fbGetGCPrivate(gc);
+	int period, slot = xo_pattern_dash(eng, gc, &period);
+	uint32_t flags = TB_LINE_STEP_ON_ZERO;
+
+	if (slot < 0)
+		return FALSE;
+	if (len <= 0)
+		return TRUE;
+	flags |= TB_LINE_STYLE_BITS(slot, dashoff % (int)fp->dashLength,
+				    period);
+	if (gc->lineStyle == LineDoubleDash) {
+		flags |= TB_LINE_STYLE_DOUBLE;
+		xo_reg(eng, TB_REG_BG, (uint32_t)fp->bg);
+	}
+	xo_load_fg(eng, (uint32_t)fp->fg);
+	if (b->sdx < 0)
+		flags |= TB_LINE_XNEG;
+	if (b->sdy < 0)
+		flags |= TB_LINE_YNEG;
+	if (b->axis == X_AXIS)
+		tb_emit_line_join(&eng->cb, flags, b->x, b->y, (uint32_t)len,
+				  b->e1, b->e3, b->e);
+	else
+		tb_emit_line_join(&eng->cb, flags | TB_LINE_YMAJOR, b->x, b->y,
+				  (uint32_t)len, b->e3, b->e1, b->e);
+	return TRUE;
+}
+
 /* fbBresSolid / fbBresDash / fbBresFill / fbBresFillDash. */
 static void bres_draw(xo_engine *eng, GCPtr gc, DrawablePtr d, int dashoff,
 		      bres b, int len)
@@ -141,6 +179,8 @@ static void bres_draw(xo_engine *eng, GCPtr gc, DrawablePtr d, int dashoff,
 		}
 		return;
 	}
+	if (solid && styled_line(eng, gc, dashoff, &b, len))
+		return;
 	dash_init(gc, dashoff, &ds);
 	if (solid) {
 		while (len > 0) {

@@ -23,7 +23,7 @@ typedef struct xo_pat_slot {
 	Bool valid;
 	int kind, w, h; /* enum xo_pat_kind; a line style is w x 1 */
 	uint64_t last_use;
-	int nkey;
+	uint64_t gen; /* the load that filled it */
 	/* a tile's w * h pixels row by row, a stipple's h rows of bits, a
 	 * line style's w words */
 	uint32_t key[PAT_WORDS];
@@ -32,8 +32,15 @@ typedef struct xo_pat_slot {
 struct xo_patterns {
 	int quad; /* the table quadrant; -1 before the first use */
 	Bool failed; /* no quadrant could be had: patterns stay on the host */
-	uint64_t clock;
+	uint64_t clock, loads;
 	xo_pat_slot slot[TB_PATTERN_SLOTS];
+	/* the last dash list looked up, so that the segments of a request
+	 * do not rebuild its sequence each */
+	struct {
+		int ndash, slot, period;
+		uint64_t gen;
+		unsigned char dash[64];
+	} dash_memo;
 };
 
 static struct xo_patterns *patterns(xo_engine *eng)
@@ -113,6 +120,7 @@ static int lookup(xo_engine *eng, int kind, int w, int h,
 	s->w = w;
 	s->h = h;
 	s->last_use = p->clock;
+	s->gen = ++p->loads;
 	memcpy(s->key, key, (size_t)n * 4);
 	/* the array: a tile or stipple at P[r][c] (a stipple's 1 bits as
 	 * words 1), a line style's word i at P[i / 32][i % 32]; the rest 0 */
@@ -180,15 +188,26 @@ int xo_pattern_stipple(xo_engine *eng, PixmapPtr pix)
 int xo_pattern_dash(xo_engine *eng, GCPtr gc, int *period)
 {
 	FbGCPrivPtr fp = fbGetGCPrivate(gc);
+	struct xo_patterns *p = eng->xo_patterns;
 	uint32_t key[PAT_WORDS];
 	/* fbDashInit's sequence from offset 0: an odd list's second round
 	 * has the dashes' parities swapped */
 	int len = (int)fp->dashLength * (gc->numInDashList & 1 ? 2 : 1);
-	int n = 0;
+	int nd = gc->numInDashList, n = 0, slot;
 	Bool even = TRUE;
 
 	if (len <= 0 || len > PAT_WORDS)
 		return -1;
+	if (p && p->dash_memo.ndash == nd &&
+	    memcmp(p->dash_memo.dash, gc->dash, (size_t)nd) == 0) {
+		xo_pat_slot *s = &p->slot[p->dash_memo.slot];
+
+		if (s->valid && s->gen == p->dash_memo.gen) {
+			s->last_use = ++p->clock;
+			*period = p->dash_memo.period;
+			return p->dash_memo.slot;
+		}
+	}
 	while (n < len)
 		for (int i = 0; i < gc->numInDashList && n < len; i++) {
 			for (int k = 0; k < gc->dash[i]; k++)
@@ -196,5 +215,14 @@ int xo_pattern_dash(xo_engine *eng, GCPtr gc, int *period)
 			even = !even;
 		}
 	*period = len;
-	return lookup(eng, XO_PAT_DASH, len, 1, key, len);
+	slot = lookup(eng, XO_PAT_DASH, len, 1, key, len);
+	p = eng->xo_patterns;
+	if (slot >= 0 && nd <= (int)sizeof(p->dash_memo.dash)) {
+		p->dash_memo.ndash = nd;
+		memcpy(p->dash_memo.dash, gc->dash, (size_t)nd);
+		p->dash_memo.slot = slot;
+		p->dash_memo.period = len;
+		p->dash_memo.gen = p->slot[slot].gen;
+	}
+	return slot;
 }

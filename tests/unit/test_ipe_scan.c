@@ -310,9 +310,10 @@ static void test_staircase_closed_form(void **state)
 	st = tu_run_fail(&t, TB_ERR_COORD);
 	assert_non_null(strstr(st.message, "list line 1 pixel 10 at 1280"));
 	assert_int_equal(tu_px(&t, t.rgba, 10, 200), 0);
-	tb_emit_line_join(&t.cb, 0x20, 10, 200, 5, 0, -8, -4);
+	/* 0x20 is STYLE (test_pattern); 0x80 is no flag */
+	tb_emit_line_join(&t.cb, 0x80, 10, 200, 5, 0, -8, -4);
 	st = tu_run_fail(&t, TB_ERR_PARAM);
-	assert_non_null(strstr(st.message, "line 0: flags 0x20"));
+	assert_non_null(strstr(st.message, "line 0: flags 0x80"));
 	const uint32_t empty[2] = { TB_HDR(TB_OP_LINE, TB_LINE_LIST, 2), 0 };
 	assert_false(tb_submit(t.b, empty, 2, NULL, 0, &st));
 	assert_int_equal(st.error, TB_ERR_LENGTH);

@@ -315,8 +315,15 @@ static const char *rand_instr(tb_cmdbuf *cb, struct pair *p)
 			for (int k = 0; k < n; k++) {
 				rand_point(&x, &y);
 				rand_point(&x1, &y1);
-				tu_emit_bres_line_join(cb, x, y, x1, y1,
-						       rr(0, 1));
+				/* some styled (§4.4), every array loaded */
+				uint32_t rep = (uint32_t)rr(1, 1024);
+				uint32_t st = rr(0, 2) ? 0 :
+					TB_LINE_STYLE_BITS(rr(0, 7),
+							   rr(0, (int)rep - 1),
+							   rep) |
+					(rr(0, 1) ? TB_LINE_STYLE_DOUBLE : 0);
+				tu_emit_bres_line_styled(cb, x, y, x1, y1,
+							 rr(0, 1), st);
 			}
 			return "LINE list";
 		}

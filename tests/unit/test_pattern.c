@@ -3,7 +3,8 @@
  * TABLE_LOAD of an array, a load over a loaded array as an eviction, and
  * a use of an array already used since its load as a hit; a PATTERN
  * packet's tiled rows, with any offset and repeat count, are the array's
- * words (both paths).
+ * words (both paths); LINE lists' styled lines (line_style.c) read an
+ * array as a 1024-word sequence.
  */
 #include <string.h>
 
@@ -69,10 +70,89 @@ static void test_cache_counts(void **state)
 	}
 }
 
+/* A styled LINE list line: pixel k of the staircase (an independent
+ * Bresenham's) is FG where word (phase + k) % repeat of the array read as
+ * 1024 words is not 0, BG there with DOUBLE, else untouched; a list mixes
+ * styled and plain lines. Both paths. */
+static void test_line_style(void **state)
+{
+	(void)state;
+	static const int ln[][4] = { { 20, 300, 700, 333 },
+				     { 600, 40, 580, 900 },
+				     { 900, 500, 100, 480 } };
+	const uint32_t rep[3] = { 7, 1024, 45 }, ph[3] = { 3, 1000, 0 };
+	for (int path = 0; path < 2; path++) {
+		tu_env t;
+		char err[160];
+		tb_stats st;
+		tu_open(&t, (enum tb_path)path, false);
+		int tq = tb_quadrant_alloc(t.b, TB_QUAD_TABLE, -1, err,
+					   sizeof(err));
+		load(&t, tq, 4, 11);
+		tb_emit_reg(&t.cb, TB_REG_FG, 0x00ff0000);
+		tb_emit_reg(&t.cb, TB_REG_BG, 0x000000ff);
+		for (int k = 0; k < 3; k++) {
+			uint32_t s = TB_LINE_STYLE_BITS(4, ph[k], rep[k]) |
+				     (k == 1 ? TB_LINE_STYLE_DOUBLE : 0);
+			tu_emit_bres_line_styled(&t.cb, ln[k][0], ln[k][1],
+						 ln[k][2], ln[k][3], k == 2,
+						 s);
+			/* a plain line between them, in the same list */
+			tu_emit_bres_line_join(&t.cb, 50 + 3 * k, 950,
+					       150 + 3 * k, 1000, false);
+		}
+		tu_run(&t);
+		for (int k = 0; k < 3; k++) {
+			static int px[2048][2];
+			int n = tu_bres_pixels(ln[k][0], ln[k][1], ln[k][2],
+					       ln[k][3], k == 2, px, 2048);
+			for (int i = 0; i < n; i++) {
+				uint32_t idx = (ph[k] + (uint32_t)i) % rep[k];
+				uint32_t on = word(11, idx / 32, idx % 32);
+				uint32_t want = on ? 0x00ff0000
+					       : k == 1 ? 0x000000ff : 0;
+				assert_int_equal(tu_px(&t, t.rgba, px[i][0],
+						       px[i][1]), want);
+			}
+		}
+		assert_int_equal(tu_px(&t, t.rgba, 100, 975), 0x00ff0000);
+		/* one packet, one use of array 4: a miss, no hit */
+		tb_stats_get(t.b, &st);
+		assert_int_equal(st.instructions[TB_OP_LINE], 1);
+		assert_int_equal(st.pattern_hits, 0);
+		tu_close(&t);
+	}
+}
+
+/* A styled line naming an array not loaded, or a phase not below its
+ * repeat count, rejects the packet by name. */
+static void test_line_style_errors(void **state)
+{
+	(void)state;
+	tu_env t;
+	tb_status s;
+	tu_open(&t, TB_PATH_FAST, false);
+	tu_emit_bres_line_styled(&t.cb, 10, 10, 50, 20, false,
+				 TB_LINE_STYLE_BITS(3, 0, 8));
+	s = tu_run_fail(&t, TB_ERR_TABLE);
+	assert_non_null(strstr(s.message, "pattern table 3 is not loaded"));
+	tu_emit_bres_line_styled(&t.cb, 10, 10, 50, 20, false,
+				 TB_LINE_STYLE_BITS(3, 9, 8));
+	s = tu_run_fail(&t, TB_ERR_PARAM);
+	assert_non_null(strstr(s.message, "style phase 9 not below"));
+	tu_emit_bres_line_styled(&t.cb, 10, 10, 50, 20, false,
+				 TB_LINE_STYLE_DOUBLE);
+	s = tu_run_fail(&t, TB_ERR_PARAM);
+	assert_non_null(strstr(s.message, "flags 0x40"));
+	tu_close(&t);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_cache_counts),
+		cmocka_unit_test(test_line_style),
+		cmocka_unit_test(test_line_style_errors),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -136,13 +136,13 @@ int tu_bres_pixels(int x0, int y0, int x1, int y1, bool on_zero,
 }
 
 static void bres_line(tb_cmdbuf *cb, int x0, int y0, int x1, int y1,
-		      bool on_zero, bool join)
+		      bool on_zero, bool join, uint32_t style)
 {
 	void (*emit)(tb_cmdbuf *, uint32_t, int, int, uint32_t, int32_t,
 		     int32_t, int32_t) = join ? tb_emit_line_join
 					      : tb_emit_line;
 	int dx = abs(x1 - x0), dy = abs(y1 - y0);
-	uint32_t flags = on_zero ? TB_LINE_STEP_ON_ZERO : 0;
+	uint32_t flags = (on_zero ? TB_LINE_STEP_ON_ZERO : 0) | style;
 	if (x1 < x0)
 		flags |= TB_LINE_XNEG;
 	if (y1 < y0)
@@ -161,13 +161,19 @@ static void bres_line(tb_cmdbuf *cb, int x0, int y0, int x1, int y1,
 void tu_emit_bres_line(tb_cmdbuf *cb, int x0, int y0, int x1, int y1,
 		       bool on_zero)
 {
-	bres_line(cb, x0, y0, x1, y1, on_zero, false);
+	bres_line(cb, x0, y0, x1, y1, on_zero, false, 0);
 }
 
 void tu_emit_bres_line_join(tb_cmdbuf *cb, int x0, int y0, int x1, int y1,
 			    bool on_zero)
 {
-	bres_line(cb, x0, y0, x1, y1, on_zero, true);
+	bres_line(cb, x0, y0, x1, y1, on_zero, true, 0);
+}
+
+void tu_emit_bres_line_styled(tb_cmdbuf *cb, int x0, int y0, int x1, int y1,
+			      bool on_zero, uint32_t style)
+{
+	bres_line(cb, x0, y0, x1, y1, on_zero, true, style);
 }
 
 /* the edges through v[], interior positive, and the vertices' extent */

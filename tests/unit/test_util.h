@@ -47,6 +47,9 @@ void tu_emit_bres_line(tb_cmdbuf *cb, int x0, int y0, int x1, int y1,
 /* The same as a line of a LINE list (tb_emit_line_join). */
 void tu_emit_bres_line_join(tb_cmdbuf *cb, int x0, int y0, int x1, int y1,
 			    bool on_zero);
+/* The same with a line style's bits (TB_LINE_STYLE_BITS, STYLE_DOUBLE). */
+void tu_emit_bres_line_styled(tb_cmdbuf *cb, int x0, int y0, int x1, int y1,
+			      bool on_zero, uint32_t style);
 /* A triangle (n = 3) or convex quad (n = 4) through v[], interior positive
  * whatever the winding, bbox = the vertices' extent; r/g/b/z per vertex
  * (colours 0..255, z 32-bit) interpolated over the first three vertices. */

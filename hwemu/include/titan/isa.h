@@ -143,6 +143,21 @@ enum tb_clip_mode {
  * line leaving the quadrant rejects the packet undrawn. */
 #define TB_LINE_LIST 0x10u
 #define TB_LINE_LIST_WORDS(n) (2u + 7u * (n))
+/* A list line's flags word may also carry a line style (§4.4: "line
+ * style ... table oriented"), the X server's dashes: with STYLE, pixel k
+ * of the line (k = 0 at x, y) reads word i = (phase + k) % repeat of
+ * pattern array slot, P[i / 32][i % 32] (the array as a sequence of 1024
+ * words), and is drawn in FG where that word is not 0; elsewhere in BG
+ * with STYLE_DOUBLE, or not at all. Slot 0..7 in bits 8-10, phase in bits
+ * 11-20, repeat - 1 in bits 21-30 (repeat 1..1024, phase < repeat). */
+#define TB_LINE_STYLE 0x20u
+#define TB_LINE_STYLE_DOUBLE 0x40u
+#define TB_LINE_STYLE_BITS(slot, phase, repeat) \
+	(TB_LINE_STYLE | (uint32_t)(slot) << 8 | (uint32_t)(phase) << 11 | \
+	 ((uint32_t)(repeat) - 1u) << 21)
+#define TB_LINE_STYLE_SLOT(f) (((f) >> 8) & 7u)
+#define TB_LINE_STYLE_PHASE(f) (((f) >> 11) & 1023u)
+#define TB_LINE_STYLE_REPEAT(f) ((((f) >> 21) & 1023u) + 1u)
 
 /* A linear function f(x, y) = (A*x + B*y + C) >> frac as three int64s,
  * each sent low word first. Edges use frac 0; colours 16 (8.16 value
