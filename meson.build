@@ -33,6 +33,7 @@ if xserver_found
   subdir('ddx')
   subdir('tools')
   subdir('tests/render')
+  subdir('tests/stats')
 endif
 # issue 8: libtitan3d's integration client and demos (libX11, libXext)
 subdir('tests/t3d')

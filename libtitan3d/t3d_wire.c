@@ -202,7 +202,7 @@ static const char *request_name(int minor)
 		"QueryVersion", "GetStatistics", "ResetStatistics",
 		"GetMonitorImage", "CreateContext", "DestroyContext", "Submit",
 		"SubmitShm", "QueryFence", "ReadPixels", "GetContextStatistics",
-		"PseudoColorWindow"
+		"PseudoColorWindow", "GetRequestStatistics"
 	};
 	return minor >= 0 && minor < TITAN3D_NUM_REQUESTS ? names[minor] : "?";
 }

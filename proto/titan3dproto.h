@@ -33,7 +33,8 @@
 #define X_Titan3DReadPixels 9
 #define X_Titan3DGetContextStatistics 10
 #define X_Titan3DPseudoColorWindow 11 /* version 1.1 */
-#define TITAN3D_NUM_REQUESTS 12
+#define X_Titan3DGetRequestStatistics 12 /* version 1.1 */
+#define TITAN3D_NUM_REQUESTS 13
 
 /* Errors, added to the extension's first error. BadContext: the context
  * XID names no context of this extension. BadPacket: a packet of a
@@ -305,6 +306,60 @@ typedef struct {
 	CARD16 pad;
 } xTitan3DPseudoColorWindowReq;
 #define sz_xTitan3DPseudoColorWindowReq 12
+
+/* Version 1.1: the X requests that drew on a screen, by type, each counted
+ * once by the path its drawing took. A request of its own (not more data
+ * in GetStatistics' reply, whose length clients check exactly). */
+typedef xTitan3DGetStatisticsReq xTitan3DGetRequestStatisticsReq;
+#define sz_xTitan3DGetRequestStatisticsReq 8
+
+enum titan3d_path {
+	TITAN3D_PATH_BOARD = 0, /* the board's packets (§3) */
+	TITAN3D_PATH_MI,        /* mi decomposition, the pieces on the board */
+	TITAN3D_PATH_FALLBACK,  /* host fb/pixman on window pixels */
+	TITAN3D_PATH_PIXMAP,    /* fb on pixmaps in system memory */
+	TITAN3D_PATH_COUNT
+};
+
+/* The reply's data: numRequests xTitan3DRequestCount, each followed by
+ * numPaths 64-bit counters (two CARD32, high word first, enum
+ * titan3d_path order) and nameLength bytes of the request's name padded
+ * to 4; then numReasons xTitan3DFallbackReason, each followed by
+ * textLength bytes padded to 4. length counts all of it. */
+typedef struct {
+	BYTE type; /* X_Reply */
+	CARD8 pad0;
+	CARD16 sequenceNumber;
+	CARD32 length;
+	CARD16 numRequests;
+	CARD16 numPaths;
+	CARD16 numReasons;
+	CARD16 pad1;
+	CARD32 pad2, pad3, pad4, pad5;
+} xTitan3DGetRequestStatisticsReply;
+#define sz_xTitan3DGetRequestStatisticsReply 32
+
+typedef struct {
+	CARD8 majorOpcode;  /* 0: drawing outside any request */
+	CARD8 pad0;
+	CARD16 minorOpcode; /* an extension's request; 0 for core */
+	CARD16 nameLength;
+	CARD16 pad1;
+} xTitan3DRequestCount;
+#define sz_xTitan3DRequestCount 8
+
+/* A reason RENDER requests of one type stayed on pixman, and how many
+ * requests had it. */
+typedef struct {
+	CARD8 majorOpcode;
+	CARD8 pad0;
+	CARD16 minorOpcode;
+	CARD16 textLength;
+	CARD16 pad1;
+	CARD32 countHigh;
+	CARD32 countLow;
+} xTitan3DFallbackReason;
+#define sz_xTitan3DFallbackReason 16
 
 enum titan3d_ctx_stat {
 	TITAN3D_CTX_SUBMITS = 0,   /* command buffers submitted */

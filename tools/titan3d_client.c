@@ -119,6 +119,133 @@ titan3d_stats_free(titan3d_stats *s)
 	memset(s, 0, sizeof(*s));
 }
 
+/* The reply's data is in our byte order (the server swaps it for clients
+ * of the other order), and 4-byte aligned only: read by memcpy. */
+static uint16_t
+get16(const uint8_t *p)
+{
+	uint16_t v;
+
+	memcpy(&v, p, 2);
+	return v;
+}
+
+static uint64_t
+get64p(const uint8_t *p)
+{
+	CARD32 w[2];
+
+	memcpy(w, p, 8);
+	return ((uint64_t)w[0] << 32) | w[1];
+}
+
+static void
+copy_text(char *dst, size_t size, const uint8_t *src, size_t n)
+{
+	if (n >= size)
+		n = size - 1;
+	memcpy(dst, src, n);
+	dst[n] = '\0';
+}
+
+/* Parses the reply's data (len bytes) into s; false when a count or a
+ * length runs past it. */
+static bool
+parse_reqstats(const uint8_t *d, size_t len, int paths, titan3d_reqstats *s)
+{
+	size_t at = 0;
+
+	for (int k = 0; k < s->num_rows; k++) {
+		titan3d_reqrow *r = &s->rows[k];
+		size_t n, need;
+
+		if (len - at < sz_xTitan3DRequestCount)
+			return false;
+		r->major = d[at];
+		r->minor = get16(d + at + 2);
+		n = get16(d + at + 4);
+		need = sz_xTitan3DRequestCount + 8u * paths + ((n + 3) & ~3u);
+		if (len - at < need)
+			return false;
+		for (int c = 0; c < TITAN3D_PATH_COUNT; c++)
+			r->count[c] = get64p(d + at + sz_xTitan3DRequestCount +
+					     8 * c);
+		copy_text(r->name, sizeof(r->name), d + at +
+			  sz_xTitan3DRequestCount + 8u * paths, n);
+		at += need;
+	}
+	for (int k = 0; k < s->num_reasons; k++) {
+		titan3d_reason *r = &s->reasons[k];
+		size_t n, need;
+
+		if (len - at < sz_xTitan3DFallbackReason)
+			return false;
+		r->major = d[at];
+		r->minor = get16(d + at + 2);
+		n = get16(d + at + 4);
+		need = sz_xTitan3DFallbackReason + ((n + 3) & ~3u);
+		if (len - at < need)
+			return false;
+		r->count = get64p(d + at + 8);
+		copy_text(r->text, sizeof(r->text), d + at +
+			  sz_xTitan3DFallbackReason, n);
+		at += need;
+	}
+	return at == len;
+}
+
+bool
+titan3d_get_request_stats(Display *dpy, int major, int screen,
+			  titan3d_reqstats *s)
+{
+	xTitan3DGetRequestStatisticsReq *req;
+	xTitan3DGetRequestStatisticsReply rep;
+	uint8_t *data = NULL;
+	bool ok;
+
+	memset(s, 0, sizeof(*s));
+	LockDisplay(dpy);
+	GetReq(Titan3DGetRequestStatistics, req);
+	req->reqType = major;
+	req->titanReqType = X_Titan3DGetRequestStatistics;
+	req->screen = screen;
+	ok = _XReply(dpy, (xReply *)&rep, 0, xFalse);
+	if (ok) {
+		data = malloc(rep.length * 4u + 1);
+		s->rows = calloc(rep.numRequests + 1u, sizeof(*s->rows));
+		s->reasons = calloc(rep.numReasons + 1u, sizeof(*s->reasons));
+		if (!data || !s->rows || !s->reasons ||
+		    rep.numPaths < TITAN3D_PATH_COUNT) {
+			_XEatDataWords(dpy, rep.length);
+			ok = false;
+		} else {
+			_XRead(dpy, (char *)data, (long)rep.length * 4);
+		}
+	}
+	UnlockDisplay(dpy);
+	SyncHandle();
+	if (ok) {
+		s->num_rows = rep.numRequests;
+		s->num_reasons = rep.numReasons;
+		ok = parse_reqstats(data, rep.length * 4u, rep.numPaths, s);
+	}
+	free(data);
+	if (!ok) {
+		fprintf(stderr, "%s GetRequestStatistics failed or gave a "
+			"malformed reply\n", TITAN3D_NAME);
+		titan3d_reqstats_free(s);
+	}
+	return ok;
+}
+
+void
+titan3d_reqstats_free(titan3d_reqstats *s)
+{
+	free(s->rows);
+	free(s->reasons);
+	memset(s, 0, sizeof(*s));
+}
+
 bool
 titan3d_reset_stats(Display *dpy, int major, int screen)
 {

@@ -21,6 +21,24 @@ typedef struct titan3d_stats {
 	uint64_t *all; /* one allocation behind the pointers above */
 } titan3d_stats;
 
+/* GetRequestStatistics (1.1): the X requests that drew, by type, counted
+ * by path (enum titan3d_path), and the reasons of RENDER fallbacks. */
+typedef struct titan3d_reqrow {
+	int major, minor;
+	char name[256];
+	uint64_t count[TITAN3D_PATH_COUNT];
+} titan3d_reqrow;
+typedef struct titan3d_reason {
+	int major, minor;
+	char text[256];
+	uint64_t count;
+} titan3d_reason;
+typedef struct titan3d_reqstats {
+	int num_rows, num_reasons;
+	titan3d_reqrow *rows;
+	titan3d_reason *reasons;
+} titan3d_reqstats;
+
 /* The -display NAME and -screen N options every tool takes: returns 1 when
  * argv[*i] was one of them (and advances *i past its value), 0 when it is
  * not, -1 (with a message naming prog) when its value is bad. */
@@ -37,6 +55,11 @@ bool titan3d_get_stats(Display *dpy, int major, int screen,
 		       titan3d_stats *out);
 void titan3d_stats_free(titan3d_stats *s);
 bool titan3d_reset_stats(Display *dpy, int major, int screen);
+/* false with a message when the reply is malformed (every length is
+ * checked against the reply's) */
+bool titan3d_get_request_stats(Display *dpy, int major, int screen,
+			       titan3d_reqstats *out);
+void titan3d_reqstats_free(titan3d_reqstats *s);
 /* rows firstRow.. into out (numRows * width 0x00RRGGBB); sets *width and
  * *height from the reply. */
 bool titan3d_get_monitor_rows(Display *dpy, int major, int screen,

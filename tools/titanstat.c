@@ -3,7 +3,10 @@
  * and instructions by opcode (§3), PCE runs (§3.3), pixels and cycles of
  * each IPE as the 5x4 matrix of the interleave (IPE (i,j) owns x mod 5 = i,
  * y mod 4 = j), cycles per IOP, DMA bytes, quadrant paging (§6), refresh
- * events and the fallback count (host accesses that bypassed the board).
+ * events and the fallback count (host accesses that bypassed the board);
+ * then the X requests that drew, by type, as many as ran natively on the
+ * board, through mi decomposition onto the board, by host fallback on
+ * window pixels and by fb on pixmaps, with the RENDER fallbacks' reasons.
  *
  *   titanstat [-display name] [-screen n] [-reset]
  */
@@ -21,8 +24,9 @@ static void
 usage(FILE *f)
 {
 	fprintf(f, "usage: titanstat [-display name] [-screen n] [-reset]\n"
-		"  prints the board statistics of a running Xtitan; -reset "
-		"zeroes them afterwards\n");
+		"  prints the board statistics of a running Xtitan and its X "
+		"requests by type\n  and path; -reset zeroes them "
+		"afterwards\n");
 }
 
 static void
@@ -101,6 +105,42 @@ print_stats(const titan3d_stats *s)
 		printf("  IOP %d %15" PRIu64 "\n", k, s->iop_cycles[k]);
 }
 
+static const char *
+row_name(const titan3d_reqstats *r, int major, int minor)
+{
+	for (int k = 0; k < r->num_rows; k++)
+		if (r->rows[k].major == major && r->rows[k].minor == minor)
+			return r->rows[k].name;
+	return "?";
+}
+
+static void
+print_requests(const titan3d_reqstats *r)
+{
+	printf("\nX requests that drew, by type (board: the board's own "
+	       "packets; mi: decomposed by\nmi into drawing that ran on the "
+	       "board; fallback: host fb/pixman on window pixels;\npixmap: fb "
+	       "on pixmaps in system memory):\n");
+	printf("  %-32s %12s %12s %12s %12s\n", "request", "board", "mi",
+	       "fallback", "pixmap");
+	for (int k = 0; k < r->num_rows; k++) {
+		const titan3d_reqrow *w = &r->rows[k];
+
+		printf("  %-32s %12" PRIu64 " %12" PRIu64 " %12" PRIu64
+		       " %12" PRIu64 "\n", w->name,
+		       w->count[TITAN3D_PATH_BOARD], w->count[TITAN3D_PATH_MI],
+		       w->count[TITAN3D_PATH_FALLBACK],
+		       w->count[TITAN3D_PATH_PIXMAP]);
+	}
+	if (r->num_reasons == 0)
+		return;
+	printf("\nRENDER fallback reasons (requests that had each):\n");
+	for (int k = 0; k < r->num_reasons; k++)
+		printf("  %-32s %12" PRIu64 "  %s\n",
+		       row_name(r, r->reasons[k].major, r->reasons[k].minor),
+		       r->reasons[k].count, r->reasons[k].text);
+}
+
 int
 main(int argc, char **argv)
 {
@@ -139,6 +179,16 @@ main(int argc, char **argv)
 	       DisplayString(dpy), screen);
 	print_stats(&s);
 	titan3d_stats_free(&s);
+	if (vmaj > 1 || (vmaj == 1 && vmin >= 1)) {
+		titan3d_reqstats r;
+
+		if (!titan3d_get_request_stats(dpy, major, screen, &r)) {
+			XCloseDisplay(dpy);
+			return 1;
+		}
+		print_requests(&r);
+		titan3d_reqstats_free(&r);
+	}
 	if (reset)
 		titan3d_reset_stats(dpy, major, screen);
 	XCloseDisplay(dpy);

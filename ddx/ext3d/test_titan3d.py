@@ -37,7 +37,7 @@ def enum_count(header, enum, last):
 STAT_COUNT, IPES, IOPS = 13, 20, 4
 OP_COUNT = enum_count('isa.h', 'tb_opcode', 'TB_OP_COUNT')
 PCE_COUNT = enum_count('board.h', 'tb_pce', 'TB_PCE_COUNT')
-NUM_REQUESTS = 12
+NUM_REQUESTS = 13
 
 failures = []
 
@@ -127,6 +127,29 @@ def wait_refreshes(c, major, count):
     return False
 
 
+def request_stats(c, major):
+    """GetRequestStatistics (1.1): (reply ok, row names, reason texts); every
+    length inside the reply checked against the reply's own."""
+    c.request(major, 12, struct.pack(c.e + 'Hxx', 0))
+    kind, head, data = c.reply()
+    if kind != 'reply' or c.u16(head, 10) != 4 or \
+            len(data) != 4 * c.u32(head, 4):
+        return False, [], []
+    at, names, texts = 0, [], []
+    try:
+        for _ in range(c.u16(head, 8)):
+            n = c.u16(data, at + 4)
+            names.append(data[at + 40:at + 40 + n].decode())
+            at += 40 + (n + 3) // 4 * 4
+        for _ in range(c.u16(head, 12)):
+            n = c.u16(data, at + 4)
+            texts.append(data[at + 16:at + 16 + n].decode())
+            at += 16 + (n + 3) // 4 * 4
+    except (struct.error, UnicodeDecodeError):
+        return False, names, texts
+    return at == len(data), names, texts
+
+
 def run_client(display, order, fresh):
     c = Conn(display, order)
     tag = 'byte-swapped' if (order == 'B') == (sys.byteorder == 'little') \
@@ -153,6 +176,10 @@ def run_client(display, order, fresh):
             check(vals[0] > 0, '%s: packets counted (%d)' % (tag, vals[0]))
         check(vals[7] == 0, '%s: fallbacks %d' % (tag, vals[7]))
 
+    ok, names, _ = request_stats(c, major)
+    check(ok and (not fresh or '(server, no request)' in names),
+          '%s: GetRequestStatistics layout (%s)' % (tag, ', '.join(names)))
+
     check(wait_refreshes(c, major, 2), '%s: video refresh events' % tag)
 
     c.request(major, 3, struct.pack(e + 'HHHxx', 0, 10, 4))
@@ -172,6 +199,10 @@ def run_client(display, order, fresh):
     check(kind == 'reply' and
           ((c.u32(data, 0) << 32) | c.u32(data, 4)) < 100,
           '%s: ResetStatistics zeroes the packet count' % tag)
+    ok, names, texts = request_stats(c, major)
+    check(ok and set(names) <= {'(server, no request)'} and not texts,
+          '%s: ResetStatistics zeroes the request counts (%s)' %
+          (tag, ', '.join(names)))
 
     # malformed requests: each must get its error, the connection survives
     cases = [
@@ -184,6 +215,11 @@ def run_client(display, order, fresh):
          'GetMonitorImage short'),
         (1, struct.pack(e + 'Hxx', 7), None, BAD_VALUE,
          'GetStatistics screen 7'),
+        (12, b'', None, BAD_LENGTH, 'GetRequestStatistics without its screen'),
+        (12, struct.pack(e + 'HxxI', 0, 0), None, BAD_LENGTH,
+         'GetRequestStatistics too long'),
+        (12, struct.pack(e + 'Hxx', 7), None, BAD_VALUE,
+         'GetRequestStatistics screen 7'),
         (3, struct.pack(e + 'HHHxx', 0, 0, 0), None, BAD_VALUE,
          'GetMonitorImage 0 rows'),
         (3, struct.pack(e + 'HHHxx', 0, 0, 65), None, BAD_VALUE,

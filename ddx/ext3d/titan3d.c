@@ -239,6 +239,8 @@ ProcTitan3DDispatch(ClientPtr client)
 		return ProcTitan3DResetStatistics(client);
 	case X_Titan3DGetMonitorImage:
 		return ProcTitan3DGetMonitorImage(client);
+	case X_Titan3DGetRequestStatistics:
+		return ProcTitan3DGetRequestStatistics(client);
 	case X_Titan3DCreateContext:
 		return ProcTitan3DCreateContext(client);
 	case X_Titan3DDestroyContext:

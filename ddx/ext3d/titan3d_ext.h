@@ -11,6 +11,7 @@ int ProcTitan3DQueryVersion(ClientPtr client);
 int ProcTitan3DGetStatistics(ClientPtr client);
 int ProcTitan3DResetStatistics(ClientPtr client);
 int ProcTitan3DGetMonitorImage(ClientPtr client);
+int ProcTitan3DGetRequestStatistics(ClientPtr client); /* titan3d_query.c */
 int ProcTitan3DDispatch(ClientPtr client);
 int SProcTitan3DDispatch(ClientPtr client);
 

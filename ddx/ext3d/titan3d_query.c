@@ -4,7 +4,9 @@
  * context's buffers, read back by IOP DMA over the S_bus as the summed-
  * area and radiosity passes of §4.6 and §4.11 need), and
  * GetContextStatistics (its submissions, packets, pixels, board cycles,
- * the page-ins its buffers caused, and the last refused packet's message).
+ * the page-ins its buffers caused, and the last refused packet's message);
+ * and on a screen GetRequestStatistics (the X requests that drew, by type
+ * and path, with the RENDER fallbacks' reasons: xlib_ops/xo_reqstats.c).
  */
 #ifdef HAVE_DIX_CONFIG_H
 #include <dix-config.h>
@@ -22,6 +24,7 @@
 
 #include "titan/cmdbuf.h"
 #include "titan3d_ctx.h"
+#include "titan3d_ext.h"
 
 int
 ProcTitan3DQueryFence(ClientPtr client)
@@ -168,5 +171,125 @@ ProcTitan3DGetContextStatistics(ClientPtr client)
 	}
 	WriteToClient(client, sizeof(rep), &rep);
 	WriteToClient(client, (int)(nwords * 4), words);
+	return Success;
+}
+
+/* Names and reasons are short; a longer one is cut (the reply says how
+ * long each is). */
+#define TEXT_MAX 255
+_Static_assert((int)XO_PATH_COUNT == (int)TITAN3D_PATH_COUNT,
+	       "xlib_ops' paths are the protocol's");
+
+static size_t pad4(size_t n)
+{
+	return (n + 3) & ~(size_t)3;
+}
+
+static size_t text_len(const char *t)
+{
+	size_t n = strlen(t);
+
+	return n > TEXT_MAX ? TEXT_MAX : n;
+}
+
+static uint8_t *put_text(uint8_t *p, const char *t, size_t n)
+{
+	memcpy(p, t, n);
+	return p + pad4(n); /* the buffer is zeroed */
+}
+
+int
+ProcTitan3DGetRequestStatistics(ClientPtr client)
+{
+	REQUEST(xTitan3DGetRequestStatisticsReq);
+	xTitan3DGetRequestStatisticsReply rep = { .type = X_Reply };
+	xo_reqreason why[XO_REQSTAT_MAX_REASONS];
+	xo_reqstat *rows;
+	ScreenPtr screen;
+	uint8_t *buf, *p;
+	size_t bytes = 0;
+	int nrows, nwhy;
+
+	REQUEST_SIZE_MATCH(xTitan3DGetRequestStatisticsReq);
+	if (stuff->screen >= screenInfo.numScreens ||
+	    !titan_screen_by_index(stuff->screen)) {
+		client->errorValue = stuff->screen;
+		return BadValue;
+	}
+	screen = screenInfo.screens[stuff->screen];
+	rows = malloc(XO_REQSTAT_MAX_ROWS * sizeof(*rows));
+	if (!rows)
+		return BadAlloc;
+	nrows = xo_reqstats_rows(screen, rows, XO_REQSTAT_MAX_ROWS);
+	nwhy = xo_reqstats_reasons(screen, why, XO_REQSTAT_MAX_REASONS);
+	for (int k = 0; k < nrows; k++)
+		bytes += sz_xTitan3DRequestCount + 8 * XO_PATH_COUNT +
+			 pad4(text_len(rows[k].name));
+	for (int k = 0; k < nwhy; k++)
+		bytes += sz_xTitan3DFallbackReason + pad4(text_len(why[k].why));
+	buf = calloc(1, bytes ? bytes : 4);
+	if (!buf) {
+		free(rows);
+		return BadAlloc;
+	}
+	p = buf;
+	for (int k = 0; k < nrows; k++) {
+		xTitan3DRequestCount rc = {
+			.majorOpcode = rows[k].major,
+			.minorOpcode = rows[k].minor,
+			.nameLength = (CARD16)text_len(rows[k].name),
+		};
+		CARD32 *w = (CARD32 *)(p + sz_xTitan3DRequestCount);
+
+		for (int c = 0; c < XO_PATH_COUNT; c++) {
+			w[2 * c] = (CARD32)(rows[k].count[c] >> 32);
+			w[2 * c + 1] = (CARD32)rows[k].count[c];
+		}
+		if (client->swapped) {
+			SwapLongs(w, 2 * XO_PATH_COUNT);
+			swaps(&rc.minorOpcode);
+			swaps(&rc.nameLength);
+		}
+		memcpy(p, &rc, sz_xTitan3DRequestCount);
+		p = put_text(p + sz_xTitan3DRequestCount + 8 * XO_PATH_COUNT,
+			     rows[k].name, text_len(rows[k].name));
+	}
+	for (int k = 0; k < nwhy; k++) {
+		xTitan3DFallbackReason fr = {
+			.majorOpcode = why[k].major,
+			.minorOpcode = why[k].minor,
+			.textLength = (CARD16)text_len(why[k].why),
+			.countHigh = (CARD32)(why[k].count >> 32),
+			.countLow = (CARD32)why[k].count,
+		};
+
+		if (client->swapped) {
+			swaps(&fr.minorOpcode);
+			swaps(&fr.textLength);
+			swapl(&fr.countHigh);
+			swapl(&fr.countLow);
+		}
+		memcpy(p, &fr, sz_xTitan3DFallbackReason);
+		p = put_text(p + sz_xTitan3DFallbackReason, why[k].why,
+			     text_len(why[k].why));
+	}
+	free(rows);
+
+	rep.sequenceNumber = client->sequence;
+	rep.length = (CARD32)(bytes / 4);
+	rep.numRequests = (CARD16)nrows;
+	rep.numPaths = XO_PATH_COUNT;
+	rep.numReasons = (CARD16)nwhy;
+	if (client->swapped) {
+		swaps(&rep.sequenceNumber);
+		swapl(&rep.length);
+		swaps(&rep.numRequests);
+		swaps(&rep.numPaths);
+		swaps(&rep.numReasons);
+	}
+	WriteToClient(client, sizeof(rep), &rep);
+	if (bytes)
+		WriteToClient(client, (int)bytes, buf);
+	free(buf);
 	return Success;
 }

@@ -52,6 +52,17 @@ SProcTitan3DResetStatistics(ClientPtr client)
 }
 
 static int
+SProcTitan3DGetRequestStatistics(ClientPtr client)
+{
+	REQUEST(xTitan3DGetRequestStatisticsReq);
+
+	swaps(&stuff->length);
+	REQUEST_SIZE_MATCH(xTitan3DGetRequestStatisticsReq);
+	swaps(&stuff->screen);
+	return ProcTitan3DGetRequestStatistics(client);
+}
+
+static int
 SProcTitan3DGetMonitorImage(ClientPtr client)
 {
 	REQUEST(xTitan3DGetMonitorImageReq);
@@ -182,6 +193,8 @@ SProcTitan3DDispatch(ClientPtr client)
 		return SProcTitan3DResetStatistics(client);
 	case X_Titan3DGetMonitorImage:
 		return SProcTitan3DGetMonitorImage(client);
+	case X_Titan3DGetRequestStatistics:
+		return SProcTitan3DGetRequestStatistics(client);
 	case X_Titan3DCreateContext:
 		return SProcTitan3DCreateContext(client);
 	case X_Titan3DDestroyContext:
