@@ -47,6 +47,11 @@ static inline void over4(const uint32_t *d, __m128i sv, const uint32_t *m,
 	if (m) {
 		__m128i ma = _mm_srli_epi32(_mm_loadu_si128((const __m128i *)m),
 					    24);
+		if (_mm_movemask_epi8(_mm_cmpeq_epi32(ma, z)) == 0xffff) {
+			/* no coverage (between a glyph's strokes): d */
+			_mm_storeu_si128((__m128i *)v, dv);
+			return;
+		}
 		ma = _mm_or_si128(ma, _mm_slli_epi32(ma, 8));
 		ma = _mm_or_si128(ma, _mm_slli_epi32(ma, 16));
 		slo = mul16(slo, _mm_unpacklo_epi8(ma, z));
@@ -71,6 +76,10 @@ static inline void over4_ca(const uint32_t *d, __m128i sv, const uint32_t *m,
 	__m128i dv = _mm_or_si128(_mm_loadu_si128((const __m128i *)d),
 				  _mm_set1_epi32((int)xa));
 	__m128i mv = _mm_loadu_si128((const __m128i *)m);
+	if (_mm_movemask_epi8(_mm_cmpeq_epi32(mv, z)) == 0xffff) {
+		_mm_storeu_si128((__m128i *)v, dv); /* no coverage: d */
+		return;
+	}
 	__m128i slo = _mm_unpacklo_epi8(sv, z), shi = _mm_unpackhi_epi8(sv, z);
 	__m128i mlo = _mm_unpacklo_epi8(mv, z), mhi = _mm_unpackhi_epi8(mv, z);
 	__m128i alo = mul16(mlo, alpha16(slo)), ahi = mul16(mhi, alpha16(shi));
@@ -252,6 +261,7 @@ struct job {
 	const tb_rect *r;
 	unsigned op;
 	bool x8, has_mask, ca;
+	bool src_x8; /* the source's format is X8R8G8B8 */
 	struct opnd src, mask;
 };
 
@@ -275,9 +285,10 @@ static uint32_t pixel(const struct job *j, int x, int y)
 
 /* The operand's n pixels for destination (x, y) on, without a copy when
  * they are one run of 32-bit pixels inside the image (else fetched into
- * buf); NULL for a solid. */
+ * buf); NULL for a solid. raw_x8: an X8R8G8B8 run is returned in place
+ * too, its bits 24-31 as stored (the caller sets them). */
 static const uint32_t *row_of(const struct opnd *v, const tb_rect *r, int x,
-			      int y, int n, uint32_t *buf)
+			      int y, int n, uint32_t *buf, bool raw_x8)
 {
 	const struct tb_cmp_operand *o = v->o;
 	if (o->kind == TB_CMP_SOLID)
@@ -286,11 +297,13 @@ static const uint32_t *row_of(const struct opnd *v, const tb_rect *r, int x,
 							(y - r->y);
 	bool inside = !o->repeat && sy >= 0 && sy < o->h && sx >= 0 &&
 		      sx + n <= o->w;
-	if (o->kind == TB_CMP_QUAD && o->fmt == TB_CFMT_A8R8G8B8 && inside)
+	bool word = o->fmt == TB_CFMT_A8R8G8B8 ||
+		    (raw_x8 && o->fmt == TB_CFMT_X8R8G8B8);
+	if (o->kind == TB_CMP_QUAD && word && inside)
 		return v->px + (size_t)sy * v->pstride + (size_t)sx;
 	/* the data buffer's rows are 32-bit aligned when offset and stride
 	 * are (tb_data_alloc's offsets are): read them in place too */
-	if (o->kind == TB_CMP_DATA && o->fmt == TB_CFMT_A8R8G8B8 && inside &&
+	if (o->kind == TB_CMP_DATA && word && inside &&
 	    ((uintptr_t)v->data & 3) == 0 && (o->a1 & 3) == 0)
 		return (const uint32_t *)(const void *)(v->data +
 							(size_t)sy * o->a1) +
@@ -300,19 +313,33 @@ static const uint32_t *row_of(const struct opnd *v, const tb_rect *r, int x,
 }
 
 /* The run's results v[0..n) from destination d[], sources s[] (NULL:
- * the solid sc) and masks m[] (NULL: none); the operations text, fills
+ * the solid sc; sa ORed into them, an X8R8G8B8 source's alpha when
+ * row_of read it raw) and masks m[] (NULL: none); the operations text, fills
  * and copies use most have loops of their own, the others go pixel by
  * pixel through render_combine. */
 static void combine_run(const struct job *j, const uint32_t *d,
-			const uint32_t *s, uint32_t sc, const uint32_t *m,
-			int n, uint32_t *v)
+			const uint32_t *s, uint32_t sc, uint32_t sa,
+			const uint32_t *m, int n, uint32_t *v)
 {
 	uint32_t xa = j->x8 ? 0xff000000u : 0;
 	switch (j->op) {
 	case TB_RENDER_SRC:
-		if (!m) {
+		if (!m && !s) {
 			for (int k = 0; k < n; k++)
-				v[k] = s ? s[k] : sc;
+				v[k] = sc;
+			return;
+		}
+		if (!m) { /* a copy; sa sets an x8 source's alpha */
+			int i = 0;
+#if defined(__SSE2__)
+			__m128i av = _mm_set1_epi32((int)sa);
+			for (; i + 4 <= n; i += 4)
+				_mm_storeu_si128((__m128i *)(v + i), _mm_or_si128(
+					_mm_loadu_si128((const __m128i *)(s + i)),
+					av));
+#endif
+			for (; i < n; i++)
+				v[i] = s[i] | sa;
 			return;
 		}
 		break;
@@ -393,27 +420,34 @@ static void run_fast(struct job *j)
 	bool direct = pl_simple(&e->pl) && e->pl.we_data && !e->pl.we_tag &&
 		      !e->pl.we_z;
 	uint32_t sc = j->src.o->a0;
+	/* a plain copy sets an x8 source's alpha as it stores */
+	bool raw_x8 = j->op == TB_RENDER_SRC && !j->has_mask;
 	for (int y = r->y; y < r->y + r->h; y++) {
 		uint32_t *drow = e->pl.dst + (size_t)y * TB_QUAD_W;
 		for (int x = r->x; x < r->x + r->w; x += ROW_MAX) {
 			int n = r->x + r->w - x;
 			if (n > ROW_MAX)
 				n = ROW_MAX;
-			const uint32_t *s = row_of(&j->src, r, x, y, n, sb);
+			const uint32_t *s = row_of(&j->src, r, x, y, n, sb,
+						   raw_x8);
 			const uint32_t *m = j->has_mask
-					    ? row_of(&j->mask, r, x, y, n, mb)
+					    ? row_of(&j->mask, r, x, y, n, mb,
+						     false)
 					    : NULL;
 			if (j->has_mask && !m) { /* a solid mask */
 				for (int k = 0; k < n; k++)
 					mb[k] = j->mask.o->a0;
 				m = mb;
 			}
+			uint32_t sa = raw_x8 && j->src_x8 && s && s != sb
+				      ? 0xff000000u : 0;
 			unsigned cnt[TB_IPE_COLS] = { 0 };
 			if (direct) {
-				combine_run(j, drow + x, s, sc, m, n, drow + x);
+				combine_run(j, drow + x, s, sc, sa, m, n,
+					    drow + x);
 				scan_counts_cols(x, n, cnt);
 			} else {
-				combine_run(j, drow + x, s, sc, m, n, v);
+				combine_run(j, drow + x, s, sc, sa, m, n, v);
 				pl_row(&e->pl, x, y, n, v, 0, NULL, NULL, cnt);
 			}
 			for (int i = 0; i < TB_IPE_COLS; i++)
@@ -473,6 +507,7 @@ void composite_run(struct tb_exec *e)
 		.x8 = in->u.composite.dfmt == TB_CFMT_X8R8G8B8,
 		.has_mask = in->u.composite.mask.kind != TB_CMP_NONE,
 		.ca = in->u.composite.ca,
+		.src_x8 = in->u.composite.src.fmt == TB_CFMT_X8R8G8B8,
 	};
 	account_data(e);
 	opnd_init(e, &in->u.composite.src, &j.src);

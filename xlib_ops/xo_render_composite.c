@@ -17,10 +17,22 @@
 /* Largest image copied into the data buffer for one operand (pixels). */
 #define XO_OPERAND_MAX_PIXELS (4u * 1024u * 1024u)
 
+/* The data buffer's fill after which a composite hands it to the
+ * engine. */
+#define XO_RENDER_FLUSH_BYTES (1u << 20)
+
+/* A pixmap operand at least this large (bytes the extents read) is read
+ * by the IOP's DMA where it is, in the pixmap's own memory, instead of
+ * being copied into the data buffer; smaller ones are copied, so that
+ * their packets keep joining the engine's queued buffers. */
+#define XO_OPERAND_REF_BYTES 4096u
+
 typedef struct operand {
 	tb_cmp_image img;
 	Bool solid16;    /* solid whose 16-bit channels are not c * 257 */
 	Bool opaque_fmt; /* a format without alpha, or a solid of 0xffff */
+	Bool placed;     /* DATA rows already in the data buffer (img) */
+	Bool ref;        /* DATA read in place: a0 is relative to bits */
 	/* DATA: the pixmap's bits; QUAD: none. The image of pixman's
 	 * coordinates is (ix, iy) + the pixmap: ox = ix + offset in it. */
 	const uint8_t *bits;
@@ -143,14 +155,20 @@ static Bool operand_opaque(const operand *o, const BoxRec *e, int sx, int sy)
 
 /* Points the operand's image at what the region's extents e read, the
  * operand's pixel (sx, sy) under e's corner: a window's rectangle of the
- * screen, or a pixmap's rows copied into the data buffer. ox, oy are
- * then relative to e's corner (callers add the box's offset). */
+ * screen, or a pixmap's rows copied into the data buffer (or, ref_ok and
+ * large, left in the pixmap: o->ref). ox, oy are then relative to e's
+ * corner (callers add the box's offset). */
 static Bool operand_place(xo_engine *eng, operand *o, const BoxRec *e, int sx,
-			  int sy)
+			  int sy, Bool ref_ok)
 {
 	tb_cmp_image *im = &o->img;
 	if (im->kind == TB_CMP_NONE || im->kind == TB_CMP_SOLID)
 		return TRUE;
+	if (o->placed) { /* the whole image is in the data buffer */
+		im->ox = sx;
+		im->oy = sy;
+		return TRUE;
+	}
 	int w = e->x2 - e->x1, h = e->y2 - e->y1;
 	int x0 = 0, y0 = 0, x1 = o->pw, y1 = o->ph;
 	if (!im->repeat) { /* only what the extents read */
@@ -183,6 +201,14 @@ static Bool operand_place(xo_engine *eng, operand *o, const BoxRec *e, int sx,
 	size_t row = o->bpp == 32 ? (size_t)im->w * 4
 		     : o->bpp == 8 ? (size_t)im->w : ((size_t)im->w + 7) / 8;
 	size_t stride = (row + 3) & ~(size_t)3;
+	if (ref_ok && stride * (size_t)im->h >= XO_OPERAND_REF_BYTES) {
+		/* the rows where they are (submit_in_place) */
+		o->ref = TRUE;
+		im->a0 = (uint32_t)((size_t)y0 * o->stride +
+				    (size_t)x0 * (size_t)o->bpp / 8);
+		im->a1 = o->stride;
+		return TRUE;
+	}
 	void *dst;
 	im->a0 = tb_data_alloc(&eng->cb, stride * (size_t)im->h, &dst);
 	im->a1 = (uint32_t)stride;
@@ -209,31 +235,50 @@ static Bool quad_overlaps(const operand *o, RegionPtr region)
 	return RegionContainsRect(region, &r) != rgnOUT;
 }
 
-Bool xo_render_composite(CARD8 op, PicturePtr src, PicturePtr mask,
-			 PicturePtr dst, INT16 xs, INT16 ys, INT16 xm,
-			 INT16 ym, INT16 xd, INT16 yd, CARD16 w, CARD16 h,
-			 const char **why)
+/* Packets that read a pixmap in place (o->ref) go in a command buffer of
+ * their own whose data buffer is the pixmap's memory, submitted at once
+ * after the engine's queued buffers: the IOP's DMA reads the rows in
+ * system memory, and the request returns only after it has, so the
+ * pixmap may change or go with the next request (the host-access wait
+ * of tb_submit). */
+static Bool submit_in_place(xo_engine *eng, const operand *o, tb_cmdbuf *cb)
+{
+	tb_status st;
+
+	xo_flush(eng); /* the packets before this request run first */
+	Bool ok = tb_submit(eng->board, cb->cmd, cb->ncmd, (void *)o->bits,
+			    (size_t)o->stride * (size_t)o->ph, &st);
+	if (!ok) {
+		eng->submit_errors++;
+		ErrorF("Xtitan: COMPOSITE from a pixmap in place failed: %s "
+		       "(%s)\n", st.message, tb_error_name(st.error));
+	}
+	return ok;
+}
+
+/* xo_begin's registers, into a command buffer of one's own */
+static void begin_regs(xo_engine *eng, tb_cmdbuf *cb)
+{
+	tb_emit_reg(cb, TB_REG_DST_QUAD, (uint32_t)eng->rgba_quad);
+	tb_emit_reg(cb, TB_REG_SRC_QUAD, (uint32_t)eng->rgba_quad);
+	tb_emit_reg(cb, TB_REG_WRITE_EN, TB_WE_DATA);
+	tb_emit_reg(cb, TB_REG_CLIP_MODE, TB_CLIP_NONE);
+	tb_emit_reg(cb, TB_REG_ZFUNC, TB_Z_ALWAYS);
+}
+
+/* The composite of operands so (source) and mo (mask, kind NONE for
+ * none) from their pictures' coordinates (xs, ys), (xm, ym) onto dst at
+ * (xd, yd), w x h: pixman's region, reduction and the packets. */
+static Bool composite_operands(CARD8 op, PicturePtr src, operand *so,
+			       operand *mo, Bool ca, PicturePtr dst, INT16 xs,
+			       INT16 ys, INT16 xm, INT16 ym, INT16 xd, INT16 yd,
+			       CARD16 w, CARD16 h, const char **why)
 {
 	DrawablePtr dd = dst->pDrawable;
-	ScreenPtr screen = dd->pScreen;
-	xo_engine *eng = xo_screen_engine(screen);
-	enum tb_cmp_format dfmt;
-	operand so, mo;
-
-	*why = NULL;
-	if (op > PictOpSaturate) {
-		*why = "disjoint, conjoint or blend operator";
-		return FALSE;
-	}
-	if (dd->type != DRAWABLE_WINDOW || dst->alphaMap ||
-	    (dst->format != PICT_a8r8g8b8 && dst->format != PICT_x8r8g8b8)) {
-		*why = "destination format";
-		return FALSE;
-	}
-	dfmt = dst->format == PICT_x8r8g8b8 ? TB_CFMT_X8R8G8B8
-					    : TB_CFMT_A8R8G8B8;
-	if (!operand_of(src, &so, why) || !operand_of(mask, &mo, why))
-		return FALSE;
+	xo_engine *eng = xo_screen_engine(dd->pScreen);
+	Bool has_mask = mo->img.kind != TB_CMP_NONE;
+	enum tb_cmp_format dfmt = dst->format == PICT_x8r8g8b8
+				  ? TB_CFMT_X8R8G8B8 : TB_CFMT_A8R8G8B8;
 
 	/* pixman's region: the destination rectangle in the window's
 	 * pixman coordinates, cut by the composite clip */
@@ -252,17 +297,17 @@ Bool xo_render_composite(CARD8 op, PicturePtr src, PicturePtr mask,
 	}
 	const BoxRec *e = RegionExtents(&region);
 	/* each operand's pixman coordinates under e's corner */
-	int ssx = xs + so.xoff + (e->x1 - (dd->x + xd));
-	int ssy = ys + so.yoff + (e->y1 - (dd->y + yd));
-	int msx = xm + mo.xoff + (e->x1 - (dd->x + xd));
-	int msy = ym + mo.yoff + (e->y1 - (dd->y + yd));
-	Bool ca = mask && mask->componentAlpha;
+	int ssx = xs + so->xoff + (e->x1 - (dd->x + xd));
+	int ssy = ys + so->yoff + (e->y1 - (dd->y + yd));
+	int msx = xm + mo->xoff + (e->x1 - (dd->x + xd));
+	int msy = ym + mo->yoff + (e->y1 - (dd->y + yd));
 	enum tb_render_op bop = tb_composite_reduce(
-		op, operand_opaque(&so, e, ssx, ssy) &&
-			    (!mask || (!ca && operand_opaque(&mo, e, msx, msy))),
+		op, operand_opaque(so, e, ssx, ssy) &&
+			    (!has_mask ||
+			     (!ca && operand_opaque(mo, e, msx, msy))),
 		dfmt == TB_CFMT_X8R8G8B8);
 	if (bop == TB_RENDER_SATURATE &&
-	    (so.solid16 || mo.solid16 || (ca && mo.opaque_fmt))) {
+	    (so->solid16 || mo->solid16 || (ca && mo->opaque_fmt))) {
 		/* pixman's float path reads 16-bit solids */
 		RegionUninit(&region);
 		*why = "saturate with a 16-bit solid";
@@ -270,45 +315,129 @@ Bool xo_render_composite(CARD8 op, PicturePtr src, PicturePtr mask,
 	}
 	if (src)
 		miCompositeSourceValidate(src);
-	if (mask)
-		miCompositeSourceValidate(mask);
 	xo_begin(eng);
-	if (!operand_place(eng, &so, e, ssx, ssy) ||
-	    !operand_place(eng, &mo, e, msx, msy)) {
+	/* one operand may be read in place: the only one in system memory
+	 * that is not already in the data buffer */
+	Bool s_data = so->img.kind == TB_CMP_DATA,
+	     m_data = mo->img.kind == TB_CMP_DATA;
+	if (!operand_place(eng, so, e, ssx, ssy, !m_data) ||
+	    !operand_place(eng, mo, e, msx, msy, !s_data)) {
 		RegionUninit(&region);
 		*why = "operand too large";
 		return FALSE;
 	}
-	if (quad_overlaps(&so, &region) || quad_overlaps(&mo, &region)) {
+	if (quad_overlaps(so, &region) || quad_overlaps(mo, &region)) {
 		RegionUninit(&region);
 		*why = "window operand overlapping the destination";
 		return FALSE;
 	}
+	const operand *ref = so->ref ? so : mo->ref ? mo : NULL;
 	/* several boxes of a window holding an Id: one packet over the
 	 * extents under the clip mask (§4.4) */
 	int nbox = RegionNumRects(&region), wid = -1;
 	WindowPtr win = (WindowPtr)dd;
-	if (nbox > 1 && RegionEqual(dst->pCompositeClip, &win->clipList))
+	if (!ref && nbox > 1 &&
+	    RegionEqual(dst->pCompositeClip, &win->clipList))
 		wid = xo_clip_id(eng, &win->clipList);
 	const BoxRec *b = wid >= 0 ? e : RegionRects(&region);
 	if (wid >= 0) {
 		xo_clip_begin(eng, wid);
 		nbox = 1;
 	}
+	tb_cmdbuf own;
+	tb_cmdbuf *cb = &eng->cb;
+	if (ref) {
+		tb_cmdbuf_init(&own);
+		cb = &own;
+		begin_regs(eng, cb);
+	}
 	for (int k = 0; k < nbox; k++, b++) {
-		tb_cmp_image s = so.img, m = mo.img;
+		tb_cmp_image si = so->img, mi = mo->img;
 		int dx = b->x1 - e->x1, dy = b->y1 - e->y1;
-		s.ox += dx;
-		s.oy += dy;
-		m.ox += dx;
-		m.oy += dy;
-		tb_emit_composite(&eng->cb, bop, b->x1, b->y1, b->x2 - b->x1,
-				  b->y2 - b->y1, dfmt, &s,
-				  mask ? &m : NULL, ca);
+		si.ox += dx;
+		si.oy += dy;
+		mi.ox += dx;
+		mi.oy += dy;
+		tb_emit_composite(cb, bop, b->x1, b->y1, b->x2 - b->x1,
+				  b->y2 - b->y1, dfmt, &si,
+				  has_mask ? &mi : NULL, ca);
 	}
 	if (wid >= 0)
 		xo_clip_end(eng);
 	RegionUninit(&region);
-	xo_maybe_flush(eng);
+	if (ref) {
+		submit_in_place(eng, ref, cb);
+		tb_cmdbuf_fini(cb);
+		return TRUE;
+	}
+	/* hand the buffer to the engine while it is below the size the
+	 * engine's buffers keep when emptied (TB_CMDBUF_KEEP_BYTES): a
+	 * larger one is freed and grown again, page by page, for the next
+	 * (glyph masks and pixmap rows fill it fast) */
+	if (eng->cb.ndata > XO_RENDER_FLUSH_BYTES)
+		xo_flush(eng);
+	else
+		xo_maybe_flush(eng);
 	return TRUE;
+}
+
+/* The checks every composite onto a window makes first. */
+static Bool composite_ok(CARD8 op, PicturePtr dst, const char **why)
+{
+	DrawablePtr dd = dst->pDrawable;
+
+	*why = NULL;
+	if (op > PictOpSaturate) {
+		*why = "disjoint, conjoint or blend operator";
+		return FALSE;
+	}
+	if (dd->type != DRAWABLE_WINDOW || dst->alphaMap ||
+	    (dst->format != PICT_a8r8g8b8 && dst->format != PICT_x8r8g8b8)) {
+		*why = "destination format";
+		return FALSE;
+	}
+	return TRUE;
+}
+
+Bool xo_render_composite(CARD8 op, PicturePtr src, PicturePtr mask,
+			 PicturePtr dst, INT16 xs, INT16 ys, INT16 xm,
+			 INT16 ym, INT16 xd, INT16 yd, CARD16 w, CARD16 h,
+			 const char **why)
+{
+	operand so, mo;
+
+	if (!composite_ok(op, dst, why) || !operand_of(src, &so, why) ||
+	    !operand_of(mask, &mo, why))
+		return FALSE;
+	if (mask)
+		miCompositeSourceValidate(mask);
+	return composite_operands(op, src, &so, &mo,
+				  mask && mask->componentAlpha, dst, xs, ys,
+				  xm, ym, xd, yd, w, h, why);
+}
+
+Bool xo_render_source_ok(CARD8 op, PicturePtr src, PicturePtr dst,
+			 const char **why)
+{
+	operand so;
+
+	return composite_ok(op, dst, why) && operand_of(src, &so, why);
+}
+
+Bool xo_render_composite_data(CARD8 op, PicturePtr src,
+			      const tb_cmp_image *mask, Bool ca,
+			      PicturePtr dst, INT16 xs, INT16 ys, INT16 xd,
+			      INT16 yd, CARD16 w, CARD16 h, const char **why)
+{
+	operand so, mo;
+
+	if (!composite_ok(op, dst, why) || !operand_of(src, &so, why))
+		return FALSE;
+	memset(&mo, 0, sizeof(mo));
+	mo.img = *mask;
+	mo.placed = TRUE;
+	mo.pw = mask->w;
+	mo.ph = mask->h;
+	return composite_operands(op, src, &so, &mo, ca, dst, xs, ys, 0, 0,
+				  xd, yd, w, h, why);
 }

@@ -123,6 +123,132 @@ static void glyphs_no_mask(CARD8 op, PicturePtr src, PicturePtr dst,
 	}
 }
 
+/* Saturating ADD of glyph g (picture gp, its corner at (gx, gy) of the
+ * mask) into a mask of format mfmt (a8 or a8r8g8b8) at bits / stride,
+ * w x h: what pixman's ADD of the glyph (an alpha-only glyph into a mask
+ * with colour channels through a white source) computes, since neither
+ * multiplies (white IN a = a exactly). FALSE when the glyph's format is
+ * not a8, a1 or a8r8g8b8 (the caller uses pixman then). */
+static Bool add_glyph_direct(PicturePtr gp, const GlyphRec *g, int gx,
+			     int gy, uint8_t *bits, size_t stride, int w,
+			     int h, CARD32 mfmt)
+{
+	PixmapPtr gpix = (PixmapPtr)gp->pDrawable;
+	CARD32 gf = gp->format;
+	if ((gf != PICT_a8 && gf != PICT_a1 && gf != PICT_a8r8g8b8) ||
+	    gpix->drawable.bitsPerPixel != PIXMAN_FORMAT_BPP(gf))
+		return FALSE;
+	Bool argb_mask = mfmt == PICT_a8r8g8b8;
+	int x0 = max(gx, 0), x1 = min(gx + (int)gpix->drawable.width, w);
+	int y0 = max(gy, 0), y1 = min(gy + (int)gpix->drawable.height, h);
+	(void)g;
+	for (int y = y0; y < y1; y++) {
+		const uint8_t *grow = (const uint8_t *)gpix->devPrivate.ptr +
+				      (size_t)(y - gy) * (size_t)gpix->devKind;
+		uint8_t *mrow = bits + (size_t)y * stride;
+		for (int x = x0; x < x1; x++) {
+			int k = x - gx;
+			if (gf == PICT_a8r8g8b8) {
+				const uint8_t *sp = grow + 4 * k;
+				if (argb_mask) {
+					uint8_t *dp = mrow + 4 * x;
+					for (int c = 0; c < 4; c++) {
+						unsigned v = dp[c] + sp[c];
+						dp[c] = (uint8_t)(v > 255 ? 255 : v);
+					}
+				} else {
+					unsigned v = mrow[x] + sp[3];
+					mrow[x] = (uint8_t)(v > 255 ? 255 : v);
+				}
+				continue;
+			}
+			unsigned a = gf == PICT_a8 ? grow[k]
+				     : (grow[k >> 3] >> (k & 7) & 1) * 255u;
+			if (!a)
+				continue;
+			if (argb_mask) {
+				uint8_t *dp = mrow + 4 * x;
+				for (int c = 0; c < 4; c++) {
+					unsigned v = dp[c] + a;
+					dp[c] = (uint8_t)(v > 255 ? 255 : v);
+				}
+			} else {
+				unsigned v = mrow[x] + a;
+				mrow[x] = (uint8_t)(v > 255 ? 255 : v);
+			}
+		}
+	}
+	return TRUE;
+}
+
+/* The mask of the glyphs' extents e built in the engine's data buffer
+ * (system memory the IOP's DMA reads) and the source composited through
+ * it on the board: no scratch pixmap, picture or copy. FALSE (nothing
+ * drawn) when the board cannot do the composite; the caller then goes
+ * the way of a mask picture. */
+static Bool glyphs_in_data(CARD8 op, PicturePtr src, PicturePtr dst,
+			   PictFormatPtr mf, CARD32 mfmt, const BoxRec *e,
+			   INT16 xs, INT16 ys, int nlist, GlyphListPtr list,
+			   GlyphPtr *glyphs)
+{
+	ScreenPtr screen = dst->pDrawable->pScreen;
+	xo_engine *eng = xo_screen_engine(screen);
+	const char *why;
+	int w = e->x2 - e->x1, h = e->y2 - e->y1;
+	int bpp = PIXMAN_FORMAT_BPP(mfmt);
+	size_t stride = ((size_t)w * (size_t)bpp + 31) / 32 * 4;
+
+	if (mfmt == PICT_a1 || stride * (size_t)h > (16u << 20) ||
+	    !xo_render_source_ok(op, src, dst, &why))
+		return FALSE;
+	void *p;
+	uint32_t off = tb_data_alloc(&eng->cb, stride * (size_t)h, &p);
+	pixman_image_t *mi = NULL;
+	int x = 0, y = 0;
+	GlyphListPtr l = list;
+	GlyphPtr *gl = glyphs;
+	for (int nl = nlist; nl--; l++) {
+		x += l->xOff;
+		y += l->yOff;
+		for (int n = l->len; n--; gl++) {
+			GlyphPtr g = *gl;
+			PicturePtr gp = GetGlyphPicture(g, screen);
+			int gx = x - g->info.x - e->x1, gy = y - g->info.y - e->y1;
+			if (gp && gp->pDrawable &&
+			    !add_glyph_direct(gp, g, gx, gy, p, stride, w, h,
+					      mfmt)) {
+				/* another glyph format: pixman's ADD */
+				if (!mi)
+					mi = pixman_image_create_bits(
+						(pixman_format_code_t)mfmt, w,
+						h, p, (int)stride);
+				struct _GlyphList one = { .xOff = (INT16)x,
+							  .yOff = (INT16)y,
+							  .len = 1 };
+				if (!mi || !add_glyphs(screen, mi, mfmt, -e->x1,
+						       -e->y1, 1, &one, gl)) {
+					if (mi)
+						pixman_image_unref(mi);
+					return FALSE;
+				}
+			}
+			x += g->info.xOff;
+			y += g->info.yOff;
+		}
+	}
+	if (mi)
+		pixman_image_unref(mi);
+	tb_cmp_image m = { .kind = TB_CMP_DATA,
+			   .fmt = mfmt == PICT_a8 ? TB_CFMT_A8
+							  : TB_CFMT_A8R8G8B8,
+			   .a0 = off, .a1 = (uint32_t)stride, .w = w, .h = h };
+	Bool ca = PICT_FORMAT_A(mf->format) && PICT_FORMAT_RGB(mf->format);
+	return xo_render_composite_data(op, src, &m, ca, dst,
+					xs + e->x1 - list->xOff,
+					ys + e->y1 - list->yOff, e->x1, e->y1,
+					w, h, &why);
+}
+
 Bool xo_render_glyphs(CARD8 op, PicturePtr src, PicturePtr dst,
 		      PictFormatPtr mf, INT16 xs, INT16 ys, int nlist,
 		      GlyphListPtr list, GlyphPtr *glyphs, const char **why)
@@ -143,6 +269,9 @@ Bool xo_render_glyphs(CARD8 op, PicturePtr src, PicturePtr dst,
 		return FALSE;
 	}
 	if (!glyph_extents(screen, nlist, list, glyphs, &e))
+		return TRUE;
+	if (glyphs_in_data(op, src, dst, mf, mfmt, &e, xs, ys, nlist, list,
+			   glyphs))
 		return TRUE;
 	int w = e.x2 - e.x1, h = e.y2 - e.y1;
 	PixmapPtr pix = (*screen->CreatePixmap)(screen, w, h, mf->depth,

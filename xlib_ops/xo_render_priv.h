@@ -22,6 +22,21 @@ Bool xo_render_composite(CARD8 op, PicturePtr src, PicturePtr mask,
 			 INT16 ym, INT16 xd, INT16 yd, CARD16 w, CARD16 h,
 			 const char **why);
 
+/* Whether a composite of src onto dst (a window in the engine) with op
+ * may go to the board as far as the source decides (FALSE with the
+ * reason in *why): callers that build a mask first ask before. */
+Bool xo_render_source_ok(CARD8 op, PicturePtr src, PicturePtr dst,
+			 const char **why);
+
+/* xo_render_composite with the mask already in the engine's data buffer
+ * (mask: a DATA image, its pixel (0, 0) under destination (xd, yd); ca:
+ * component alpha), as the host builds glyph and trapezoid masks there
+ * (the DMA reads them in system memory; no picture, no copy). */
+Bool xo_render_composite_data(CARD8 op, PicturePtr src,
+			      const tb_cmp_image *mask, Bool ca,
+			      PicturePtr dst, INT16 xs, INT16 ys, INT16 xd,
+			      INT16 yd, CARD16 w, CARD16 h, const char **why);
+
 /* CompositeGlyphs onto dst (a window in the engine) as fbGlyphs does,
  * its composites through CompositePicture (xo_render_glyphs.c); FALSE
  * with the reason in *why when it cannot (a mask format other than a8,
