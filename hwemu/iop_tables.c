@@ -139,7 +139,10 @@ static int tables_used(const struct tb_instr *in, const struct tb_pl *pl,
 			slot[0] = (m >> 4) & 15;
 			return 1;
 		case TB_SHADE_TEXTURE:
-			kind[0] = TB_TABLE_TEXTURE;
+			/* UV_OUT (§4.6 summed area) reads no texel: the
+			 * texture is in system memory */
+			kind[0] = (m & TB_POLY_MODE_UV_OUT) ? TB_TABLE_KIND_COUNT
+							    : TB_TABLE_TEXTURE;
 			slot[0] = (m >> 8) & 7;
 			kind[1] = TB_TABLE_INVERSE;
 			slot[1] = 0;

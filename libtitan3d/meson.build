@@ -32,6 +32,7 @@ if x11_t3d.found() and xext_t3d.found()
     't3d_sphere.c',
     't3d_texture.c',
     't3d_pseudo.c',
+    't3d_summed_area.c',
     't3d_composite.c',
     't3d_antialias.c',
     't3d_multipass.c',

@@ -176,6 +176,7 @@ void t3d_context_destroy(t3d_context *ctx)
 	t3d_pack_fini(&ctx->pk);
 	free(ctx->lut);
 	t3d_pseudo_free(ctx);
+	t3d_summed_area_free(ctx);
 	free(ctx);
 }
 

@@ -82,6 +82,11 @@ struct t3d_context {
 	int pseudo_x, pseudo_y;
 	bool pseudo;
 	double index;
+	/* summed-area texture (t3d_summed_area.c, §4.6): the image's
+	 * summed-area tables in system memory and the pass being drawn */
+	uint32_t *sat;
+	int sat_w, sat_h;
+	int sa_pass; /* T3D_SA_* */
 	/* compositing (t3d_composite.c) */
 	double alpha;
 	bool blend;
@@ -110,6 +115,18 @@ struct t3d_context {
 	uint32_t fence_seq;
 	uint64_t n_tri, n_quad, n_seg, n_sphere, n_clipped, n_culled;
 };
+
+/* the passes of t3d_summed_area_scene: shading, inverse mapping */
+enum { T3D_SA_NONE = 0, T3D_SA_SHADE = 1, T3D_SA_UV = 2 };
+void t3d_summed_area_free(t3d_context *ctx);
+/* the mean texel of a box of the wrapped image (u0, v0 any, 1 <= wu <=
+ * width, 1 <= wv <= height) */
+uint32_t t3d_summed_area_box(const t3d_context *ctx, int u0, int v0, int wu,
+			     int wv);
+/* each pixel of a w x h u | v << 16 read-back filtered (0xffffffff where
+ * there is no surface, and stays so) */
+void t3d_summed_area_filter(const t3d_context *ctx, const uint32_t *uv,
+			    int w, int h, uint32_t *out);
 
 /* screen-space winding of a projected polygon: > 0 is a front face
  * (counter-clockwise in the y-up view, OpenGL's default) */

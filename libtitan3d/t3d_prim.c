@@ -64,7 +64,8 @@ static uint32_t line_flags(const t3d_context *ctx)
 static void segment(t3d_context *ctx, t3d_cvert a, t3d_cvert b, double bias,
 		    const double *rgb)
 {
-	if (ctx->pass_opaque || !t3d_clip_line(&a, &b))
+	if (ctx->pass_opaque || ctx->sa_pass == T3D_SA_UV ||
+	    !t3d_clip_line(&a, &b))
 		return;
 	t3d_svert s[2];
 	t3d_project(&ctx->vp, &a, &s[0]);
@@ -125,7 +126,20 @@ static void triangle(t3d_context *ctx, const t3d_svert *a,
 	t3d_svert v[3] = { *a, *b, *c };
 	t3d_poly_setup s;
 
-	if (ctx->tex_slot >= 0) {
+	if (ctx->tex_slot == T3D_SUMMED_AREA && ctx->sa_pass == T3D_SA_UV) {
+		/* the summed-area mode's inverse mapping (§4.6): the
+		 * divided u, v for the host, no texture table */
+		if (t3d_texture_ready(ctx))
+			return;
+		if (t3d_setup_texture(&ctx->vp, v, &s)) {
+			z_offset(ctx, &s);
+			t3d_pack_polygon_ext(&ctx->pk, &s, TB_SHADE_TEXTURE |
+					     TB_POLY_MODE_UV_OUT);
+			ctx->n_tri++;
+		}
+		return;
+	}
+	if (ctx->tex_slot >= 0 && ctx->tex_slot < T3D_SUMMED_AREA) {
 		if (t3d_texture_ready(ctx))
 			return;
 		if (t3d_setup_texture(&ctx->vp, v, &s)) {
@@ -252,6 +266,14 @@ static void polygon(t3d_context *ctx, const t3d_cvert *vin, int n)
 {
 	t3d_cvert flat[4];
 	const t3d_cvert *v = vin;
+
+	/* the summed-area inverse mapping draws its own surfaces' fill */
+	if (ctx->sa_pass == T3D_SA_UV) {
+		if (ctx->tex_slot == T3D_SUMMED_AREA &&
+		    (ctx->poly_mode & T3D_FILL))
+			fill(ctx, vin, n);
+		return;
+	}
 
 	if (ctx->flat) {
 		/* one colour, the last vertex's (OpenGL's provoking vertex):
@@ -390,6 +412,10 @@ void t3d_vertex3f(t3d_context *ctx, double x, double y, double z)
 	double size = ctx->lookup2d ? 255 : ctx->tex_slot == 0 ? 256 : 64;
 	v.uv[0] = ctx->texcoord[0] * size;
 	v.uv[1] = ctx->texcoord[1] * size;
+	if (ctx->tex_slot == T3D_SUMMED_AREA && !ctx->lookup2d) {
+		v.uv[0] = ctx->texcoord[0] * ctx->sat_w;
+		v.uv[1] = ctx->texcoord[1] * ctx->sat_h;
+	}
 	if (ctx->pseudo && ctx->tex_slot < 0 && !ctx->lookup2d)
 		v.uv[0] = ctx->index; /* the pseudo-colour index (§4.2) */
 	t3d_mat_apply(t3d_mstack_top(&ctx->stack[T3D_PROJECTION]), eye, v.clip);

@@ -176,6 +176,8 @@ int t3d_sphere(t3d_context *ctx, double x, double y, double z, double radius)
 				"T3D_BUFFER_TABLE2)");
 	if (!(radius > 0))
 		return t3d_fail(ctx, T3D_EARG, "sphere radius %g", radius);
+	if (ctx->sa_pass == T3D_SA_UV) /* no summed-area surface */
+		return ctx->err;
 	if (ctx->pass_opaque) /* the transparency bound: polygons only */
 		return ctx->err;
 	const double *mv = t3d_mstack_top(&ctx->stack[T3D_MODELVIEW]);

@@ -72,6 +72,14 @@ int t3d_texture(t3d_context *ctx, int slot)
 		ctx->tex_slot = -1;
 		return T3D_OK;
 	}
+	if (slot == T3D_SUMMED_AREA) { /* t3d_summed_area.c */
+		if (!ctx->sat || !(ctx->buffers & T3D_BUFFER_TABLE))
+			return t3d_fail(ctx, T3D_ESTATE, "summed-area texture "
+					"needs an image (t3d_summed_area_image) "
+					"and T3D_BUFFER_TABLE");
+		ctx->tex_slot = slot;
+		return T3D_OK;
+	}
 	if (need(ctx))
 		return ctx->err;
 	if (slot > 7 || !ctx->tex_loaded[slot])

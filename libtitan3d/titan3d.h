@@ -179,6 +179,25 @@ int t3d_sphere(t3d_context *ctx, double x, double y, double z,
 int t3d_texture_image(t3d_context *ctx, int slot, const uint32_t *texels);
 int t3d_texture(t3d_context *ctx, int slot);
 void t3d_texcoord2f(t3d_context *ctx, double s, double t);
+/* Summed-area texture (§4.6, "filtered texture using summed area lookup
+ * in system memory"): t3d_summed_area_image keeps a w x h image (1..4096
+ * each way, 0xAARRGGBB) as summed-area tables in system memory;
+ * t3d_summed_area_scene(ctx, draw, arg) calls draw (which draws the scene
+ * without clearing) twice: the shading pass, where polygons drawn after
+ * t3d_texture(ctx, T3D_SUMMED_AREA) are shaded as untextured ones (lit,
+ * coloured), and the inverse-mapping pass, where only those polygons are
+ * drawn again, in the board's u, v output mode into the buildup buffer
+ * (EQUAL depth test: the visible ones); then reads the coordinates back,
+ * averages per pixel a box of the image as large as the pixel's
+ * footprint (t3d_texcoord2f: 0..1 across the image, >= 0, wrapping) and
+ * multiplies the window by it (a pixel multiply, §4.5). Needs the depth
+ * test on, T3D_BUFFER_Z, T3D_BUFFER_BUILDUP and T3D_BUFFER_TABLE; outside
+ * the scene function such polygons are drawn shaded only. */
+#define T3D_SUMMED_AREA 8
+int t3d_summed_area_image(t3d_context *ctx, int w, int h,
+			  const uint32_t *texels);
+int t3d_summed_area_scene(t3d_context *ctx,
+			  void (*draw)(t3d_context *ctx, void *arg), void *arg);
 /* 2D lookup (§4.6): with t3d_lookup2d on, each vertex's t3d_texcoord2f
  * (s, t), 0..1, are two scene attributes interpolated across the polygon
  * and looked up in a 256 x 256 colour table (entry t * 255 << 8 | s *

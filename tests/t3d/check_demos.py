@@ -128,6 +128,30 @@ def texture(img):
     result(far > near, "texture: more texel changes per row near the horizon (%d) than near the viewer (%d)" % (far, near))
 
 
+def texture_summed_area(point, sa):
+    """texture --summed-area: the same scene with the texture filtered
+    from summed-area tables (§4.6): the sky is the same, the rows just
+    below the horizon (many texels a pixel) are far smoother than the
+    point-sampled ones, the rows near the viewer about as detailed"""
+    w, h, _ = point
+
+    def rough(img, y0, y1):
+        s = 0
+        for y in range(y0, y1):
+            row = [px(img, x, y) for x in range(w)]
+            s += sum(max(abs(a[i] - b[i]) for i in range(3))
+                     for a, b in zip(row, row[1:]))
+        return s
+    sky = all(px(point, x, y) == px(sa, x, y) for x in range(0, w, 7)
+              for y in range(0, 100, 7))
+    far_p, far_s = rough(point, 205, 215), rough(sa, 205, 215)
+    near_p, near_s = rough(point, 420, 470), rough(sa, 420, 470)
+    result(sky and far_s < 0.5 * far_p and abs(near_s - near_p) < 0.1 * near_p,
+           "texture --summed-area: the sky unchanged, the rows below the horizon "
+           "smoothed (neighbour differences %d, point sampled %d), the near rows "
+           "as detailed (%d, %d)" % (far_s, far_p, near_s, near_p))
+
+
 def lookup2d(img, frames):
     """demos/lookup2d.c's plate: its hot spot (0.6, -0.4) projects, by
     this file's own camera (translate 0,0,-5.5, rotate -55 about x, then
@@ -188,6 +212,8 @@ def main():
     molecule(load(os.path.join(d, "molecule.png")), frames)
     wireframe(load(os.path.join(d, "wireframe.png")), load(os.path.join(d, "wireframe-nocue.png")))
     texture(load(os.path.join(d, "texture.png")))
+    texture_summed_area(load(os.path.join(d, "texture.png")),
+                        load(os.path.join(d, "texture-sa.png")))
     lookup2d(load(os.path.join(d, "lookup2d.png")), frames)
     return 1 if demo_check.failures else 0
 

@@ -147,7 +147,10 @@ static void test_uv_out(void **state)
 		tb_linfn u = { 5150 << 12, 0, -(int64_t)X0 * (5150 << 12) };
 		tb_linfn v = { 0, 1200 << 12, -(int64_t)Y0 * (1200 << 12) };
 		tb_linfn q = { 15 << 12, 0, (int64_t)(1024 - 15 * X0) << 12 };
+		/* slot 5 is not loaded: the texture of the summed-area
+		 * mode is in system memory, only the inverse table is read */
 		tb_emit_polygon_ext(&t.cb, 0xf, TB_SHADE_TEXTURE |
+				    TB_POLY_MODE_TEXTURE_SLOT(5) |
 				    TB_POLY_MODE_UV_OUT, X0, Y0, X1 - X0 + 1,
 				    Y1 - Y0 + 1, e, 4, &u, &v, &q, NULL, NULL);
 		tu_run(&t);
