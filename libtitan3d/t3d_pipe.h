@@ -168,6 +168,14 @@ bool t3d_setup_quad(const t3d_vport *vp, const t3d_svert v[4],
  * window. */
 void t3d_setup_line(const t3d_vport *vp, const t3d_svert *a,
 		    const t3d_svert *b, double grow, tb_line_seg *out);
+/* A polygon edge p -> q as a POLYLINE OUTLINE segment (§4.2, Figure 11):
+ * d the edge's normalised function, positive inside, p0 and p1 the
+ * adjacent edges o -> p and q -> r (positive inside), colour and depth
+ * along p -> q, the vertices at their pixel centres as t3d_setup_line
+ * puts them; the polygon counter-clockwise as a viewer sees it. */
+void t3d_setup_outline(const t3d_vport *vp, const t3d_svert *o,
+		       const t3d_svert *p, const t3d_svert *q,
+		       const t3d_svert *r, double grow, tb_line_seg *out);
 
 /* ---- t3d_pack.c: packets and batches ---- */
 

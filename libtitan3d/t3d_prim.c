@@ -262,6 +262,53 @@ static void fill(t3d_context *ctx, const t3d_cvert *in, int n)
 		triangle(ctx, &s[0], &s[i], &s[i + 1]);
 }
 
+/* Anti-aliased outlines (§4.2, Figure 11) of a polygon inside the view
+ * volume: each edge an OUTLINE segment whose end functions are the
+ * adjacent edges, so the filter index in a corner is the smaller distance
+ * inside both edges and the larger outside both (no highlighted or
+ * notched corners, as two line ends would give). False for a polygon
+ * that needs clipping (its edges are drawn as anti-aliased lines). */
+static bool aa_outline(t3d_context *ctx, const t3d_cvert *v, int n,
+		       double bias, const double *rgb)
+{
+	t3d_svert s[4];
+
+	if (ctx->pass_opaque || ctx->sa_pass == T3D_SA_UV)
+		return true; /* lines are not drawn in these passes */
+	for (int i = 0; i < n; i++)
+		if (t3d_clip_code(v[i].clip))
+			return false;
+	for (int i = 0; i < n; i++) {
+		t3d_project(&ctx->vp, &v[i], &s[i]);
+		s[i].z = s[i].z > bias ? s[i].z - bias : 0;
+		if (rgb)
+			for (int k = 0; k < 3; k++)
+				s[i].rgb[k] = 255 * rgb[k];
+	}
+	int64_t turn = t3d_winding(s, n);
+	if (turn == 0)
+		return false;
+	if (turn < 0) /* clockwise as seen: the other way round */
+		for (int i = 0; i < n / 2; i++) {
+			t3d_svert t = s[i];
+			s[i] = s[n - 1 - i];
+			s[n - 1 - i] = t;
+		}
+	if (t3d_linetab_load(ctx))
+		return true;
+	double grow = ctx->line_width / 2.0 + ctx->aa_radius;
+	uint32_t filter = (uint32_t)(ctx->aa_radius * 65536);
+	for (int i = 0; i < n; i++) {
+		tb_line_seg seg;
+		t3d_setup_outline(&ctx->vp, &s[(i + n - 1) % n], &s[i],
+				  &s[(i + 1) % n], &s[(i + 2) % n], grow, &seg);
+		t3d_pack_segment(&ctx->pk, line_flags(ctx) | TB_POLYLINE_OUTLINE,
+				 filter, &seg);
+		ctx->n_seg++;
+	}
+	return true;
+}
+
 static void polygon(t3d_context *ctx, const t3d_cvert *vin, int n)
 {
 	t3d_cvert flat[4];
@@ -301,6 +348,9 @@ static void polygon(t3d_context *ctx, const t3d_cvert *vin, int n)
 	}
 	bool both = ctx->poly_mode & T3D_FILL;
 	double bias = both && ctx->depth ? T3D_OUTLINE_BIAS : 0;
+	if (ctx->aa && aa_outline(ctx, v, n, bias, both ? ctx->outline_rgb :
+						       NULL))
+		return;
 	for (int i = 0; i < n; i++)
 		segment(ctx, v[i], v[(i + 1) % n], bias,
 			both ? ctx->outline_rgb : NULL);

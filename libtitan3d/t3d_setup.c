@@ -284,3 +284,63 @@ void t3d_setup_line(const t3d_vport *vp, const t3d_svert *a,
 	out->w = x1 - out->x + 1;
 	out->h = y1 - out->y + 1;
 }
+
+static void pixel_of(const t3d_vport *vp, const t3d_svert *v, int xy[2])
+{
+	int x = floor_div((int64_t)v->x + T3D_SUBPIXEL / 2, T3D_SUBPIXEL);
+	int y = floor_div((int64_t)v->y + T3D_SUBPIXEL / 2, T3D_SUBPIXEL);
+	xy[0] = x < 0 ? 0 : x >= vp->win_w ? vp->win_w - 1 : x;
+	xy[1] = y < 0 ? 0 : y >= vp->win_h ? vp->win_h - 1 : y;
+}
+
+void t3d_setup_outline(const t3d_vport *vp, const t3d_svert *o,
+		       const t3d_svert *p, const t3d_svert *q,
+		       const t3d_svert *r, double grow, tb_line_seg *out)
+{
+	int O[2], P[2], Q[2], R[2], rgb[3] = { 0, 0, 0 };
+	tb_line_seg e;
+
+	/* box, colour and depth as the line p -> q has them */
+	t3d_setup_line(vp, p, q, grow, out);
+	pixel_of(vp, o, O);
+	pixel_of(vp, p, P);
+	pixel_of(vp, q, Q);
+	pixel_of(vp, r, R);
+	tb_outline_setup(&e, O, P, Q, R, grow, rgb, 0);
+	out->d = e.d;
+	out->p0 = e.p0;
+	out->p1 = e.p1;
+	/* outside a corner the filter takes the larger distance, so what
+	 * it draws reaches to where both edges are 'grow' away: beyond the
+	 * vertex by grow / sin(half the angle) (at most 8 grow) */
+	int x0 = out->x, y0 = out->y, x1 = out->x + out->w - 1;
+	int y1 = out->y + out->h - 1;
+	const tb_linfn *adj[2] = { &e.p0, &e.p1 };
+	const int *at[2] = { P, Q };
+	for (int k = 0; k < 2; k++) {
+		double a1 = e.d.a, b1 = e.d.b, a2 = adj[k]->a, b2 = adj[k]->b;
+		double det = a1 * b2 - b1 * a2, g = -grow * 65536;
+		if (fabs(det) < 1e-9 * 65536.0 * 65536.0)
+			continue;
+		/* the offset lines through the vertex's pixel centre */
+		double dx = (g * b2 - b1 * g) / det, dy = (a1 * g - g * a2) / det;
+		double len = hypot(dx, dy), lim = 8 * grow;
+		if (len > lim) {
+			dx *= lim / len;
+			dy *= lim / len;
+		}
+		int cx = (int)floor(at[k][0] + dx), cy = (int)floor(at[k][1] + dy);
+		x0 = cx < x0 ? cx : x0;
+		y0 = cy < y0 ? cy : y0;
+		x1 = cx + 1 > x1 ? cx + 1 : x1;
+		y1 = cy + 1 > y1 ? cy + 1 : y1;
+	}
+	x0 = x0 < 0 ? 0 : x0;
+	y0 = y0 < 0 ? 0 : y0;
+	x1 = x1 >= vp->win_w ? vp->win_w - 1 : x1;
+	y1 = y1 >= vp->win_h ? vp->win_h - 1 : y1;
+	out->x = x0;
+	out->y = y0;
+	out->w = x1 - x0 + 1;
+	out->h = y1 - y0 + 1;
+}

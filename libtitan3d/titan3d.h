@@ -137,7 +137,8 @@ int t3d_end(t3d_context *ctx);
 
 /* polygons: fill, outline or both (Figure 9); outlines are POLYLINE
  * segments in the outline colour (fill+outline) or the vertex colours
- * (outline only), drawn slightly in front of the fill */
+ * (outline only), drawn slightly in front of the fill; anti-aliased with
+ * t3d_line_antialias, by the corner rules of Figure 11 */
 #define T3D_FILL 0x1u
 #define T3D_OUTLINE 0x2u
 int t3d_polygon_mode(t3d_context *ctx, unsigned mode);

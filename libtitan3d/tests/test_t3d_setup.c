@@ -353,6 +353,43 @@ static void test_line_setup(void **state)
 	assert_true(llabs(r - 127) <= 1);
 }
 
+/* An outline edge (§4.2, Figure 11) of the square (100, 100) .. (200,
+ * 160), counter-clockwise as seen: the top edge from (200, 100) to (100,
+ * 100), its neighbours the right and left edges. d and the adjacent
+ * edges' functions are distances positive inside; the box reaches the
+ * points outside both corners where both edges are 'grow' away. */
+static void test_outline_setup(void **state)
+{
+	t3d_vport vp = vp640();
+	t3d_svert o = sv(200, 160, 0, 0, 0, 0), p = sv(200, 100, 0, 0, 0, 0);
+	t3d_svert q = sv(100, 100, 0, 0, 0, 0), r = sv(100, 160, 0, 0, 0, 0);
+	tb_line_seg s;
+
+	(void)state;
+	t3d_setup_outline(&vp, &o, &p, &q, &r, 2, &s);
+	assert_int_equal(t3d_linfn_eval(&s.d, 150, 103, 16), 3);
+	assert_int_equal(t3d_linfn_eval(&s.d, 150, 97, 16), -3);
+	/* p0 the right edge (x = 200), p1 the left (x = 100), both inside */
+	assert_int_equal(t3d_linfn_eval(&s.p0, 190, 120, 16), 10);
+	assert_int_equal(t3d_linfn_eval(&s.p1, 130, 120, 16), 30);
+	assert_int_equal(t3d_linfn_eval(&s.p1, 98, 120, 16), -2);
+	/* right angles: the corner points (202, 98) and (98, 98) */
+	assert_int_equal(s.x, 98);
+	assert_int_equal(s.y, 98);
+	assert_true(s.x + s.w - 1 >= 202);
+	assert_true(s.y + s.h - 1 >= 102);
+	/* an acute corner reaches further: the top edge b -> a of the
+	 * triangle a, c, b with 30 degrees at b = (300, 100) */
+	t3d_svert a = sv(100, 100, 0, 0, 0, 0), b = sv(300, 100, 0, 0, 0, 0);
+	t3d_svert c = sv(300 - 200 * cos(M_PI / 6), 100 + 200 * sin(M_PI / 6),
+			 0, 0, 0, 0);
+	t3d_setup_outline(&vp, &c, &b, &a, &c, 2, &s);
+	assert_int_equal(t3d_linfn_eval(&s.d, 200, 104, 16), 4);
+	/* grow / sin(15 degrees) = 7.7 pixels past the vertex along the
+	 * bisector, 7.5 of them in x */
+	assert_true(s.x + s.w - 1 >= 307);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -365,6 +402,7 @@ int main(void)
 		cmocka_unit_test(test_texture_perspective),
 		cmocka_unit_test(test_alpha),
 		cmocka_unit_test(test_line_setup),
+		cmocka_unit_test(test_outline_setup),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
