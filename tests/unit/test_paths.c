@@ -368,6 +368,9 @@ static const char *rand_instr(tb_cmdbuf *cb, struct pair *p)
 				(rr(0, 2) ? 0 : TB_POLY_MODE_OVER) |
 				(rr(0, 3) ? 0 : TB_POLY_MODE_UV_OUT) |
 				TB_POLY_MODE_PASS(rr(0, 2) ? 0 : rr(1, 4));
+		/* pseudo colour through the window Id's entry (§4.2) */
+		if (TB_POLY_MODE_SHADE(mode) == TB_SHADE_PSEUDO && !rr(0, 2))
+			mode = (mode & ~0xf0u) | TB_POLY_MODE_PSEUDO_WID;
 		int64_t attr[5][3];
 		for (int k = 0; k < 3; k++) {
 			attr[0][k] = rnd() % (1u << 28);
@@ -561,6 +564,9 @@ static void pair_open(struct pair *p_, tb_cmdbuf *cbp)
 				   p.quad[3], 64 * (int)(k % 16),
 				   400 + 64 * (int)(k / 16), off);
 	}
+	/* the Ids the random WINDOW_ID takes, each on a pseudo-colour table */
+	for (int wid = 0; wid < 4; wid++)
+		tb_emit_wid_pseudo(&cb, wid, true, rr(0, 15));
 	submit_both(&p, &cb, 0, "setup");
 	compare(&p, 0, "setup");
 	*p_ = p;
