@@ -15,6 +15,8 @@ xtitan_sources = files(
   'titan_screen.c',
   'titan_video.c',
   'titan_visuals.c',
+  'titan_stereo.c',
+  'titan_stereo_ext.c',
   'ext3d/titan3d.c',
   'ext3d/titan3d_context.c',
   'ext3d/titan3d_pseudo.c',

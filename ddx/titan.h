@@ -13,6 +13,7 @@
 
 #include "scrnintstr.h"
 #include "colormapst.h"
+#include "resource.h"
 
 #include "titan/board.h"
 #include "xo.h"
@@ -42,6 +43,11 @@ typedef struct titan_screen_args {
 	unsigned line_bias;
 } titan_screen_args;
 
+/* What the monitor output shows in the stereo mode (-stereo-view); the
+ * values are TITAN-STEREO's (proto/titanstereoproto.h). */
+enum titan_stereo_view { TITAN_VIEW_LEFT = 0, TITAN_VIEW_RIGHT = 1,
+			 TITAN_VIEW_BOTH = 2 };
+
 typedef struct titan_args {
 	int num_screens; /* 0: none given, one default screen */
 	titan_screen_args screen[TITAN_MAX_SCREENS];
@@ -53,6 +59,8 @@ typedef struct titan_args {
 	const char *fbdir;
 	bool render;
 	bool pixmap_depths[33];
+	bool stereo;          /* -stereo: the stereo video mode (1M VRAM) */
+	enum titan_stereo_view stereo_view;
 } titan_args;
 
 extern titan_args titan_opts;
@@ -95,9 +103,12 @@ typedef struct titan_screen {
 	int (*dbe_swap)(ClientPtr client, int *nwin, struct _DbeSwapInfoRec *);
 	bool dbe_hooked;
 	uint64_t dbe_swaps_copy;
-	/* the display buffer (§3.2) each Id's attribute entry selects, as
-	 * the DBE flip (titan_dbe.c) set it for the window holding the Id */
+	/* the display buffers (§3.2) each Id's attribute entry selects, as
+	 * the DBE flip (titan_dbe.c) and stereo (titan_stereo.c) set them
+	 * for the window holding the Id: the left (mono) buffer, and whether
+	 * the right eye reads buffer 1 */
 	uint8_t wid_display[TB_NUM_WIDS];
+	bool wid_right_on[TB_NUM_WIDS];
 	WindowPtr wid_display_window[TB_NUM_WIDS];
 	/* display buffers 1..3 as logical quadrants (1M VRAM), made once */
 	int display_quad[TB_NUM_DISPLAY_BUFFERS];
@@ -142,9 +153,10 @@ void titan_dbe_hook(ScreenPtr screen);
 void titan_dbe_unhook(ScreenPtr screen);
 
 /* The display-buffer word of Id wid's attribute entry (TB_VIDEO_WID_ATTR)
- * for win: the DBE flip buffer win set (titan_dbe.c), buffer 0 for
- * another window. titan_video_wid_given forgets it when the Id changes
- * hands; titan_cmap_reload_wid reloads Id wid's entry (titan_cmap.c). */
+ * for win: the DBE flip buffer and stereo right eye win set (titan_dbe.c,
+ * titan_stereo.c), buffer 0 for another window. titan_video_wid_given
+ * forgets them when the Id changes hands; titan_cmap_reload_wid reloads
+ * Id wid's entry (titan_cmap.c). */
 int titan_video_wid_buffer(titan_screen *ts, int wid, WindowPtr win);
 void titan_video_wid_given(titan_screen *ts, int wid);
 void titan_cmap_reload_wid(ScreenPtr screen, int wid);
@@ -153,7 +165,23 @@ void titan_cmap_reload_wid(ScreenPtr screen, int wid);
  * had. */
 int titan_video_display_quad(titan_screen *ts, int buffer);
 
+/* titan_stereo.c: the stereo video mode's right-eye buffers */
+Bool titan_stereo_screen_init(ScreenPtr screen);
+void titan_stereo_screen_fini(ScreenPtr screen);
+bool titan_stereo_window(titan_screen *ts, WindowPtr win);
+/* Before a refresh: the right eyes that changed go to display buffer 1. */
+void titan_stereo_refresh(titan_screen *ts);
+/* CreateEyeBuffer: an X error code or Success. */
+int titan_stereo_create(ClientPtr client, WindowPtr win, XID id);
+int titan_stereo_eye_delete(void *value, XID id);
+extern RESTYPE titan_stereo_eye_type;
+/* titan_stereo_ext.c: TITAN-STEREO on the extension list */
+void titan_stereo_extension_init(void);
+
 /* titan_video.c */
+/* The monitor image's width: the screen's, twice it for both eyes side
+ * by side (-stereo -stereo-view both). */
+int titan_monitor_width(const titan_screen *ts);
 void titan_video_start(titan_screen *ts);
 void titan_video_stop(titan_screen *ts);
 /* Flushes, advances the video clock and scans the monitor image into

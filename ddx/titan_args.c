@@ -1,7 +1,7 @@
 /*
  * Xtitan's command line: Xvfb's conventions (-screen, -pixdepths, -fbdir,
  * -shmem, -linebias, -blackpixel, -whitepixel, +/-render) plus the board's
- * own options (-vram, -refresh, -titanpath). The dix handles the rest (-ac,
+ * own options (-vram, -refresh, -titanpath, -stereo, -stereo-view). The dix handles the rest (-ac,
  * -nolisten, -fp, ...). Screens the board cannot show are refused here,
  * before anything starts: the display is one 1280x1024 quadrant of 36-bit
  * words (§3.2) scanned as 24-bit colour through the RAMDACs (§3).
@@ -29,6 +29,7 @@ titan_args titan_opts = {
 	.path = TB_PATH_FAST,
 	.monitor = TITAN_MONITOR_NONE,
 	.render = true,
+	.stereo_view = TITAN_VIEW_BOTH,
 };
 
 /* Xvfb's default screen; options given before any -screen change it, and
@@ -114,6 +115,11 @@ current_screen(void)
 void
 titan_args_finish(void)
 {
+	/* the right eye is a display quadrant of its own (§3.2) */
+	if (titan_opts.stereo && titan_opts.vram != TB_VRAM_1M)
+		bad_argument("-stereo needs -vram 1m: the right eye's display "
+			     "buffer is one of the four display quadrants of "
+			     "a 1M VRAM board");
 	if (titan_opts.num_screens == 0) {
 		titan_opts.screen[0] = template_screen;
 		titan_opts.num_screens = 1;
@@ -144,6 +150,10 @@ ddxUseMsg(void)
 	       "(default 60)\n");
 	ErrorF("-titanpath fast|reference  board emulation path (default "
 	       "fast, or $TITAN_PATH)\n");
+	ErrorF("-stereo                the stereo video mode (needs -vram 1m): "
+	       "right-eye buffers per window (TITAN-STEREO)\n");
+	ErrorF("-stereo-view left|right|both  what the monitor image shows "
+	       "in the stereo mode (default both, side by side)\n");
 }
 
 int
@@ -234,6 +244,23 @@ ddxProcessArgument(int argc, char *argv[], int i)
 			bad_argument("-refresh '%s': expected a rate in Hz "
 				     "from 1 to 1000", argv[i + 1]);
 		titan_opts.refresh_hz = hz;
+		return 2;
+	}
+	if (strcmp(a, "-stereo") == 0) {
+		titan_opts.stereo = true;
+		return 1;
+	}
+	if (strcmp(a, "-stereo-view") == 0) {
+		NEED(1);
+		if (strcmp(argv[i + 1], "left") == 0)
+			titan_opts.stereo_view = TITAN_VIEW_LEFT;
+		else if (strcmp(argv[i + 1], "right") == 0)
+			titan_opts.stereo_view = TITAN_VIEW_RIGHT;
+		else if (strcmp(argv[i + 1], "both") == 0)
+			titan_opts.stereo_view = TITAN_VIEW_BOTH;
+		else
+			bad_argument("-stereo-view '%s': expected left, right "
+				     "or both", argv[i + 1]);
 		return 2;
 	}
 	if (strcmp(a, "-titanpath") == 0) {

@@ -61,7 +61,7 @@ swap_by_select(titan_screen *ts, WindowPtr win)
 	BoxRec b;
 
 	if (titan_opts.vram != TB_VRAM_1M || !win->viewable ||
-	    !window_box(ts, win, &b))
+	    titan_stereo_window(ts, win) || !window_box(ts, win, &b))
 		return false;
 	wid = xo_wid_acquire(win);
 	if (wid < 0)
@@ -146,5 +146,6 @@ titan_dbe_unhook(ScreenPtr screen)
 	/* the next generation's windows start on buffer 0 (titan_cmap.c
 	 * reloads every Id's entry at screen init) */
 	memset(ts->wid_display, 0, sizeof(ts->wid_display));
+	memset(ts->wid_right_on, 0, sizeof(ts->wid_right_on));
 	memset(ts->wid_display_window, 0, sizeof(ts->wid_display_window));
 }

@@ -6,6 +6,8 @@
  * work unchanged. What it holds is the monitor image (§3): the display
  * quadrant after the three RAMDACs, always 24-bit TrueColor in 32-bit
  * pixels, whatever colormaps are installed; titan_video.c refreshes it.
+ * In the stereo mode it is the eye -stereo-view names, or both side by
+ * side (twice the screen's width, left eye first).
  */
 #ifdef HAVE_DIX_CONFIG_H
 #include <dix-config.h>
@@ -152,6 +154,9 @@ titan_monitor_open(titan_monitor *m, enum titan_monitor_kind kind,
 {
 	bool ok;
 
+	/* both eyes side by side (-stereo -stereo-view both) */
+	if (titan_opts.stereo && titan_opts.stereo_view == TITAN_VIEW_BOTH)
+		width *= 2;
 	m->kind = kind;
 	m->fd = m->shmid = -1;
 	m->size = xwd_prefix_size() + (size_t)width * height * 4;

@@ -36,6 +36,7 @@ InitOutput(ScreenInfo *info, int argc, char **argv)
 
 	titan_args_finish();
 	titan3d_extension_init();
+	titan_stereo_extension_init();
 
 	depths[1] = true;
 	depths[8] = true; /* the 8-bit visuals' windows (titan_visuals.c) */

@@ -159,6 +159,7 @@ titan_close_screen(ScreenPtr screen)
 	titan_video_stop(ts);
 	titan_engine_flush(ts);
 	titan_cmap_screen_fini(screen);
+	titan_stereo_screen_fini(screen);
 	titan_window_bpp_fini(screen);
 	titan_render_guard_fini(screen);
 	titan_dbe_unhook(screen);
@@ -225,6 +226,8 @@ titan_screen_init(ScreenPtr screen, int argc, char **argv)
 	if (!titan_randr_init(screen))
 		return FALSE;
 	if (!titan_cmap_screen_init(screen))
+		return FALSE;
+	if (!titan_stereo_screen_init(screen))
 		return FALSE;
 	if (!miDCInitialize(screen, &titan_pointer_funcs))
 		return FALSE;

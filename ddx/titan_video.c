@@ -41,6 +41,30 @@ video_now(titan_screen *ts)
 	return titan_host_ns() - ts->t0_ns;
 }
 
+int
+titan_monitor_width(const titan_screen *ts)
+{
+	if (titan_opts.stereo && titan_opts.stereo_view == TITAN_VIEW_BOTH)
+		return 2 * ts->args.width;
+	return ts->args.width;
+}
+
+/* The monitor image: one eye, or both side by side, left first. */
+static void
+scan_monitor(titan_screen *ts, uint32_t *out)
+{
+	size_t w = (size_t)ts->args.width;
+
+	if (!titan_opts.stereo || titan_opts.stereo_view == TITAN_VIEW_LEFT) {
+		tb_video_scanout_eye(ts->board, TB_EYE_LEFT, out, w);
+	} else if (titan_opts.stereo_view == TITAN_VIEW_RIGHT) {
+		tb_video_scanout_eye(ts->board, TB_EYE_RIGHT, out, w);
+	} else {
+		tb_video_scanout_eye(ts->board, TB_EYE_LEFT, out, 2 * w);
+		tb_video_scanout_eye(ts->board, TB_EYE_RIGHT, out + w, 2 * w);
+	}
+}
+
 /* Rewrites the XWD image when the display can have changed. */
 static void
 update_monitor(titan_screen *ts)
@@ -53,8 +77,7 @@ update_monitor(titan_screen *ts)
 	if (st.packets == ts->monitor_packets &&
 	    ts->cmap_serial == ts->monitor_cmap_serial)
 		return;
-	tb_video_scanout(ts->board, ts->monitor.pixels,
-			 (size_t)ts->args.width);
+	scan_monitor(ts, ts->monitor.pixels);
 	ts->monitor_packets = st.packets;
 	ts->monitor_cmap_serial = ts->cmap_serial;
 }
@@ -65,6 +88,7 @@ refresh(OsTimerPtr timer, CARD32 now, void *arg)
 	titan_screen *ts = arg;
 	uint64_t p = period_ns(), t, next;
 
+	titan_stereo_refresh(ts);
 	titan_engine_flush(ts);
 	t = video_now(ts);
 	if (tb_video_advance(ts->board, t))
@@ -91,8 +115,9 @@ titan_video_stop(titan_screen *ts)
 const uint32_t *
 titan_video_snapshot(titan_screen *ts)
 {
-	size_t n = (size_t)ts->args.width * ts->args.height;
+	size_t n = (size_t)titan_monitor_width(ts) * ts->args.height;
 
+	titan_stereo_refresh(ts);
 	titan_engine_flush(ts);
 	if (tb_video_advance(ts->board, video_now(ts)))
 		update_monitor(ts);
@@ -100,7 +125,7 @@ titan_video_snapshot(titan_screen *ts)
 		ts->scan = malloc(n * sizeof(*ts->scan));
 	if (!ts->scan)
 		return NULL;
-	tb_video_scanout(ts->board, ts->scan, (size_t)ts->args.width);
+	scan_monitor(ts, ts->scan);
 	return ts->scan;
 }
 
@@ -109,6 +134,8 @@ titan_video_wid_buffer(titan_screen *ts, int wid, WindowPtr win)
 {
 	if (!win || ts->wid_display_window[wid] != win)
 		return 0;
+	if (ts->wid_right_on[wid])
+		return (int)TB_WID_BUFFERS(ts->wid_display[wid], 1);
 	return ts->wid_display[wid];
 }
 
@@ -116,6 +143,7 @@ void
 titan_video_wid_given(titan_screen *ts, int wid)
 {
 	ts->wid_display[wid] = 0;
+	ts->wid_right_on[wid] = false;
 	ts->wid_display_window[wid] = NULL;
 }
 

@@ -71,12 +71,14 @@ struct tb_ramdac {
 	uint8_t wid_format[TB_NUM_WIDS];   /* enum tb_pixel_format */
 	uint8_t wid_byte[TB_NUM_WIDS];     /* INDEX8: which byte of the word */
 	uint8_t wid_buffer[TB_NUM_WIDS];   /* display buffer scanned */
+	uint8_t wid_right[TB_NUM_WIDS];    /* the right eye's (stereo mode) */
 	/* 12-bit pseudo colour (§4.2): 0 off, else 0x10 | table 0..15 */
 	uint8_t wid_pseudo[TB_NUM_WIDS];
 };
 
 struct tb_video {
 	uint32_t mhz;      /* refresh rate in millihertz */
+	bool stereo;       /* stereo mode: the right eye reads wid_right */
 	bool started;
 	uint64_t start_ns; /* phase: a refresh boundary */
 	uint64_t count;    /* refresh boundaries passed since start_ns */

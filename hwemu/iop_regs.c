@@ -110,7 +110,8 @@ bool iop_decode_video(struct iop *c)
 	case TB_VIDEO_WID_ATTR:
 		if (w[0] >= TB_NUM_WIDS || w[1] >= TB_NUM_CMAPS ||
 		    w[2] >= TB_PIXFMT_COUNT || w[3] > 3 ||
-		    w[4] >= TB_NUM_DISPLAY_BUFFERS)
+		    (w[4] >= TB_NUM_DISPLAY_BUFFERS &&
+		     (w[4] & ~0xfu) != TB_WID_STEREO))
 			return iop_fail(c, TB_ERR_PARAM, "window Id %u "
 					"attributes table %u format %u byte %u "
 					"buffer %u out of range (0..15, 0..4, "

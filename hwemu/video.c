@@ -13,7 +13,10 @@
  * display already hold the same words. The scanout reads each pixel's
  * word from the display buffer its tag's attribute entry selects (the
  * tag itself always from display buffer 0), and the post copy writes the
- * word into that buffer as well as into buffer 0 (docs/video.md).
+ * word into that buffer as well as into buffer 0 (docs/video.md). In the
+ * stereo mode the right eye is scanned the same way through each entry's
+ * right-eye buffer. Approximates stereo: the two fields of a frame are
+ * not told apart in time; both eyes are scanned from the same state.
  */
 #include <math.h>
 #include <stdint.h>
@@ -205,7 +208,8 @@ static void charge_post_copy(tb_board *b, int dx, int dy, int w, int h,
 /* The display buffers the attribute table can select (§3.2: four display
  * quadrants with 1M VRAM, one with 256K; a buffer that does not exist
  * reads as zero words), and whether any Id selects one other than 0. */
-static void display_buffers(tb_board *b, const uint32_t **buf, bool *selects)
+static void display_buffers(tb_board *b, const uint8_t *sel,
+			    const uint32_t **buf, bool *selects)
 {
 	for (int k = 0; k < TB_NUM_DISPLAY_BUFFERS; k++) {
 		int s = TB_PHYS_DISPLAY0 + k;
@@ -213,17 +217,31 @@ static void display_buffers(tb_board *b, const uint32_t **buf, bool *selects)
 	}
 	*selects = false;
 	for (int w = 0; w < TB_NUM_WIDS; w++)
-		if (b->dac.wid_buffer[w] != 0)
+		if (sel[w] != 0)
 			*selects = true;
 }
 
+void tb_video_set_stereo(tb_board *board, bool on)
+{
+	engine_sync(board);
+	board->video.stereo = on;
+}
+
 void tb_video_scanout(tb_board *board, uint32_t *out, size_t stride)
+{
+	tb_video_scanout_eye(board, TB_EYE_LEFT, out, stride);
+}
+
+void tb_video_scanout_eye(tb_board *board, enum tb_eye eye, uint32_t *out,
+			  size_t stride)
 {
 	engine_sync(board); /* the display as every queued packet left it */
 	struct tb_plane disp = pixmem_display(&board->pm);
 	const uint32_t *buf[TB_NUM_DISPLAY_BUFFERS];
 	bool selects = false;
-	display_buffers(board, buf, &selects);
+	const uint8_t *sel = eye == TB_EYE_RIGHT && board->video.stereo
+		? board->dac.wid_right : board->dac.wid_buffer;
+	display_buffers(board, sel, buf, &selects);
 	for (int y = 0; y < board->cfg.height; y++) {
 		const uint32_t *d = disp.data + (size_t)y * TB_QUAD_W;
 		const uint8_t *t = disp.tags + (size_t)y * TB_QUAD_W;
@@ -235,7 +253,7 @@ void tb_video_scanout(tb_board *board, uint32_t *out, size_t stride)
 		}
 		for (int x = 0; x < board->cfg.width; x++) {
 			/* the tag (display buffer 0's) picks the buffer */
-			unsigned b = board->dac.wid_buffer[t[x] & TB_TAG_MASK];
+			unsigned b = sel[t[x] & TB_TAG_MASK];
 			uint32_t w = b == 0 ? d[x] : buf[b] ?
 				buf[b][(size_t)y * TB_QUAD_W + x] : 0;
 			o[x] = ramdac_lookup(&board->dac, w, t[x]);

@@ -20,6 +20,7 @@ void wid_attr_init(struct tb_ramdac *dac)
 		dac->wid_format[w] = TB_PIXFMT_RGB24;
 		dac->wid_byte[w] = 0;
 		dac->wid_buffer[w] = 0;
+		dac->wid_right[w] = 0;
 		dac->wid_pseudo[w] = 0;
 	}
 }
@@ -29,7 +30,9 @@ void wid_attr_load(struct tb_ramdac *dac, const uint32_t *w)
 	dac->wid_table[w[0]] = (uint8_t)w[1];
 	dac->wid_format[w[0]] = (uint8_t)w[2];
 	dac->wid_byte[w[0]] = (uint8_t)w[3];
-	dac->wid_buffer[w[0]] = (uint8_t)w[4];
+	dac->wid_buffer[w[0]] = (uint8_t)(w[4] & 3u);
+	dac->wid_right[w[0]] = (uint8_t)(w[4] & TB_WID_STEREO
+					 ? (w[4] >> 2) & 3u : w[4] & 3u);
 }
 
 void wid_attr_load_pseudo(struct tb_ramdac *dac, const uint32_t *w)

@@ -156,6 +156,14 @@ main(int argc, char **argv)
 
 	width = DisplayWidth(dpy, screen);
 	height = DisplayHeight(dpy, screen);
+	/* the monitor's size from its first row: the screen's, or twice its
+	 * width with both eyes of the stereo mode side by side */
+	pixels = malloc((size_t)width * 2 * sizeof(*pixels));
+	if (pixels && !titan3d_get_monitor_rows(dpy, major, screen, 0, 1,
+						 pixels, (size_t)width * 2,
+						 &width, &height))
+		return 1;
+	free(pixels);
 	pixels = malloc((size_t)width * height * sizeof(*pixels));
 	if (!pixels) {
 		fprintf(stderr, "titanshot: out of memory for %dx%d\n", width,

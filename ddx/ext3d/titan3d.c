@@ -185,7 +185,7 @@ ProcTitan3DGetMonitorImage(ClientPtr client)
 	rc = lookup_board(client, stuff->screen, &ts);
 	if (rc != Success)
 		return rc;
-	width = ts->args.width;
+	width = titan_monitor_width(ts);
 	height = ts->args.height;
 	if (stuff->numRows < 1 || stuff->numRows > TITAN3D_MAX_IMAGE_ROWS) {
 		client->errorValue = stuff->numRows;

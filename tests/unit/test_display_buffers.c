@@ -4,7 +4,8 @@
  * in display buffer 2 (tb_quadrant_alloc_display) that packets draw into
  * and the scanout shows for pixels whose Id selects it; the post copy
  * writing each pixel into its Id's buffer too (the DDX's DBE flip,
- * docs/video.md); the refusals on a 256K board and for a buffer taken.
+ * docs/video.md); the refusals on a 256K board and for a buffer taken;
+ * the stereo mode's right eye through the entry's right-eye buffer.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -178,6 +179,56 @@ static void test_occupant_paged_out(void **state)
 	tu_close(&t);
 }
 
+static uint32_t eye_px(tu_env *t, enum tb_eye eye, int x, int y)
+{
+	static uint32_t img[TB_QUAD_W * TB_QUAD_H];
+
+	tb_video_scanout_eye(t->b, eye, img, TB_QUAD_W);
+	return img[(size_t)y * TB_QUAD_W + x];
+}
+
+/* Stereo (§3): Id 6's entry names buffer 1 for the right eye; the left
+ * eye and every other Id read buffer 0; out of stereo mode both eyes are
+ * the left image; a stereo word with bits above is refused. */
+static void test_stereo_eyes(void **state)
+{
+	(void)state;
+	tu_env t;
+	char err[160];
+	open_1m(&t);
+	int right = tb_quadrant_alloc_display(t.b, 1, err, sizeof(err));
+	assert_true(right >= 0);
+	fill_tagged(&t, t.rgba, 40, 40, 10, 10, 0xaa0000, 6);
+	fill_tagged(&t, t.rgba, 60, 40, 10, 10, 0x00aa00, 7);
+	tb_video_set_auto_post(t.b, t.rgba, true);
+	tb_video_advance(t.b, SEC);
+	tb_video_advance(t.b, SEC + SEC / 30);
+	fill_tagged(&t, right, 0, 0, 100, 100, 0x0000bb, 0);
+	tb_emit_wid_attr(&t.cb, 6, 0, TB_PIXFMT_RGB24, 0,
+			 (int)TB_WID_BUFFERS(0, 1));
+	tu_run(&t);
+	assert_int_equal(eye_px(&t, TB_EYE_RIGHT, 45, 45), 0xaa0000);
+	tb_video_set_stereo(t.b, true);
+	assert_int_equal(eye_px(&t, TB_EYE_LEFT, 45, 45), 0xaa0000);
+	assert_int_equal(eye_px(&t, TB_EYE_RIGHT, 45, 45), 0x0000bb);
+	assert_int_equal(eye_px(&t, TB_EYE_RIGHT, 65, 45), 0x00aa00);
+	assert_int_equal(eye_px(&t, TB_EYE_RIGHT, 30, 30), 0x000000);
+	/* the post copy does not write the right eye's buffer */
+	tb_emit_reg(&t.cb, TB_REG_DST_QUAD, (uint32_t)t.rgba);
+	tb_emit_reg(&t.cb, TB_REG_FG, 0x112233);
+	tb_emit_fill_rect(&t.cb, 41, 41, 2, 2);
+	tu_run(&t);
+	assert_true(tb_video_advance(t.b, 2 * SEC) > 0);
+	assert_int_equal(eye_px(&t, TB_EYE_LEFT, 41, 41), 0x112233);
+	assert_int_equal(eye_px(&t, TB_EYE_RIGHT, 41, 41), 0x0000bb);
+	tb_emit_wid_attr(&t.cb, 6, 0, TB_PIXFMT_RGB24, 0, 0x20);
+	tb_status st = tu_run_fail(&t, TB_ERR_PARAM);
+	assert_string_equal(st.message, "packet 0 (VIDEO) at offset 0x0: window "
+			    "Id 6 attributes table 0 format 0 byte 0 buffer 32 "
+			    "out of range (0..15, 0..4, 0..1, 0..3, 0..3)");
+	tu_close(&t);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -185,6 +236,7 @@ int main(void)
 		cmocka_unit_test(test_post_copy_into_selected_buffer),
 		cmocka_unit_test(test_refused_on_256k),
 		cmocka_unit_test(test_occupant_paged_out),
+		cmocka_unit_test(test_stereo_eyes),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

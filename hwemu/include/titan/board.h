@@ -154,6 +154,16 @@ void tb_video_set_auto_post(tb_board *board, int src_quad, bool enable);
  * words). */
 void tb_video_scanout(tb_board *board, uint32_t *out, size_t stride);
 uint64_t tb_video_frame_count(const tb_board *board);
+/* The timing generator's stereo mode (§3: "various video and stereo
+ * display modes"): two fields per frame, left and right eye. The left eye
+ * reads each pixel from the display buffer its Id's attribute entry
+ * selects (as tb_video_scanout), the right eye from the entry's right-eye
+ * buffer (WID_ATTR with TB_WID_STEREO; without it, the same buffer). Out
+ * of stereo mode both eyes are the left image. */
+enum tb_eye { TB_EYE_LEFT = 0, TB_EYE_RIGHT = 1 };
+void tb_video_set_stereo(tb_board *board, bool on);
+void tb_video_scanout_eye(tb_board *board, enum tb_eye eye, uint32_t *out,
+			  size_t stride);
 
 /* ---- statistics ---- */
 

@@ -310,6 +310,12 @@ enum tb_pixel_format {
 	TB_PIXFMT_COUNT = 2
 };
 #define TB_NUM_DISPLAY_BUFFERS 4 /* display quadrants with 1M VRAM (§3.2) */
+/* WID_ATTR's display-buffer word: bits 0-1 the buffer both eyes (or, in
+ * the stereo video mode, the left eye) read; with TB_WID_STEREO, bits 2-3
+ * the right eye's buffer (§3: "stereo display modes") */
+#define TB_WID_STEREO 0x10u
+#define TB_WID_BUFFERS(left, right) \
+	((uint32_t)(left) | (uint32_t)(right) << 2 | TB_WID_STEREO)
 
 /* ---- ISA version 2: tables in pixel memory (§3.2, §4.1-§4.6) ----
  *
