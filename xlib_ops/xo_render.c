@@ -6,8 +6,11 @@
  * format: xo_render_glyphs.c) and FillRectangles mi's (core fills for Src
  * and Clear, else Composite of a solid), so both reach the board through
  * Composite.
- * What the board cannot do exactly, and the trapezoid and triangle
- * requests, go to fb (pixman), which draws into the rgba quadrant's data
+ * Trapezoids and Triangles (TriStrip, TriFan) are fbTrapezoids' and
+ * fbTriangles' (a mask rasterised by pixman, the composite on the board:
+ * xo_render_traps.c); AddTraps and AddTriangles change no pixel of a
+ * window (pixman's rasteriser takes only alpha-only images).
+ * What the board cannot do exactly goes to fb (pixman), which draws into the rgba quadrant's data
  * plane directly: bracketed with xo_prepare_access / xo_finish_access,
  * EXA's PrepareAccess / FinishAccess seam (flushed, waited for, counted
  * as a fallback, and counted here per request type). Pictures on pixmaps
@@ -15,8 +18,10 @@
  */
 #include "xo_render_priv.h"
 
-/* not yet on the board: its rasterisation into the mask is pixman's */
-#define TRAP_WHY "trapezoid and triangle rasterisation not on the board"
+/* an alpha-only picture on a window (none exists in the rgba quadrant's
+ * formats), or RasterizeTrapezoid, which dix never calls with fb's
+ * Trapezoids */
+#define TRAP_WHY "rasterisation into an alpha-only window picture"
 
 static const char *const req_names[XO_RQ_COUNT] = {
 	"Composite", "CompositeGlyphs", "FillRectangles", "Trapezoids",
@@ -151,23 +156,49 @@ static void xo_Trapezoids(CARD8 op, PicturePtr src, PicturePtr dst,
 			xs, ys, n, traps)));
 }
 
+/* On a window: fbTriangles' compositing (each triangle as pixman's two
+ * trapezoids), the mask rasterised by pixman and the composite on the
+ * board (xo_render_traps.c); TriStrip and TriFan arrive here as mi's
+ * Triangles. */
 static void xo_Triangles(CARD8 op, PicturePtr src, PicturePtr dst,
 			 PictFormatPtr mf, INT16 xs, INT16 ys, int n,
 			 xTriangle *tris)
 {
 	ScreenPtr screen = dst->pDrawable->pScreen;
+	Bool touch = pict_in_engine(src) || pict_in_engine(dst);
 
-	if (pict_in_engine(src) || pict_in_engine(dst))
-		count_fallback(screen, XO_RQ_TRIANGLES, TRAP_WHY);
-	BRACKET(screen, pict_in_engine(src) || pict_in_engine(dst),
+	if (pict_in_engine(dst) &&
+	    xo_render_triangles(op, src, dst, mf, xs, ys, n, tris)) {
+		xo_scr(screen)->render_board[XO_RQ_TRIANGLES]++;
+		return;
+	}
+	if (touch)
+		count_fallback(screen, XO_RQ_TRIANGLES, pict_in_engine(dst)
+			       ? "a4 mask, non-Porter-Duff operator or "
+				 "coordinates beyond 16 bits"
+			       : "a window source onto a pixmap");
+	BRACKET(screen, touch,
 		PS_CALL(screen, Triangles, (*ps_->Triangles)(op, src, dst, mf,
 			xs, ys, n, tris)));
+}
+
+/* pixman rasterises AddTraps and AddTriangles only into alpha-only
+ * images (pixman_rasterize_edges refuses others), so on a window's
+ * a8r8g8b8 or x8r8g8b8 picture they change no pixel: done, exactly,
+ * with nothing drawn and no host access. */
+static Bool adds_nothing(PicturePtr p)
+{
+	return pict_in_engine(p) && PICT_FORMAT_TYPE(p->format) != PICT_TYPE_A;
 }
 
 static void xo_AddTraps(PicturePtr p, INT16 xo, INT16 yo, int n, xTrap *traps)
 {
 	ScreenPtr screen = p->pDrawable->pScreen;
 
+	if (adds_nothing(p)) {
+		xo_scr(screen)->render_board[XO_RQ_ADD_TRAPS]++;
+		return;
+	}
 	if (pict_in_engine(p))
 		count_fallback(screen, XO_RQ_ADD_TRAPS, TRAP_WHY);
 	BRACKET(screen, pict_in_engine(p),
@@ -180,6 +211,10 @@ static void xo_AddTriangles(PicturePtr p, INT16 xo, INT16 yo, int n,
 {
 	ScreenPtr screen = p->pDrawable->pScreen;
 
+	if (adds_nothing(p)) {
+		xo_scr(screen)->render_board[XO_RQ_ADD_TRIANGLES]++;
+		return;
+	}
 	if (pict_in_engine(p))
 		count_fallback(screen, XO_RQ_ADD_TRIANGLES, TRAP_WHY);
 	BRACKET(screen, pict_in_engine(p),

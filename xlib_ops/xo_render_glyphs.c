@@ -258,6 +258,12 @@ Bool xo_render_glyphs(CARD8 op, PicturePtr src, PicturePtr dst,
 	int error;
 
 	if (!mf) {
+		/* a glyph's composite the board cannot do goes to fbGlyphs
+		 * whole: pixman_composite_glyphs_no_mask's pixels are not
+		 * always those of one composite per glyph (a disjoint
+		 * operator through component-alpha glyphs: xdiff -seeds 755) */
+		if (!xo_render_source_ok(op, src, dst, why))
+			return FALSE;
 		glyphs_no_mask(op, src, dst, xs, ys, nlist, list, glyphs);
 		return TRUE;
 	}

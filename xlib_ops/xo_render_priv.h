@@ -54,4 +54,12 @@ Bool xo_render_trapezoids(CARD8 op, PicturePtr src, PicturePtr dst,
 			  PictFormatPtr mf, INT16 xs, INT16 ys, int n,
 			  xTrapezoid *traps);
 
+/* Triangles (and so TriStrip and TriFan, which mi turns into Triangles)
+ * onto dst as fbTriangles does: each triangle as pixman's two
+ * trapezoids, then as xo_render_trapezoids (xo_render_traps.c), with
+ * the same limits. */
+Bool xo_render_triangles(CARD8 op, PicturePtr src, PicturePtr dst,
+			 PictFormatPtr mf, INT16 xs, INT16 ys, int n,
+			 xTriangle *tris);
+
 #endif

@@ -9,7 +9,10 @@
  * the depth-24 pixmap) with client clip rectangles and subwindow modes;
  * CompositeGlyphs from glyph sets of several formats and sizes, with and
  * without a mask format and with overlapping advances; FillRectangles;
- * Trapezoids. Pictures and glyph sets live for one op.
+ * Trapezoids, Triangles, TriStrip, TriFan (small and large, degenerate
+ * and flat ones, with a8, a1 or no mask format and either poly edge) and
+ * AddTraps (onto a window, and into an a8 / a1 mask then composited).
+ * Pictures and glyph sets live for one op.
  */
 #include <stdlib.h>
 #include <string.h>
@@ -290,13 +293,47 @@ void xd_render_fill(xd_target *t, xd_rng *r, int dst, int dw, int dh,
 	XRenderFreePicture(t->dpy, d);
 }
 
-void xd_render_traps(xd_target *t, xd_rng *r, int dst, int dw, int dh,
-		     char *desc, size_t len)
+/* A fixed-point coordinate in lo..hi with a random fraction (whole
+ * pixels often). */
+static XFixed rnd_fixed(xd_rng *r, int lo, int hi)
 {
-	char ds[96], ss[96];
-	Picture d = dest(t, r, dst, ds, sizeof ds);
-	int op = xd_chance(r, 70) ? PictOpOver : random_op(r);
-	Picture s = operand(t, r, false, ss, sizeof ss);
+	int f = xd_chance(r, 30) ? 0 : xd_range(r, 0, 0xffff);
+	return XDoubleToFixed(xd_range(r, lo, hi)) + f;
+}
+
+/* A point near the last (small shapes, as text and icons), or anywhere
+ * on the drawable; sometimes on the last one's scan line or column
+ * (flat edges, degenerate triangles). */
+static XPointFixed rnd_point(xd_rng *r, const XPointFixed *near, int dw,
+			     int dh)
+{
+	XPointFixed p;
+	if (near && xd_chance(r, 60)) {
+		int nx = near->x >> 16, ny = near->y >> 16;
+		p.x = rnd_fixed(r, nx - 40, nx + 40);
+		p.y = rnd_fixed(r, ny - 30, ny + 30);
+	} else {
+		p.x = rnd_fixed(r, -15, dw + 15);
+		p.y = rnd_fixed(r, -15, dh + 15);
+	}
+	if (near && xd_chance(r, 10))
+		p.y = near->y;
+	if (near && xd_chance(r, 5))
+		p.x = near->x;
+	return p;
+}
+
+static XRenderPictFormat *shape_mask(xd_target *t, xd_rng *r,
+				     const char **name)
+{
+	int k = xd_range(r, 0, 99);
+	*name = k < 65 ? "a8" : k < 85 ? "a1" : "none";
+	return k < 65 ? std_format(t, 2) : k < 85 ? std_format(t, 3) : NULL;
+}
+
+static void trapezoids(xd_target *t, xd_rng *r, Picture d, Picture s,
+		       int op, int dw, int dh, char *what, size_t len)
+{
 	XTrapezoid tz[3];
 	int n = xd_range(r, 1, 3);
 	for (int i = 0; i < n; i++) {
@@ -317,8 +354,107 @@ void xd_render_traps(xd_target *t, xd_rng *r, int dst, int dw, int dh,
 			       : xd_chance(r, 50) ? std_format(t, 3) : NULL;
 	XRenderCompositeTrapezoids(t->dpy, op, s, d, mf, xd_range(r, -10, 10),
 				   xd_range(r, -10, 10), tz, n);
-	snprintf(desc, len, "RenderTrapezoids op=%d dst=%s src=%s n=%d mask=%s",
-		 op, ds, ss, n, mf ? (mf->depth == 8 ? "a8" : "a1") : "none");
+	snprintf(what, len, "RenderTrapezoids n=%d mask=%s", n,
+		 mf ? (mf->depth == 8 ? "a8" : "a1") : "none");
+}
+
+/* Triangles, TriStrip or TriFan (mi turns the last two into
+ * Triangles), with a mask format or without (then the picture's poly
+ * edge decides a1 or a8). */
+static void triangles(xd_target *t, xd_rng *r, Picture d, Picture s, int op,
+		      int dw, int dh, char *what, size_t len)
+{
+	const char *mname;
+	XRenderPictFormat *mf = shape_mask(t, r, &mname);
+	bool sharp = xd_chance(r, 50);
+	if (!mf) {
+		XRenderPictureAttributes pa = { .poly_edge = sharp
+						? PolyEdgeSharp : PolyEdgeSmooth };
+		XRenderChangePicture(t->dpy, d, CPPolyEdge, &pa);
+	}
+	int kind = xd_range(r, 0, 2);
+	int xs = xd_range(r, -10, 10), ys = xd_range(r, -10, 10);
+	XPointFixed pts[10];
+	int np = kind == 0 ? 3 * xd_range(r, 1, 3) : xd_range(r, 3, 10);
+	for (int i = 0; i < np; i++)
+		pts[i] = rnd_point(r, i ? &pts[i - 1] : NULL, dw, dh);
+	if (kind == 0)
+		XRenderCompositeTriangles(t->dpy, op, s, d, mf, xs, ys,
+					  (const XTriangle *)(const void *)pts,
+					  np / 3);
+	else if (kind == 1)
+		XRenderCompositeTriStrip(t->dpy, op, s, d, mf, xs, ys, pts, np);
+	else
+		XRenderCompositeTriFan(t->dpy, op, s, d, mf, xs, ys, pts, np);
+	snprintf(what, len, "Render%s points=%d first %.2f,%.2f mask=%s%s",
+		 kind == 0 ? "Triangles" : kind == 1 ? "TriStrip" : "TriFan",
+		 np, XFixedToDouble(pts[0].x), XFixedToDouble(pts[0].y), mname,
+		 mf ? "" : sharp ? " sharp" : " smooth");
+}
+
+/* AddTraps into the destination window's picture (pixman rasterises
+ * only into alpha-only images: nothing changes) and into an a8 or a1
+ * pixmap picture, which then masks a composite of the source onto the
+ * destination. */
+static void add_traps(xd_target *t, xd_rng *r, Picture d, Picture s, int op,
+		      int dw, int dh, char *what, size_t len)
+{
+	XTrap tr[4];
+	int n = xd_range(r, 1, 4);
+	for (int i = 0; i < n; i++) {
+		XFixed y0 = rnd_fixed(r, -10, dh), y1 = y0 + rnd_fixed(r, 0, 70);
+		XFixed l = rnd_fixed(r, -10, dw);
+		tr[i].top.y = y0;
+		tr[i].top.left = l;
+		tr[i].top.right = l + rnd_fixed(r, 0, 90);
+		tr[i].bottom.y = y1;
+		tr[i].bottom.left = l + rnd_fixed(r, -30, 30);
+		tr[i].bottom.right = tr[i].bottom.left + rnd_fixed(r, -5, 90);
+	}
+	int xo = xd_range(r, -10, 10), yo = xd_range(r, -10, 10);
+	if (xd_chance(r, 30)) {
+		XRenderAddTraps(t->dpy, d, xo, yo, tr, n);
+		snprintf(what, len, "RenderAddTraps n=%d onto the window", n);
+		return;
+	}
+	int f = xd_chance(r, 75) ? 2 : 3, mw = xd_range(r, 1, 200),
+	    mh = xd_range(r, 1, 150);
+	Pixmap p = XCreatePixmap(t->dpy, t->root, (unsigned)mw, (unsigned)mh,
+				 (unsigned)fmt_depth[f]);
+	XRenderPictureAttributes pa = { .repeat = xd_chance(r, 20) };
+	Picture m = XRenderCreatePicture(t->dpy, p, std_format(t, f), CPRepeat,
+					 &pa);
+	XFreePixmap(t->dpy, p);
+	XRenderColor clear = { 0, 0, 0, 0 };
+	XRenderFillRectangle(t->dpy, PictOpSrc, m, &clear, 0, 0, (unsigned)mw,
+			     (unsigned)mh);
+	XRenderAddTraps(t->dpy, m, xo, yo, tr, n);
+	int x = xd_range(r, -20, dw), y = xd_range(r, -20, dh);
+	XRenderComposite(t->dpy, op, s, m, d, xd_range(r, -10, 30),
+			 xd_range(r, -10, 30), 0, 0, x, y, (unsigned)mw,
+			 (unsigned)mh);
+	XRenderFreePicture(t->dpy, m);
+	snprintf(what, len, "RenderAddTraps n=%d into %s %dx%d repeat=%d, "
+		 "composited at %d,%d", n, fmt_name[f], mw, mh, pa.repeat, x, y);
+}
+
+/* The shape requests: Trapezoids, Triangles / TriStrip / TriFan and
+ * AddTraps. */
+void xd_render_traps(xd_target *t, xd_rng *r, int dst, int dw, int dh,
+		     char *desc, size_t len)
+{
+	char ds[96], ss[96], what[128];
+	Picture d = dest(t, r, dst, ds, sizeof ds);
+	int op = xd_chance(r, 70) ? PictOpOver : random_op(r);
+	Picture s = operand(t, r, false, ss, sizeof ss);
+	int k = xd_range(r, 0, 99);
+	if (k < 45)
+		trapezoids(t, r, d, s, op, dw, dh, what, sizeof what);
+	else if (k < 85)
+		triangles(t, r, d, s, op, dw, dh, what, sizeof what);
+	else
+		add_traps(t, r, d, s, op, dw, dh, what, sizeof what);
+	snprintf(desc, len, "%s op=%d dst=%s src=%s", what, op, ds, ss);
 	XRenderFreePicture(t->dpy, s);
 	XRenderFreePicture(t->dpy, d);
 }

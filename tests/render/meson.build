@@ -6,3 +6,8 @@ if cairo_dep.found()
     dependencies : [cairo_dep, dependency('x11')],
     install : false)
 endif
+
+# Triangles, TriStrip, TriFan, Trapezoids and AddTraps (tests/render/run)
+executable('shapes_client', 'shapes_client.c',
+  dependencies : [dependency('x11'), dependency('xrender')],
+  install : false)
