@@ -21,5 +21,6 @@ xlib_ops_sources = files(
   'xo_reqstats.c',
   'xo_screen.c',
   'xo_wid.c',
+  'xo_wideline.c',
 )
 xlib_ops_inc = include_directories('.')

@@ -98,6 +98,7 @@ void xo_load_gc(xo_engine *eng, GCPtr gc)
 	FbGCPrivPtr fp = fbGetGCPrivate(gc);
 
 	xo_begin(eng);
+	xo_pattern_op(eng);
 
 	xo_reg(eng, TB_REG_FG, (uint32_t)fp->fg);
 	xo_reg(eng, TB_REG_BG, (uint32_t)fp->bg);

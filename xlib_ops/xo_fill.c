@@ -47,11 +47,40 @@ void xo_span_add(xo_spanbuf *sb, int x, int y, int w)
 	sb->n++;
 }
 
+/* A 32 bpp tile's rows in the data buffer once (xo_pattern_tile_data),
+ * the rectangle one DMA_WRITE per piece of the tile it covers. */
+static void fill_tiled_pieces(xo_engine *eng, PixmapPtr tile, int ox, int oy,
+			      int x, int y, int w, int h)
+{
+	int tw = tile->drawable.width, th = tile->drawable.height;
+	uint32_t off = xo_pattern_tile_data(eng, tile);
+
+	for (int j = 0, ty = pmod(y - oy, th); j < h; ty = 0) {
+		int nr = min(th - ty, h - j);
+
+		for (int i = 0, tx = pmod(x - ox, tw); i < w; tx = 0) {
+			int nc = min(tw - tx, w - i);
+
+			tb_emit_dma(&eng->cb, TB_OP_DMA_WRITE,
+				    TB_DMA_2D_UNPACKED, x + i, y + j, nc, nr,
+				    off + ((uint32_t)ty * (uint32_t)tw +
+					   (uint32_t)tx) * 4,
+				    (uint32_t)tw * 4);
+			i += nc;
+		}
+		j += nr;
+	}
+}
+
 /* Tile rows needed for h destination rows from tile row ty0, expanded to
  * w pixels from screen x; then one DMA_WRITE per tile period. */
 static void fill_tiled(xo_engine *eng, PixmapPtr tile, int ox, int oy, int x,
 		       int y, int w, int h)
 {
+	if (tile->drawable.bitsPerPixel == 32) {
+		fill_tiled_pieces(eng, tile, ox, oy, x, y, w, h);
+		return;
+	}
 	int tw = tile->drawable.width, th = tile->drawable.height;
 	int k = h < th ? h : th;
 	int ty0 = pmod(y - oy, th), tx0 = pmod(x - ox, tw);
@@ -67,11 +96,21 @@ static void fill_tiled(xo_engine *eng, PixmapPtr tile, int ox, int oy, int x,
 		int tx = tx0;
 
 		/* a depth-8 tile's bytes widen to words (xo_depth8.c) */
-		for (int i = 0; i < w; i++) {
-			d[i] = tile->drawable.bitsPerPixel == 8 ? row[tx]
-								: src[tx];
-			if (++tx == tw)
-				tx = 0;
+		if (tile->drawable.bitsPerPixel == 8) {
+			for (int i = 0; i < w; i++) {
+				d[i] = row[tx];
+				if (++tx == tw)
+					tx = 0;
+			}
+			continue;
+		}
+		/* the tile row's pieces copied whole */
+		for (int i = 0; i < w;) {
+			int n = min(tw - tx, w - i);
+
+			memcpy(d + i, src + tx, (size_t)n * 4);
+			i += n;
+			tx = 0;
 		}
 	}
 	for (int j = 0; j < h; j += k) {

@@ -371,7 +371,7 @@ void xo_Polylines(DrawablePtr d, GCPtr gc, int mode, int npt,
 	if (gc->lineWidth != 0) {
 		if (gc->lineStyle != LineSolid)
 			miWideDash(d, gc, mode, npt, ppt);
-		else
+		else if (npt != 2 || !xo_wide_line2(d, gc, mode, ppt))
 			miWideLine(d, gc, mode, npt, ppt);
 		return;
 	}
@@ -414,7 +414,7 @@ void xo_PolySegment(DrawablePtr d, GCPtr gc, int nseg, xSegment *seg)
 	Bool draw_last = gc->capStyle != CapNotLast;
 
 	if (gc->lineWidth != 0) {
-		miPolySegment(d, gc, nseg, seg);
+		xo_wide_segments(d, gc, nseg, seg);
 		return;
 	}
 	xo_load_gc(eng, gc);

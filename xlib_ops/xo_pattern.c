@@ -34,6 +34,12 @@ struct xo_patterns {
 	Bool failed; /* no quadrant could be had: patterns stay on the host */
 	uint64_t clock, loads;
 	xo_pat_slot slot[TB_PATTERN_SLOTS];
+	/* where the data buffer holds the last large tile appended, for
+	 * which pixmap and in which GC op (xo_pattern_op) */
+	uint32_t big_off;
+	size_t big_len;
+	PixmapPtr big_pix;
+	uint64_t big_op, op;
 	/* the last dash list looked up, so that the segments of a request
 	 * do not rebuild its sequence each */
 	struct {
@@ -43,10 +49,9 @@ struct xo_patterns {
 	} dash_memo;
 };
 
-static struct xo_patterns *patterns(xo_engine *eng)
+static struct xo_patterns *state(xo_engine *eng)
 {
 	struct xo_patterns *p = eng->xo_patterns;
-	char err[128];
 
 	if (!p) {
 		p = calloc(1, sizeof(*p));
@@ -55,6 +60,17 @@ static struct xo_patterns *patterns(xo_engine *eng)
 		p->quad = -1;
 		eng->xo_patterns = p;
 	}
+	return p;
+}
+
+/* The state with the arrays' quadrant, or NULL when there is none. */
+static struct xo_patterns *patterns(xo_engine *eng)
+{
+	struct xo_patterns *p = state(eng);
+	char err[128];
+
+	if (!p)
+		return NULL;
 	if (p->quad < 0 && !p->failed) {
 		p->quad = tb_quadrant_alloc(eng->board, TB_QUAD_TABLE, -1, err,
 					    sizeof(err));
@@ -225,4 +241,52 @@ int xo_pattern_dash(xo_engine *eng, GCPtr gc, int *period)
 		p->dash_memo.gen = p->slot[slot].gen;
 	}
 	return slot;
+}
+
+/* The tile's rows as the data buffer holds them (tw words each, row by
+ * row): the copy appended last when the buffer still holds exactly these
+ * pixels there (compared, so a flush or a change of the pixmap since is
+ * seen), else a new copy. */
+uint32_t xo_pattern_tile_data(xo_engine *eng, PixmapPtr pix)
+{
+	struct xo_patterns *p = state(eng);
+	int tw = pix->drawable.width, th = pix->drawable.height;
+	size_t rowb = (size_t)tw * 4, len = rowb * th;
+	const uint8_t *src = pix->devPrivate.ptr;
+	uint32_t off;
+
+	if (p && p->big_len == len && p->big_off + len <= eng->cb.ndata) {
+		const uint8_t *d = eng->cb.data + p->big_off;
+		int r = 0;
+
+		/* within one op nothing draws into the tile; the buffer
+		 * only grows (a flush empties it: ndata checked above) */
+		if (p->big_pix == pix && p->big_op == p->op)
+			return p->big_off;
+		while (r < th && memcmp(d + r * rowb, src + (size_t)r *
+					pix->devKind, rowb) == 0)
+			r++;
+		if (r == th) {
+			p->big_pix = pix;
+			p->big_op = p->op;
+			return p->big_off;
+		}
+	}
+	off = tb_data_append(&eng->cb, src, rowb);
+	for (int r = 1; r < th; r++)
+		(void)tb_data_append(&eng->cb, src + (size_t)r * pix->devKind,
+				     rowb);
+	if (p) {
+		p->big_off = off;
+		p->big_len = len;
+		p->big_pix = pix;
+		p->big_op = p->op;
+	}
+	return off;
+}
+
+void xo_pattern_op(xo_engine *eng)
+{
+	if (eng->xo_patterns)
+		eng->xo_patterns->op++;
 }

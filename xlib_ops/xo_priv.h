@@ -185,10 +185,25 @@ int xo_pattern_stipple(xo_engine *eng, PixmapPtr pix);
  * sequence from offset 0, *period words long (at most 1024: word i at
  * P[i / 32][i % 32]). */
 int xo_pattern_dash(xo_engine *eng, GCPtr gc, int *period);
+/* The rows of a 32 bpp tile (too large for an array) in the data buffer,
+ * tile width words apart: a copy appended for it earlier when the buffer
+ * still holds exactly its pixels, else a new one. */
+uint32_t xo_pattern_tile_data(xo_engine *eng, PixmapPtr pix);
+/* A GC op begins (xo_load_gc): pixmaps may have changed since the last. */
+void xo_pattern_op(xo_engine *eng);
 /* The arrays' contents are no longer known (another submitter ran). */
 void xo_pattern_forget(xo_engine *eng);
 /* Frees the arrays' quadrant (CloseScreen). */
 void xo_pattern_fini(xo_engine *eng);
+
+/* ---- wide lines of width 1, 2, 4 (xo_wideline.c, §4.1, §4.4) ---- */
+
+/* PolySegment of a wide line: its solid horizontal and vertical segments
+ * as the board's wide lines, the rest by miPolySegment. */
+void xo_wide_segments(DrawablePtr d, GCPtr gc, int nseg, xSegment *seg);
+/* A two-point wide PolyLine the same way; FALSE (nothing drawn) when it
+ * is not such a segment. */
+Bool xo_wide_line2(DrawablePtr d, GCPtr gc, int mode, DDXPointPtr pt);
 
 /* ---- bitmaps (xo_bitmap.c) ---- */
 
