@@ -14,8 +14,10 @@
  *   - VIEW left / right shows that eye at the screen's width, both shows
  *     left | right side by side at twice the width.
  *
- * The same after the window moves, and after the eye buffer is destroyed
- * (both eyes the same). The requests' errors: a bad window, an InputOnly
+ * The same after a DBE swap of the stereo window's left eye (by copy: a
+ * stereo window does not flip display buffers, the statistics say so),
+ * after the window moves, and after the eye buffer is destroyed (both
+ * eyes the same). The requests' errors: a bad window, an InputOnly
  * window, a second eye buffer, a bad buffer id; with --no-stereo (a
  * server without -stereo) CreateEyeBuffer is BadMatch. Prints PASS/FAIL
  * lines and "N passed, N failed".
@@ -26,6 +28,7 @@
 #include <X11/Xlibint.h>
 #include <X11/Xutil.h>
 #include <X11/XWDFile.h>
+#include <X11/extensions/Xdbe.h>
 #include <arpa/inet.h>
 #include <fcntl.h>
 #include <stdint.h>
@@ -251,6 +254,18 @@ static void expect_monitor(const scene *s, int view, const char *step)
 	}
 }
 
+static long long stat_of(int k)
+{
+	titan3d_stats st;
+	long long n;
+
+	if (!titan3d_get_stats(dpy, t3d_major, scr, &st))
+		return -1;
+	n = st.num_scalars > k ? (long long)st.scalar[k] : -1;
+	titan3d_stats_free(&st);
+	return n;
+}
+
 static void fill(Drawable d, GC gc, uint32_t c, int x, int y, int w, int h)
 {
 	XSetForeground(dpy, gc, c);
@@ -386,6 +401,27 @@ int main(int argc, char **argv)
 	      "GetImage of the eye buffer gives the right eye as drawn");
 	expect_monitor(&sc, view, "drawn");
 	errors(s, eye);
+	{
+		/* the left eye double-buffered: swapped by copy */
+		XdbeBackBuffer bb = XdbeAllocateBackBufferName(dpy, s,
+							       XdbeUndefined);
+		XdbeSwapInfo si = { s, XdbeUndefined };
+		long long c0 = stat_of(TITAN3D_STAT_DBE_SWAPS_COPY);
+		long long s0 = stat_of(TITAN3D_STAT_DBE_SWAPS_SELECT);
+
+		fill(bb, gc, 0x505050, 0, 0, SW, SH);
+		fill(bb, gc, 0xff8000, 30, 30, 30, 20);
+		XdbeSwapBuffers(dpy, &si, 1);
+		XSync(dpy, False);
+		expect_monitor(&sc, view, "the left eye swapped by DBE");
+		snprintf(what, sizeof(what), "a stereo window's DBE swap: "
+			 "%lld by copy, %lld by select (want 1, 0)",
+			 stat_of(TITAN3D_STAT_DBE_SWAPS_COPY) - c0,
+			 stat_of(TITAN3D_STAT_DBE_SWAPS_SELECT) - s0);
+		check(stat_of(TITAN3D_STAT_DBE_SWAPS_COPY) - c0 == 1 &&
+		      stat_of(TITAN3D_STAT_DBE_SWAPS_SELECT) == s0, what);
+		XdbeDeallocateBackBufferName(dpy, bb);
+	}
 
 	XMoveWindow(dpy, s, 200, 120);
 	XSync(dpy, False);
