@@ -149,15 +149,17 @@ bool iop_decode_line(struct iop *c)
  * list (item >= 0) the messages name the line. */
 static bool check_line(struct iop *c, struct tb_instr *in, int item)
 {
+	/* the name is formatted only for an error: snprintf for every line
+	 * of a list was a sixth of the server's time under x11perf -seg10 */
 	char who[24] = "line";
-	if (item >= 0)
-		snprintf(who, sizeof(who), "list line %d", item);
+#define LINE_WHO() (item >= 0 ? (snprintf(who, sizeof(who), \
+					  "list line %d", item), who) : who)
 	uint32_t count = in->u.line.count;
 	uint32_t major = (in->flags & TB_LINE_YMAJOR) ? TB_QUAD_H
 						       : TB_QUAD_W;
 	if (count > major)
 		return iop_fail(c, TB_ERR_COORD, "%s of %u pixels beyond "
-				"quadrant", who, count);
+				"quadrant", LINE_WHO(), count);
 	/* a line leaving the quadrant is rejected before any of it is
 	 * drawn: the staircase is monotone in x and y, so in closed form
 	 * its first and last pixels bound it; otherwise it is walked */
@@ -184,8 +186,8 @@ static bool check_line(struct iop *c, struct tb_instr *in, int item)
 		if (st.x < 0 || st.y < 0 || st.x >= TB_QUAD_W ||
 		    st.y >= TB_QUAD_H)
 			return iop_fail(c, TB_ERR_COORD, "%s pixel %u at "
-					"%d,%d beyond quadrant", who, k, st.x,
-					st.y);
+					"%d,%d beyond quadrant", LINE_WHO(), k,
+					st.x, st.y);
 		ymin = st.y < ymin ? st.y : ymin;
 		ymax = st.y > ymax ? st.y : ymax;
 		scan_stair_step(&st);
@@ -193,6 +195,7 @@ static bool check_line(struct iop *c, struct tb_instr *in, int item)
 	in->u.line.ymin = ymin;
 	in->u.line.ymax = ymax;
 	return true;
+#undef LINE_WHO
 }
 
 bool iop_decode_bitmap(struct iop *c)
