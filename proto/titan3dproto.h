@@ -117,6 +117,9 @@ enum titan3d_stat {
 	TITAN3D_STAT_POST_COPY_PIXELS, /* draw -> display post copy (§5) */
 	TITAN3D_STAT_DBE_SWAPS_SELECT, /* DBE windows swapped by display-
 					* buffer select (1M VRAM, §3.2) */
+	TITAN3D_STAT_PATTERN_LOADS,   /* pattern arrays loaded (§4.4) */
+	TITAN3D_STAT_PATTERN_EVICTIONS, /* of them over a loaded array */
+	TITAN3D_STAT_PATTERN_HITS,    /* uses of an array already used */
 	TITAN3D_STAT_COUNT
 };
 

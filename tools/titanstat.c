@@ -63,6 +63,9 @@ print_stats(const titan3d_stats *s)
 		[TITAN3D_STAT_DBE_SWAPS_COPY] = "DBE swaps by copy",
 		[TITAN3D_STAT_POST_COPY_PIXELS] = "post-rendering copy pixels",
 		[TITAN3D_STAT_DBE_SWAPS_SELECT] = "DBE swaps by display-buffer select",
+		[TITAN3D_STAT_PATTERN_LOADS] = "pattern arrays loaded",
+		[TITAN3D_STAT_PATTERN_EVICTIONS] = "pattern arrays replaced (evictions)",
+		[TITAN3D_STAT_PATTERN_HITS] = "pattern array reuses (hits)",
 	};
 	uint64_t total = 0;
 

@@ -34,7 +34,7 @@ def enum_count(header, enum, last):
     return names.index(last)
 
 
-STAT_COUNT, IPES, IOPS = 13, 20, 4
+STAT_COUNT, IPES, IOPS = 16, 20, 4
 OP_COUNT = enum_count('isa.h', 'tb_opcode', 'TB_OP_COUNT')
 PCE_COUNT = enum_count('board.h', 'tb_pce', 'TB_PCE_COUNT')
 NUM_REQUESTS = 13

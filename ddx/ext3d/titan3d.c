@@ -126,6 +126,9 @@ ProcTitan3DGetStatistics(ClientPtr client)
 	scalar[TITAN3D_STAT_DBE_SWAPS_COPY] = ts->dbe_swaps_copy;
 	scalar[TITAN3D_STAT_POST_COPY_PIXELS] = st.post_copy_pixels;
 	scalar[TITAN3D_STAT_DBE_SWAPS_SELECT] = ts->dbe_swaps_select;
+	scalar[TITAN3D_STAT_PATTERN_LOADS] = st.pattern_loads;
+	scalar[TITAN3D_STAT_PATTERN_EVICTIONS] = st.pattern_evictions;
+	scalar[TITAN3D_STAT_PATTERN_HITS] = st.pattern_hits;
 	w = put64s(w, scalar, TITAN3D_STAT_COUNT);
 	w = put64s(w, st.instructions, TB_OP_COUNT);
 	w = put64s(w, st.pce_runs, TB_PCE_COUNT);
