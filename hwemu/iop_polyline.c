@@ -70,12 +70,19 @@ bool iop_decode_polyline(struct iop *c)
 	uint32_t style = c->p[1], filter = c->p[2];
 	if (c->in.flags & TB_POLYLINE_STYLE) {
 		uint32_t slot = style & 0xff, off = style >> 8 & 0xff;
-		uint32_t rep = style >> 16;
+		uint32_t rep = style >> 16 & 0xff;
 		if (slot > 7 || off > 31 || rep < 1 || rep > 32)
 			return iop_fail(c, TB_ERR_PARAM, "line style pattern %u "
 					"offset %u repeat %u out of range (0..7, "
 					"0..31, 1..32)", slot, off, rep);
 	}
+	/* the 12-bit pseudo-colour byte (§4.2): PSEUDO with a table, or
+	 * PSEUDO_WID without one */
+	uint32_t ps = TB_POLYLINE_STYLE_PSEUDO_OF(style);
+	if (ps && (ps & 0x0f) != 1 && ps != 2)
+		return iop_fail(c, TB_ERR_PARAM, "line style pseudo-colour "
+				"byte 0x%02x (PSEUDO 0x01 with a table in bits "
+				"4-7, or PSEUDO_WID 0x02 alone)", ps);
 	if ((c->in.flags & TB_POLYLINE_AA) &&
 	    (filter == 0 || filter > (4u << 16)))
 		return iop_fail(c, TB_ERR_PARAM, "AA filter radius 0x%x out of "

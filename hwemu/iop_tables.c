@@ -126,7 +126,12 @@ static int tables_used(const struct tb_instr *in, const struct tb_pl *pl,
 		kind[1] = (f & TB_POLYLINE_STYLE) ? TB_TABLE_PATTERN
 						  : TB_TABLE_KIND_COUNT;
 		slot[1] = in->u.polyline.style & 0xff;
-		return 2;
+		/* pseudo colour: PSEUDO_WID's table is resolved by
+		 * pseudo_window_table */
+		uint32_t ps = TB_POLYLINE_STYLE_PSEUDO_OF(in->u.polyline.style);
+		kind[2] = ps ? TB_TABLE_PSEUDO : TB_TABLE_KIND_COUNT;
+		slot[2] = ps >> 4;
+		return 3;
 	}
 	case TB_OP_TRIANGLE:
 	case TB_OP_QUAD: {
@@ -185,6 +190,10 @@ bool iop_bind_tables(struct iop *c, struct tb_exec *e)
 	if ((c->in.op == TB_OP_TRIANGLE || c->in.op == TB_OP_QUAD) &&
 	    (c->in.u.poly.mode & TB_POLY_MODE_PSEUDO_WID) &&
 	    !pseudo_window_table(c, &e->pl, &slot[0]))
+		return false;
+	if (c->in.op == TB_OP_POLYLINE &&
+	    (c->in.u.polyline.style & TB_POLYLINE_STYLE_PSEUDO_WID) &&
+	    !pseudo_window_table(c, &e->pl, &slot[2]))
 		return false;
 	for (int k = 0; k < n; k++) {
 		e->tab[k].base = NULL;

@@ -174,6 +174,14 @@ bool line_shade(const struct tb_exec *e, const struct line_vals *v,
 	uint32_t r = interp_color(v->r);
 	uint32_t g = interp_color(v->g);
 	uint32_t b = interp_color(v->b);
+	if (TB_POLYLINE_STYLE_PSEUDO_OF(e->in->u.polyline.style)) {
+		/* 12-bit pseudo colour (§4.2): the table entry at r >> 12 */
+		int64_t i = v->r < 0 ? 0 : v->r >> 12;
+		uint32_t px = table_at(&e->tab[2], i > 4095 ? 4095 : (uint32_t)i);
+		r = px >> 16 & 0xff;
+		g = px >> 8 & 0xff;
+		b = px & 0xff;
+	}
 	uint32_t alpha = 0;
 	if (flags & (TB_POLYLINE_AA | TB_POLYLINE_DEPTHCUE)) {
 		uint32_t hi = (flags & TB_POLYLINE_DEPTHCUE) ? *z >> 24 : 0;

@@ -219,6 +219,8 @@ void pce_chain_for(const tb_board *b, const struct tb_instr *in,
 		chain_add(c, TB_PCE_ADJUST_ID);
 		chain_add(c, TB_PCE_SCAN_STAIRCASE);
 		chain_add(c, TB_PCE_DRAW_SHADED);
+		if (TB_POLYLINE_STYLE_PSEUDO_OF(in->u.polyline.style))
+			chain_add(c, TB_PCE_DRAW_PSEUDO);
 		if (in->flags & TB_POLYLINE_AA)
 			chain_add(c, TB_PCE_DRAW_AALINE);
 		else if (in->flags & TB_POLYLINE_DEPTHCUE)

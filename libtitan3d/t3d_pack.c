@@ -102,15 +102,22 @@ void t3d_pack_end_segments(t3d_packer *p)
 	if (!p->nsegs)
 		return;
 	t3d_pack_state(p);
-	tb_emit_polyline(&p->cb, p->seg_flags, 0, p->seg_filter, p->segs,
-			 p->nsegs);
+	tb_emit_polyline(&p->cb, p->seg_flags, p->seg_style, p->seg_filter,
+			 p->segs, p->nsegs);
 	p->nsegs = 0;
 }
 
 void t3d_pack_segment(t3d_packer *p, uint32_t flags, uint32_t filter,
 		      const tb_line_seg *s)
 {
+	t3d_pack_segment_style(p, flags, 0, filter, s);
+}
+
+void t3d_pack_segment_style(t3d_packer *p, uint32_t flags, uint32_t style,
+			    uint32_t filter, const tb_line_seg *s)
+{
 	if (p->nsegs && (flags != p->seg_flags || filter != p->seg_filter ||
+			 style != p->seg_style ||
 			 p->nsegs == T3D_MAX_SEGS_PER_PACKET))
 		t3d_pack_end_segments(p);
 	if (p->nsegs == p->segs_cap) {
@@ -125,6 +132,7 @@ void t3d_pack_segment(t3d_packer *p, uint32_t flags, uint32_t filter,
 	}
 	p->seg_flags = flags;
 	p->seg_filter = filter;
+	p->seg_style = style;
 	p->segs[p->nsegs++] = *s;
 }
 

@@ -202,6 +202,7 @@ typedef struct t3d_packer {
 	bool fresh;         /* nothing loaded in this buffer yet */
 	tb_line_seg *segs;  /* POLYLINE segments waiting for one packet */
 	uint32_t nsegs, segs_cap, seg_flags, seg_filter;
+	uint32_t seg_style; /* the POLYLINE style word (pseudo colour) */
 } t3d_packer;
 
 #define T3D_MAX_SEGS_PER_PACKET 256
@@ -215,6 +216,9 @@ void t3d_pack_polygon(t3d_packer *p, const t3d_poly_setup *s);
 /* the ISA 2 layout with a mode word (TB_POLY_EXT) and s->a */
 void t3d_pack_polygon_ext(t3d_packer *p, const t3d_poly_setup *s,
 			  uint32_t mode);
+/* the same with a style word (the 12-bit pseudo-colour byte, §4.2) */
+void t3d_pack_segment_style(t3d_packer *p, uint32_t flags, uint32_t style,
+			    uint32_t filter, const tb_line_seg *s);
 void t3d_pack_segment(t3d_packer *p, uint32_t flags, uint32_t filter,
 		      const tb_line_seg *s);
 void t3d_pack_end_segments(t3d_packer *p);

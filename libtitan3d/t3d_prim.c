@@ -13,6 +13,7 @@
  * with blending on, in OVER mode (§4.5: the shaded, premultiplied colour
  * composited over the window's pixels with the interpolated alpha).
  */
+#include <math.h>
 #include <string.h>
 
 #include "t3d_ctx.h"
@@ -61,6 +62,24 @@ static uint32_t line_flags(const t3d_context *ctx)
 	return f;
 }
 
+/* A pseudo-colour line (§4.2): r carries the 12-bit index (t3d_index1f)
+ * from a's to b's along the segment, with 12 fraction bits, as a linear
+ * function of the projection onto a -> b; the board takes the window's
+ * table (PSEUDO_WID). */
+static uint32_t pseudo_line(const t3d_svert *a, const t3d_svert *b,
+			    tb_line_seg *seg)
+{
+	double ax = (double)a->x / T3D_SUBPIXEL, ay = (double)a->y / T3D_SUBPIXEL;
+	double dx = (double)b->x / T3D_SUBPIXEL - ax;
+	double dy = (double)b->y / T3D_SUBPIXEL - ay;
+	double l2 = dx * dx + dy * dy, i0 = a->uv[0], di = b->uv[0] - i0;
+	double ka = l2 > 0 ? di * dx / l2 * 4096 : 0;
+	double kb = l2 > 0 ? di * dy / l2 * 4096 : 0;
+	seg->r = (tb_linfn){ llround(ka), llround(kb),
+			     llround(i0 * 4096 - ka * ax - kb * ay) + 2048 };
+	return TB_POLYLINE_STYLE_PSEUDO_WID;
+}
+
 static void segment(t3d_context *ctx, t3d_cvert a, t3d_cvert b, double bias,
 		    const double *rgb)
 {
@@ -82,7 +101,9 @@ static void segment(t3d_context *ctx, t3d_cvert a, t3d_cvert b, double bias,
 	uint32_t filter = ctx->aa ? (uint32_t)(ctx->aa_radius * 65536) : 0;
 	tb_line_seg seg;
 	t3d_setup_line(&ctx->vp, &s[0], &s[1], grow, &seg);
-	t3d_pack_segment(&ctx->pk, line_flags(ctx), filter, &seg);
+	uint32_t style = ctx->pseudo && !rgb ? pseudo_line(&s[0], &s[1], &seg)
+					     : 0;
+	t3d_pack_segment_style(&ctx->pk, line_flags(ctx), style, filter, &seg);
 	ctx->n_seg++;
 }
 
@@ -302,8 +323,11 @@ static bool aa_outline(t3d_context *ctx, const t3d_cvert *v, int n,
 		tb_line_seg seg;
 		t3d_setup_outline(&ctx->vp, &s[(i + n - 1) % n], &s[i],
 				  &s[(i + 1) % n], &s[(i + 2) % n], grow, &seg);
-		t3d_pack_segment(&ctx->pk, line_flags(ctx) | TB_POLYLINE_OUTLINE,
-				 filter, &seg);
+		uint32_t style = ctx->pseudo && !rgb ?
+			pseudo_line(&s[i], &s[(i + 1) % n], &seg) : 0;
+		t3d_pack_segment_style(&ctx->pk,
+				       line_flags(ctx) | TB_POLYLINE_OUTLINE,
+				       style, filter, &seg);
 		ctx->n_seg++;
 	}
 	return true;

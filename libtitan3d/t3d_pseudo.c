@@ -10,7 +10,8 @@
  * window's Id attribute entry); polygons in pseudo-colour mode carry each
  * vertex's index (t3d_index1f) as the r function, 12 fraction bits below
  * it, and the PSEUDO_WID mode bit, so the board looks the colour up in the
- * window's table. Approximates nothing beyond the board's 12-bit index.
+ * window's table; lines do the same through the POLYLINE style byte
+ * (t3d_prim.c). Approximates nothing beyond the board's 12-bit index.
  */
 #include <stdlib.h>
 #include <string.h>

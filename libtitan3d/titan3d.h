@@ -210,9 +210,11 @@ int t3d_lookup2d(t3d_context *ctx, bool on);
  * 4096 colours (0xRRGGBB) in the context's TABLE buffer
  * (t3d_pseudocolor_table, slot 0..15); t3d_pseudocolor_window sets the
  * window's table (-1: off) for every context drawing into it, kept while
- * the window lives (TITAN-3D 1.1); with t3d_pseudocolor on, polygons
- * (fill mode) take each vertex's t3d_index1f (0..4095), interpolated,
- * as the index into the window's table: lighting and vertex colours do
+ * the window lives (TITAN-3D 1.1); with t3d_pseudocolor on, polygons,
+ * lines and outline-only outlines take each vertex's t3d_index1f
+ * (0..4095), interpolated, as the index into the window's table (then
+ * depth cue and anti-aliasing scale lines as usual): lighting and vertex
+ * colours do
  * not apply, texture and 2D lookup take precedence. A polygon drawn while
  * the window's mode is off, or whose table this context did not load, is
  * refused (T3D_EPACKET). Needs T3D_BUFFER_TABLE. */

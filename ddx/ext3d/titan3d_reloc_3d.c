@@ -63,6 +63,20 @@ bool reloc_op_polygon(walk *w, int nedges)
 
 /* ---- ISA 2 ---- */
 
+/* The same for a POLYLINE's PSEUDO_WID style byte (§4.2, lines). */
+static bool pseudo_line_for_window(walk *w, uint32_t *style)
+{
+	uint32_t s = *style;
+
+	if (TB_POLYLINE_STYLE_PSEUDO_OF(s) != 2 || reloc_by_id(w))
+		return true; /* the board resolves it, or names the error */
+	if (w->t->pseudo < 0)
+		return reloc_refuse(w, "PSEUDO_WID line: the window has 12-bit pseudo colour off (PseudoColorWindow)");
+	*style = (s & 0x00ffffffu) | TB_POLYLINE_STYLE_PSEUDO |
+		 TB_POLYLINE_STYLE_PSEUDO_TABLE(w->t->pseudo);
+	return true;
+}
+
 /*
  * COMPACT segments: the box as x | y << 16 (window-relative, int16 each
  * from TITAN-3D clients) and w | h << 16, six int32 functions relative to
@@ -73,11 +87,15 @@ static bool reloc_op_polyline_compact(walk *w)
 {
 	const uint32_t *p = w->p;
 	uint32_t flags = TB_HDR_FLAGS(p[0]), n = w->len >= 4 ? p[1] : 0;
+	uint32_t style;
 
 	if (w->len < 4 || n > (w->len - 4) / TB_POLYLINE_CSEG_WORDS ||
 	    w->len != TB_POLYLINE_CWORDS(n))
 		return reloc_refuse(w, "length %u: a COMPACT POLYLINE of %u segments takes %u words",
 			      w->len, n, 4 + n * TB_POLYLINE_CSEG_WORDS);
+	style = p[2];
+	if (!pseudo_line_for_window(w, &style))
+		return false;
 	for (int k = 0; k < reloc_nclips(w); k++) {
 		t3d_rect c = reloc_clip(w, k);
 		uint32_t kept = 0, *q = NULL;
@@ -98,7 +116,7 @@ static bool reloc_op_polyline_compact(walk *w)
 			if (!q) {
 				q = reloc_emit(w, TB_OP_POLYLINE, flags, w->len);
 				at = (size_t)(q - w->r->out.cmd);
-				q[2] = p[2];
+				q[2] = style;
 				q[3] = p[3];
 			}
 			q = w->r->out.cmd + at;
@@ -134,7 +152,7 @@ static bool reloc_op_polyline_compact(walk *w)
 bool reloc_op_polyline(walk *w)
 {
 	const uint32_t *p = w->p;
-	uint32_t flags = TB_HDR_FLAGS(p[0]), n, *moved;
+	uint32_t flags = TB_HDR_FLAGS(p[0]), n, *moved, style;
 	bool uses_z = w->regs->zfunc != TB_Z_ALWAYS ||
 		(w->regs->write_en & TB_WE_Z);
 
@@ -145,6 +163,9 @@ bool reloc_op_polyline(walk *w)
 	if (w->len < 4)
 		return reloc_refuse(w, "length %u: POLYLINE takes 4 + 46n words",
 			      w->len);
+	style = p[2];
+	if (!pseudo_line_for_window(w, &style))
+		return false;
 	n = p[1];
 	if (n > (w->len - 4) / TB_POLYLINE_SEG_WORDS ||
 	    w->len != TB_POLYLINE_WORDS(n))
@@ -182,7 +203,7 @@ bool reloc_op_polyline(walk *w)
 			if (!q) {
 				q = reloc_emit(w, TB_OP_POLYLINE, flags, w->len);
 				at = (size_t)(q - w->r->out.cmd);
-				q[2] = p[2];
+				q[2] = style;
 				q[3] = p[3];
 			}
 			q = w->r->out.cmd + at;

@@ -118,6 +118,49 @@ static bool expect(t3d_context *c, int table, const char *what)
 	return n > 300 && bad == 0;
 }
 
+/* A pseudo-colour line (§4.2: lines share the polygons' functions) on
+ * row LINE_Y from x 20 (index 0) to 300 (index 4000), over the triangle */
+#define LINE_Y 200
+static int draw_line(t3d_context *c)
+{
+	ortho_setup(c);
+	int rc = t3d_pseudocolor(c, true);
+	t3d_begin(c, T3D_LINES);
+	t3d_index1f(c, 0);
+	t3d_vertex3f(c, 20 + 0.5, H - LINE_Y - 0.5, -1);
+	t3d_index1f(c, 4000);
+	t3d_vertex3f(c, 300 + 0.5, H - LINE_Y - 0.5, -1);
+	t3d_end(c);
+	t3d_pseudocolor(c, false);
+	if (rc == T3D_OK)
+		rc = t3d_finish(c);
+	return rc;
+}
+
+static bool expect_line(t3d_context *c, int table, const char *what)
+{
+	uint32_t row[W];
+	int n = 0, bad = 0, rc = t3d_read_pixels(c, T3D_READ_COLOR, 0, LINE_Y,
+						 W, 1, row);
+	char first[160] = "";
+	for (int x = 22; x <= 298 && rc == T3D_OK; x += 3) {
+		int i = (int)lround(4000.0 * (x - 20) / 280), ok = 0;
+		uint32_t p = row[x] & 0xffffff;
+		for (int d = -3; d <= 3 && !ok; d++)
+			ok = i + d >= 0 && i + d < 4096 && p == entry(table, i + d);
+		if (!ok && !bad)
+			snprintf(first, sizeof(first), ": pixel %d,%d 0x%06x, want "
+				 "table %d entry %d = 0x%06x", x, LINE_Y, p, table,
+				 i, entry(table, i));
+		bad += !ok;
+		n++;
+	}
+	result(rc == T3D_OK && n > 80 && bad == 0, "%s: %d pixels of a "
+	       "pseudo-colour line are table %d at the interpolated index (%d "
+	       "wrong%s)", what, n, table, bad, first);
+	return bad == 0;
+}
+
 static uint64_t packets(t3d_context *c)
 {
 	t3d_stats st;
@@ -189,6 +232,13 @@ static void check_pseudocolor(Display *dpy, t3d_conn *conn)
 	result(rc == T3D_OK, "the same triangle in window B (%s)",
 	       t3d_error_message(b));
 	expect(b, TAB_B, "window B");
+	rc = draw_line(a);
+	if (rc == T3D_OK)
+		rc = draw_line(b);
+	result(rc == T3D_OK, "the same pseudo-colour line in both windows (%s)",
+	       t3d_error_message(rc == T3D_OK ? a : t3d_error(a) ? a : b));
+	expect_line(a, TAB_A, "window A");
+	expect_line(b, TAB_B, "window B");
 
 	/* the window's table, not the context's: another context on A */
 	t3d_context *a2 = t3d_context_create(conn, wa, T3D_BUFFER_TABLE);
@@ -217,6 +267,8 @@ static void check_pseudocolor(Display *dpy, t3d_conn *conn)
 	result(rc == T3D_OK, "window B moved to table %d without an Id (%s)",
 	       TAB_A, t3d_error_message(b));
 	expect(b, TAB_A, "window B on table A without an Id");
+	rc = draw_line(b);
+	expect_line(b, TAB_A, "window B on table A without an Id");
 	for (int k = 0; k < CMAP_WINDOWS; k++)
 		XDestroyWindow(dpy, cw[k]);
 	XSync(dpy, False);

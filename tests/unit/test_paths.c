@@ -259,6 +259,11 @@ static const char *rand_instr(tb_cmdbuf *cb, struct pair *p)
 		uint32_t filter = (uint32_t)rr(1 << 15, 3 << 16);
 		uint32_t style = TB_POLYLINE_STYLE_WORD(rr(0, 7), rr(0, 31),
 							rr(1, 32));
+		/* 12-bit pseudo colour (§4.2): a table, or the Id's */
+		int ps = rr(0, 5);
+		style |= ps == 0 ? TB_POLYLINE_STYLE_PSEUDO |
+				   TB_POLYLINE_STYLE_PSEUDO_TABLE(rr(0, 15))
+			 : ps == 1 ? TB_POLYLINE_STYLE_PSEUDO_WID : 0;
 		tb_line_seg seg[4];
 		uint32_t n = (uint32_t)rr(1, 4);
 		int x0, y0, x1, y1;

@@ -187,11 +187,88 @@ static void test_errors(void **state)
 	tu_close(&t);
 }
 
+/* POLYLINE (§4.2: outlines and lines "share the same level of
+ * functionality"): the style word's pseudo-colour byte. One horizontal
+ * line across both windows, drawn for each Id with PSEUDO_WID and once
+ * with an explicit table; its r runs 0 .. 4095 << 12 along it. */
+static void line_across(tu_env *t, uint32_t wid, uint32_t style, int y)
+{
+	tb_line_seg seg;
+	int c0[3] = { 0, 0, 0 }, c1[3] = { 255, 0, 0 };
+	tb_line_setup(&seg, AX, y, BX + W - 1, y, 0.5, c0, c1, 0, 0);
+	/* r: 12-bit index 0 at AX to 4095 at the far end (the 8.16 colour
+	 * function's own scale gives 255.99 / 16 per index) */
+	double span = BX + W - 1 - AX;
+	seg.r = (tb_linfn){ (int64_t)(4095.0 * 4096 / span), 0,
+			    -(int64_t)(4095.0 * 4096 / span) * AX + 2048 };
+	tb_emit_reg(&t->cb, TB_REG_CLIP_MODE, TB_CLIP_DST);
+	tb_emit_reg(&t->cb, TB_REG_WINDOW_ID, wid);
+	tb_emit_polyline(&t->cb, 0, style, 0, &seg, 1);
+}
+
+static void expect_line(tu_env *t, int x0, int y, uint32_t table,
+			const char *what)
+{
+	double span = BX + W - 1 - AX;
+	int64_t a = (int64_t)(4095.0 * 4096 / span);
+	for (int x = x0; x < x0 + W; x++) {
+		int64_t r = a * x - a * AX + 2048;
+		uint32_t i = r < 0 ? 0 : r >> 12 > 4095 ? 4095 : (uint32_t)(r >> 12);
+		uint32_t want = entry(table, i), got = tu_px(t, t->rgba, x, y);
+		if (got != want)
+			fail_msg("%s: pixel %d,%d %06x, want table %u entry %u = "
+				 "%06x", what, x, y, got, table, i, want);
+	}
+}
+
+static void test_polyline(void **state)
+{
+	(void)state;
+	for (int path = 0; path < 2; path++) {
+		tu_env t;
+		setup(&t, (enum tb_path)path);
+		line_across(&t, 3, TB_POLYLINE_STYLE_PSEUDO_WID, Y0 + 10);
+		line_across(&t, 5, TB_POLYLINE_STYLE_PSEUDO_WID, Y0 + 10);
+		/* an explicit table, whatever the Id's entry says */
+		line_across(&t, 3, TB_POLYLINE_STYLE_PSEUDO |
+			    TB_POLYLINE_STYLE_PSEUDO_TABLE(11), Y0 + 20);
+		tu_run(&t);
+		expect_line(&t, AX, Y0 + 10, 2, "line in Id 3");
+		expect_line(&t, BX, Y0 + 10, 11, "line in Id 5");
+		expect_line(&t, AX, Y0 + 20, 11, "line with table 11");
+		tb_stats s;
+		tb_stats_get(t.b, &s);
+		assert_int_equal(s.pce_runs[TB_PCE_DRAW_PSEUDO], 3);
+		tu_close(&t);
+	}
+	tu_env t;
+	setup(&t, TB_PATH_FAST);
+	line_across(&t, 4, TB_POLYLINE_STYLE_PSEUDO_WID, Y0 + 10);
+	tb_status st = tu_run_fail(&t, TB_ERR_TABLE);
+	assert_string_equal(st.message, "packet 2 (POLYLINE) at offset 0x6: "
+			    "window Id 4 has 12-bit pseudo colour off (VIDEO "
+			    "WID_PSEUDO)");
+	line_across(&t, 3, TB_POLYLINE_STYLE_PSEUDO |
+		    TB_POLYLINE_STYLE_PSEUDO_TABLE(7), Y0 + 10);
+	st = tu_run_fail(&t, TB_ERR_TABLE);
+	assert_string_equal(st.message, "packet 2 (POLYLINE) at offset 0x6: "
+			    "pseudo-colour table 7 is not loaded");
+	line_across(&t, 3, TB_POLYLINE_STYLE_PSEUDO_WID |
+		    TB_POLYLINE_STYLE_PSEUDO_TABLE(2), Y0 + 10);
+	st = tu_run_fail(&t, TB_ERR_PARAM);
+	assert_string_equal(st.message, "packet 2 (POLYLINE) at offset 0x6: "
+			    "line style pseudo-colour byte 0x22 (PSEUDO 0x01 "
+			    "with a table in bits 4-7, or PSEUDO_WID 0x02 "
+			    "alone)");
+	tu_close(&t);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_two_windows_two_tables),
 		cmocka_unit_test(test_errors),
+		cmocka_unit_test(test_polyline),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -405,6 +405,16 @@ enum tb_pattern_style {
  * where only d is negative, and the pixel is left to the adjacent edge
  * where only p is negative. */
 #define TB_POLYLINE_OUTLINE 0x80u
+/* The style word's top byte (ISA 2, §4.2: "polygon outline and line
+ * drawing are identical and share the same level of functionality"): the
+ * 12-bit pseudo-colour mode for lines, the colour entry r >> 12 (clamped
+ * 0..4095) of a pseudo-colour table before depth cue and filter scale
+ * it: PSEUDO (bit 24) with the table in bits 28-31, or PSEUDO_WID (bit 25,
+ * bits 28-31 clear) with the table of WINDOW_ID's attribute entry. */
+#define TB_POLYLINE_STYLE_PSEUDO (1u << 24)
+#define TB_POLYLINE_STYLE_PSEUDO_WID (1u << 25)
+#define TB_POLYLINE_STYLE_PSEUDO_TABLE(t) ((uint32_t)(t) << 28)
+#define TB_POLYLINE_STYLE_PSEUDO_OF(style) ((style) >> 24)
 #define TB_POLYLINE_CSEG_WORDS (2 + 6 * 3 + TB_LINFN_WORDS)
 #define TB_POLYLINE_CWORDS(n) (4 + (n) * TB_POLYLINE_CSEG_WORDS)
 /* words of one segment under the packet's flags */
