@@ -14,10 +14,13 @@
  * show it. The window's Id selects buffer 1 for the right eye; every
  * other window's Id shows its own buffer to both eyes. docs/video.md.
  *
+ * When the window changes size, so does its eye buffer (PositionWindow,
+ * as mi's DBE resizes back buffers): the old contents stay at the top
+ * left, the rest is black.
+ *
  * Approximates: a stereo window needs an Id of its own (taken again at
  * each refresh if another window took it); without one it shows its left
- * eye to both. The right-eye buffer keeps the size the window had when it
- * was made; the right eye shows black where the window is larger.
+ * eye to both.
  */
 #ifdef HAVE_DIX_CONFIG_H
 #include <dix-config.h>
@@ -50,6 +53,7 @@ typedef struct stereo_win {
 
 static stereo_win *stereo_wins[TITAN_MAX_SCREENS];
 static DestroyWindowProcPtr wrapped_destroy[TITAN_MAX_SCREENS];
+static PositionWindowProcPtr wrapped_position[TITAN_MAX_SCREENS];
 RESTYPE titan_stereo_eye_type;
 
 static stereo_win *
@@ -175,6 +179,62 @@ titan_stereo_destroy_window(WindowPtr win)
 	return ok;
 }
 
+/* A new eye buffer of the window's size: the old one's pixels at the top
+ * left, black elsewhere. */
+static void
+resize_eye(stereo_win *e)
+{
+	WindowPtr win = e->win;
+	ScreenPtr screen = win->drawable.pScreen;
+	int w = max(win->drawable.width, 1), h = max(win->drawable.height, 1);
+	PixmapPtr old = e->eye, eye;
+	xRectangle all = { 0, 0, (CARD16)w, (CARD16)h };
+	ChangeGCVal black = { .val = 0 };
+	GCPtr gc;
+
+	if (old->drawable.width == w && old->drawable.height == h)
+		return;
+	eye = (*screen->CreatePixmap)(screen, w, h, TITAN_DEPTH, 0);
+	gc = GetScratchGC(TITAN_DEPTH, screen);
+	if (!eye || !gc) {
+		if (eye)
+			(*screen->DestroyPixmap)(eye);
+		if (gc)
+			FreeScratchGC(gc);
+		return; /* out of memory: the old size stays */
+	}
+	ChangeGC(NullClient, gc, GCForeground, &black);
+	ValidateGC(&eye->drawable, gc);
+	(*gc->ops->PolyFillRect)(&eye->drawable, gc, 1, &all);
+	(*gc->ops->CopyArea)(&old->drawable, &eye->drawable, gc, 0, 0,
+			     old->drawable.width, old->drawable.height, 0, 0);
+	FreeScratchGC(gc);
+	if (e->damage)
+		DamageUnregister(e->damage);
+	ChangeResourceValue(e->eye_id, titan_stereo_eye_type, eye);
+	e->eye = eye;
+	if (e->damage)
+		DamageRegister(&eye->drawable, e->damage);
+	e->uploaded = false;
+	(*screen->DestroyPixmap)(old);
+}
+
+static Bool
+titan_stereo_position_window(WindowPtr win, int x, int y)
+{
+	ScreenPtr screen = win->drawable.pScreen;
+	stereo_win *e = find_window(screen, win);
+	Bool ok;
+
+	screen->PositionWindow = wrapped_position[screen->myNum];
+	ok = (*screen->PositionWindow)(win, x, y);
+	wrapped_position[screen->myNum] = screen->PositionWindow;
+	screen->PositionWindow = titan_stereo_position_window;
+	if (e)
+		resize_eye(e);
+	return ok;
+}
+
 /* The right eye of the window's visible part: its eye buffer by DMA into
  * display buffer 1 (black beyond the buffer), its border by an area copy
  * from the draw buffer. */
@@ -278,6 +338,8 @@ titan_stereo_screen_init(ScreenPtr screen)
 		return TRUE;
 	wrapped_destroy[screen->myNum] = screen->DestroyWindow;
 	screen->DestroyWindow = titan_stereo_destroy_window;
+	wrapped_position[screen->myNum] = screen->PositionWindow;
+	screen->PositionWindow = titan_stereo_position_window;
 	return TRUE;
 }
 
@@ -286,6 +348,8 @@ titan_stereo_screen_fini(ScreenPtr screen)
 {
 	if (screen->DestroyWindow == titan_stereo_destroy_window)
 		screen->DestroyWindow = wrapped_destroy[screen->myNum];
+	if (screen->PositionWindow == titan_stereo_position_window)
+		screen->PositionWindow = wrapped_position[screen->myNum];
 	/* the clients' resources, eye buffers among them, are gone */
 	stereo_wins[screen->myNum] = NULL;
 }

@@ -58,8 +58,9 @@ typedef struct {
 /* BadWindow: no such window. BadMatch: not in the stereo mode, an
  * InputOnly window, or a depth other than 24. BadAccess: the window has an
  * eye buffer already. BadIDChoice: buffer is not a new id of the client.
- * The buffer starts as a copy of the window's contents. It is freed with
- * DestroyEyeBuffer, the window, or the client. */
+ * The buffer starts as a copy of the window's contents and follows the
+ * window's size (its pixels kept at the top left, black beyond). It is
+ * freed with DestroyEyeBuffer, the window, or the client. */
 typedef struct {
 	CARD8 reqType;
 	CARD8 stereoReqType; /* X_TitanStereoCreateEyeBuffer */

@@ -16,8 +16,8 @@
  *
  * The same after a DBE swap of the stereo window's left eye (by copy: a
  * stereo window does not flip display buffers, the statistics say so),
- * after the window moves, and after the eye buffer is destroyed (both
- * eyes the same). The requests' errors: a bad window, an InputOnly
+ * after the window moves, is resized (the eye buffer with it) and after
+ * the eye buffer is destroyed (both eyes the same). The requests' errors: a bad window, an InputOnly
  * window, a second eye buffer, a bad buffer id; with --no-stereo (a
  * server without -stereo) CreateEyeBuffer is BadMatch. Prints PASS/FAIL
  * lines and "N passed, N failed".
@@ -128,6 +128,7 @@ static int destroy_eye(XID buffer)
  * the right eye the eye buffer over the stereo window's visible inside. */
 typedef struct scene {
 	int sx, sy;      /* the stereo window's inside, screen coordinates */
+	int sw, sh;      /* and its size */
 	int mx, my, mw, mh; /* the mono window on top */
 	int has_eye;
 	XImage *eye;
@@ -135,7 +136,8 @@ typedef struct scene {
 
 static uint32_t want_px(const scene *s, XImage *root, int eye, int x, int y)
 {
-	int in_s = x >= s->sx && x < s->sx + SW && y >= s->sy && y < s->sy + SH;
+	int in_s = x >= s->sx && x < s->sx + s->sw && y >= s->sy &&
+		   y < s->sy + s->sh;
 	int in_m = x >= s->mx && x < s->mx + s->mw && y >= s->my &&
 		   y < s->my + s->mh;
 
@@ -393,6 +395,8 @@ int main(int argc, char **argv)
 	XSync(dpy, False);
 	sc.sx = 20 + BW;
 	sc.sy = 20 + BW;
+	sc.sw = SW;
+	sc.sh = SH;
 	sc.mx = 90, sc.my = 50, sc.mw = 60, sc.mh = 40;
 	sc.has_eye = 1;
 	sc.eye = XGetImage(dpy, eye, 0, 0, SW, SH, AllPlanes, ZPixmap);
@@ -435,6 +439,25 @@ int main(int argc, char **argv)
 	XDestroyImage(sc.eye);
 	sc.eye = XGetImage(dpy, eye, 0, 0, SW, SH, AllPlanes, ZPixmap);
 	expect_monitor(&sc, view, "the eye buffer drawn again");
+
+	/* resized: the eye buffer follows, its old pixels at the top left */
+	XResizeWindow(dpy, s, SW + 40, SH + 20);
+	XSync(dpy, False);
+	sc.sw = SW + 40;
+	sc.sh = SH + 20;
+	XDestroyImage(sc.eye);
+	sc.eye = XGetImage(dpy, eye, 0, 0, (unsigned)sc.sw, (unsigned)sc.sh,
+			   AllPlanes, ZPixmap);
+	check(sc.eye && (XGetPixel(sc.eye, 55, 25) & 0xffffff) == 0xc0c000 &&
+	      (XGetPixel(sc.eye, SW + 10, SH + 10) & 0xffffff) == 0,
+	      "resized: the eye buffer keeps its pixels, black beyond");
+	expect_monitor(&sc, view, "resized");
+	fill(eye, gc, 0xe0e0e0, SW, SH, 40, 20);
+	XSync(dpy, False);
+	XDestroyImage(sc.eye);
+	sc.eye = XGetImage(dpy, eye, 0, 0, (unsigned)sc.sw, (unsigned)sc.sh,
+			   AllPlanes, ZPixmap);
+	expect_monitor(&sc, view, "drawn in the eye buffer's new part");
 
 	snprintf(what, sizeof(what), "DestroyEyeBuffer (error %d)",
 		 destroy_eye(eye));

@@ -575,7 +575,10 @@ int main(int argc, char **argv)
 		else if (!strcmp(argv[i], "--steps"))
 			steps = atoi(argv[i + 1]);
 	}
-	dpy = XOpenDisplay(argv[1]);
+	/* a loaded host's fresh server may refuse the first connection */
+	for (int tries = 0; tries < 20 && !dpy; tries++)
+		if (!(dpy = XOpenDisplay(argv[1])))
+			usleep(500000);
 	if (!dpy) {
 		fprintf(stderr, "vidclient: cannot open display %s\n", argv[1]);
 		return 2;
