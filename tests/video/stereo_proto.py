@@ -4,11 +4,14 @@ raw-socket clients of both byte orders: QueryVersion's reply fields, a
 window's eye buffer created, filled with PolyFillRectangle and read back
 with GetImage, DestroyEyeBuffer,
 and the errors for wrong lengths, an unknown minor opcode, no window, a
-freed buffer; the server keeps serving after each.
+freed buffer; then a few hundred random TITAN-STEREO requests (any
+minor opcode, lengths and fields, windows created, resized and destroyed
+among them); the server keeps serving after each.
 
     stereo_proto.py DISPLAY_NUMBER
 
 Prints PASS/FAIL lines and "N passed, N failed"."""
+import random
 import socket
 import struct
 import sys
@@ -46,6 +49,7 @@ class Conn:
         # image data comes in the server's image byte order
         self.img = '<' if setup[22] == 0 else '>'
         self.next_id = 1
+        self.seq = 0
 
     def new_id(self):
         self.next_id += 1
@@ -66,6 +70,7 @@ class Conn:
         words = (4 + len(body) + 3) // 4 if length is None else length
         data = struct.pack(self.e + 'BBH', major, minor, words) + body
         self.s.sendall(data + b'\0' * (words * 4 - len(data)))
+        self.seq += 1
 
     def reply(self):
         head = self.recv(32)
@@ -86,7 +91,9 @@ class Conn:
         while True:
             kind, head, _ = self.reply()
             if kind == 'reply':
-                return err
+                if self.u16(head, 2) == self.seq & 0xffff:
+                    return err
+                continue  # a reply to a request before it
             err = head[1] if err is None else err
 
 
@@ -157,6 +164,54 @@ def run(display, order):
           'BadDrawable (got %s)' % (tag, err))
     c.request(4, 0, struct.pack(c.e + 'I', win))  # DestroyWindow
     check(c.sync_error() is None, '%s: the server still serves' % tag)
+    random_requests(c, major, tag)
+
+
+def random_requests(c, major, tag, n=600):
+    rng = random.Random(11 if c.e == '<' else 12)
+    wins, eyes = [], []
+    for k in range(n):
+        pick = rng.randrange(10)
+        if pick == 0 or not wins:
+            w = c.new_id()
+            c.request(1, 0, struct.pack(c.e + 'IIhhHHHHII', w, c.root,
+                                        rng.randrange(-50, 900),
+                                        rng.randrange(-50, 700),
+                                        rng.randrange(1, 300),
+                                        rng.randrange(1, 200),
+                                        rng.randrange(3), 1, 0, 0x202) +
+                      struct.pack(c.e + 'II', rng.randrange(1 << 24), 1))
+            c.request(8, 0, struct.pack(c.e + 'I', w))
+            wins.append(w)
+        elif pick == 1:
+            c.request(4, 0, struct.pack(c.e + 'I', rng.choice(wins)))
+        elif pick == 2:  # ConfigureWindow: x, y, width, height
+            c.request(12, 0, struct.pack(c.e + 'IHxxiiII', rng.choice(wins),
+                                         0xf, rng.randrange(-100, 900),
+                                         rng.randrange(-100, 700),
+                                         rng.randrange(1, 400),
+                                         rng.randrange(1, 300)))
+        else:
+            minor = rng.randrange(5)
+            vals = [rng.choice(wins), rng.choice(eyes) if eyes else 0,
+                    c.root, rng.getrandbits(32), 0, 0xffffffff]
+            words = [rng.choice(vals) for _ in range(rng.randrange(4))]
+            if minor == 1 and rng.randrange(2):
+                e = c.new_id()
+                eyes.append(e)
+                words = [rng.choice(wins), e]
+            body = b''.join(struct.pack(c.e + 'I', v & 0xffffffff)
+                            for v in words)
+            c.request(major, minor, body)
+        if k % 50 == 49:
+            c.sync_error()
+    c.sync_error()
+    c.request(major, 0, struct.pack(c.e + 'HH', 1, 0))
+    kind = None
+    while kind != 'reply':
+        kind, head, _ = c.reply()
+    check(c.u16(head, 8) == 1, '%s: %d random requests, the server still '
+          'serves' % (tag, n))
 
 
 if __name__ == '__main__':
