@@ -7,7 +7,9 @@
  * along every patch quad's edges. --mode fill|outline|both draws one
  * teapot in that mode instead; both is fill with black outlines.
  * --double draws each frame in the back buffer and swaps (an area copy);
- * --aa N (1, 4, 8) anti-aliases the whole scene in N passes (§4.8).
+ * --aa N (1, 4, 8) anti-aliases the whole scene in N passes (§4.8);
+ * --smooth anti-aliases the outlines themselves (§4.2, Figure 11: the
+ * corner rules of anti-aliased polygon outlines).
  */
 #include <math.h>
 #include <stdio.h>
@@ -105,10 +107,11 @@ int main(int argc, char **argv)
 	demo d;
 	teapot_patch patches[TEAPOT_PATCHES];
 
-	bool dbl = false;
+	bool dbl = false, smooth = false;
 	int aa = 0;
 	for (int i = 1; i < argc; i++) {
 		dbl = dbl || !strcmp(argv[i], "--double");
+		smooth = smooth || !strcmp(argv[i], "--smooth");
 		if (!strcmp(argv[i], "--aa") && i + 1 < argc)
 			aa = atoi(argv[i + 1]);
 	}
@@ -119,11 +122,13 @@ int main(int argc, char **argv)
 	}
 	if (!demo_open(&d, "teapot", argc, argv, 800, 400, T3D_BUFFER_Z |
 		       (dbl ? T3D_BUFFER_BUILDUP : 0) |
+		       (smooth ? T3D_BUFFER_TABLE : 0) |
 		       (aa ? T3D_BUFFER_BUILDUP | T3D_BUFFER_BUILDUP2 : 0)))
 		return 1;
 	unsigned mode = 0; /* side by side */
 	for (int i = 1; i < d.argc; i++) {
-		if (!strcmp(d.argv[i], "--double")) {
+		if (!strcmp(d.argv[i], "--double") ||
+		    !strcmp(d.argv[i], "--smooth")) {
 			continue;
 		} else if (!strcmp(d.argv[i], "--aa") && i + 1 < d.argc) {
 			i++;
@@ -138,7 +143,7 @@ int main(int argc, char **argv)
 		}
 		if (mode == 99) {
 			fprintf(stderr, "teapot: options: --mode fill|outline|both "
-				"--double --aa 1|4|8\n");
+				"--double --aa 1|4|8 --smooth\n");
 			return 2;
 		}
 	}
@@ -152,6 +157,10 @@ int main(int argc, char **argv)
 	if (dbl)
 		t3d_draw_buffer(c, T3D_BACK);
 	t3d_depth_test(c, true);
+	if (smooth && t3d_line_antialias(c, true, 1.5) != T3D_OK) {
+		fprintf(stderr, "teapot: %s\n", t3d_error_message(c));
+		return demo_close(&d) | 1;
+	}
 	t3d_ambient(c, 0.15, 0.15, 0.15);
 	t3d_light_enable(c, 0, true);
 	for (long f = 0; demo_next(&d, f); f++) {

@@ -168,6 +168,9 @@ bool t3d_setup_quad(const t3d_vport *vp, const t3d_svert v[4],
  * window. */
 void t3d_setup_line(const t3d_vport *vp, const t3d_svert *a,
 		    const t3d_svert *b, double grow, tb_line_seg *out);
+/* The pixel centre a line's end at v is drawn from (t3d_setup_line's
+ * rounding, inside the window). */
+void t3d_pixel_centre(const t3d_vport *vp, const t3d_svert *v, int xy[2]);
 /* A polygon edge p -> q as a POLYLINE OUTLINE segment (§4.2, Figure 11):
  * d the edge's normalised function, positive inside, p0 and p1 the
  * adjacent edges o -> p and q -> r (positive inside), colour and depth

@@ -306,15 +306,37 @@ static bool aa_outline(t3d_context *ctx, const t3d_cvert *v, int n,
 			for (int k = 0; k < 3; k++)
 				s[i].rgb[k] = 255 * rgb[k];
 	}
-	int64_t turn = t3d_winding(s, n);
-	if (turn == 0)
+	/* the corners at the pixel centres the segments start from: drop
+	 * those that fall on the one before (an edge of no length has no
+	 * direction); fewer than three left, or no area, are lines */
+	t3d_svert k[4];
+	int m = 0;
+	for (int i = 0; i < n; i++) {
+		int a[2], b[2];
+		t3d_pixel_centre(&ctx->vp, &s[i], a);
+		if (m)
+			t3d_pixel_centre(&ctx->vp, &k[m - 1], b);
+		if (!m || a[0] != b[0] || a[1] != b[1])
+			k[m++] = s[i];
+	}
+	if (m > 1) {
+		int a[2], b[2];
+		t3d_pixel_centre(&ctx->vp, &k[0], a);
+		t3d_pixel_centre(&ctx->vp, &k[m - 1], b);
+		m -= a[0] == b[0] && a[1] == b[1];
+	}
+	int64_t turn = 0;
+	for (int i = 0; i < m; i++) {
+		int a[2], b[2];
+		t3d_pixel_centre(&ctx->vp, &k[i], a);
+		t3d_pixel_centre(&ctx->vp, &k[(i + 1) % m], b);
+		turn -= (int64_t)a[0] * b[1] - (int64_t)b[0] * a[1];
+	}
+	if (m < 3 || turn == 0)
 		return false;
-	if (turn < 0) /* clockwise as seen: the other way round */
-		for (int i = 0; i < n / 2; i++) {
-			t3d_svert t = s[i];
-			s[i] = s[n - 1 - i];
-			s[n - 1 - i] = t;
-		}
+	n = m;
+	for (int i = 0; i < n; i++)
+		s[i] = turn > 0 ? k[i] : k[n - 1 - i]; /* counter-clockwise */
 	if (t3d_linetab_load(ctx))
 		return true;
 	double grow = ctx->line_width / 2.0 + ctx->aa_radius;

@@ -285,7 +285,7 @@ void t3d_setup_line(const t3d_vport *vp, const t3d_svert *a,
 	out->h = y1 - out->y + 1;
 }
 
-static void pixel_of(const t3d_vport *vp, const t3d_svert *v, int xy[2])
+void t3d_pixel_centre(const t3d_vport *vp, const t3d_svert *v, int xy[2])
 {
 	int x = floor_div((int64_t)v->x + T3D_SUBPIXEL / 2, T3D_SUBPIXEL);
 	int y = floor_div((int64_t)v->y + T3D_SUBPIXEL / 2, T3D_SUBPIXEL);
@@ -302,29 +302,35 @@ void t3d_setup_outline(const t3d_vport *vp, const t3d_svert *o,
 
 	/* box, colour and depth as the line p -> q has them */
 	t3d_setup_line(vp, p, q, grow, out);
-	pixel_of(vp, o, O);
-	pixel_of(vp, p, P);
-	pixel_of(vp, q, Q);
-	pixel_of(vp, r, R);
+	tb_linfn cap[2] = { out->p0, out->p1 }; /* its ends' perpendiculars */
+	t3d_pixel_centre(vp, o, O);
+	t3d_pixel_centre(vp, p, P);
+	t3d_pixel_centre(vp, q, Q);
+	t3d_pixel_centre(vp, r, R);
 	tb_outline_setup(&e, O, P, Q, R, grow, rgb, 0);
 	out->d = e.d;
-	out->p0 = e.p0;
-	out->p1 = e.p1;
 	/* outside a corner the filter takes the larger distance, so what
 	 * it draws reaches to where both edges are 'grow' away: beyond the
-	 * vertex by grow / sin(half the angle) (at most 8 grow) */
+	 * vertex by grow / sin(half the angle). A corner sharper than 29
+	 * degrees (four times grow, SVG's default miter limit) ends in its
+	 * perpendicular instead, as a line end does: a square cap rather
+	 * than a spike */
 	int x0 = out->x, y0 = out->y, x1 = out->x + out->w - 1;
 	int y1 = out->y + out->h - 1;
 	const tb_linfn *adj[2] = { &e.p0, &e.p1 };
+	tb_linfn *end[2] = { &out->p0, &out->p1 };
 	const int *at[2] = { P, Q };
 	for (int k = 0; k < 2; k++) {
 		double a1 = e.d.a, b1 = e.d.b, a2 = adj[k]->a, b2 = adj[k]->b;
 		double det = a1 * b2 - b1 * a2, g = -grow * 65536;
-		if (fabs(det) < 1e-9 * 65536.0 * 65536.0)
+		/* the inward normals' dot product is -cos(corner angle) */
+		bool sharp = a1 * a2 + b1 * b2 < -0.875 * 65536.0 * 65536.0;
+		*end[k] = sharp ? cap[k] : *adj[k];
+		if (sharp || fabs(det) < 1e-9 * 65536.0 * 65536.0)
 			continue;
 		/* the offset lines through the vertex's pixel centre */
 		double dx = (g * b2 - b1 * g) / det, dy = (a1 * g - g * a2) / det;
-		double len = hypot(dx, dy), lim = 8 * grow;
+		double len = hypot(dx, dy), lim = 4 * grow;
 		if (len > lim) {
 			dx *= lim / len;
 			dy *= lim / len;

@@ -388,6 +388,13 @@ static void test_outline_setup(void **state)
 	/* grow / sin(15 degrees) = 7.7 pixels past the vertex along the
 	 * bisector, 7.5 of them in x */
 	assert_true(s.x + s.w - 1 >= 307);
+	/* sharper than 29 degrees: the corner ends in the edge's
+	 * perpendicular through b (a line's square cap), no further */
+	t3d_svert c2 = sv(100, 120, 0, 0, 0, 0);
+	t3d_setup_outline(&vp, &c2, &b, &a, &c2, 2, &s);
+	assert_int_equal(t3d_linfn_eval(&s.p0, 297, 100, 16), 3);
+	assert_int_equal(t3d_linfn_eval(&s.p0, 302, 100, 16), -2);
+	assert_int_equal(s.x + s.w - 1, 302);
 }
 
 int main(void)

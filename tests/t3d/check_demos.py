@@ -152,6 +152,35 @@ def texture_summed_area(point, sa):
            "as detailed (%d, %d)" % (far_s, far_p, near_s, near_p))
 
 
+def smooth_outline(aliased, smooth):
+    """teapot --mode outline --smooth (§4.2, Figure 11): the anti-aliased
+    outline's pixels take intermediate intensities of the line colour,
+    the aliased one's none; both cover the same teapot (lit extents
+    within 3 pixels)"""
+    w, h, _ = aliased
+    bg = px(aliased, 2, 2)
+    full = (c8(0.75), c8(0.85), c8(1.0))
+
+    def survey(img):
+        lit = part = 0
+        x0, y0, x1, y1 = w, h, -1, -1
+        for y in range(0, h):
+            for x in range(0, w):
+                p = px(img, x, y)
+                if p == bg:
+                    continue
+                lit += 1
+                part += max(abs(p[i] - full[i]) for i in range(3)) > 8
+                x0, y0, x1, y1 = min(x0, x), min(y0, y), max(x1, x), max(y1, y)
+        return lit, part, (x0, y0, x1, y1)
+    la, pa, ba = survey(aliased)
+    ls, ps, bs = survey(smooth)
+    same = all(abs(a - b) <= 3 for a, b in zip(ba, bs))
+    result(la > 1000 and pa == 0 and ps > 0.3 * ls and same,
+           "teapot --smooth: %d of %d outline pixels at intermediate intensities "
+           "(aliased: %d of %d), extents %s and %s" % (ps, ls, pa, la, bs, ba))
+
+
 def lookup2d(img, frames):
     """demos/lookup2d.c's plate: its hot spot (0.6, -0.4) projects, by
     this file's own camera (translate 0,0,-5.5, rotate -55 about x, then
@@ -211,6 +240,8 @@ def main():
     antialiased(a, load(os.path.join(d, "teapot-aa.png")))
     molecule(load(os.path.join(d, "molecule.png")), frames)
     wireframe(load(os.path.join(d, "wireframe.png")), load(os.path.join(d, "wireframe-nocue.png")))
+    smooth_outline(load(os.path.join(d, "teapot-outline.png")),
+                   load(os.path.join(d, "teapot-smooth.png")))
     texture(load(os.path.join(d, "texture.png")))
     texture_summed_area(load(os.path.join(d, "texture.png")),
                         load(os.path.join(d, "texture-sa.png")))

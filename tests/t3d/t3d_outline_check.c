@@ -171,6 +171,10 @@ int main(int argc, char **argv)
 					     { 150, 110 }, { 150, 30 } };
 	static const double tri[3][2] = { { 190, 40 }, { 300, 70 },
 					  { 230, 200 } };
+	/* a sliver with a 7 degree corner at (280, 221): beyond the
+	 * library's miter limit (29 degrees) its edges end in square caps */
+	static const double sliver[3][2] = { { 40, 206 }, { 40, 236 },
+					     { 280, 221 } };
 	ortho_setup(c);
 	t3d_clear(c, T3D_CLEAR_COLOR, 0, 0, 0, 1);
 	t3d_color3f(c, 1, 1, 1);
@@ -179,6 +183,7 @@ int main(int argc, char **argv)
 		rc = t3d_line_antialias(c, true, RADIUS);
 	outline(c, square, 4);
 	outline(c, tri, 3);
+	outline(c, sliver, 3);
 	if (rc == T3D_OK)
 		rc = t3d_read_pixels(c, T3D_READ_COLOR, 0, 0, W, H, pix);
 	result(rc == T3D_OK, "anti-aliased outlines drawn and read back (%s)",
@@ -187,9 +192,21 @@ int main(int argc, char **argv)
 		check_polygon("square", square, 4, false);
 		check_polygon("triangle", tri, 3, true);
 	}
+	if (rc == T3D_OK) {
+		/* the sliver's tip: lit up to the vertex, and nothing more
+		 * than the filter radius past it, where the larger-distance
+		 * rule alone would reach 1.5 / sin(3.6 deg) = 24 pixels */
+		int tip = chan(pix[221 * W + 279], 0), past = 0;
+		for (int y = 211; y <= 231; y++)
+			for (int x = 282; x < 300; x++)
+				past += chan(pix[y * W + x], 0) > 0;
+		result(tip > 128 && past == 0, "sliver: its sharp tip is lit "
+		       "(%d) and %d pixels lie more than the radius past it",
+		       tip, past);
+	}
 	t3d_stats st;
 	if (t3d_stats_get(c, &st) == T3D_OK)
-		result(st.segments == 7, "one outline segment per edge (%llu)",
+		result(st.segments == 10, "one outline segment per edge (%llu)",
 		       (unsigned long long)st.segments);
 	t3d_context_destroy(c);
 	XDestroyWindow(dpy, w);
