@@ -6,6 +6,7 @@ titan3d_inc = include_directories('../proto')
 
 xtitan_sources = files(
   'titan_args.c',
+  'titan_border8.c',
   'titan_cmap.c',
   'titan_dbe.c',
   'titan_input.c',

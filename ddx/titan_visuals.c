@@ -32,6 +32,7 @@
 #include "windowstr.h"
 
 #include "titan.h"
+#include "titan_border8.h"
 
 #define DEPTH8_CLASSES ((1 << PseudoColor) | (1 << GrayScale) | \
 			(1 << StaticColor) | (1 << StaticGray))
@@ -115,6 +116,9 @@ titan_window_bpp_init(ScreenPtr screen)
 	screen->CreateWindow = titan_create_window;
 	ts->set_window_pixmap = screen->SetWindowPixmap;
 	screen->SetWindowPixmap = titan_set_window_pixmap;
+	if (!titan_border8_init(screen))
+		ErrorF("Xtitan: no memory for 8-bit border tiles: 8-bit "
+		       "windows' pixmap borders will show pixel 0\n");
 }
 
 void
@@ -126,6 +130,7 @@ titan_window_bpp_fini(ScreenPtr screen)
 		screen->CreateWindow = ts->create_window;
 	if (screen->SetWindowPixmap == titan_set_window_pixmap)
 		screen->SetWindowPixmap = ts->set_window_pixmap;
+	titan_border8_fini(screen);
 }
 
 enum tb_pixel_format

@@ -30,6 +30,22 @@ void xo_narrow8(uint8_t *dst, size_t dstride, const uint32_t *src,
 	}
 }
 
+/* fb reduces a GC's pixel values and pads its tile and stipple for the
+ * bits per pixel of the drawable it validates against, and keeps them
+ * until they change: every drawable of a GC's depth has one format on
+ * other servers. A depth-8 GC draws 8 bpp pixmaps and 32-bit windows, so
+ * fb redoes them at each validation (there is one whenever the drawable
+ * changes); without it a fill into a pixmap after a window wrote only
+ * one pixel in four (the window's plane mask, 0xff, taken for four
+ * pixels' 0xffffffff). */
+unsigned long xo_depth8_changes(GCPtr gc, unsigned long changes)
+{
+	if (xo_depth_packed8(gc->depth))
+		changes |= GCForeground | GCBackground | GCPlaneMask |
+			   GCFunction | GCTile | GCStipple;
+	return changes;
+}
+
 void xo_gc_cut_to_depth(GCPtr gc, DrawablePtr d)
 {
 	FbGCPrivPtr fp = fbGetGCPrivate(gc);

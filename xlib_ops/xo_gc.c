@@ -62,7 +62,7 @@ static const GCFuncs xo_gc_funcs = {
 static void xo_ValidateGC(GCPtr gc, unsigned long changes, DrawablePtr d)
 {
 	UNWRAP(gc);
-	(*gc->funcs->ValidateGC)(gc, changes, d);
+	(*gc->funcs->ValidateGC)(gc, xo_depth8_changes(gc, changes), d);
 	REWRAP(gc);
 	gc->ops = xo_in_engine(d) ? &xo_window_ops : &xo_pixmap_ops;
 	if (xo_in_engine(d))

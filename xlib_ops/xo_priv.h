@@ -103,6 +103,7 @@ Bool xo_depth_packed8(int depth);
 void xo_narrow8(uint8_t *dst, size_t dstride, const uint32_t *src,
 		size_t sstride, int w, int h);
 void xo_gc_cut_to_depth(GCPtr gc, DrawablePtr d);
+unsigned long xo_depth8_changes(GCPtr gc, unsigned long changes);
 
 /* ---- register cache and buffer (xo_engine.c) ---- */
 

@@ -14,9 +14,10 @@
 
 bool xd_capture(xd_target *t, xd_image *img)
 {
-	XImage *im = XGetImage(t->dpy, t->root, 0, 0, XD_AREA_W, XD_AREA_H, AllPlanes, ZPixmap);
+	XImage *im = XGetImage(t->dpy, t->top, 0, 0, XD_AREA_W, XD_AREA_H, AllPlanes, ZPixmap);
 	if (!im) {
-		fprintf(stderr, "xdiff: GetImage of the root on display %s failed\n", t->display_name);
+		fprintf(stderr, "xdiff: GetImage of the %s on display %s failed\n", t->top == t->root ? "root" : "frame",
+			t->display_name);
 		return false;
 	}
 	img->w = XD_AREA_W, img->h = XD_AREA_H;
@@ -64,6 +65,29 @@ long xd_compare(const xd_image *a, const xd_image *b, xd_diffstat *st)
 	return st->ndiff;
 }
 
+/* What a PNG shows of a pixel: the colour, or in the 8-bit category the
+ * value spread over 3-3-2 bits of red, green and blue (so that values a
+ * few apart look apart; the colormap is not what is compared). */
+static uint32_t shown(uint32_t v)
+{
+	if (xd_depth != 8)
+		return v;
+	return (v & 0xe0) << 16 | (v & 0x1c) << 11 | (v & 0x03) << 6;
+}
+
+bool xd_save_png(const char *path, const xd_image *img)
+{
+	size_t n = (size_t)img->w * img->h;
+	uint32_t *c = malloc(n * sizeof *c);
+	if (!c)
+		return false;
+	for (size_t i = 0; i < n; i++)
+		c[i] = shown(img->px[i]);
+	bool ok = xd_write_png(path, img->w, img->h, c);
+	free(c);
+	return ok;
+}
+
 bool xd_save_pngs(const char *dir, const char *stem, const xd_image *a, const xd_image *b)
 {
 	char path[4096];
@@ -75,16 +99,16 @@ bool xd_save_pngs(const char *dir, const char *stem, const xd_image *a, const xd
 		if (a->px[i] != b->px[i]) {
 			d[i] = 0xff0000;
 		} else {
-			uint32_t p = a->px[i];
+			uint32_t p = shown(a->px[i]);
 			uint32_t grey = (((p >> 16) & 0xff) + ((p >> 8) & 0xff) + (p & 0xff)) / 9 + 20;
 			d[i] = grey << 16 | grey << 8 | grey;
 		}
 	}
 	bool ok = true;
 	snprintf(path, sizeof path, "%s/%s-a.png", dir, stem);
-	ok = ok && xd_write_png(path, a->w, a->h, a->px);
+	ok = ok && xd_save_png(path, a);
 	snprintf(path, sizeof path, "%s/%s-b.png", dir, stem);
-	ok = ok && xd_write_png(path, b->w, b->h, b->px);
+	ok = ok && xd_save_png(path, b);
 	snprintf(path, sizeof path, "%s/%s-diff.png", dir, stem);
 	ok = ok && xd_write_png(path, a->w, a->h, d);
 	free(d);

@@ -106,7 +106,7 @@ void xd_gc_mutate(xd_target *t, xd_rng *r, int g, int nchanges)
 		case 9: x.fill_rule = v->fill_rule = xd_range(r, EvenOddRule, WindingRule), mask = GCFillRule; break;
 		case 10:
 			v->tile_w = pattern_size(r), v->tile_h = pattern_size(r);
-			x.tile = xd_random_pixmap(t, r, v->tile_w, v->tile_h, 24);
+			x.tile = xd_random_pixmap(t, r, v->tile_w, v->tile_h, t->depth);
 			XChangeGC(d, gc, GCTile, &x);
 			XFreePixmap(d, x.tile);
 			break;

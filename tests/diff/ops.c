@@ -295,7 +295,7 @@ static void op_put_image(op *p)
 	int format = xd_range(p->r, XYBitmap, ZPixmap);
 	int w = xd_range(p->r, 1, xd_chance(p->r, 80) ? 100 : 260);
 	int h = xd_range(p->r, 1, xd_chance(p->r, 80) ? 80 : 200);
-	int depth = format == XYBitmap ? 1 : 24;
+	int depth = format == XYBitmap ? 1 : p->t->depth;
 	XImage *im = xd_create_image(p->t, depth, format, w, h);
 	xd_random_fill_image(im, p->r);
 	int sx = xd_range(p->r, 0, w - 1), sy = xd_range(p->r, 0, h - 1);
@@ -348,7 +348,7 @@ static void op_copy_plane(op *p)
 	if (xd_chance(p->r, 25))
 		src = XD_BITMAP;
 	int sx, sy, w, h, dx, dy;
-	unsigned long plane = src == XD_BITMAP ? 1 : 1UL << xd_range(p->r, 0, 23);
+	unsigned long plane = src == XD_BITMAP ? 1 : 1UL << xd_range(p->r, 0, p->t->depth - 1);
 	if (src != XD_BITMAP && xd_chance(p->r, 15)) {
 		/* deep source into the bitmap, drawn with the depth-1 GC */
 		p->dst = XD_BITMAP;
@@ -557,12 +557,12 @@ static void op_window(op *p)
 			say(p, "ConfigureWindow %s border_width=%d %dx%d+%d+%d", xd_draw_name(i), m->bw, m->w, m->h,
 			    m->x, m->y);
 		} else if (xd_chance(p->r, 50)) {
-			unsigned long px = xd_u32(p->r) & 0xffffff;
+			unsigned long px = xd_u32(p->r) & p->t->pixmask;
 			XSetWindowBorder(d, w, px);
 			say(p, "ChangeWindowAttributes %s border_pixel=0x%06lx", xd_draw_name(i), px);
 		} else {
 			int tw = xd_range(p->r, 1, 20), th = xd_range(p->r, 1, 20);
-			Pixmap px = xd_random_pixmap(p->t, p->r, tw, th, 24);
+			Pixmap px = xd_random_pixmap(p->t, p->r, tw, th, p->t->depth);
 			XSetWindowBorderPixmap(d, w, px);
 			XFreePixmap(d, px);
 			say(p, "ChangeWindowAttributes %s border_pixmap %dx%d", xd_draw_name(i), tw, th);
@@ -570,10 +570,11 @@ static void op_window(op *p)
 		break;
 	default: {
 		int parent = m->parent;
-		Window pw = parent < 0 ? p->t->root : p->t->draw[parent];
+		Window pw = parent < 0 ? p->t->top : p->t->draw[parent];
 		int dir = xd_chance(p->r, 50) ? RaiseLowest : LowerHighest;
 		XCirculateSubwindows(d, pw, dir);
-		say(p, "CirculateWindow %s %s", parent < 0 ? "root" : xd_draw_name(parent),
+		say(p, "CirculateWindow %s %s",
+		    parent >= 0 ? xd_draw_name(parent) : p->t->top == p->t->root ? "root" : "frame",
 		    dir == RaiseLowest ? "RaiseLowest" : "LowerHighest");
 		break;
 	}
@@ -586,7 +587,7 @@ static void op_window(op *p)
 static void op_get_image(op *p)
 {
 	int src = xd_range(p->r, 0, 2);
-	Drawable dr = src == 0 ? p->t->root : p->t->draw[src == 1 ? XD_PIX24 : XD_BITMAP];
+	Drawable dr = src == 0 ? p->t->top : p->t->draw[src == 1 ? XD_PIX24 : XD_BITMAP];
 	int sw = src == 0 ? XD_AREA_W : src == 1 ? XD_PIX24_W : XD_BITMAP_W;
 	int sh = src == 0 ? XD_AREA_H : src == 1 ? XD_PIX24_H : XD_BITMAP_H;
 	int w = xd_range(p->r, 1, 150), h = xd_range(p->r, 1, 120);
@@ -595,7 +596,7 @@ static void op_get_image(op *p)
 	int x = xd_range(p->r, 0, sw - w), y = xd_range(p->r, 0, sh - h);
 	int format = xd_chance(p->r, 50) ? ZPixmap : XYPixmap;
 	unsigned long pm = xd_chance(p->r, 50) ? AllPlanes : xd_u32(p->r);
-	const char *name = src == 0 ? "root" : xd_draw_name(src == 1 ? XD_PIX24 : XD_BITMAP);
+	const char *name = src == 0 ? (p->t->top == p->t->root ? "root" : "frame") : xd_draw_name(src == 1 ? XD_PIX24 : XD_BITMAP);
 	say(p, "GetImage %s %dx%d+%d+%d format=%s planemask=0x%lx", name, w, h, x, y,
 	    format == ZPixmap ? "ZPixmap" : "XYPixmap", pm);
 	XImage *im = XGetImage(p->t->dpy, dr, x, y, (unsigned)w, (unsigned)h, pm, format);
@@ -634,6 +635,13 @@ static void op_render_glyphs(op *p) { op_render(p, xd_render_glyphs); }
 static void op_render_fill(op *p) { op_render(p, xd_render_fill); }
 static void op_render_traps(op *p) { op_render(p, xd_render_traps); }
 
+/* colormap requests (cmap.c), the 8-bit category only */
+static void op_cmap(op *p)
+{
+	xd_cmap_op(p->t, p->r, p->dst, p->dw, p->dh, p->g, p->desc + p->o, p->len - p->o);
+	p->o += strlen(p->desc + p->o);
+}
+
 static bool is_render(void (*run)(op *))
 {
 	return run == op_render_composite || run == op_render_glyphs ||
@@ -663,13 +671,21 @@ static const family families[] = {
 	{ "RenderCompositeGlyphs", 4, op_render_glyphs },
 	{ "RenderFillRectangles", 3, op_render_fill },
 	{ "RenderTrapezoids", 2, op_render_traps },
+	{ "Colormap", 8, op_cmap },
 };
 
 bool xd_render = true;
 
+/* The 8-bit category has no RENDER (Xtitan refuses pictures on 8-bit
+ * windows in the quadrant, a documented deviation) and adds colormap
+ * requests; the 24-bit category's streams stay what they were. */
 static int weight(const family *f)
 {
-	return !xd_render && is_render(f->run) ? 0 : f->weight;
+	if (is_render(f->run) && (!xd_render || xd_depth == 8))
+		return 0;
+	if (f->run == op_cmap && xd_depth != 8)
+		return 0;
+	return f->weight;
 }
 
 /* Runs one random op on target t from stream r and describes it. */
@@ -687,7 +703,7 @@ void xd_op_run(xd_target *t, xd_rng *r, char *desc, size_t len)
 	pick_target(&p);
 	f->run(&p);
 	bool uses_gc = f->run != op_clear_area && f->run != op_window && f->run != op_get_image &&
-		       !is_render(f->run) && p.dst != XD_BITMAP;
+		       !is_render(f->run) && f->run != op_cmap && p.dst != XD_BITMAP;
 	if (uses_gc)
 		say_gc(&p);
 }

@@ -12,6 +12,7 @@
 #include "xdiff.h"
 
 bool xd_no_borders;
+int xd_depth = 24;
 
 XImage *xd_create_image(xd_target *t, int depth, int format, int w, int h)
 {
@@ -34,7 +35,7 @@ XImage *xd_create_image(xd_target *t, int depth, int format, int w, int h)
 void xd_random_fill_image(XImage *im, xd_rng *r)
 {
 	unsigned long pal[4];
-	unsigned long mask = im->depth == 1 ? 1 : 0xffffff;
+	unsigned long mask = im->depth >= 24 ? 0xffffff : (1UL << im->depth) - 1;
 	for (int i = 0; i < 4; i++)
 		pal[i] = xd_u32(r) & mask;
 	if (im->depth == 1) {
@@ -141,12 +142,12 @@ void xd_set_background(xd_target *t, int i, xd_rng *r)
 	Window win = t->draw[i];
 	if (k < 6 || (k == 9 && w->parent < 0)) {
 		w->bg_kind = XD_BG_PIXEL;
-		w->bg_pixel = xd_u32(r) & 0xffffff;
+		w->bg_pixel = xd_u32(r) & t->pixmask;
 		XSetWindowBackground(t->dpy, win, w->bg_pixel);
 	} else if (k < 9) {
 		w->bg_kind = XD_BG_PIXMAP;
 		w->bg_tile_w = xd_range(r, 1, 40), w->bg_tile_h = xd_range(r, 1, 40);
-		Pixmap p = xd_random_pixmap(t, r, w->bg_tile_w, w->bg_tile_h, 24);
+		Pixmap p = xd_random_pixmap(t, r, w->bg_tile_w, w->bg_tile_h, t->depth);
 		XSetWindowBackgroundPixmap(t->dpy, win, p);
 		XFreePixmap(t->dpy, p);
 	} else {
@@ -160,33 +161,53 @@ void xd_scene_create(xd_target *t, uint64_t seed)
 	xd_rng r = xd_rng_for(seed, 0xfffffff0u);
 	Display *d = t->dpy;
 
-	/* A solid root, so only our windows make the picture. */
-	XSetWindowBackground(d, t->root, 0x203040);
-	XClearWindow(d, t->root);
+	if (t->depth == 8) {
+		/* An 8-bit frame over the compared area holds the scene; its
+		 * colormap (all cells free) is the seed's. */
+		XSetWindowAttributes a;
+		t->cmap = XCreateColormap(d, t->root, t->visual, AllocNone);
+		XVisualInfo vi;
+		if (XMatchVisualInfo(d, t->screen, 8, GrayScale, &vi))
+			t->cmap_gray = XCreateColormap(d, t->root, vi.visual, AllocNone);
+		a.colormap = t->cmap;
+		a.background_pixel = 0x23;
+		a.border_pixel = 0;
+		a.override_redirect = True;
+		a.backing_store = NotUseful;
+		t->top = XCreateWindow(d, t->root, 0, 0, XD_AREA_W, XD_AREA_H, 0, 8, InputOutput, t->visual,
+				       CWColormap | CWBackPixel | CWBorderPixel | CWOverrideRedirect | CWBackingStore,
+				       &a);
+		XMapWindow(d, t->top);
+	} else {
+		/* A solid root, so only our windows make the picture. */
+		XSetWindowBackground(d, t->root, 0x203040);
+		XClearWindow(d, t->root);
+	}
 
-	t->draw[XD_PIX24] = XCreatePixmap(d, t->root, XD_PIX24_W, XD_PIX24_H, 24);
+	t->draw[XD_PIX24] = XCreatePixmap(d, t->root, XD_PIX24_W, XD_PIX24_H, (unsigned)t->depth);
 	t->draw[XD_BITMAP] = XCreatePixmap(d, t->root, XD_BITMAP_W, XD_BITMAP_H, 1);
-	t->plain = XCreateGC(d, t->root, 0, NULL);
+	t->plain = XCreateGC(d, t->draw[XD_PIX24], 0, NULL);
 	t->plain1 = XCreateGC(d, t->draw[XD_BITMAP], 0, NULL);
 
 	for (int i = 0; i < XD_NWIN; i++) {
 		xd_win *w = &t->m.win[i];
 		random_geometry(w, &r, i);
-		Window parent = w->parent < 0 ? t->root : t->draw[w->parent];
+		Window parent = w->parent < 0 ? t->top : t->draw[w->parent];
 		XSetWindowAttributes a;
-		a.border_pixel = xd_u32(&r) & 0xffffff;
+		a.border_pixel = xd_u32(&r) & t->pixmask;
+		a.colormap = t->cmap;
 		a.event_mask = ExposureMask;
 		a.bit_gravity = xd_chance(&r, 30) ? NorthWestGravity : ForgetGravity;
 		a.backing_store = NotUseful;
-		t->draw[i] = XCreateWindow(d, parent, w->x, w->y, w->w, w->h, w->bw, 24, InputOutput,
-					   t->visual, CWBorderPixel | CWEventMask | CWBitGravity | CWBackingStore,
-					   &a);
+		t->draw[i] = XCreateWindow(d, parent, w->x, w->y, w->w, w->h, w->bw, t->depth, InputOutput,
+					   t->visual, CWBorderPixel | CWEventMask | CWBitGravity | CWBackingStore |
+					   (t->cmap ? CWColormap : 0), &a);
 		xd_set_background(t, i, &r);
 	}
 	for (int i = 0; i < XD_NWIN; i++)
 		XMapWindow(d, t->draw[i]);
 
-	XImage *im = xd_create_image(t, 24, ZPixmap, XD_PIX24_W, XD_PIX24_H);
+	XImage *im = xd_create_image(t, t->depth, ZPixmap, XD_PIX24_W, XD_PIX24_H);
 	xd_random_fill_image(im, &r);
 	XPutImage(d, t->draw[XD_PIX24], t->plain, im, 0, 0, 0, 0, XD_PIX24_W, XD_PIX24_H);
 	XDestroyImage(im);
@@ -196,7 +217,7 @@ void xd_scene_create(xd_target *t, uint64_t seed)
 	XDestroyImage(im);
 
 	for (int g = 0; g < XD_NGC; g++) {
-		t->gc[g] = XCreateGC(d, t->root, 0, NULL);
+		t->gc[g] = XCreateGC(d, t->draw[XD_PIX24], 0, NULL);
 		gc_defaults(&t->m.gc[g]);
 		xd_gc_mutate(t, &r, g, xd_range(&r, 0, 6));
 	}
@@ -210,6 +231,14 @@ void xd_scene_destroy(xd_target *t)
 	for (int i = 0; i < XD_NWIN; i++)
 		if (t->m.win[i].parent < 0)
 			XDestroyWindow(d, t->draw[i]);
+	if (t->top != t->root) {
+		XDestroyWindow(d, t->top);
+		XFreeColormap(d, t->cmap);
+		if (t->cmap_gray)
+			XFreeColormap(d, t->cmap_gray);
+		t->top = t->root;
+		t->cmap = t->cmap_gray = None;
+	}
 	XFreePixmap(d, t->draw[XD_PIX24]);
 	XFreePixmap(d, t->draw[XD_BITMAP]);
 	for (int g = 0; g < XD_NGC; g++)

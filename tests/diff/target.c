@@ -62,7 +62,18 @@ bool xd_target_open(xd_target *t, const char *name, const char *display_name)
 	t->screen = DefaultScreen(t->dpy);
 	t->root = RootWindow(t->dpy, t->screen);
 	t->visual = DefaultVisual(t->dpy, t->screen);
-	if (DefaultDepth(t->dpy, t->screen) != 24 || t->visual->class != TrueColor) {
+	t->depth = xd_depth;
+	t->pixmask = (1UL << xd_depth) - 1;
+	t->top = t->root;
+	if (xd_depth == 8) {
+		XVisualInfo vi;
+		if (!XMatchVisualInfo(t->dpy, t->screen, 8, PseudoColor, &vi)) {
+			fprintf(stderr, "xdiff: display %s has no 8-bit PseudoColor visual for -depth 8 "
+				"(the stock Xvfb needs -screen 0 1280x1024x8)\n", display_name);
+			return false;
+		}
+		t->visual = vi.visual;
+	} else if (DefaultDepth(t->dpy, t->screen) != 24 || t->visual->class != TrueColor) {
 		fprintf(stderr, "xdiff: display %s: default visual is depth %d class %d, need 24-bit TrueColor\n",
 			display_name, DefaultDepth(t->dpy, t->screen), t->visual->class);
 		return false;

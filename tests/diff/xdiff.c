@@ -70,7 +70,7 @@ static void usage(void)
 {
 	fprintf(stderr,
 		"usage: xdiff -a DISPLAY -b DISPLAY [-seeds SPEC] [-ops N] [-step] [-minimize] [-nobisect]\n"
-		"             [-only OPS] [-out DIR] [-list] [-save] [-noborders] [-norender] [-v]\n"
+		"             [-only OPS] [-out DIR] [-list] [-save] [-noborders] [-norender] [-depth 8] [-v]\n"
 		"  -seeds SPEC  seeds to run: 7, 1-200, 1,5,9-12 (default 1-50)\n"
 		"  -ops N       ops per seed (default 60)\n"
 		"  -step        compare images after every op (slower; names the first differing op at once)\n"
@@ -84,6 +84,8 @@ static void usage(void)
 		"  -retries N   straight runs per prefix when bisecting an intermittent difference (default 4)\n"
 		"  -noborders   force every window border width to 0 (to look past a known border bug)\n"
 		"  -norender    no RENDER requests (the core op streams of before)\n"
+		"  -depth 8     the 8-bit window category: 8-bit PseudoColor windows in an 8-bit frame,\n"
+		"               colormap requests instead of RENDER (-a: Xvfb -screen 0 1280x1024x8)\n"
 		"  -v           print a line per seed\n");
 	exit(2);
 }
@@ -233,7 +235,7 @@ static void save_final(const options *o, uint64_t seed, const result *res)
 		return;
 	}
 	snprintf(path, sizeof path, "%s/seed%llu-a.png", o->out, (unsigned long long)seed);
-	xd_write_png(path, res->ia.w, res->ia.h, res->ia.px);
+	xd_save_png(path, &res->ia);
 }
 
 /* Greedy delta debugging over the ops before the first differing one: drop
@@ -367,6 +369,7 @@ int main(int argc, char **argv)
 		else if (!strcmp(a, "-save")) o.save = true;
 		else if (!strcmp(a, "-noborders")) xd_no_borders = true;
 		else if (!strcmp(a, "-norender")) xd_render = false;
+		else if (!strcmp(a, "-depth") && v) xd_depth = atoi(v), i++;
 		else if (!strcmp(a, "-retries") && v) retries = atoi(v) > 0 ? atoi(v) : 1, i++;
 		else if (!strcmp(a, "-v")) o.verbose = true;
 		else {
@@ -376,6 +379,10 @@ int main(int argc, char **argv)
 	}
 	if (!o.a || !o.b) {
 		fprintf(stderr, "xdiff: need both -a and -b\n");
+		usage();
+	}
+	if (xd_depth != 24 && xd_depth != 8) {
+		fprintf(stderr, "xdiff: -depth must be 24 (the default) or 8 (the 8-bit window category)\n");
 		usage();
 	}
 	if (o.ops < 1 || o.ops > 100000) {
@@ -401,7 +408,9 @@ int main(int argc, char **argv)
 	if (!xd_target_open(&A, "a", o.a) || !xd_target_open(&B, "b", o.b))
 		return 2;
 
-	bool root_ok = check_root(&o);
+	/* the 8-bit category's servers have roots of different depths; the
+	 * 24-bit category compares the root background */
+	bool root_ok = xd_depth == 8 || check_root(&o);
 	result *res = calloc(1, sizeof *res), *again = calloc(1, sizeof *again);
 	if (!res || !again) {
 		fprintf(stderr, "xdiff: out of memory\n");

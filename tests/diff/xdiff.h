@@ -24,7 +24,8 @@
 #define XD_AREA_H 480
 
 enum { XD_NWIN = 6, XD_NGC = 3, XD_NFONT = 8, XD_MAXCLIP = 8, XD_MAXDASH = 8 };
-/* Drawables: windows 0..XD_NWIN-1, then the depth-24 pixmap, then the bitmap. */
+/* Drawables: windows 0..XD_NWIN-1, then the pixmap of the windows' depth
+ * (24, or 8 in the 8-bit category), then the bitmap. */
 enum { XD_PIX24 = XD_NWIN, XD_BITMAP = XD_NWIN + 1, XD_NDRAW = XD_NWIN + 2 };
 enum { XD_PIX24_W = 230, XD_PIX24_H = 170, XD_BITMAP_W = 150, XD_BITMAP_H = 110 };
 
@@ -78,9 +79,14 @@ typedef struct xd_target {
 	Display *dpy;
 	int screen;
 	Window root;
-	Visual *visual;
+	Visual *visual;          /* of the windows: the default, or 8-bit PseudoColor */
+	int depth;               /* xd_depth */
+	unsigned long pixmask;   /* (1 << depth) - 1 */
+	Window top;              /* parent of the top-levels: the root, or the 8-bit frame */
+	Colormap cmap;           /* the 8-bit category's colormap, per seed (else None) */
+	Colormap cmap_gray;      /* and a GrayScale one for AllocColor (cmap.c says why) */
 	Drawable draw[XD_NDRAW]; /* windows, pixmap, bitmap */
-	GC gc[XD_NGC];           /* the GCs under test (depth 24) */
+	GC gc[XD_NGC];           /* the GCs under test (of the windows' depth) */
 	GC gc1;                  /* a GC under test for the bitmap (depth 1) */
 	GC plain, plain1;        /* default GCs for setup uploads */
 	Font font[XD_NFONT];
@@ -95,6 +101,13 @@ extern const char *const xd_font_names[XD_NFONT];
 extern bool xd_no_borders;
 /* -norender: no RENDER requests (render.c), the core streams of before */
 extern bool xd_render;
+/* -depth 8: the 8-bit window category. The scene's windows are 8-bit
+ * PseudoColor (the stock Xvfb at depth 8: its default visual; Xtitan: the
+ * 8-bit sibling of its 24-bit root) inside an 8-bit frame window over the
+ * compared area, which is read instead of the root; pixmaps, tiles and
+ * images have depth 8; colormap requests join the ops (cmap.c) and RENDER
+ * leaves them. 24 (default): the 24-bit TrueColor category. */
+extern int xd_depth;
 extern const char *const xd_function_names[16];
 
 /* target.c: connecting, fonts, events and errors */
@@ -121,10 +134,14 @@ void xd_gc_describe(const xd_gcv *v, char *buf, size_t len);
 /* ops.c: one generator per X request family */
 void xd_op_run(xd_target *t, xd_rng *r, char *desc, size_t len);
 
+/* cmap.c: the 8-bit category's colormap requests on the seed's colormap;
+ * dst (dw x dh) and GC g draw with the cells allocated */
+void xd_cmap_op(xd_target *t, xd_rng *r, int dst, int dw, int dh, int g, char *desc, size_t len);
+
 /* compare.c: image capture, comparison, report */
 typedef struct xd_image {
 	int w, h;
-	uint32_t *px; /* 0x00RRGGBB */
+	uint32_t *px; /* 0x00RRGGBB, or pixel values 0..255 in the 8-bit category */
 } xd_image;
 
 bool xd_capture(xd_target *t, xd_image *img);
@@ -136,6 +153,7 @@ typedef struct xd_diffstat {
 } xd_diffstat;
 long xd_compare(const xd_image *a, const xd_image *b, xd_diffstat *st);
 bool xd_save_pngs(const char *dir, const char *stem, const xd_image *a, const xd_image *b);
+bool xd_save_png(const char *path, const xd_image *img);
 
 /* png.c */
 bool xd_write_png(const char *path, int w, int h, const uint32_t *px);
