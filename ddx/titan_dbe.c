@@ -12,8 +12,8 @@
  * - 1M VRAM (four display quadrants): a swap by select. The window's Id
  *   shows display buffer 0 or 2 (the flip buffer, a logical quadrant fixed
  *   there) and the swap flips it: after mi's copy into the draw buffer,
- *   an area copy under the Id's source clip mask (or a VIDEO post copy
- *   for buffer 0) moves the new frame into the buffer the Id does not
+ *   an area copy of the window's box (or a VIDEO post copy for buffer
+ *   0) moves the new frame into the buffer the Id does not
  *   show, and a WID_ATTR packet selects that buffer. The refresh's post
  *   copy keeps writing each pixel into the buffer its Id selects too
  *   (hwemu/video.c), so later drawing in the window, a move or a resize
@@ -75,11 +75,13 @@ swap_by_select(titan_screen *ts, WindowPtr win)
 	}
 	tb_emit_reg(cb, TB_REG_SRC_QUAD, (uint32_t)ts->rgba_quad);
 	if (hidden == FLIP_BUFFER) {
-		/* the post-rendering copy under clip mask (§5): only the
-		 * pixels that carry the window's Id, data only */
+		/* the post-rendering copy of the window's box (§5), data
+		 * only. Not under the Id's clip mask: the other pixels of
+		 * the box get the draw buffer's words, which is what the
+		 * next refresh writes into the buffer their Ids show (and
+		 * the unclipped copy costs the board and the host half) */
 		tb_emit_reg(cb, TB_REG_DST_QUAD, (uint32_t)quad);
-		tb_emit_reg(cb, TB_REG_CLIP_MODE, TB_CLIP_SRC);
-		tb_emit_reg(cb, TB_REG_SRC_ID, (uint32_t)wid);
+		tb_emit_reg(cb, TB_REG_CLIP_MODE, TB_CLIP_NONE);
 		tb_emit_reg(cb, TB_REG_WRITE_EN, TB_WE_DATA);
 		tb_emit_reg(cb, TB_REG_ROP, 3 /* GXcopy */);
 		tb_emit_reg(cb, TB_REG_PLANEMASK, 0xffffffffu);
