@@ -13,6 +13,7 @@ xtitan_sources = files(
   'titan_monitor.c',
   'titan_output.c',
   'titan_randr.c',
+  'titan_redirect8.c',
   'titan_screen.c',
   'titan_video.c',
   'titan_visuals.c',

@@ -12,7 +12,8 @@
  * depth 8 drawn in the quadrant are 32-bit drawables, as the board sees
  * them, so fb's reduced pixel values and xlib_ops' packets address one
  * word per pixel. A window's bitsPerPixel follows the pixmap it is drawn
- * in (a redirected window's own pixmap has its depth's format).
+ * in (a redirected window's own pixmap has its depth's format); its
+ * pixels cross between the two by titan_redirect8.c.
  *
  * RENDER has no picture format for such a window: its indexed formats are
  * 8 bits a pixel, and CreatePicture gives a window's picture the
@@ -33,6 +34,7 @@
 
 #include "titan.h"
 #include "titan_border8.h"
+#include "titan_redirect8.h"
 
 #define DEPTH8_CLASSES ((1 << PseudoColor) | (1 << GrayScale) | \
 			(1 << StaticColor) | (1 << StaticGray))
@@ -100,6 +102,7 @@ titan_set_window_pixmap(WindowPtr win, PixmapPtr pix)
 	ScreenPtr screen = win->drawable.pScreen;
 	titan_screen *ts = titan_screen_get(screen);
 
+	titan_redirect8_switch(win, (*screen->GetWindowPixmap)(win), pix);
 	screen->SetWindowPixmap = ts->set_window_pixmap;
 	(*screen->SetWindowPixmap)(win, pix);
 	ts->set_window_pixmap = screen->SetWindowPixmap;
@@ -116,6 +119,9 @@ titan_window_bpp_init(ScreenPtr screen)
 	screen->CreateWindow = titan_create_window;
 	ts->set_window_pixmap = screen->SetWindowPixmap;
 	screen->SetWindowPixmap = titan_set_window_pixmap;
+	if (!titan_redirect8_init(screen))
+		ErrorF("Xtitan: no memory for the 8-bit redirect state: 8-bit "
+		       "windows will not keep their pixels under Composite\n");
 	if (!titan_border8_init(screen))
 		ErrorF("Xtitan: no memory for 8-bit border tiles: 8-bit "
 		       "windows' pixmap borders will show pixel 0\n");
@@ -130,6 +136,7 @@ titan_window_bpp_fini(ScreenPtr screen)
 		screen->CreateWindow = ts->create_window;
 	if (screen->SetWindowPixmap == titan_set_window_pixmap)
 		screen->SetWindowPixmap = ts->set_window_pixmap;
+	titan_redirect8_fini(screen);
 	titan_border8_fini(screen);
 }
 

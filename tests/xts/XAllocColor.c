@@ -76,6 +76,34 @@ static void bad_cmap(xts_ctx *t)
     xts_check(t, s == 0 && e == BadColor, "XAllocColor on a window id: status %d error %d, want 0 and BadColor", s, e);
 }
 
+/* 8-bit: XAllocColor's answer is the cell's colour; a static class's cell
+ * is read-only and shared; a dynamic class shares a read-only cell for
+ * the same colour. */
+static void cell8(xts_ctx *t)
+{
+    Colormap c = XCreateColormap(t->dpy, t->root, xts_visual8(t, t->param), AllocNone);
+    XColor a = {.red = 0x1234, .green = 0x8765, .blue = 0xfedc}, b = a, q;
+    xts_check(t, XAllocColor(t->dpy, c, &a), "XAllocColor failed");
+    xts_check(t, XAllocColor(t->dpy, c, &b), "the second XAllocColor failed");
+    xts_check(t, a.pixel == b.pixel, "the same colour gave pixels %lu and %lu", a.pixel, b.pixel);
+    xts_check(t, a.pixel < 256, "pixel %lu past the 8-bit map", a.pixel);
+    q.pixel = a.pixel;
+    XQueryColor(t->dpy, c, &q);
+    xts_check(t, q.red == a.red && q.green == a.green && q.blue == a.blue,
+              "XQueryColor gives (%04x,%04x,%04x), XAllocColor said (%04x,%04x,%04x)", q.red, q.green, q.blue, a.red,
+              a.green, a.blue);
+    if (t->param == StaticGray || t->param == GrayScale)
+        xts_check(t, q.red == q.green && q.green == q.blue, "a gray map gave (%04x,%04x,%04x)", q.red, q.green,
+                  q.blue);
+    XColor s = q;
+    s.flags = DoRed;
+    s.red ^= 0xff00;
+    xts_expect_error_begin(t);
+    XStoreColor(t->dpy, c, &s);
+    int e = xts_expect_error_end(t);
+    xts_check(t, e == BadAccess, "storing into the allocated cell gave error %d, want BadAccess", e);
+}
+
 static const xts_assertion tests[] = {
     {1, "On a 24-bit TrueColor map an exactly representable RGB gives the pixel built from the visual's masks and is returned unchanged", exact, 0},
     {2, "The RGB returned by XAllocColor is the value XQueryColor reports for the pixel", matches_query, 0},
@@ -84,6 +112,10 @@ static const xts_assertion tests[] = {
     {5, "On a DirectColor map the allocated entry holds the representable RGB asked for", direct_value, 0},
     {6, "On a TrueColor map the same RGB always gives the same pixel", same_pixel, 0},
     {7, "XAllocColor on an id that is not a colormap returns 0 and gives BadColor", bad_cmap, 0},
+    {8, "On an 8-bit PseudoColor map XAllocColor gives a shared read-only cell holding the colour it returns", cell8, PseudoColor, XTS_ANY_DEPTH},
+    {9, "On an 8-bit GrayScale map XAllocColor gives a shared read-only gray cell holding the colour it returns", cell8, GrayScale, XTS_ANY_DEPTH},
+    {10, "On an 8-bit StaticColor map XAllocColor gives a shared read-only cell holding the colour it returns", cell8, StaticColor, XTS_ANY_DEPTH},
+    {11, "On an 8-bit StaticGray map XAllocColor gives a shared read-only gray cell holding the colour it returns", cell8, StaticGray, XTS_ANY_DEPTH},
 };
 
 XTS_SCRIPT("XAllocColor", "colormap", tests)

@@ -105,6 +105,20 @@ static void plane_combos(xts_ctx *t)
               "pixel | mask cell reads back %04x %04x %04x", q.red, q.green, q.blue);
 }
 
+/* 8-bit: a new map of a dynamic 8-bit class has 256 free cells. */
+static void all256(xts_ctx *t)
+{
+    Colormap c = XCreateColormap(t->dpy, t->root, xts_visual8(t, t->param), AllocNone);
+    unsigned long px[257];
+    xts_check(t, XAllocColorCells(t->dpy, c, False, NULL, 0, px, 256), "256 cells were not allocated");
+    bool seen[256] = {false};
+    for (int i = 0; i < 256; i++) {
+        xts_check(t, px[i] < 256 && !seen[px[i]], "cell %d is pixel %lu (repeated or past 255)", i, px[i]);
+        seen[px[i]] = true;
+    }
+    xts_check(t, !XAllocColorCells(t->dpy, c, False, NULL, 0, px + 256, 1), "a 257th cell was allocated");
+}
+
 static const xts_assertion tests[] = {
     {1, "XAllocColorCells returns distinct writable pixels whose stored colours read back", pixels_writable, 0},
     {2, "For DirectColor each plane mask has exactly one bit in each of red, green and blue, disjoint from the other masks and the pixels", masks, False},
@@ -112,6 +126,8 @@ static const xts_assertion tests[] = {
     {4, "Allocating more cells than the map has fails (returns 0)", too_many, 0},
     {5, "A cell freed with XFreeColors can be allocated again", free_realloc, 0},
     {6, "The pixel ORed with a returned plane mask is also a writable cell", plane_combos, 0},
+    {7, "A new 8-bit PseudoColor colormap (AllocNone) has 256 free cells: XAllocColorCells gets 256 distinct ones, a 257th fails", all256, PseudoColor, XTS_ANY_DEPTH},
+    {8, "A new 8-bit GrayScale colormap (AllocNone) has 256 free cells: XAllocColorCells gets 256 distinct ones, a 257th fails", all256, GrayScale, XTS_ANY_DEPTH},
 };
 
 XTS_SCRIPT("XAllocColorCells", "colormap", tests)

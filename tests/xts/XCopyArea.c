@@ -130,6 +130,33 @@ static void zero_size(xts_ctx *t)
     xts_expect_win(t, xts_winimg(), "zero-size copies");
 }
 
+/* 8-bit: between two 8-bit windows of different classes (same depth),
+ * and overlapping within one. */
+static void windows8(xts_ctx *t)
+{
+    Window a = xts_window8(t, PseudoColor, 0, 0, 40, 30, 0);
+    Window b = xts_window8(t, t->param, 50, 0, 40, 30, 7);
+    GC gc = XCreateGC(t->dpy, a, 0, NULL);
+    for (int y = 0; y < 30; y += 5) {
+        XSetForeground(t->dpy, gc, (unsigned long)(y * 8 + 1));
+        XFillRectangle(t->dpy, a, gc, 0, y, 40, 5);
+    }
+    XCopyArea(t->dpy, a, b, gc, 5, 5, 20, 20, 10, 3);
+    XCopyArea(t->dpy, a, a, gc, 0, 0, 30, 20, 6, 4);
+    xts_img *e = xts_img_new(40, 30, 7);
+    for (int y = 3; y < 23; y++)
+        xts_img_rect(e, 10, y, 20, 1, (uint32_t)((y - 3 + 5) / 5 * 5 * 8 + 1));
+    xts_expect_region(t, b, 0, 0, e, "the second window");
+    xts_img_free(e);
+    e = xts_img_new(40, 30, 0);
+    for (int y = 0; y < 30; y++)
+        xts_img_rect(e, 0, y, 40, 1, (uint32_t)(y / 5 * 5 * 8 + 1));
+    for (int y = 4; y < 24; y++)
+        xts_img_rect(e, 6, y, 30, 1, (uint32_t)((y - 4) / 5 * 5 * 8 + 1));
+    xts_expect_region(t, a, 0, 0, e, "the overlapping copy");
+    xts_img_free(e);
+}
+
 static const xts_assertion tests[] = {
     {1, "XCopyArea from a pixmap to a window stores the source pixels at dest_x, dest_y", pix_to_win, 0},
     {2, "Only the width x height rectangle at src_x, src_y is copied", sub_rect, 0},
@@ -144,6 +171,9 @@ static const xts_assertion tests[] = {
     {11, "The copy is clipped by the destination drawable's bounds", clipped_dst, 0},
     {12, "Destination regions whose source is obscured (no backing store) are tiled with the destination window's background", obscured_bg, 0},
     {13, "A copy with width or height 0 changes nothing", zero_size, 0},
+    {14, "XCopyArea from an 8-bit PseudoColor window to another copies pixel values, and overlapping within one", windows8, PseudoColor, XTS_ANY_DEPTH},
+    {15, "XCopyArea from an 8-bit PseudoColor window to an 8-bit GrayScale window copies pixel values", windows8, GrayScale, XTS_ANY_DEPTH},
+    {16, "XCopyArea from an 8-bit PseudoColor window to an 8-bit StaticGray window copies pixel values", windows8, StaticGray, XTS_ANY_DEPTH},
 };
 
 XTS_SCRIPT("XCopyArea", "copy", tests)

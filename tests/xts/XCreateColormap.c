@@ -70,6 +70,27 @@ static void window_colormap(xts_ctx *t)
     xts_check(t, wa.colormap == c, "window colormap 0x%lx, want 0x%lx", wa.colormap, c);
 }
 
+/* 8-bit: AllocAll on a dynamic class makes all 256 cells writable; on a
+ * static class it is a Match error. */
+static void allocall8(xts_ctx *t)
+{
+    Visual *v = xts_visual8(t, t->param);
+    bool dynamic = t->param == PseudoColor || t->param == GrayScale;
+    xts_expect_error_begin(t);
+    Colormap c = XCreateColormap(t->dpy, t->root, v, AllocAll);
+    int e = xts_expect_error_end(t);
+    if (!dynamic) {
+        xts_check(t, e == BadMatch, "AllocAll on a static class: error %d, want BadMatch", e);
+        return;
+    }
+    xts_check(t, e == 0, "AllocAll gave error %d", e);
+    XColor x = {.pixel = 255, .red = 0x4000, .green = 0x4000, .blue = 0x4000, .flags = DoRed | DoGreen | DoBlue};
+    XStoreColor(t->dpy, c, &x);
+    x.pixel = 0;
+    XStoreColor(t->dpy, c, &x);
+    xts_sync(t);
+}
+
 static const xts_assertion tests[] = {
     {1, "A TrueColor colormap created AllocNone allocates colours by the visual's masks", truecolor_none, 0},
     {2, "AllocAll on a TrueColor visual gives BadMatch", truecolor_all, 0},
@@ -78,6 +99,10 @@ static const xts_assertion tests[] = {
     {5, "An alloc value other than AllocNone/AllocAll gives BadValue", bad_alloc_value, 0},
     {6, "A freed colormap id gives BadColor", freed, 0},
     {7, "A created colormap can be set as a window's colormap attribute", window_colormap, 0},
+    {8, "XCreateColormap AllocAll on the 8-bit PseudoColor visual makes cells 0 and 255 writable", allocall8, PseudoColor, XTS_ANY_DEPTH},
+    {9, "XCreateColormap AllocAll on the 8-bit GrayScale visual makes cells 0 and 255 writable", allocall8, GrayScale, XTS_ANY_DEPTH},
+    {10, "XCreateColormap AllocAll on the 8-bit StaticColor visual is a Match error", allocall8, StaticColor, XTS_ANY_DEPTH},
+    {11, "XCreateColormap AllocAll on the 8-bit StaticGray visual is a Match error", allocall8, StaticGray, XTS_ANY_DEPTH},
 };
 
 XTS_SCRIPT("XCreateColormap", "colormap", tests)

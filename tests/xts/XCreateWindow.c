@@ -7,28 +7,16 @@
  * assertions are UNSUPPORTED. */
 #include "xts.h"
 
+/* xts_visual8 and xts_window8 (lib/xts_visual8.c): the window at 10,10
+ * in the test window. */
 static Visual *visual8(xts_ctx *t, int class)
 {
-    XVisualInfo vi;
-    if (!XMatchVisualInfo(t->dpy, t->scr, 8, class, &vi))
-        xts_unsupported(t, "no depth-8 visual of class %d on this screen", class);
-    return vi.visual;
+    return xts_visual8(t, class);
 }
 
-/* A mapped 8-bit window of the class, with a colormap of its visual. */
 static Window window8(xts_ctx *t, int class, int w, int h, unsigned long bg)
 {
-    Visual *v = visual8(t, class);
-    XSetWindowAttributes a;
-    a.colormap = XCreateColormap(t->dpy, t->root, v, AllocNone);
-    a.background_pixel = bg;
-    a.border_pixel = 0;
-    a.override_redirect = True;
-    a.event_mask = ExposureMask | StructureNotifyMask;
-    Window win = XCreateWindow(t->dpy, t->win, 10, 10, (unsigned)w, (unsigned)h, 0, 8, InputOutput, v,
-                               CWColormap | CWBackPixel | CWBorderPixel | CWOverrideRedirect | CWEventMask, &a);
-    xts_map_wait(t, win);
-    return win;
+    return xts_window8(t, class, 10, 10, w, h, bg);
 }
 
 static void depth_and_visual(xts_ctx *t)
@@ -119,15 +107,55 @@ static void wrong_colormap(xts_ctx *t)
     xts_check(t, e == BadMatch, "error %d, want BadMatch (%d)", e, BadMatch);
 }
 
+/* 8-bit: a border pixmap of depth 8 paints the border with its pixel
+ * values (read by GetImage over the border, inside the outside edges). */
+static void border_pixmap8(xts_ctx *t)
+{
+    Visual *v = xts_visual8(t, t->param);
+    XSetWindowAttributes a;
+    a.colormap = XCreateColormap(t->dpy, t->root, v, AllocNone);
+    a.background_pixel = 0x40;
+    a.border_pixel = 0x41;
+    a.override_redirect = True;
+    a.event_mask = ExposureMask;
+    Window w = XCreateWindow(t->dpy, t->win, 10, 10, 20, 20, 4, 8, InputOutput, v,
+                             CWColormap | CWBackPixel | CWBorderPixel | CWOverrideRedirect | CWEventMask, &a);
+    xts_map_wait(t, w);
+    xts_expect_pixel(t, w, -2, 5, 0x41, "the solid border");
+    Pixmap p = XCreatePixmap(t->dpy, w, 2, 1, 8);
+    GC gc = XCreateGC(t->dpy, p, 0, NULL);
+    XSetForeground(t->dpy, gc, 0xe4);
+    XDrawPoint(t->dpy, p, gc, 0, 0);
+    XSetForeground(t->dpy, gc, 0x31);
+    XDrawPoint(t->dpy, p, gc, 1, 0);
+    XSetWindowBorderPixmap(t->dpy, w, p);
+    xts_sync(t);
+    xts_img *got = xts_read(t, w, -4, -4, 28, 28);
+    int bad = 0;
+    for (int y = 0; y < 28; y++)
+        for (int x = 0; x < 28; x++) {
+            bool border = x < 4 || y < 4 || x >= 24 || y >= 24;
+            uint32_t v8 = xts_px(got, x, y);
+            if (border ? v8 != 0xe4 && v8 != 0x31 : v8 != 0x40)
+                bad++;
+        }
+    uint32_t corner = xts_px(got, 0, 0), inside = xts_px(got, 10, 10);
+    xts_img_free(got);
+    xts_check(t, bad == 0, "%d pixels are neither the tile's (border) nor the background (inside); (0,0) is 0x%x, (10,10) 0x%x",
+              bad, corner, inside);
+}
+
 static const xts_assertion tests[] = {
-    {1, "A window created with the 8-bit PseudoColor visual has depth 8 and that visual", depth_and_visual, PseudoColor},
-    {2, "A window created with the 8-bit GrayScale visual has depth 8 and that visual", depth_and_visual, GrayScale},
-    {3, "A window created with the 8-bit StaticColor visual has depth 8 and that visual", depth_and_visual, StaticColor},
-    {4, "A window created with the 8-bit StaticGray visual has depth 8 and that visual", depth_and_visual, StaticGray},
-    {5, "Pixel values 0..255 drawn in an 8-bit window read back by GetImage in the depth-8 pixmap format", values, 0},
-    {6, "In an 8-bit window foreground bits above the depth are ignored and the plane mask limits writes", planes, 0},
-    {7, "CopyArea between a depth-8 pixmap and an 8-bit window copies pixel values both ways", copies, 0},
-    {8, "CreateWindow with a colormap whose visual is not the window's is a Match error", wrong_colormap, 0},
+    {1, "A window created with the 8-bit PseudoColor visual has depth 8 and that visual", depth_and_visual, PseudoColor, XTS_ANY_DEPTH},
+    {2, "A window created with the 8-bit GrayScale visual has depth 8 and that visual", depth_and_visual, GrayScale, XTS_ANY_DEPTH},
+    {3, "A window created with the 8-bit StaticColor visual has depth 8 and that visual", depth_and_visual, StaticColor, XTS_ANY_DEPTH},
+    {4, "A window created with the 8-bit StaticGray visual has depth 8 and that visual", depth_and_visual, StaticGray, XTS_ANY_DEPTH},
+    {5, "Pixel values 0..255 drawn in an 8-bit window read back by GetImage in the depth-8 pixmap format", values, 0, XTS_ANY_DEPTH},
+    {6, "In an 8-bit window foreground bits above the depth are ignored and the plane mask limits writes", planes, 0, XTS_ANY_DEPTH},
+    {7, "CopyArea between a depth-8 pixmap and an 8-bit window copies pixel values both ways", copies, 0, XTS_ANY_DEPTH},
+    {8, "CreateWindow with a colormap whose visual is not the window's is a Match error", wrong_colormap, 0, XTS_ANY_DEPTH},
+    {9, "An 8-bit PseudoColor window's border pixmap of depth 8 paints the border with the pixmap's pixel values", border_pixmap8, PseudoColor, XTS_ANY_DEPTH},
+    {10, "An 8-bit StaticGray window's border pixmap of depth 8 paints the border with the pixmap's pixel values", border_pixmap8, StaticGray, XTS_ANY_DEPTH},
 };
 
 XTS_SCRIPT("XCreateWindow", "window", tests)

@@ -84,6 +84,51 @@ static void repeat_same(xts_ctx *t)
     xts_expect_win(t, xts_winimg(), "two GXxor fills");
 }
 
+/* 8-bit: one GC on an 8-bit window and then on a depth-8 pixmap (the two
+ * hold pixels differently on some servers): every pixel of the pixmap's
+ * rectangle is filled. */
+static void window_then_pixmap8(xts_ctx *t)
+{
+    Window w = xts_window8(t, PseudoColor, 0, 0, 20, 20, 0x11);
+    Pixmap p = XCreatePixmap(t->dpy, w, 24, 8, 8);
+    GC gc = XCreateGC(t->dpy, p, 0, NULL);
+    XSetForeground(t->dpy, gc, 0x55);
+    XFillRectangle(t->dpy, p, gc, 0, 0, 24, 8);
+    XSetForeground(t->dpy, gc, 0x66);
+    XFillRectangle(t->dpy, w, gc, 0, 0, 20, 20);
+    XSetForeground(t->dpy, gc, 0);
+    XFillRectangle(t->dpy, p, gc, 3, 2, 17, 4);
+    xts_img *e = xts_img_new(24, 8, 0x55);
+    xts_img_rect(e, 3, 2, 17, 4, 0);
+    xts_expect_region(t, p, 0, 0, e, "pixmap filled after the window");
+    xts_img_free(e);
+    xts_expect_pixel(t, w, 19, 19, 0x66, "the window");
+}
+
+/* 8-bit: a depth-8 tile repeats its pixel values from the tile origin. */
+static void tiled8(xts_ctx *t)
+{
+    Window w = xts_window8(t, t->param, 0, 0, 30, 20, 0);
+    Pixmap tile = XCreatePixmap(t->dpy, w, 3, 2, 8);
+    GC tg = XCreateGC(t->dpy, tile, 0, NULL);
+    for (int y = 0; y < 2; y++)
+        for (int x = 0; x < 3; x++) {
+            XSetForeground(t->dpy, tg, (unsigned long)(0x20 + 0x31 * (y * 3 + x)));
+            XDrawPoint(t->dpy, tile, tg, x, y);
+        }
+    GC gc = XCreateGC(t->dpy, w, 0, NULL);
+    XSetTile(t->dpy, gc, tile);
+    XSetFillStyle(t->dpy, gc, FillTiled);
+    XSetTSOrigin(t->dpy, gc, 1, 1);
+    XFillRectangle(t->dpy, w, gc, 2, 3, 25, 15);
+    xts_img *e = xts_img_new(30, 20, 0);
+    for (int y = 3; y < 18; y++)
+        for (int x = 2; x < 27; x++)
+            xts_img_set(e, x, y, (uint32_t)(0x20 + 0x31 * (xts_mod(y - 1, 2) * 3 + xts_mod(x - 1, 3))) & 0xff);
+    xts_expect_region(t, w, 0, 0, e, "tiled fill");
+    xts_img_free(e);
+}
+
 static const xts_assertion tests[] = {
     {1, "XFillRectangle fills exactly the pixels x..x+width-1, y..y+height-1 with the foreground", exact, 0},
     {2, "A 1x1 rectangle fills a single pixel", one_pixel, 0},
@@ -95,6 +140,9 @@ static const xts_assertion tests[] = {
     {8, "A window-sized fill covers the whole window and nothing outside it", whole, 0},
     {9, "With ClipByChildren a fill over a mapped child leaves the child unchanged", child_unchanged, 0},
     {10, "Filling the same rectangle twice with GXxor restores the destination", repeat_same, 0},
+    {11, "In 8 bits, a GC used on an 8-bit window and then on a depth-8 pixmap fills every pixel of the pixmap's rectangle", window_then_pixmap8, 0, XTS_ANY_DEPTH},
+    {12, "In an 8-bit PseudoColor window a FillTiled rectangle repeats a depth-8 tile's pixel values from the tile origin", tiled8, PseudoColor, XTS_ANY_DEPTH},
+    {13, "In an 8-bit GrayScale window a FillTiled rectangle repeats a depth-8 tile's pixel values from the tile origin", tiled8, GrayScale, XTS_ANY_DEPTH},
 };
 
 XTS_SCRIPT("XFillRectangle", "drawing", tests)

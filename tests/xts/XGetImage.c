@@ -110,6 +110,30 @@ static void visual_depth(xts_ctx *t)
               im ? im->depth : -1, im ? im->red_mask : 0);
 }
 
+/* 8-bit: XYPixmap gives the window's 8 planes; a plane mask zeroes the
+ * others in ZPixmap. */
+static void planes8(xts_ctx *t)
+{
+    Window w = xts_window8(t, t->param, 0, 0, 16, 4, 0);
+    GC gc = XCreateGC(t->dpy, w, 0, NULL);
+    for (int x = 0; x < 16; x++) {
+        XSetForeground(t->dpy, gc, (unsigned long)(x * 17));
+        XFillRectangle(t->dpy, w, gc, x, 0, 1, 4);
+    }
+    XImage *xy = XGetImage(t->dpy, w, 0, 0, 16, 4, AllPlanes, XYPixmap);
+    XImage *z = XGetImage(t->dpy, w, 0, 0, 16, 4, 0x3c, ZPixmap);
+    xts_check(t, xy && z, "XGetImage returned NULL");
+    xts_check(t, xy->depth == 8 && z->depth == 8, "image depths %d and %d, want 8", xy->depth, z->depth);
+    for (int x = 0; x < 16; x++) {
+        unsigned long a = XGetPixel(xy, x, 2), b = XGetPixel(z, x, 2);
+        xts_check(t, a == (unsigned long)(x * 17), "XYPixmap pixel %d is 0x%lx, want 0x%x", x, a, x * 17);
+        xts_check(t, b == (unsigned long)(x * 17 & 0x3c), "ZPixmap under 0x3c pixel %d is 0x%lx, want 0x%x", x, b,
+                  x * 17 & 0x3c);
+    }
+    XDestroyImage(xy);
+    XDestroyImage(z);
+}
+
 static const xts_assertion tests[] = {
     {1, "XGetImage of a window region returns the pixels drawn by XFillRectangle, with the window's depth", of_fill, 0},
     {2, "A ZPixmap image with a plane_mask has the bits of the other planes zero", zmask, 0},
@@ -122,6 +146,8 @@ static const xts_assertion tests[] = {
     {9, "XGetImage of a bitmap returns its bits with depth 1", bitmap, 0},
     {10, "XGetImage of the root returns what is on the screen at the window's position", root_region, 0},
     {11, "A window image has the window's depth and its visual's masks", visual_depth, 0},
+    {12, "XGetImage of an 8-bit PseudoColor window in XYPixmap gives its 8 planes, in ZPixmap a plane mask zeroes the others", planes8, PseudoColor, XTS_ANY_DEPTH},
+    {13, "XGetImage of an 8-bit StaticColor window in XYPixmap gives its 8 planes, in ZPixmap a plane mask zeroes the others", planes8, StaticColor, XTS_ANY_DEPTH},
 };
 
 XTS_SCRIPT("XGetImage", "image", tests)

@@ -86,12 +86,42 @@ static void uninstall_other(xts_ctx *t)
               "no ColormapNotify(Uninstalled) for a window of the default map displaced by a new one");
 }
 
+/* 8-bit: an 8-bit map installed is listed and its windows hear of it;
+ * uninstalled, they hear that too. */
+static void install8(xts_ctx *t)
+{
+    Window w = xts_window8(t, t->param, 0, 0, 10, 10, 0);
+    Colormap c = xts_window_colormap(t, w);
+    XEvent ev;
+    XSelectInput(t->dpy, w, ColormapChangeMask);
+    xts_drain(t);
+    XInstallColormap(t->dpy, c);
+    xts_sync(t);
+    bool listed = installed(t, c);
+    bool got = xts_wait_event(t, w, ColormapNotify, &ev, 2000);
+    xts_check(t, listed, "the installed 8-bit map is not listed");
+    xts_check(t, got && ev.xcolormap.colormap == c && ev.xcolormap.state == ColormapInstalled && !ev.xcolormap.new,
+              "no ColormapNotify(Installed) for the 8-bit map");
+    xts_drain(t);
+    XUninstallColormap(t->dpy, c);
+    xts_sync(t);
+    got = xts_wait_event(t, w, ColormapNotify, &ev, 2000);
+    listed = installed(t, c);
+    restore(t);
+    xts_check(t, got && ev.xcolormap.state == ColormapUninstalled, "no ColormapNotify(Uninstalled) for the 8-bit map");
+    xts_check(t, !listed, "the uninstalled 8-bit map is still listed");
+}
+
 static const xts_assertion tests[] = {
     {1, "An installed colormap is in the list of installed colormaps", listed, 0},
     {2, "Installing a colormap sends ColormapNotify (state Installed, new False) to windows with that colormap", notify, 0},
     {3, "After installing the default colormap it is listed as installed", default_listed, 0},
     {4, "Installing an already installed colormap generates no ColormapNotify", already, 0},
     {5, "With one installable map, installing another uninstalls the old one: ColormapNotify(Uninstalled) to its windows", uninstall_other, 0},
+    {6, "An 8-bit PseudoColor map installed is listed and its windows get ColormapNotify(Installed), then Uninstalled", install8, PseudoColor, XTS_ANY_DEPTH},
+    {7, "An 8-bit GrayScale map installed is listed and its windows get ColormapNotify(Installed), then Uninstalled", install8, GrayScale, XTS_ANY_DEPTH},
+    {8, "An 8-bit StaticColor map installed is listed and its windows get ColormapNotify(Installed), then Uninstalled", install8, StaticColor, XTS_ANY_DEPTH},
+    {9, "An 8-bit StaticGray map installed is listed and its windows get ColormapNotify(Installed), then Uninstalled", install8, StaticGray, XTS_ANY_DEPTH},
 };
 
 XTS_SCRIPT("XInstallColormap", "colormap", tests)

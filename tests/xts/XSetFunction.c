@@ -57,6 +57,30 @@ static void with_planemask(xts_ctx *t)
 #define C(n, fn, name) {n, "With function " #name " XCopyArea stores (source " #name " destination) for all 16 combinations of four source and four destination pixels", fn, name}
 #define P(n, fn, name) {n, "With function " #name " and plane_mask 0x0ff00f a fill stores ((fg " #name " dst) AND mask) OR (dst AND NOT mask)", fn, name}
 
+/* 8-bit: the 16 functions on an 8-bit window's pixel values, source the
+ * foreground over destinations of four stripes (the table on 8 bits). */
+static void function8(xts_ctx *t)
+{
+    static const uint32_t dst[4] = {0x00, 0xff, 0x5a, 0xc3};
+    const uint32_t src = 0x96;
+    Window w = xts_window8(t, t->param, 0, 0, 64, 16, 0);
+    GC gc = XCreateGC(t->dpy, w, 0, NULL);
+    xts_img *e = xts_img_new(64, 16, 0);
+    for (int f = 0; f < 16; f++) {
+        XSetFunction(t->dpy, gc, GXcopy);
+        for (int s = 0; s < 4; s++) {
+            XSetForeground(t->dpy, gc, dst[s]);
+            XFillRectangle(t->dpy, w, gc, f * 4, s * 4, 4, 4);
+            xts_img_rect(e, f * 4, s * 4, 4, 4, xts_rop(f, src, dst[s]) & 0xff);
+        }
+        XSetFunction(t->dpy, gc, f);
+        XSetForeground(t->dpy, gc, src);
+        XFillRectangle(t->dpy, w, gc, f * 4, 0, 4, 16);
+    }
+    xts_expect_region(t, w, 0, 0, e, "the 16 functions, one 4-pixel column each");
+    xts_img_free(e);
+}
+
 static const xts_assertion tests[] = {
     F(1, via_fill, GXclear), F(2, via_fill, GXand), F(3, via_fill, GXandReverse), F(4, via_fill, GXcopy),
     F(5, via_fill, GXandInverted), F(6, via_fill, GXnoop), F(7, via_fill, GXxor), F(8, via_fill, GXor),
@@ -70,6 +94,10 @@ static const xts_assertion tests[] = {
     P(37, with_planemask, GXandInverted), P(38, with_planemask, GXnoop), P(39, with_planemask, GXxor), P(40, with_planemask, GXor),
     P(41, with_planemask, GXnor), P(42, with_planemask, GXequiv), P(43, with_planemask, GXinvert), P(44, with_planemask, GXorReverse),
     P(45, with_planemask, GXcopyInverted), P(46, with_planemask, GXorInverted), P(47, with_planemask, GXnand), P(48, with_planemask, GXset),
+    {49, "In an 8-bit PseudoColor window each of the 16 functions combines 8-bit source and destination as the protocol's table says", function8, PseudoColor, XTS_ANY_DEPTH},
+    {50, "In an 8-bit GrayScale window each of the 16 functions combines 8-bit source and destination as the protocol's table says", function8, GrayScale, XTS_ANY_DEPTH},
+    {51, "In an 8-bit StaticColor window each of the 16 functions combines 8-bit source and destination as the protocol's table says", function8, StaticColor, XTS_ANY_DEPTH},
+    {52, "In an 8-bit StaticGray window each of the 16 functions combines 8-bit source and destination as the protocol's table says", function8, StaticGray, XTS_ANY_DEPTH},
 };
 
 XTS_SCRIPT("XSetFunction", "gc", tests)

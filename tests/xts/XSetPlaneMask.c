@@ -82,6 +82,26 @@ static void default_all(xts_ctx *t)
     xts_expect_pixel(t, t->win, 1, 1, 0x010203, "default GC fill");
 }
 
+/* 8-bit: only the planes in the mask change, with copy and with xor; mask
+ * bits above the depth are ignored. */
+static void planes8(xts_ctx *t)
+{
+    Window w = xts_window8(t, t->param, 0, 0, 32, 8, 0xa5);
+    GC gc = XCreateGC(t->dpy, w, 0, NULL);
+    XSetPlaneMask(t->dpy, gc, 0xf0f);
+    XSetForeground(t->dpy, gc, 0x3c);
+    XFillRectangle(t->dpy, w, gc, 0, 0, 16, 8);
+    XSetFunction(t->dpy, gc, GXxor);
+    XSetPlaneMask(t->dpy, gc, 0x81);
+    XSetForeground(t->dpy, gc, 0xff);
+    XFillRectangle(t->dpy, w, gc, 16, 0, 16, 8);
+    xts_img *e = xts_img_new(32, 8, 0);
+    xts_img_rect(e, 0, 0, 16, 8, (0xa5 & ~0x0fu) | (0x3c & 0x0f));
+    xts_img_rect(e, 16, 0, 16, 8, 0xa5 ^ 0x81);
+    xts_expect_region(t, w, 0, 0, e, "copy under 0xf0f, xor under 0x81");
+    xts_img_free(e);
+}
+
 static const xts_assertion tests[] = {
     {1, "GXxor with all-ones foreground and plane_mask 0x0000ff changes only the low byte", xor_low_byte, 0},
     {2, "GXcopy with plane_mask 0xff00ff stores the foreground only in the planes of the mask", copy_masked, 0xff00ff},
@@ -92,6 +112,8 @@ static const xts_assertion tests[] = {
     {7, "Lines honour plane_mask", line_masked, 0},
     {8, "XPutImage honours plane_mask", putimage_masked, 0},
     {9, "A new GC's plane_mask is all ones", default_all, 0},
+    {10, "In an 8-bit PseudoColor window only the planes in the plane mask change, bits above the depth ignored", planes8, PseudoColor, XTS_ANY_DEPTH},
+    {11, "In an 8-bit StaticGray window only the planes in the plane mask change, bits above the depth ignored", planes8, StaticGray, XTS_ANY_DEPTH},
 };
 
 XTS_SCRIPT("XSetPlaneMask", "gc", tests)

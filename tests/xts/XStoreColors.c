@@ -67,11 +67,49 @@ static void all_entries(xts_ctx *t)
     }
 }
 
+/* 8-bit: stored entries read back at the visual's 8 bits per channel
+ * (a GrayScale map is given equal components, as the protocol advises). */
+static void stored8(xts_ctx *t)
+{
+    Colormap c = XCreateColormap(t->dpy, t->root, xts_visual8(t, t->param), AllocAll);
+    XColor in[4], out[4];
+    for (int i = 0; i < 4; i++) {
+        unsigned v = (unsigned)(0x13 + 0x3d * i);
+        in[i].pixel = (unsigned long)(i * 85);
+        in[i].red = xts_hw16(v);
+        in[i].green = xts_hw16(t->param == GrayScale ? v : v ^ 0xff);
+        in[i].blue = xts_hw16(t->param == GrayScale ? v : (v * 3) & 0xff);
+        in[i].flags = DoRed | DoGreen | DoBlue;
+        out[i].pixel = in[i].pixel;
+    }
+    XStoreColors(t->dpy, c, in, 4);
+    XQueryColors(t->dpy, c, out, 4);
+    xts_sync(t);
+    for (int i = 0; i < 4; i++)
+        xts_check(t, out[i].red == in[i].red && out[i].green == in[i].green && out[i].blue == in[i].blue,
+                  "pixel %lu reads (%04x,%04x,%04x), stored (%04x,%04x,%04x)", in[i].pixel, out[i].red,
+                  out[i].green, out[i].blue, in[i].red, in[i].green, in[i].blue);
+}
+
+static void static_access8(xts_ctx *t)
+{
+    Colormap c = XCreateColormap(t->dpy, t->root, xts_visual8(t, t->param), AllocNone);
+    XColor x = {.pixel = 5, .red = 1, .green = 2, .blue = 3, .flags = DoRed | DoGreen | DoBlue};
+    xts_expect_error_begin(t);
+    XStoreColors(t->dpy, c, &x, 1);
+    int e = xts_expect_error_end(t);
+    xts_check(t, e == BadAccess, "error %d, want BadAccess (%d)", e, BadAccess);
+}
+
 static const xts_assertion tests[] = {
     {1, "Each of several stored entries reads back its RGB", several, 0},
     {2, "Each entry's own flags select the components changed", mixed_flags, 0},
     {3, "XStoreColors with ncolors 0 changes nothing", none, 0},
     {4, "Storing every entry of an AllocAll DirectColor map in one call sets each", all_entries, 0},
+    {5, "XStoreColors into an 8-bit PseudoColor map (AllocAll): XQueryColors returns the stored values at 8 bits a channel", stored8, PseudoColor, XTS_ANY_DEPTH},
+    {6, "XStoreColors into an 8-bit GrayScale map (AllocAll) with equal components: XQueryColors returns them", stored8, GrayScale, XTS_ANY_DEPTH},
+    {7, "XStoreColors into an 8-bit StaticGray map is an Access error", static_access8, StaticGray, XTS_ANY_DEPTH},
+    {8, "XStoreColors into an 8-bit StaticColor map is an Access error", static_access8, StaticColor, XTS_ANY_DEPTH},
 };
 
 XTS_SCRIPT("XStoreColors", "colormap", tests)

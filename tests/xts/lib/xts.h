@@ -46,7 +46,13 @@ typedef struct {
     const char *text; /* the assertion, phrased from the specification */
     xts_fn fn;
     int param;        /* a parameter for table-driven assertions */
+    unsigned flags;   /* XTS_ANY_DEPTH, or 0 */
 } xts_assertion;
+
+/* The assertion chooses its own visuals and pixel values, so it also runs
+ * where the default visual is 8-bit PseudoColor (the stock Xvfb at depth
+ * 8); the others need the 24-bit 0xRRGGBB TrueColor default. */
+#define XTS_ANY_DEPTH 1u
 
 int xts_main(const char *func, const char *section, const xts_assertion *tab,
              int n, int argc, char **argv);
@@ -178,6 +184,24 @@ xts_img *xts_changed(xts_ctx *t, uint32_t bg);
 Visual *xts_visual(xts_ctx *t, int class);
 Colormap xts_colormap(xts_ctx *t, int class, int alloc);
 unsigned short xts_hw16(unsigned v8);
+
+/* The 8-bit visuals (xts_visual8.c): a depth-8 visual of the class
+ * (UNSUPPORTED where the screen has none), and a mapped, exposed 8-bit
+ * window of it inside the test window, with a new colormap of its visual
+ * (AllocNone). On Xtitan these are the root's 8-bit siblings of 24-bit
+ * TrueColor; on the stock Xvfb at depth 8, its own visuals. */
+Visual *xts_visual8(xts_ctx *t, int class);
+Window xts_window8(xts_ctx *t, int class, int x, int y, int w, int h,
+                   unsigned long bg);
+Colormap xts_window_colormap(xts_ctx *t, Window w);
+
+/* DOUBLE-BUFFER (xts_dbe.c): UNSUPPORTED without the extension; whether
+ * the screen double-buffers a visual; a mapped w x h window of visual v
+ * (the default colormap for the default visual, else a new one) at 20,20
+ * in the test window. */
+void xts_need_dbe(xts_ctx *t);
+bool xts_dbe_visual(xts_ctx *t, VisualID id);
+Window xts_dbe_window(xts_ctx *t, Visual *v, int depth, int w, int h, unsigned long bg);
 
 /* GC function semantics, as the protocol's table defines them. */
 uint32_t xts_rop(int function, uint32_t src, uint32_t dst);

@@ -149,7 +149,7 @@ XFontStruct *xts_font(xts_ctx *t, const char *name)
     return f;
 }
 
-bool xts_setup(xts_ctx *t, const char *display)
+bool xts_setup(xts_ctx *t, const char *display, bool any_depth)
 {
     current = t;
     /* A loaded server may refuse a connection for a moment; only a server
@@ -167,14 +167,16 @@ bool xts_setup(xts_ctx *t, const char *display)
     t->root = RootWindow(t->dpy, t->scr);
     t->vis = DefaultVisual(t->dpy, t->scr);
     t->depth = DefaultDepth(t->dpy, t->scr);
-    if (t->depth != 24 || t->vis->class != TrueColor ||
-        t->vis->red_mask != 0xff0000 || t->vis->green_mask != 0xff00 ||
-        t->vis->blue_mask != 0xff)
+    bool rgb24 = t->depth == 24 && t->vis->class == TrueColor &&
+                 t->vis->red_mask == 0xff0000 &&
+                 t->vis->green_mask == 0xff00 && t->vis->blue_mask == 0xff;
+    bool index8 = t->depth == 8 && t->vis->class == PseudoColor;
+    if (!rgb24 && !(any_depth && index8))
         xts_unsupported(t, "the suite's pixel values need a 24-bit "
                            "0xRRGGBB TrueColor default visual (got depth %d "
                            "class %d)",
                         t->depth, t->vis->class);
-    t->allplanes = 0xffffff;
+    t->allplanes = (1UL << t->depth) - 1;
     t->win = xts_window(t, t->root, XTS_X, XTS_Y, XTS_W, XTS_H, XTS_WINBG);
     t->gc = xts_gc(t, t->win);
     xts_sync(t);

@@ -8,7 +8,7 @@
 #define XTS_EXIT_NODISPLAY 77 /* the server could not be reached */
 #define XTS_EXIT_NOREPORT 78
 
-bool xts_setup(xts_ctx *t, const char *display);
+bool xts_setup(xts_ctx *t, const char *display, bool any_depth);
 void xts_report(int result, const char *detail);
 
 #endif

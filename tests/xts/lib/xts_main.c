@@ -74,7 +74,7 @@ static int run_child(const char *func, const xts_assertion *a,
     t.func = func;
     t.number = a->number;
     t.param = a->param;
-    if (!xts_setup(&t, display))
+    if (!xts_setup(&t, display, (a->flags & XTS_ANY_DEPTH) != 0))
         _exit(XTS_EXIT_NODISPLAY);
     a->fn(&t);
     xts_sync(&t);
@@ -239,7 +239,8 @@ int xts_main(const char *func, const char *section, const xts_assertion *tab,
     }
     if (list) {
         for (int i = 0; i < n; i++)
-            printf("%s\t%d\t%s\n", func, tab[i].number, tab[i].text);
+            printf("%s\t%d\t%s%s\n", func, tab[i].number, tab[i].text,
+                   tab[i].flags & XTS_ANY_DEPTH ? "\tany-depth" : "");
         return 0;
     }
     if (limit <= 0)
