@@ -5,7 +5,9 @@
  * one, two or four pixels ... primarily applicable to straight horizontal
  * and vertical lines"). Where that test gives exactly mi's pixels it is
  * used: a solid horizontal or vertical segment drawn alone (PolySegment,
- * a two-point PolyLine) without round caps, which miWideSegment draws as
+ * a two-point PolyLine) without round caps (or at width 1 with them,
+ * under a rop for which mi adds a pixel at each end), which
+ * miWideSegment draws as
  * the rectangle it hands to PolyFillRect (x from x1, less lw / 2 for a
  * projecting cap, lw rows from y1 - lw / 2; the xRectangle's 16-bit
  * fields wrapping as there). Each clipped piece of that rectangle is one
@@ -69,6 +71,7 @@ static void piece(wide_batch *wb, Bool horiz, int c0, int lw, int x1, int y1,
 static void segment(wide_batch *wb, DrawablePtr d, GCPtr gc, int x1, int y1,
 		    int x2, int y2)
 {
+	int ex[2] = { x1, x2 }, ey[2] = { y1, y2 };
 	RegionPtr clip = fbGetCompositeClip(gc);
 	BoxPtr ext = RegionExtents(clip), box = RegionRects(clip);
 	int nbox = RegionNumRects(clip), lw = gc->lineWidth;
@@ -101,6 +104,17 @@ static void segment(wide_batch *wb, DrawablePtr d, GCPtr gc, int x1, int y1,
 	r.y = (INT16)ry;
 	r.width = (CARD16)rw;
 	r.height = (CARD16)rh;
+	/* width 1, round caps, nothing wrapped: the end pixels are the
+	 * rectangle's first and the one after its last */
+	Bool ends = gc->capStyle == CapRound;
+	if (ends && r.x == rx && r.y == ry && r.width == rw &&
+	    r.height == rh && (horiz ? r.width : r.height) < 0xffff) {
+		if (horiz)
+			r.width++;
+		else
+			r.height++;
+		ends = FALSE;
+	}
 	int fx1 = r.x + d->x, fy1 = r.y + d->y;
 	int fx2 = fx1 + (int)r.width, fy2 = fy1 + (int)r.height;
 	/* the rows (columns) of the line: those of the rectangle */
@@ -110,17 +124,35 @@ static void segment(wide_batch *wb, DrawablePtr d, GCPtr gc, int x1, int y1,
 	fy1 = max(fy1, ext->y1);
 	fx2 = min(fx2, ext->x2);
 	fy2 = min(fy2, ext->y2);
-	if (fx1 >= fx2 || fy1 >= fy2)
-		return;
-	for (int i = 0; i < nbox; i++) {
+	for (int i = 0; fx1 < fx2 && fy1 < fy2 && i < nbox; i++) {
 		int px1 = max(box[i].x1, fx1), py1 = max(box[i].y1, fy1);
 		int px2 = min(box[i].x2, fx2), py2 = min(box[i].y2, fy2);
 
 		if (px1 < px2 && py1 < py2)
 			piece(wb, horiz, c0, lw, px1, py1, px2, py2);
 	}
+	/* width 1, round caps: miLineOnePoint's PolyPoint at each end (an
+	 * easy rop, so the one inside the rectangle may be drawn twice) */
+	if (!ends)
+		return;
+	for (int k = 0; k < 2; k++) {
+		int px = ex[k] + d->x, py = ey[k] + d->y;
+
+		for (int i = 0; i < nbox; i++)
+			if (px >= box[i].x1 && px < box[i].x2 &&
+			    py >= box[i].y1 && py < box[i].y2) {
+				piece(wb, TRUE, py, 1, px, py, px + 1, py + 1);
+				break;
+			}
+	}
 }
 
+/* mi's rops that need span groups (miwideline.c): the others give the
+ * same pixel drawn twice as once */
+#define XO_CAREFUL_ROP(rop) (((rop) & 0xc) == 0x8 || ((rop) & 0x3) == 0x2)
+
+/* Round caps only at width 1 under an easy rop: miWideLine then adds
+ * miLineOnePoint's single pixel at each end (wider ones are arcs). */
 static Bool native_gc(GCPtr gc)
 {
 	FbGCPrivPtr fp = fbGetGCPrivate(gc);
@@ -128,7 +160,18 @@ static Bool native_gc(GCPtr gc)
 	return (gc->lineWidth == 1 || gc->lineWidth == 2 ||
 		gc->lineWidth == 4) &&
 	       gc->lineStyle == LineSolid && gc->fillStyle == FillSolid &&
-	       gc->capStyle != CapRound && (uint32_t)fp->fg <= 0xffffffu;
+	       (gc->capStyle != CapRound ||
+		(gc->lineWidth == 1 && !XO_CAREFUL_ROP(gc->alu))) &&
+	       (uint32_t)fp->fg <= 0xffffffu;
+}
+
+/* A segment native_gc's GC draws on the board: horizontal or vertical,
+ * and with round caps not of zero length (mi draws that one by arcs). */
+static Bool native_seg(GCPtr gc, int x1, int y1, int x2, int y2)
+{
+	if (x1 != x2 && y1 != y2)
+		return FALSE;
+	return gc->capStyle != CapRound || x1 != x2 || y1 != y2;
 }
 
 static void batch_begin(wide_batch *wb, xo_engine *eng, GCPtr gc)
@@ -159,7 +202,7 @@ void xo_wide_segments(DrawablePtr d, GCPtr gc, int nseg, xSegment *seg)
 	for (int k = 0; k < nseg; k++) {
 		const xSegment *s = &seg[k];
 
-		if (s->x1 != s->x2 && s->y1 != s->y2) {
+		if (!native_seg(gc, s->x1, s->y1, s->x2, s->y2)) {
 			if (wb)
 				batch_flush(wb);
 			miPolySegment(d, gc, 1, (xSegment *)s);
@@ -194,7 +237,7 @@ Bool xo_wide_line2(DrawablePtr d, GCPtr gc, int mode, DDXPointPtr pt)
 	int y2 = mode == CoordModePrevious ? y1 + pt[1].y : pt[1].y;
 	wide_batch *wb;
 
-	if (!native_gc(gc) || (x1 != x2 && y1 != y2))
+	if (!native_gc(gc) || !native_seg(gc, x1, y1, x2, y2))
 		return FALSE;
 	wb = malloc(sizeof(*wb));
 	if (!wb)
