@@ -82,6 +82,15 @@ static void visual8(xts_ctx *t)
     keep(t, w, 8, CompositeRedirectManual);
 }
 
+/* Automatic redirection composites the 8-bit pixmap into the 24-bit
+ * parent by RENDER meanwhile; the window's own values must survive. */
+static void automatic8(xts_ctx *t)
+{
+    need_composite(t);
+    Window w = xts_window8(t, PseudoColor, 20, 20, CW, CH, 3);
+    keep(t, w, 8, CompositeRedirectAutomatic);
+}
+
 /* The child of a redirected 8-bit window shares its pixmap; its
  * contents come back too (the restore copies the inferiors). */
 static void child8(xts_ctx *t)
@@ -137,6 +146,8 @@ static const xts_assertion tests[] = {
      redirect_keeps8, PseudoColor, XTS_ANY_DEPTH},
     {9, "An 8-bit StaticGray window's pixel values are its redirected pixmap's when XCompositeRedirectWindow returns",
      redirect_keeps8, StaticGray, XTS_ANY_DEPTH},
+    {10, "An 8-bit PseudoColor window drawn while Automatic-redirected keeps its pixel values when unredirected",
+     automatic8, 0, XTS_ANY_DEPTH},
 };
 
 XTS_SCRIPT("XCompositeUnredirectWindow", "window", tests)
