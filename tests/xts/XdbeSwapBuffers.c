@@ -71,16 +71,18 @@ static void swap_shows_back(xts_ctx *t)
 static void actions_on(xts_ctx *t, Visual *v, int depth, int action)
 {
     unsigned long planes = (1UL << depth) - 1;
-    uint32_t bg = 0x102030 & planes, fg = 0x405060 & planes;
+    uint32_t bg = 0x102030 & planes, fg = 0x405060 & planes, front = 0x778899 & planes;
     Window w = plain(t, v, depth, bg);
     XdbeBackBuffer b = XdbeAllocateBackBufferName(t->dpy, w, (XdbeSwapAction)action);
     GC gc = XCreateGC(t->dpy, b, 0, NULL);
+    XSetForeground(t->dpy, gc, front); /* the front unlike the background, so Untouched is told apart */
+    XFillRectangle(t->dpy, w, gc, 0, 0, DW, DH);
     XSetForeground(t->dpy, gc, fg);
     XFillRectangle(t->dpy, b, gc, 0, 0, DW, DH);
     XdbeSwapInfo si = { w, (XdbeSwapAction)action };
     XdbeSwapBuffers(t->dpy, &si, 1);
     expect_all(t, w, fg, "front after the swap");
-    uint32_t want = action == XdbeCopied ? fg : bg; /* Background, Untouched: the old front was bg */
+    uint32_t want = action == XdbeCopied ? fg : action == XdbeUntouched ? front : bg;
     expect_all(t, b, want, "back buffer after the swap");
 }
 
