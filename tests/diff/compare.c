@@ -12,6 +12,32 @@
 
 #include "xdiff.h"
 
+/* The pixmap and the bitmap (bits as 0 and the depth's all-ones), side by
+ * side in the rows below the compared area: pixmap drawing (fb on both
+ * servers, and IOP DMA when copied from windows) is compared too. */
+static bool capture_pixmaps(xd_target *t, xd_image *img)
+{
+	static const int d[2] = { XD_PIX24, XD_BITMAP }, x0[2] = { 0, XD_PIX24_W + 10 };
+	static const int w[2] = { XD_PIX24_W, XD_BITMAP_W }, h[2] = { XD_PIX24_H, XD_BITMAP_H };
+	if (!t->draw[XD_PIX24]) /* no scene (the root background check) */
+		return true;
+	for (int k = 0; k < 2; k++) {
+		XImage *im = XGetImage(t->dpy, t->draw[d[k]], 0, 0, (unsigned)w[k], (unsigned)h[k], AllPlanes, ZPixmap);
+		if (!im) {
+			fprintf(stderr, "xdiff: GetImage of %s on display %s failed\n", xd_draw_name(d[k]),
+				t->display_name);
+			return false;
+		}
+		for (int y = 0; y < h[k]; y++)
+			for (int x = 0; x < w[k]; x++) {
+				uint32_t v = (uint32_t)XGetPixel(im, x, y) & (uint32_t)t->pixmask;
+				img->px[(size_t)(XD_AREA_H + y) * XD_AREA_W + x0[k] + x] = k && v ? (uint32_t)t->pixmask : v;
+			}
+		XDestroyImage(im);
+	}
+	return true;
+}
+
 bool xd_capture(xd_target *t, xd_image *img)
 {
 	XImage *im = XGetImage(t->dpy, t->top, 0, 0, XD_AREA_W, XD_AREA_H, AllPlanes, ZPixmap);
@@ -20,8 +46,8 @@ bool xd_capture(xd_target *t, xd_image *img)
 			t->display_name);
 		return false;
 	}
-	img->w = XD_AREA_W, img->h = XD_AREA_H;
-	img->px = malloc(sizeof(uint32_t) * XD_AREA_W * XD_AREA_H);
+	img->w = XD_AREA_W, img->h = XD_CAPTURE_H;
+	img->px = calloc((size_t)XD_AREA_W * XD_CAPTURE_H, sizeof(uint32_t));
 	if (!img->px) {
 		XDestroyImage(im);
 		return false;
@@ -39,7 +65,7 @@ bool xd_capture(xd_target *t, xd_image *img)
 		}
 	}
 	XDestroyImage(im);
-	return true;
+	return capture_pixmaps(t, img);
 }
 
 void xd_image_free(xd_image *img)

@@ -210,8 +210,12 @@ static void report(const options *o, uint64_t seed, const char *what, const char
 		print_log("b", &res->lb);
 	}
 	if (res->st.ndiff) {
-		printf("  first differing pixel (%d,%d): a=0x%06x b=0x%06x; %ld pixels differ\n", res->st.fx, res->st.fy,
-		       res->st.va, res->st.vb, res->st.ndiff);
+		printf("  first differing pixel (%d,%d)", res->st.fx, res->st.fy);
+		if (res->st.fy >= XD_AREA_H) /* the rows below the area: pixmap, bitmap */
+			printf(" (%s (%d,%d))", res->st.fx < XD_PIX24_W ? "pix24" : "bitmap",
+			       res->st.fx < XD_PIX24_W ? res->st.fx : res->st.fx - XD_PIX24_W - 10,
+			       res->st.fy - XD_AREA_H);
+		printf(": a=0x%06x b=0x%06x; %ld pixels differ\n", res->st.va, res->st.vb, res->st.ndiff);
 		char stem[128];
 		if (res->op >= 0)
 			snprintf(stem, sizeof stem, "seed%llu-op%d%s", (unsigned long long)seed, res->op,

@@ -28,6 +28,9 @@ enum { XD_NWIN = 6, XD_NGC = 3, XD_NFONT = 8, XD_MAXCLIP = 8, XD_MAXDASH = 8 };
  * (24, or 8 in the 8-bit category), then the bitmap. */
 enum { XD_PIX24 = XD_NWIN, XD_BITMAP = XD_NWIN + 1, XD_NDRAW = XD_NWIN + 2 };
 enum { XD_PIX24_W = 230, XD_PIX24_H = 170, XD_BITMAP_W = 150, XD_BITMAP_H = 110 };
+/* A captured image: the compared area, then below it the pixmap and the
+ * bitmap side by side (compare.c). */
+enum { XD_CAPTURE_H = XD_AREA_H + XD_PIX24_H };
 
 enum xd_bg_kind { XD_BG_PIXEL, XD_BG_PIXMAP, XD_BG_PARENT };
 
