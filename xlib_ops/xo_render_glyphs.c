@@ -16,6 +16,10 @@
 
 #include "mipict.h"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 static pixman_image_t *pixmap_image(PixmapPtr pix, CARD32 format)
 {
 	return pixman_image_create_bits((pixman_format_code_t)format,
@@ -123,6 +127,22 @@ static void glyphs_no_mask(CARD8 op, PicturePtr src, PicturePtr dst,
 	}
 }
 
+/* d[i] = min(d[i] + s[i], 255): pixman's ADD on 8-bit channels */
+static void add_sat_bytes(uint8_t *d, const uint8_t *s, size_t n)
+{
+	size_t i = 0;
+#if defined(__SSE2__)
+	for (; i + 16 <= n; i += 16)
+		_mm_storeu_si128((__m128i *)(void *)(d + i), _mm_adds_epu8(
+			_mm_loadu_si128((const __m128i *)(const void *)(d + i)),
+			_mm_loadu_si128((const __m128i *)(const void *)(s + i))));
+#endif
+	for (; i < n; i++) {
+		unsigned v = d[i] + s[i];
+		d[i] = (uint8_t)(v > 255 ? 255 : v);
+	}
+}
+
 /* Saturating ADD of glyph g (picture gp, its corner at (gx, gy) of the
  * mask) into a mask of format mfmt (a8 or a8r8g8b8) at bits / stride,
  * w x h: what pixman's ADD of the glyph (an alpha-only glyph into a mask
@@ -142,10 +162,22 @@ static Bool add_glyph_direct(PicturePtr gp, const GlyphRec *g, int gx,
 	int x0 = max(gx, 0), x1 = min(gx + (int)gpix->drawable.width, w);
 	int y0 = max(gy, 0), y1 = min(gy + (int)gpix->drawable.height, h);
 	(void)g;
+	if (x1 <= x0)
+		return TRUE;
+	/* the same format's bytes: one saturating add per row */
+	Bool same = (gf == PICT_a8r8g8b8 && argb_mask) ||
+		    (gf == PICT_a8 && !argb_mask);
+	size_t bpp = gf == PICT_a8r8g8b8 ? 4 : 1;
 	for (int y = y0; y < y1; y++) {
 		const uint8_t *grow = (const uint8_t *)gpix->devPrivate.ptr +
 				      (size_t)(y - gy) * (size_t)gpix->devKind;
 		uint8_t *mrow = bits + (size_t)y * stride;
+		if (same) {
+			add_sat_bytes(mrow + bpp * (size_t)x0,
+				      grow + bpp * (size_t)(x0 - gx),
+				      bpp * (size_t)(x1 - x0));
+			continue;
+		}
 		for (int x = x0; x < x1; x++) {
 			int k = x - gx;
 			if (gf == PICT_a8r8g8b8) {
