@@ -38,6 +38,9 @@
  * the host's thread: waking the engine thread (a futex and a cache
  * migration, some microseconds) would cost more than the overlap buys. */
 #define ENGINE_INLINE_WORDS 4096
+/* ... unless its data buffer says it has many pixels to move (RENDER's
+ * glyph and trapezoid masks, images): few packets, much work. */
+#define ENGINE_INLINE_BYTES (64u << 10)
 
 struct engine_job {
 	uint32_t *cmd;
@@ -228,7 +231,8 @@ bool tb_cmdbuf_queue(tb_cmdbuf *cb, tb_board *board)
 		return true;
 	}
 	pthread_mutex_lock(&en->lock);
-	if (en->pending == 0 && cb->ncmd < ENGINE_INLINE_WORDS) {
+	if (en->pending == 0 && cb->ncmd < ENGINE_INLINE_WORDS &&
+	    cb->ndata < ENGINE_INLINE_BYTES) {
 		/* idle: the host owns the board until it queues again */
 		pthread_mutex_unlock(&en->lock);
 		tb_status st;
