@@ -9,7 +9,8 @@ if is_variable('libtitan3d_dep') and png_t3d.found()
   demo_dep = declare_dependency(link_with : demo_lib,
     dependencies : [libtitan3d_dep, png_t3d, m_dep])
   foreach d : ['teapot', 'wireframe', 'molecule', 'texture', 'lookup2d',
-      'transparency', 'fsaa', 'shadows', 'csg', 'radiosity', 'figure1']
+      'transparency', 'fsaa', 'shadows', 'csg', 'radiosity', 'figure1',
+      'pseudocolor']
     executable(d, d + '.c', dependencies : demo_dep, install : true)
   endforeach
 endif

@@ -181,6 +181,45 @@ def smooth_outline(aliased, smooth):
            "(aliased: %d of %d), extents %s and %s" % (ps, ls, pa, la, bs, ba))
 
 
+def pseudocolor_tables():
+    """demos/pseudocolor.c's two tables, computed again here"""
+    spectrum, heat = set(), set()
+    for i in range(4096):
+        t = i / 4095.0
+        r = 0 if t < 0.5 else (t - 0.5) * 4 if t < 0.75 else 1
+        g = t * 4 if t < 0.25 else 1 if t < 0.75 else (1 - t) * 4
+        b = 1 if t < 0.25 else (0.5 - t) * 4 if t < 0.5 else 0
+        k = 0.25 if i % 512 < 24 else 1
+        spectrum.add(tuple(int(math.floor(255 * c * k + 0.5)) for c in (r, g, b)))
+        hr, hg = min(1, 3 * t), min(1, max(0, 3 * t - 1))
+        hb = max(0, 3 * t - 2)
+        heat.add(tuple(int(math.floor(255 * c + 0.5)) for c in (hr, hg, hb)))
+    return spectrum, heat
+
+
+def pseudocolor(spec_img, heat_img):
+    """pseudocolor, the window on the spectrum table and (--table heat) on
+    the heat table (§4.2, per window): every pixel of the plate and its
+    grid is an entry of the window's table"""
+    spectrum, heat = pseudocolor_tables()
+    for img, table, other, name in ((spec_img, spectrum, heat, "spectrum"),
+                                    (heat_img, heat, spectrum, "heat")):
+        w, h, _ = img
+        bg = px(img, 2, 2)
+        n = bad = only_other = 0
+        for y in range(0, h, 2):
+            for x in range(0, w, 2):
+                p = px(img, x, y)
+                if p == bg:
+                    continue
+                n += 1
+                bad += p not in table
+                only_other += p in other and p not in table
+        result(n > 20000 and bad == 0,
+               "pseudocolor --table %s: %d plate pixels, %d not in the window's "
+               "table (%d of them in the other table)" % (name, n, bad, only_other))
+
+
 def lookup2d(img, frames):
     """demos/lookup2d.c's plate: its hot spot (0.6, -0.4) projects, by
     this file's own camera (translate 0,0,-5.5, rotate -55 about x, then
@@ -246,6 +285,8 @@ def main():
     texture_summed_area(load(os.path.join(d, "texture.png")),
                         load(os.path.join(d, "texture-sa.png")))
     lookup2d(load(os.path.join(d, "lookup2d.png")), frames)
+    pseudocolor(load(os.path.join(d, "pseudocolor.png")),
+                load(os.path.join(d, "pseudocolor-heat.png")))
     return 1 if demo_check.failures else 0
 
 
