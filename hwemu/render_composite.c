@@ -188,15 +188,40 @@ static void convert(const struct opnd *v, int64_t sy, int64_t x0, int n,
 	} else {
 		const uint8_t *row = v->data + (size_t)sy * o->a1;
 		switch (o->fmt) {
-		case TB_CFMT_A8:
-			for (int k = 0; k < n; k++)
+		case TB_CFMT_A8: {
+			int k = 0;
+#if defined(__SSE2__)
+			const __m128i z = _mm_setzero_si128();
+			for (; k + 16 <= n; k += 16) { /* a << 24, 16 at once */
+				__m128i a = _mm_loadu_si128(
+					(const __m128i *)(const void *)(row + x0 + k));
+				__m128i lo = _mm_unpacklo_epi8(z, a);
+				__m128i hi = _mm_unpackhi_epi8(z, a);
+				__m128i *q = (__m128i *)(void *)(out + k);
+				_mm_storeu_si128(q, _mm_unpacklo_epi16(z, lo));
+				_mm_storeu_si128(q + 1, _mm_unpackhi_epi16(z, lo));
+				_mm_storeu_si128(q + 2, _mm_unpacklo_epi16(z, hi));
+				_mm_storeu_si128(q + 3, _mm_unpackhi_epi16(z, hi));
+			}
+#endif
+			for (; k < n; k++)
 				out[k] = (uint32_t)row[x0 + k] << 24;
 			return;
+		}
 		case TB_CFMT_A1:
-			for (int k = 0; k < n; k++) {
+			for (int k = 0; k < n;) {
 				int64_t b = x0 + k;
-				out[k] = (row[b >> 3] >> (b & 7) & 1)
-					 ? 0xff000000u : 0;
+				uint8_t byte = row[b >> 3];
+				if ((b & 7) == 0 && k + 8 <= n &&
+				    (byte == 0 || byte == 0xff)) {
+					/* a whole byte of one value */
+					uint32_t c = byte ? 0xff000000u : 0;
+					for (int i = 0; i < 8; i++)
+						out[k + i] = c;
+					k += 8;
+					continue;
+				}
+				out[k++] = (byte >> (b & 7) & 1) ? 0xff000000u : 0;
 			}
 			return;
 		default:

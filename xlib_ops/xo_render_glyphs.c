@@ -3,14 +3,15 @@
  * through pixman_composite_glyphs, with the final composite on the board.
  * The glyphs are the server's glyph pictures (a8, a1 or a8r8g8b8 pixmaps
  * in system memory, the glyph cache the host holds). With a mask format
- * they are ADDed into a mask of the glyphs' extents in system memory by
- * pixman (an alpha-only glyph into a mask with colour channels through a
- * white source, as pixman does), and the source is composited through the
- * mask (component alpha when it has colour channels) by COMPOSITE
- * packets, the mask's rows brought in by DMA; without a mask format each
- * glyph is the mask of its own composite. The composites go through
- * CompositePicture, so what the board cannot do exactly is a counted
- * fallback in xo_Composite.
+ * they are ADDed into a mask of the glyphs' extents built in the engine's
+ * data buffer (saturating adds, pixman's ADD exactly; an alpha-only glyph
+ * into a mask with colour channels as through a white source, as pixman
+ * does), and the source is composited through the mask (component alpha
+ * when it has colour channels) by COMPOSITE packets, the mask's rows
+ * read by the IOP's DMA where the host wrote them; without a mask format
+ * each glyph is the mask of its own composite (CompositePicture). When
+ * the board cannot do a composite exactly, the mask goes into a scratch
+ * pixmap and CompositePicture, a counted fallback in xo_Composite.
  */
 #include "xo_render_priv.h"
 
@@ -143,8 +144,37 @@ static void add_sat_bytes(uint8_t *d, const uint8_t *s, size_t n)
 	}
 }
 
+/* An a1 glyph ORed into an a1 mask (pixman's ADD of two 1-bit images:
+ * 0 or 255 each, saturated), its corner at (gx, gy); the glyph's bits
+ * beyond its width are left out (its pixmap's padding is not defined). */
+static void or_glyph_a1(PixmapPtr gpix, int gx, int gy, uint8_t *bits,
+			size_t stride, int w, int h)
+{
+	int gw = gpix->drawable.width;
+	int x0 = max(gx, 0), x1 = min(gx + gw, w);
+	int y0 = max(gy, 0), y1 = min(gy + (int)gpix->drawable.height, h);
+	for (int y = y0; y < y1; y++) {
+		const uint8_t *grow = (const uint8_t *)gpix->devPrivate.ptr +
+				      (size_t)(y - gy) * (size_t)gpix->devKind;
+		uint8_t *mrow = bits + (size_t)y * stride;
+		for (int x = x0; x < x1;) {
+			int k = x - gx; /* the glyph's bit */
+			int n = min(8 - (k & 7), x1 - x);
+			unsigned b = (unsigned)(grow[k >> 3] >> (k & 7)) &
+				     ((1u << n) - 1);
+			/* n bits from mask bit x on */
+			unsigned sh = (unsigned)x & 7;
+			mrow[x >> 3] |= (uint8_t)(b << sh);
+			if (sh + (unsigned)n > 8)
+				mrow[(x >> 3) + 1] |= (uint8_t)(b >> (8 - sh));
+			x += n;
+		}
+	}
+}
+
 /* Saturating ADD of glyph g (picture gp, its corner at (gx, gy) of the
- * mask) into a mask of format mfmt (a8 or a8r8g8b8) at bits / stride,
+ * mask) into a mask of format mfmt (a8, a8r8g8b8; a1 for a1 glyphs) at
+ * bits / stride,
  * w x h: what pixman's ADD of the glyph (an alpha-only glyph into a mask
  * with colour channels through a white source) computes, since neither
  * multiplies (white IN a = a exactly). FALSE when the glyph's format is
@@ -158,6 +188,12 @@ static Bool add_glyph_direct(PicturePtr gp, const GlyphRec *g, int gx,
 	if ((gf != PICT_a8 && gf != PICT_a1 && gf != PICT_a8r8g8b8) ||
 	    gpix->drawable.bitsPerPixel != PIXMAN_FORMAT_BPP(gf))
 		return FALSE;
+	if (mfmt == PICT_a1) {
+		if (gf != PICT_a1)
+			return FALSE; /* pixman's ADD and its a1 store */
+		or_glyph_a1(gpix, gx, gy, bits, stride, w, h);
+		return TRUE;
+	}
 	Bool argb_mask = mfmt == PICT_a8r8g8b8;
 	int x0 = max(gx, 0), x1 = min(gx + (int)gpix->drawable.width, w);
 	int y0 = max(gy, 0), y1 = min(gy + (int)gpix->drawable.height, h);
@@ -230,7 +266,7 @@ static Bool glyphs_in_data(CARD8 op, PicturePtr src, PicturePtr dst,
 	int bpp = PIXMAN_FORMAT_BPP(mfmt);
 	size_t stride = ((size_t)w * (size_t)bpp + 31) / 32 * 4;
 
-	if (mfmt == PICT_a1 || stride * (size_t)h > (16u << 20) ||
+	if (stride * (size_t)h > (16u << 20) ||
 	    !xo_render_source_ok(op, src, dst, &why))
 		return FALSE;
 	void *p;
@@ -272,7 +308,8 @@ static Bool glyphs_in_data(CARD8 op, PicturePtr src, PicturePtr dst,
 		pixman_image_unref(mi);
 	tb_cmp_image m = { .kind = TB_CMP_DATA,
 			   .fmt = mfmt == PICT_a8 ? TB_CFMT_A8
-							  : TB_CFMT_A8R8G8B8,
+				  : mfmt == PICT_a1 ? TB_CFMT_A1
+						    : TB_CFMT_A8R8G8B8,
 			   .a0 = off, .a1 = (uint32_t)stride, .w = w, .h = h };
 	Bool ca = PICT_FORMAT_A(mf->format) && PICT_FORMAT_RGB(mf->format);
 	return xo_render_composite_data(op, src, &m, ca, dst,
