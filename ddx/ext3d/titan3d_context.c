@@ -83,6 +83,7 @@ t3d_destroy_window(WindowPtr win)
 			c = c->next;
 		}
 	}
+	t3d_window_pseudo_forget(win);
 	screen->DestroyWindow = wrapped_destroy_window[s];
 	ok = (*screen->DestroyWindow)(win);
 	wrapped_destroy_window[s] = screen->DestroyWindow;
@@ -204,25 +205,11 @@ ProcTitan3DCreateContext(ClientPtr client)
 		}
 	}
 	t3d_regs_init(&ctx->regs);
-	/* the window's pseudo-colour mode, if another context set it */
-	for (t3d_context *c = contexts[win->drawable.pScreen->myNum]; c;
-	     c = c->next)
-		if (c->win == win)
-			ctx->pseudo = c->pseudo;
 	ctx->next = contexts[win->drawable.pScreen->myNum];
 	contexts[win->drawable.pScreen->myNum] = ctx;
 	if (!AddResource(ctx->id, t3d_context_type, ctx))
 		return BadAlloc; /* AddResource freed it through context_delete */
 	return Success;
-}
-
-void
-t3d_window_pseudo_set(t3d_context *ctx, uint8_t pseudo)
-{
-	for (t3d_context *c = contexts[ctx->win->drawable.pScreen->myNum]; c;
-	     c = c->next)
-		if (c->win == ctx->win)
-			c->pseudo = pseudo;
 }
 
 int

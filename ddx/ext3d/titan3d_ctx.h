@@ -33,9 +33,6 @@ typedef struct t3d_context {
 	uint64_t stat[TITAN3D_CTX_STAT_COUNT];
 	uint32_t last_error_offset;
 	char last_error[192];
-	/* the window's 12-bit pseudo-colour register (§4.2): 0 off, else
-	 * 0x10 | table; the same in every context of the window */
-	uint8_t pseudo;
 	bool has_tables;
 	t3d_table table[TB_TABLE_KIND_COUNT][TB_TABLE_SLOTS_MAX];
 	struct t3d_context *next; /* the screen's contexts */
@@ -66,9 +63,10 @@ bool t3d_tables_restore(t3d_context *ctx);
 void t3d_tables_record(t3d_context *ctx, const tb_cmdbuf *out, uint32_t nrun);
 void t3d_tables_free(t3d_context *ctx);
 
-/* Sets the pseudo-colour register of ctx's window in every context on it
- * (titan3d_context.c). */
-void t3d_window_pseudo_set(t3d_context *ctx, uint8_t pseudo);
+/* titan3d_pseudo.c: a window's 12-bit pseudo-colour table (§4.2), -1
+ * when off (the default); forgotten when the window is destroyed. */
+int t3d_window_pseudo(WindowPtr win);
+void t3d_window_pseudo_forget(WindowPtr win);
 
 int ProcTitan3DCreateContext(ClientPtr client);
 int ProcTitan3DDestroyContext(ClientPtr client);

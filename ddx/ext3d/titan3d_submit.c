@@ -51,7 +51,7 @@ window_target(t3d_context *ctx, t3d_target *t, t3d_rect **boxes_out)
 	if (t->extent.y2 > TB_QUAD_H)
 		t->extent.y2 = TB_QUAD_H;
 	t->wid = xo_wid_acquire(win);
-	t->pseudo = ctx->pseudo ? ctx->pseudo & 15 : -1;
+	t->pseudo = t3d_window_pseudo(win);
 	/* the clip list, also with an Id: Z writes into the shared Z buffer
 	 * from another destination are clipped by box (titan3d_reloc.c) */
 	{

@@ -7,7 +7,8 @@
  * indices. The tables encode their index and their name in each entry
  * (index in bits 8-19, a tag byte in bits 0-7), so a pixel says which
  * table and which index it came from. Then: a window moved to the other
- * table, a second context on a window sees the window's table, the
+ * table, a second context on a window sees the window's table (and a
+ * context created after the others went), the
  * setting kept while fifteen windows with colormaps of their own take
  * every window Id and after they go (the packet counts show the Id lost
  * and regained), and the errors.
@@ -316,8 +317,20 @@ static void check_pseudocolor(Display *dpy, t3d_conn *conn)
 	result(rc == T3D_OK, "window A draws again after the errors (%s)",
 	       t3d_error_message(a));
 	expect(a, TAB_B, "window A on table B after the errors");
+	/* the setting is the window's: every context on it gone, a new one
+	 * still draws through table B */
 	t3d_context_destroy(a2);
 	t3d_context_destroy(a);
+	XSync(dpy, False);
+	t3d_context *a3 = t3d_context_create(conn, wa, T3D_BUFFER_TABLE);
+	rc = a3 ? load_tables(a3) : T3D_EARG;
+	if (rc == T3D_OK)
+		rc = draw_triangle(a3);
+	result(rc == T3D_OK, "a new context on window A after its others "
+	       "went (%s)", a3 ? t3d_error_message(a3) : t3d_conn_error(conn));
+	if (a3)
+		expect(a3, TAB_B, "window A through a context created later");
+	t3d_context_destroy(a3);
 	t3d_context_destroy(b);
 	XDestroyWindow(dpy, wa);
 	XDestroyWindow(dpy, wb);
