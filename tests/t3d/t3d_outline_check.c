@@ -208,6 +208,45 @@ int main(int argc, char **argv)
 	if (t3d_stats_get(c, &st) == T3D_OK)
 		result(st.segments == 10, "one outline segment per edge (%llu)",
 		       (unsigned long long)st.segments);
+	/* fill + outline: the square filled red, its anti-aliased outline
+	 * white in front of the fill (depth tested): the band of the rules
+	 * in white scaled by the filter over the fill, red inside it */
+	t3d_context *cz = t3d_context_create(conn, w, T3D_BUFFER_TABLE |
+					     T3D_BUFFER_Z);
+	rc = cz ? T3D_OK : T3D_EARG;
+	if (cz) {
+		ortho_setup(cz);
+		t3d_depth_test(cz, true);
+		t3d_clear(cz, T3D_CLEAR_COLOR | T3D_CLEAR_DEPTH, 0, 0, 0, 1);
+		t3d_polygon_mode(cz, T3D_FILL | T3D_OUTLINE);
+		t3d_outline_color(cz, 1, 1, 1);
+		t3d_line_antialias(cz, true, RADIUS);
+		t3d_color3f(cz, 1, 0, 0);
+		outline(cz, square, 4);
+		rc = t3d_read_pixels(cz, T3D_READ_COLOR, 0, 0, W, H, pix);
+	}
+	if (rc == T3D_OK) {
+		/* along the top edge's middle: 2 out, 1 out, on, 1 in, 3 in */
+		static const int dy[5] = { -2, -1, 0, 1, 3 };
+		int got[5], want[5];
+		bool ok = true;
+		for (int k = 0; k < 5; k++) {
+			uint32_t p = pix[(30 + dy[k]) * W + 90];
+			int f = filter(fabs((double)dy[k]));
+			got[k] = (int)(p & 0xffffff);
+			want[k] = dy[k] < 0 && f == 0 ? 0 :
+				  f == 0 ? 0xff0000 : f << 16 | f << 8 | f;
+			ok = ok && got[k] == want[k];
+		}
+		result(ok, "fill+outline: across the top edge %06x %06x %06x "
+		       "%06x %06x, want %06x %06x %06x %06x %06x", got[0],
+		       got[1], got[2], got[3], got[4], want[0], want[1],
+		       want[2], want[3], want[4]);
+	} else {
+		result(false, "fill+outline context: %s", cz ?
+		       t3d_error_message(cz) : t3d_conn_error(conn));
+	}
+	t3d_context_destroy(cz);
 	t3d_context_destroy(c);
 	XDestroyWindow(dpy, w);
 	t3d_close(conn);
