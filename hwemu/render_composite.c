@@ -37,16 +37,14 @@ static inline __m128i alpha16(__m128i x) /* each pixel's alpha lane */
 
 /* Four pixels of OVER: v = s' + d (255 - sa'), s' = s IN the mask's
  * alpha (m NULL: none), as the scalar loop computes it. */
-static inline void over4(const uint32_t *d, __m128i sv, const uint32_t *m,
-			 uint32_t xa, uint32_t *v)
+static inline void over4_ma(const uint32_t *d, __m128i sv, bool has_m,
+			    __m128i ma, uint32_t xa, uint32_t *v)
 {
 	const __m128i z = _mm_setzero_si128();
 	__m128i dv = _mm_or_si128(_mm_loadu_si128((const __m128i *)d),
 				  _mm_set1_epi32((int)xa));
 	__m128i slo = _mm_unpacklo_epi8(sv, z), shi = _mm_unpackhi_epi8(sv, z);
-	if (m) {
-		__m128i ma = _mm_srli_epi32(_mm_loadu_si128((const __m128i *)m),
-					    24);
+	if (has_m) { /* ma: the four mask alphas, one a 32-bit lane */
 		if (_mm_movemask_epi8(_mm_cmpeq_epi32(ma, z)) == 0xffff) {
 			/* no coverage (between a glyph's strokes): d */
 			_mm_storeu_si128((__m128i *)v, dv);
@@ -65,6 +63,27 @@ static inline void over4(const uint32_t *d, __m128i sv, const uint32_t *m,
 	__m128i r = _mm_adds_epu8(_mm_packus_epi16(slo, shi),
 				  _mm_packus_epi16(dlo, dhi));
 	_mm_storeu_si128((__m128i *)v, r);
+}
+
+/* OVER through a8r8g8b8 mask pixels m (NULL: none) */
+static inline void over4(const uint32_t *d, __m128i sv, const uint32_t *m,
+			 uint32_t xa, uint32_t *v)
+{
+	over4_ma(d, sv, m != NULL,
+		 m ? _mm_srli_epi32(_mm_loadu_si128((const __m128i *)m), 24)
+		   : _mm_setzero_si128(), xa, v);
+}
+
+/* OVER through four a8 mask bytes m8, read as they are */
+static inline void over4_a8(const uint32_t *d, __m128i sv, const uint8_t *m8,
+			    uint32_t xa, uint32_t *v)
+{
+	const __m128i z = _mm_setzero_si128();
+	uint32_t w;
+	memcpy(&w, m8, 4);
+	__m128i ma = _mm_unpacklo_epi16(
+		_mm_unpacklo_epi8(_mm_cvtsi32_si128((int)w), z), z);
+	over4_ma(d, sv, true, ma, xa, v);
 }
 
 /* Four pixels of component-alpha OVER: v = s m + d (255 - m sa) per
@@ -337,14 +356,29 @@ static const uint32_t *row_of(const struct opnd *v, const tb_rect *r, int x,
 	return buf;
 }
 
+/* The A8 operand's n bytes for destination (x, y) on when they are one
+ * run inside the image, else NULL. */
+static const uint8_t *a8_row(const struct opnd *v, const tb_rect *r, int x,
+			     int y, int n)
+{
+	const struct tb_cmp_operand *o = v->o;
+	int64_t sx = (int64_t)o->ox + (x - r->x), sy = (int64_t)o->oy +
+							(y - r->y);
+	if (o->repeat || sy < 0 || sy >= o->h || sx < 0 || sx + n > o->w)
+		return NULL;
+	return v->data + (size_t)sy * o->a1 + (size_t)sx;
+}
+
 /* The run's results v[0..n) from destination d[], sources s[] (NULL:
  * the solid sc; sa ORed into them, an X8R8G8B8 source's alpha when
- * row_of read it raw) and masks m[] (NULL: none); the operations text, fills
+ * row_of read it raw) and masks m[] (NULL: none; for OVER without
+ * component alpha m8[], the A8 mask's bytes in place, instead); the operations text, fills
  * and copies use most have loops of their own, the others go pixel by
  * pixel through render_combine. */
 static void combine_run(const struct job *j, const uint32_t *d,
 			const uint32_t *s, uint32_t sc, uint32_t sa,
-			const uint32_t *m, int n, uint32_t *v)
+			const uint32_t *m, const uint8_t *m8, int n,
+			uint32_t *v)
 {
 	uint32_t xa = j->x8 ? 0xff000000u : 0;
 	switch (j->op) {
@@ -392,15 +426,19 @@ static void combine_run(const struct job *j, const uint32_t *d,
 		}
 		int i = 0;
 #if defined(__SSE2__)
-		for (; i + 4 <= n; i += 4)
-			over4(d + i, s ? _mm_loadu_si128((const __m128i *)(s + i))
-				       : _mm_set1_epi32((int)sc),
-			      m ? m + i : NULL, xa, v + i);
+		for (; i + 4 <= n; i += 4) {
+			__m128i sv = s ? _mm_loadu_si128((const __m128i *)(s + i))
+				       : _mm_set1_epi32((int)sc);
+			if (m8)
+				over4_a8(d + i, sv, m8 + i, xa, v + i);
+			else
+				over4(d + i, sv, m ? m + i : NULL, xa, v + i);
+		}
 #endif
 		for (int k = i; k < n; k++) {
 			uint32_t sv = s ? s[k] : sc, dv = d[k] | xa;
-			if (m) {
-				uint32_t ma = m[k] >> 24;
+			if (m || m8) {
+				uint32_t ma = m8 ? m8[k] : m[k] >> 24;
 				if (ma == 0) {
 					v[k] = dv;
 					continue;
@@ -447,6 +485,11 @@ static void run_fast(struct job *j)
 	uint32_t sc = j->src.o->a0;
 	/* a plain copy sets an x8 source's alpha as it stores */
 	bool raw_x8 = j->op == TB_RENDER_SRC && !j->has_mask;
+	/* anti-aliased text and shapes: OVER through an a8 mask read as
+	 * bytes, without widening it first */
+	bool a8_over = j->op == TB_RENDER_OVER && !j->ca &&
+		       j->mask.o->kind == TB_CMP_DATA &&
+		       j->mask.o->fmt == TB_CFMT_A8;
 	for (int y = r->y; y < r->y + r->h; y++) {
 		uint32_t *drow = e->pl.dst + (size_t)y * TB_QUAD_W;
 		for (int x = r->x; x < r->x + r->w; x += ROW_MAX) {
@@ -455,11 +498,14 @@ static void run_fast(struct job *j)
 				n = ROW_MAX;
 			const uint32_t *s = row_of(&j->src, r, x, y, n, sb,
 						   raw_x8);
-			const uint32_t *m = j->has_mask
+			const uint8_t *m8 = a8_over ? a8_row(&j->mask, r, x, y,
+							     n)
+						    : NULL;
+			const uint32_t *m = j->has_mask && !m8
 					    ? row_of(&j->mask, r, x, y, n, mb,
 						     false)
 					    : NULL;
-			if (j->has_mask && !m) { /* a solid mask */
+			if (j->has_mask && !m && !m8) { /* a solid mask */
 				for (int k = 0; k < n; k++)
 					mb[k] = j->mask.o->a0;
 				m = mb;
@@ -468,11 +514,11 @@ static void run_fast(struct job *j)
 				      ? 0xff000000u : 0;
 			unsigned cnt[TB_IPE_COLS] = { 0 };
 			if (direct) {
-				combine_run(j, drow + x, s, sc, sa, m, n,
+				combine_run(j, drow + x, s, sc, sa, m, m8, n,
 					    drow + x);
 				scan_counts_cols(x, n, cnt);
 			} else {
-				combine_run(j, drow + x, s, sc, sa, m, n, v);
+				combine_run(j, drow + x, s, sc, sa, m, m8, n, v);
 				pl_row(&e->pl, x, y, n, v, 0, NULL, NULL, cnt);
 			}
 			for (int i = 0; i < TB_IPE_COLS; i++)
