@@ -7,7 +7,9 @@
  * combines them with the destination word as pixman does
  * (compositing.c) and writes the result through the pixel logic's clip
  * mask. An X8R8G8B8 destination reads its bits 24-31 as 0xff (they are
- * written with the result's alpha, as pixman's fast paths write them).
+ * written with the result's alpha, as pixman's fast paths write them),
+ * except that OVER leaves a pixel whose mask is 0 as it is (the fast path
+ * then does not even store it: most of a glyph or trapezoid mask).
  * Two implementations that must agree bit for bit: rows at a time, with
  * loops of their own for the operations text and fills use most (fast
  * path), and each IPE's own pixels (reference path). Exact.
@@ -46,8 +48,11 @@ static inline void over4_ma(const uint32_t *d, __m128i sv, bool has_m,
 	__m128i slo = _mm_unpacklo_epi8(sv, z), shi = _mm_unpackhi_epi8(sv, z);
 	if (has_m) { /* ma: the four mask alphas, one a 32-bit lane */
 		if (_mm_movemask_epi8(_mm_cmpeq_epi32(ma, z)) == 0xffff) {
-			/* no coverage (between a glyph's strokes): d */
-			_mm_storeu_si128((__m128i *)v, dv);
+			/* no coverage (between a glyph's strokes): d as it
+			 * is, not even stored again when v is d */
+			if (v != d)
+				_mm_storeu_si128((__m128i *)v, _mm_loadu_si128(
+						 (const __m128i *)d));
 			return;
 		}
 		ma = _mm_or_si128(ma, _mm_slli_epi32(ma, 8));
@@ -62,6 +67,12 @@ static inline void over4_ma(const uint32_t *d, __m128i sv, bool has_m,
 			    _mm_sub_epi16(ff, alpha16(shi)));
 	__m128i r = _mm_adds_epu8(_mm_packus_epi16(slo, shi),
 				  _mm_packus_epi16(dlo, dhi));
+	if (has_m) { /* a pixel without coverage keeps its word */
+		__m128i none = _mm_cmpeq_epi32(ma, z);
+		r = _mm_or_si128(_mm_and_si128(none, _mm_loadu_si128(
+						 (const __m128i *)d)),
+				 _mm_andnot_si128(none, r));
+	}
 	_mm_storeu_si128((__m128i *)v, r);
 }
 
@@ -96,7 +107,9 @@ static inline void over4_ca(const uint32_t *d, __m128i sv, const uint32_t *m,
 				  _mm_set1_epi32((int)xa));
 	__m128i mv = _mm_loadu_si128((const __m128i *)m);
 	if (_mm_movemask_epi8(_mm_cmpeq_epi32(mv, z)) == 0xffff) {
-		_mm_storeu_si128((__m128i *)v, dv); /* no coverage: d */
+		if (v != d) /* no coverage: d as it is */
+			_mm_storeu_si128((__m128i *)v, _mm_loadu_si128(
+					 (const __m128i *)d));
 		return;
 	}
 	__m128i slo = _mm_unpacklo_epi8(sv, z), shi = _mm_unpackhi_epi8(sv, z);
@@ -108,6 +121,10 @@ static inline void over4_ca(const uint32_t *d, __m128i sv, const uint32_t *m,
 	__m128i dhi = mul16(_mm_unpackhi_epi8(dv, z), _mm_sub_epi16(ff, ahi));
 	__m128i r = _mm_adds_epu8(_mm_packus_epi16(slo, shi),
 				  _mm_packus_epi16(dlo, dhi));
+	__m128i none = _mm_cmpeq_epi32(mv, z); /* keeps its word */
+	r = _mm_or_si128(_mm_and_si128(none, _mm_loadu_si128(
+					 (const __m128i *)d)),
+			 _mm_andnot_si128(none, r));
 	_mm_storeu_si128((__m128i *)v, r);
 }
 #endif
@@ -320,6 +337,11 @@ static uint32_t pixel(const struct job *j, int x, int y)
 			     (int64_t)mo->oy + (y - r->y))
 		     : 0;
 	uint32_t d = j->e->pl.dst[(size_t)y * TB_QUAD_W + (size_t)x];
+	/* OVER leaves a pixel without coverage as it is (bits 24-31 of an
+	 * X8R8G8B8 destination too), as pixman's fast paths do */
+	if (j->op == TB_RENDER_OVER && j->has_mask &&
+	    (j->ca ? m == 0 : (m >> 24) == 0))
+		return d;
 	if (j->x8)
 		d |= 0xff000000u;
 	return render_combine(j->op, s, m, j->has_mask, j->ca, d);
@@ -415,7 +437,7 @@ static void combine_run(const struct job *j, const uint32_t *d,
 			for (int k = i; k < n; k++) {
 				uint32_t mv = m[k], dv = d[k] | xa;
 				if (mv == 0) {
-					v[k] = dv;
+					v[k] = d[k];
 					continue;
 				}
 				uint32_t sv = s ? s[k] : sc;
@@ -440,7 +462,7 @@ static void combine_run(const struct job *j, const uint32_t *d,
 			if (m || m8) {
 				uint32_t ma = m8 ? m8[k] : m[k] >> 24;
 				if (ma == 0) {
-					v[k] = dv;
+					v[k] = d[k];
 					continue;
 				}
 				if (ma != 0xff)
