@@ -40,6 +40,14 @@ struct xo_patterns {
 	size_t big_len;
 	PixmapPtr big_pix;
 	uint64_t big_op, op;
+	/* the pixmap last looked up as a tile or stipple, in which op, and
+	 * the array (and its load) that held it: within one op its pixels
+	 * cannot change, so the rectangles of a request compare it once */
+	struct {
+		PixmapPtr pix;
+		int kind, slot;
+		uint64_t op, gen;
+	} pix_memo;
 	/* the last dash list looked up, so that the segments of a request
 	 * do not rebuild its sequence each */
 	struct {
@@ -158,13 +166,46 @@ static int lookup(xo_engine *eng, int kind, int w, int h,
 	return victim;
 }
 
+/* The array of the op's last lookup when it is for pix as kind and the
+ * array still holds what was found then; else -1. */
+static int memo_slot(xo_engine *eng, PixmapPtr pix, int kind)
+{
+	struct xo_patterns *p = eng->xo_patterns;
+
+	if (!p || p->pix_memo.pix != pix || p->pix_memo.kind != kind ||
+	    p->pix_memo.op != p->op)
+		return -1;
+	xo_pat_slot *s = &p->slot[p->pix_memo.slot];
+	if (!s->valid || s->gen != p->pix_memo.gen)
+		return -1;
+	s->last_use = ++p->clock;
+	return p->pix_memo.slot;
+}
+
+static int memo_set(xo_engine *eng, PixmapPtr pix, int kind, int slot)
+{
+	struct xo_patterns *p = eng->xo_patterns;
+
+	if (p && slot >= 0) {
+		p->pix_memo.pix = pix;
+		p->pix_memo.kind = kind;
+		p->pix_memo.slot = slot;
+		p->pix_memo.op = p->op;
+		p->pix_memo.gen = p->slot[slot].gen;
+	}
+	return slot;
+}
+
 int xo_pattern_tile(xo_engine *eng, PixmapPtr pix)
 {
 	int w = pix->drawable.width, h = pix->drawable.height;
 	uint32_t key[PAT_WORDS];
+	int slot;
 
 	if (w > TB_PATTERN_SIZE || h > TB_PATTERN_SIZE)
 		return -1;
+	if ((slot = memo_slot(eng, pix, XO_PAT_TILE)) >= 0)
+		return slot;
 	for (int r = 0; r < h; r++) {
 		const uint8_t *row = (const uint8_t *)pix->devPrivate.ptr +
 				     (size_t)r * pix->devKind;
@@ -177,16 +218,20 @@ int xo_pattern_tile(xo_engine *eng, PixmapPtr pix)
 		else
 			memcpy(d, row, (size_t)w * 4);
 	}
-	return lookup(eng, XO_PAT_TILE, w, h, key, w * h);
+	return memo_set(eng, pix, XO_PAT_TILE,
+			lookup(eng, XO_PAT_TILE, w, h, key, w * h));
 }
 
 int xo_pattern_stipple(xo_engine *eng, PixmapPtr pix)
 {
 	int w = pix->drawable.width, h = pix->drawable.height;
 	uint32_t key[PAT_WORDS];
+	int slot;
 
 	if (w > TB_PATTERN_SIZE || h > TB_PATTERN_SIZE)
 		return -1;
+	if ((slot = memo_slot(eng, pix, XO_PAT_STIPPLE)) >= 0)
+		return slot;
 	/* a row's bits, LSB first as fb keeps them (FbBits of a depth-1
 	 * pixmap), masked to the width */
 	for (int r = 0; r < h; r++) {
@@ -198,7 +243,8 @@ int xo_pattern_stipple(xo_engine *eng, PixmapPtr pix)
 			v |= (uint32_t)row[b] << (8 * b);
 		key[r] = w == 32 ? v : v & ((1u << w) - 1);
 	}
-	return lookup(eng, XO_PAT_STIPPLE, w, h, key, h);
+	return memo_set(eng, pix, XO_PAT_STIPPLE,
+			lookup(eng, XO_PAT_STIPPLE, w, h, key, h));
 }
 
 int xo_pattern_dash(xo_engine *eng, GCPtr gc, int *period)
