@@ -185,6 +185,24 @@ static Bool operand_place(xo_engine *eng, operand *o, const BoxRec *e, int sx,
 		im->repeat = FALSE;
 		return TRUE;
 	}
+	if (im->kind == TB_CMP_DATA && im->repeat && o->pw == 1 &&
+	    o->ph == 1) {
+		/* a repeated single pixel (how clients make a solid colour
+		 * picture): every sample is that pixel, so it goes in the
+		 * packet as a solid, as pixman takes it as one */
+		uint32_t p = o->bpp == 32 ? *(const uint32_t *)(const void *)o->bits
+			     : o->bpp == 8 ? (uint32_t)o->bits[0] << 24
+			     : (o->bits[0] & 1) ? 0xff000000u : 0;
+		if (im->fmt == TB_CFMT_X8R8G8B8)
+			p |= 0xff000000u;
+		im->kind = TB_CMP_SOLID;
+		im->fmt = TB_CFMT_A8R8G8B8;
+		im->a0 = p;
+		im->repeat = FALSE;
+		im->w = im->h = 0;
+		im->ox = im->oy = 0;
+		return TRUE;
+	}
 	if (im->kind == TB_CMP_DATA && o->bpp == 1)
 		x0 &= ~7; /* whole bytes of the bitmap */
 	if ((uint64_t)(x1 - x0) * (uint64_t)(y1 - y0) > XO_OPERAND_MAX_PIXELS)
