@@ -248,12 +248,27 @@ static void convert(const struct opnd *v, int64_t sy, int64_t x0, int n,
 			for (int k = 0; k < n;) {
 				int64_t b = x0 + k;
 				uint8_t byte = row[b >> 3];
-				if ((b & 7) == 0 && k + 8 <= n &&
-				    (byte == 0 || byte == 0xff)) {
-					/* a whole byte of one value */
-					uint32_t c = byte ? 0xff000000u : 0;
+				if ((b & 7) == 0 && k + 8 <= n) {
+					/* a whole byte: eight pixels at once */
+#if defined(__SSE2__)
+					const __m128i lo = _mm_setr_epi32(1, 2, 4, 8);
+					const __m128i hi = _mm_setr_epi32(16, 32, 64,
+									  128);
+					const __m128i a = _mm_set1_epi32(
+						(int)0xff000000u);
+					__m128i bb = _mm_set1_epi32(byte);
+					__m128i *q = (__m128i *)(void *)(out + k);
+					_mm_storeu_si128(q, _mm_and_si128(a,
+						_mm_cmpeq_epi32(_mm_and_si128(bb, lo),
+								lo)));
+					_mm_storeu_si128(q + 1, _mm_and_si128(a,
+						_mm_cmpeq_epi32(_mm_and_si128(bb, hi),
+								hi)));
+#else
 					for (int i = 0; i < 8; i++)
-						out[k + i] = c;
+						out[k + i] = (byte >> i & 1)
+							     ? 0xff000000u : 0;
+#endif
 					k += 8;
 					continue;
 				}
