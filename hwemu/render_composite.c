@@ -55,6 +55,16 @@ static inline void over4_ma(const uint32_t *d, __m128i sv, bool has_m,
 						 (const __m128i *)d));
 			return;
 		}
+		/* full coverage of an opaque source: s (s * 255 is s, and
+		 * d * (255 - 255) nothing), the inside of a filled shape */
+		const __m128i a = _mm_set1_epi32((int)0xff000000u);
+		__m128i full = _mm_and_si128(
+			_mm_cmpeq_epi32(ma, _mm_set1_epi32(0xff)),
+			_mm_cmpeq_epi32(_mm_and_si128(sv, a), a));
+		if (_mm_movemask_epi8(full) == 0xffff) {
+			_mm_storeu_si128((__m128i *)v, sv);
+			return;
+		}
 		ma = _mm_or_si128(ma, _mm_slli_epi32(ma, 8));
 		ma = _mm_or_si128(ma, _mm_slli_epi32(ma, 16));
 		slo = mul16(slo, _mm_unpacklo_epi8(ma, z));
