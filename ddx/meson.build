@@ -14,6 +14,7 @@ xtitan_sources = files(
   'titan_output.c',
   'titan_randr.c',
   'titan_redirect8.c',
+  'titan_render8.c',
   'titan_screen.c',
   'titan_video.c',
   'titan_visuals.c',

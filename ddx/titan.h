@@ -97,8 +97,6 @@ typedef struct titan_screen {
 	DestroyWindowProcPtr destroy_window;
 	CreateWindowProcPtr create_window;
 	SetWindowPixmapProcPtr set_window_pixmap;
-	int (*create_picture)(struct _Picture *pict); /* RENDER's */
-	bool render8_warned;
 	/* DBE (titan_dbe.c): the wrapped SwapBuffers, windows swapped */
 	int (*dbe_swap)(ClientPtr client, int *nwin, struct _DbeSwapInfoRec *);
 	bool dbe_hooked;
@@ -142,7 +140,7 @@ void titan_visuals_restore_cc(int cc);
 void titan_window_bpp_init(ScreenPtr screen);
 void titan_window_bpp_fini(ScreenPtr screen);
 enum tb_pixel_format titan_window_format(WindowPtr win);
-/* RENDER pictures on 8-bit windows in the quadrant are refused */
+/* RENDER on 8-bit windows in the quadrant: titan_render8.c's hooks */
 void titan_render_guard_init(ScreenPtr screen);
 void titan_render_guard_fini(ScreenPtr screen);
 

@@ -16,11 +16,11 @@
  * pixels cross between the two by titan_redirect8.c.
  *
  * RENDER has no picture format for such a window: its indexed formats are
- * 8 bits a pixel, and CreatePicture gives a window's picture the
- * drawable's 32 (pixman then has no way to read or write it). So a
- * picture on a depth-8 window in the quadrant is refused with BadMatch,
- * and the server says why once in its log; a redirected 8-bit window
- * (its own 8 bpp pixmap) takes pictures as usual.
+ * 8 bits a pixel, and fb would give pixman the drawable's 32-bit words.
+ * So the operations on a picture of a depth-8 window in the quadrant run
+ * on the host through an 8 bpp view of its pixels (titan_render8.c), as
+ * the stock Xvfb at depth 8 draws them; a redirected 8-bit window (its
+ * own 8 bpp pixmap) takes pictures as usual.
  */
 #ifdef HAVE_DIX_CONFIG_H
 #include <dix-config.h>
@@ -28,13 +28,13 @@
 
 #include "globals.h"
 #include "micmap.h"
-#include "picturestr.h"
 #include "scrnintstr.h"
 #include "windowstr.h"
 
 #include "titan.h"
 #include "titan_border8.h"
 #include "titan_redirect8.h"
+#include "titan_render8.h"
 
 #define DEPTH8_CLASSES ((1 << PseudoColor) | (1 << GrayScale) | \
 			(1 << StaticColor) | (1 << StaticGray))
@@ -147,64 +147,18 @@ titan_window_format(WindowPtr win)
 					       : TB_PIXFMT_RGB24;
 }
 
-
-static Bool
-index_window_in_quadrant(DrawablePtr d)
-{
-	ScreenPtr screen = d->pScreen;
-
-	return d->type == DRAWABLE_WINDOW && d->depth == 8 &&
-	       d->bitsPerPixel == 32 &&
-	       (*screen->GetWindowPixmap)((WindowPtr)d) ==
-	       (*screen->GetScreenPixmap)(screen);
-}
-
-static int
-titan_create_picture(PicturePtr pict)
-{
-	ScreenPtr screen = pict->pDrawable ? pict->pDrawable->pScreen : NULL;
-	PictureScreenPtr ps = screen ? GetPictureScreen(screen) : NULL;
-	titan_screen *ts = screen ? titan_screen_get(screen) : NULL;
-	int err;
-
-	if (!ps)
-		return BadImplementation;
-	if (index_window_in_quadrant(pict->pDrawable)) {
-		if (!ts->render8_warned)
-			ErrorF("Xtitan: RENDER CreatePicture on 8-bit window "
-			       "0x%lx refused (BadMatch): the board holds its "
-			       "pixels one byte per 32-bit word, which no "
-			       "RENDER format describes\n",
-			       (unsigned long)pict->pDrawable->id);
-		ts->render8_warned = true;
-		return BadMatch;
-	}
-	ps->CreatePicture = ts->create_picture;
-	err = (*ps->CreatePicture)(pict);
-	ts->create_picture = ps->CreatePicture;
-	ps->CreatePicture = titan_create_picture;
-	return err;
-}
-
+/* RENDER's operations on 8-bit windows in the quadrant get their 8 bpp
+ * views here (titan_render8.c), inside xlib_ops' RENDER wrappers */
 void
 titan_render_guard_init(ScreenPtr screen)
 {
-	PictureScreenPtr ps = GetPictureScreenIfSet(screen);
-	titan_screen *ts = titan_screen_get(screen);
-
-	ts->create_picture = NULL;
-	if (!ps)
-		return;
-	ts->create_picture = ps->CreatePicture;
-	ps->CreatePicture = titan_create_picture;
+	if (!titan_render8_init(screen))
+		ErrorF("Xtitan: no memory for the 8-bit RENDER state: RENDER "
+		       "on 8-bit windows reads their words as bytes\n");
 }
 
 void
 titan_render_guard_fini(ScreenPtr screen)
 {
-	PictureScreenPtr ps = GetPictureScreenIfSet(screen);
-	titan_screen *ts = titan_screen_get(screen);
-
-	if (ps && ps->CreatePicture == titan_create_picture)
-		ps->CreatePicture = ts->create_picture;
+	titan_render8_fini(screen);
 }

@@ -676,12 +676,12 @@ static const family families[] = {
 
 bool xd_render = true;
 
-/* The 8-bit category has no RENDER (Xtitan refuses pictures on 8-bit
- * windows in the quadrant, a documented deviation) and adds colormap
- * requests; the 24-bit category's streams stay what they were. */
+/* The 8-bit category adds colormap requests (its RENDER requests draw
+ * with the 8-bit visual's indexed format, render.c); the 24-bit
+ * category's streams stay what they were. */
 static int weight(const family *f)
 {
-	if (is_render(f->run) && (!xd_render || xd_depth == 8))
+	if (is_render(f->run) && !xd_render)
 		return 0;
 	if (f->run == op_cmap && xd_depth != 8)
 		return 0;

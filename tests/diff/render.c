@@ -28,6 +28,15 @@ static XRenderPictFormat *std_format(xd_target *t, int k)
 	return XRenderFindStandardFormat(t->dpy, std[k]);
 }
 
+/* The picture format of the scene's windows and pixmap: x8r8g8b8, or in
+ * the 8-bit category (-depth 8) the 8-bit PseudoColor visual's indexed
+ * format, which fits the depth-8 pixmap too. */
+static XRenderPictFormat *draw_format(xd_target *t)
+{
+	return xd_depth == 8 ? XRenderFindVisualFormat(t->dpy, t->visual)
+			     : std_format(t, 1);
+}
+
 static const int fmt_depth[4] = { 32, 24, 8, 1 };
 static const char *const fmt_name[4] = { "a8r8g8b8", "x8r8g8b8", "a8", "a1" };
 
@@ -100,6 +109,21 @@ static int random_op(xd_rng *r)
 	return xd_range(r, PictOpMultiply, PictOpHSLLuminosity);
 }
 
+/* In the 8-bit category an operator that does not read the destination
+ * (Src or Clear: pixman fetches no destination for them), and no window
+ * as a source: the stock Xvfb at depth 8 maps a pixel of an indexed
+ * picture to a colour by a table it fills only for the 73 cells RENDER
+ * allocated in the default colormap, so reading any other pixel value
+ * (which core drawing leaves everywhere) gives what that memory held:
+ * Xvfb against Xvfb differs then. tests/render/render8_client reads
+ * defined pixels of an 8-bit window. */
+static int dst_op(int op)
+{
+	if (xd_depth != 8)
+		return op;
+	return op % 4 == 0 ? PictOpClear : PictOpSrc;
+}
+
 /* A source or mask picture; what it is goes into desc. */
 static Picture operand(xd_target *t, xd_rng *r, bool mask, char *desc,
 		       size_t len)
@@ -111,14 +135,14 @@ static Picture operand(xd_target *t, xd_rng *r, bool mask, char *desc,
 			 c.green, c.blue, c.alpha);
 		return XRenderCreateSolidFill(t->dpy, &c);
 	}
-	if (!mask && k < 36) { /* a window of the scene */
+	if (!mask && k < 36 && xd_depth != 8) { /* a window of the scene */
 		int wi = xd_range(r, 0, XD_NWIN - 1);
 		XRenderPictureAttributes pa = { .subwindow_mode =
 						xd_chance(r, 50) ? IncludeInferiors
 								 : ClipByChildren };
 		snprintf(desc, len, "window %s", xd_draw_name(wi));
 		return XRenderCreatePicture(t->dpy, t->draw[wi],
-					    std_format(t, 1), CPSubwindowMode,
+					    draw_format(t), CPSubwindowMode,
 					    &pa);
 	}
 	int f = mask ? (xd_chance(r, 50) ? 2 : xd_range(r, 0, 3))
@@ -161,7 +185,7 @@ static Picture dest(xd_target *t, xd_rng *r, int dst, char *desc, size_t len)
 					xd_chance(r, 20) ? IncludeInferiors
 							 : ClipByChildren };
 	Picture pic = XRenderCreatePicture(t->dpy, t->draw[dst],
-					   std_format(t, 1), CPSubwindowMode,
+					   draw_format(t), CPSubwindowMode,
 					   &pa);
 	int n = xd_chance(r, 25) ? xd_range(r, 1, 4) : 0;
 	if (n) {
@@ -186,7 +210,7 @@ void xd_render_composite(xd_target *t, xd_rng *r, int dst, int dw, int dh,
 {
 	char ds[96], ss[96], ms[96] = "none";
 	Picture d = dest(t, r, dst, ds, sizeof ds);
-	int op = random_op(r);
+	int op = dst_op(random_op(r));
 	Picture s = operand(t, r, false, ss, sizeof ss);
 	Picture m = xd_chance(r, 60) ? operand(t, r, true, ms, sizeof ms) : None;
 	int x = xd_range(r, -20, dw), y = xd_range(r, -20, dh);
@@ -246,7 +270,7 @@ void xd_render_glyphs(xd_target *t, xd_rng *r, int dst, int dw, int dh,
 {
 	char ds[96], ss[96];
 	Picture d = dest(t, r, dst, ds, sizeof ds);
-	int op = xd_chance(r, 70) ? PictOpOver : random_op(r);
+	int op = dst_op(xd_chance(r, 70) ? PictOpOver : random_op(r));
 	Picture s = operand(t, r, false, ss, sizeof ss);
 	int k = xd_range(r, 0, 9) < 6 ? 0 : xd_range(r, 1, 2);
 	int gw = xd_range(r, 4, 20), gh = xd_range(r, 6, 26), ng = 12;
@@ -275,7 +299,7 @@ void xd_render_fill(xd_target *t, xd_rng *r, int dst, int dw, int dh,
 {
 	char ds[96];
 	Picture d = dest(t, r, dst, ds, sizeof ds);
-	int op = random_op(r);
+	int op = dst_op(random_op(r));
 	XRenderColor c = random_color(r);
 	XRectangle rc[6];
 	int n = xd_range(r, 1, 6);
@@ -445,7 +469,7 @@ void xd_render_traps(xd_target *t, xd_rng *r, int dst, int dw, int dh,
 {
 	char ds[96], ss[96], what[128];
 	Picture d = dest(t, r, dst, ds, sizeof ds);
-	int op = xd_chance(r, 70) ? PictOpOver : random_op(r);
+	int op = dst_op(xd_chance(r, 70) ? PictOpOver : random_op(r));
 	Picture s = operand(t, r, false, ss, sizeof ss);
 	int k = xd_range(r, 0, 99);
 	if (k < 45)

@@ -11,3 +11,8 @@ endif
 executable('shapes_client', 'shapes_client.c',
   dependencies : [dependency('x11'), dependency('xrender')],
   install : false)
+
+# RENDER on an 8-bit PseudoColor window (tests/render/run, issue 11)
+executable('render8_client', 'render8_client.c',
+  dependencies : [dependency('x11'), dependency('xrender')],
+  install : false)
