@@ -1,7 +1,6 @@
 # Xtitan: our DDX (this directory and ext3d/) plus xlib_ops, linked with the
 # xorg-server subproject's libraries as hw/vfb links Xvfb.
 
-fs = import('fs')
 titan3d_inc = include_directories('../proto')
 
 xtitan_sources = files(
@@ -16,10 +15,10 @@ xtitan_sources = files(
   'titan_redirect8.c',
   'titan_render8.c',
   'titan_screen.c',
-  'titan_video.c',
-  'titan_visuals.c',
   'titan_stereo.c',
   'titan_stereo_ext.c',
+  'titan_video.c',
+  'titan_visuals.c',
   'ext3d/titan3d.c',
   'ext3d/titan3d_context.c',
   'ext3d/titan3d_pseudo.c',
@@ -31,13 +30,6 @@ xtitan_sources = files(
   'ext3d/titan3d_tables.c',
   'ext3d/titan3d_swap.c',
 )
-# window and GC hooks the xlib_ops helper may add to this directory
-foreach f : ['titan_gc.c', 'titan_window.c']
-  if fs.exists(f)
-    xtitan_sources += files(f)
-  endif
-endforeach
-
 xtitan_args = get_option('planted_overread') ? ['-DTITAN_PLANTED_OVERREAD'] : []
 
 xtitan = executable('Xtitan',

@@ -58,6 +58,20 @@ server_alive() {
   kill -0 "$1" 2>/dev/null
 }
 
+# server_serves PID DISPLAY: the server is alive and answers a new client.
+# A server without -noreset resets when its last client leaves and can drop
+# a connection that arrives meanwhile, so the client is retried (for up to
+# 5 s) while the process lives; a dead or hung server still fails.
+server_serves() {
+  local i
+  for i in 1 2 3 4 5 6 7 8 9 10; do
+    server_alive "$1" || return 1
+    xdpyinfo -display "$2" >/dev/null 2>&1 && return 0
+    sleep 0.5
+  done
+  return 1
+}
+
 start_server() {
   local name=$1 bin=$2 extra=$3 n tries=0 limit=$(( ${XSERVER_WAIT:-60} * 10 ))
   n=$((100 + RANDOM % 400))
