@@ -20,8 +20,8 @@
  *     This part models Xtitan's table allocation (ddx/titan_cmap.c: first
  *     free table, else the least recently installed map's).
  *
- * Last, RENDER on an 8-bit window: drawn (Xvfb) or the picture refused
- * with BadMatch (Xtitan), the server serving on either way.
+ * Last, RENDER on an 8-bit window: drawn without an error on both servers
+ * (tests/render/render8_client compares the pixels with Xvfb's).
  *
  * The protocol checks pass on the stock Xvfb too (at depth 8 there,
  * MaxInstalledMaps 1). Prints PASS/FAIL lines and "N passed, N failed".
@@ -526,8 +526,8 @@ static int count_error(Display *d, XErrorEvent *e)
 	return 0;
 }
 
-/* RENDER on an 8-bit window: the stock server composites it; Xtitan may
- * refuse the picture (BadMatch), but must go on serving. */
+/* RENDER on an 8-bit window: both servers composite it (Xtitan as a host
+ * fallback, ddx/titan_render8.c) without an error and go on serving. */
 static void render_on_8bit(void)
 {
 	int ev, er;
@@ -544,12 +544,11 @@ static void render_on_8bit(void)
 	XRenderFillRectangle(dpy, PictOpSrc, p, &c, 0, 0, 8, 8);
 	XSync(dpy, False);
 	XSetErrorHandler(old);
-	snprintf(what, sizeof(what), "RENDER on an 8-bit window (%s): the "
+	snprintf(what, sizeof(what), "RENDER on an 8-bit window: %s, the "
 		 "server goes on serving",
-		 render_err == BadMatch ? "picture refused, BadMatch"
-					: render_err ? "an error" : "drawn");
+		 render_err ? "an X error" : "drawn without an error");
 	XImage *im = XGetImage(dpy, W[0].win, 0, 0, 1, 1, AllPlanes, ZPixmap);
-	check(im != NULL && (render_err == 0 || render_err == BadMatch), what);
+	check(im != NULL && render_err == 0, what);
 	if (im)
 		XDestroyImage(im);
 	if (!render_err)
