@@ -3,6 +3,7 @@
  */
 #include <stdarg.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "check_common.h"
 
@@ -73,4 +74,17 @@ void ortho_depth(t3d_context *c, double far)
 void ortho_setup(t3d_context *c)
 {
 	ortho_depth(c, 10);
+}
+
+Display *open_display_arg(int argc, char **argv)
+{
+	const char *name = NULL;
+	for (int i = 1; i + 1 < argc; i++)
+		if (!strcmp(argv[i], "-display"))
+			name = argv[i + 1];
+	Display *dpy = XOpenDisplay(name);
+	if (!dpy)
+		printf("FAIL cannot open display %s\n0 passed, 1 failed\n",
+		       XDisplayName(name));
+	return dpy;
 }

@@ -1,5 +1,5 @@
 /*
- * What both libtitan3d checks (t3d_check, t3d_multipass_check) share: the
+ * What the libtitan3d checks share: the display named by -display, the
  * PASS/FAIL lines and their counts, mapped W x H windows, the read-back
  * scratch, a pixel's channels and the orthographic setup whose object
  * units are window pixels.
@@ -20,6 +20,9 @@
 extern int passed, failed;
 extern uint32_t pix[W * H]; /* read-back scratch */
 
+/* XOpenDisplay of the argument after -display (else $DISPLAY); NULL after
+ * the lines "FAIL cannot open display ..." and "0 passed, 1 failed" */
+Display *open_display_arg(int argc, char **argv);
 void result(bool ok, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 Window make_window_sized(Display *dpy, int x, int y, int w, int h);
 Window make_window(Display *dpy, int x, int y); /* W x H */

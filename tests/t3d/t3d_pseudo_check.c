@@ -338,16 +338,9 @@ static void check_pseudocolor(Display *dpy, t3d_conn *conn)
 
 int main(int argc, char **argv)
 {
-	const char *name = NULL;
-	for (int i = 1; i + 1 < argc; i++)
-		if (!strcmp(argv[i], "-display"))
-			name = argv[i + 1];
-	Display *dpy = XOpenDisplay(name);
-	if (!dpy) {
-		printf("FAIL cannot open display %s\n0 passed, 1 failed\n",
-		       XDisplayName(name));
+	Display *dpy = open_display_arg(argc, argv);
+	if (!dpy)
 		return 1;
-	}
 	for (int i = 0; i < 4096; i++) {
 		tables[0][i] = entry(TAB_A, i);
 		tables[1][i] = entry(TAB_B, i);

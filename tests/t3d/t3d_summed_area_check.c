@@ -144,16 +144,9 @@ static void check_square(const char *what, int x0, int x1, int scale,
 
 int main(int argc, char **argv)
 {
-	const char *name = NULL;
-	for (int i = 1; i + 1 < argc; i++)
-		if (!strcmp(argv[i], "-display"))
-			name = argv[i + 1];
-	Display *dpy = XOpenDisplay(name);
-	if (!dpy) {
-		printf("FAIL cannot open display %s\n0 passed, 1 failed\n",
-		       XDisplayName(name));
+	Display *dpy = open_display_arg(argc, argv);
+	if (!dpy)
 		return 1;
-	}
 	t3d_conn *conn = t3d_open(dpy);
 	Window w;
 	t3d_context *c = t3d_conn_error(conn) ? NULL :
