@@ -26,9 +26,12 @@
 #include "regionstr.h"
 #include "windowstr.h"
 
-/* Command buffer sizes after which an op flushes (words / bytes). */
+/* Command buffer sizes after which an op flushes (words / bytes): both
+ * below the 4 MiB a board buffer keeps when emptied (hwemu/cmdbuf.c), so
+ * a buffer handed to the engine is not freed and page-faulted back for
+ * the next one (images and RENDER masks fill the data buffer fast). */
 #define XO_FLUSH_CMD_WORDS (256u * 1024u)
-#define XO_FLUSH_DATA_BYTES (16u * 1024u * 1024u)
+#define XO_FLUSH_DATA_BYTES (1024u * 1024u)
 
 /* Window Ids (xo_wid.c): slot k (1..15) is Id k. tagged is where tag k
  * lies in the tag plane (or will, once the pending writes are emitted);

@@ -17,10 +17,6 @@
 /* Largest image copied into the data buffer for one operand (pixels). */
 #define XO_OPERAND_MAX_PIXELS (4u * 1024u * 1024u)
 
-/* The data buffer's fill after which a composite hands it to the
- * engine. */
-#define XO_RENDER_FLUSH_BYTES (1u << 20)
-
 /* A pixmap operand at least this large (bytes the extents read) is read
  * by the IOP's DMA where it is, in the pixmap's own memory, instead of
  * being copied into the data buffer; smaller ones are copied, so that
@@ -388,14 +384,7 @@ static Bool composite_operands(CARD8 op, PicturePtr src, operand *so,
 		tb_cmdbuf_fini(cb);
 		return TRUE;
 	}
-	/* hand the buffer to the engine while it is below the size the
-	 * engine's buffers keep when emptied (TB_CMDBUF_KEEP_BYTES): a
-	 * larger one is freed and grown again, page by page, for the next
-	 * (glyph masks and pixmap rows fill it fast) */
-	if (eng->cb.ndata > XO_RENDER_FLUSH_BYTES)
-		xo_flush(eng);
-	else
-		xo_maybe_flush(eng);
+	xo_maybe_flush(eng);
 	return TRUE;
 }
 
