@@ -64,14 +64,25 @@ static void line_fields(struct tb_instr *in, uint32_t flags,
 void line_list_item(const struct tb_instr *in, uint32_t k,
 		    struct tb_instr *out)
 {
-	*out = *in;
-	if (!(in->flags & TB_LINE_LIST))
+	if (!(in->flags & TB_LINE_LIST)) {
+		*out = *in;
 		return;
+	}
+	/* a line reads no other field: copying the whole instruction (256
+	 * bytes) per line was a tenth of the board's time under -seg10 */
+	out->op = in->op;
+	out->index = in->index;
+	out->offset = in->offset;
+	out->u.line = in->u.line;
 	const uint32_t *w = in->u.line.list + 7 * (size_t)k;
 	line_fields(out, w[0], w + 1);
 }
 
 static bool check_line(struct iop *c, struct tb_instr *in, int item);
+
+/* x-major lines up to this long have their rows bounded by the square of
+ * their length (check_line) */
+#define LINE_SQUARE_ROWS 32
 
 /* A list line's flags: the direction bits, and a line style (§4.4) with
  * its array, phase and repeat count; the arrays used gather in *slots. */
@@ -113,7 +124,9 @@ static bool decode_line_list(struct iop *c)
 	for (uint32_t k = 0; k < n; k++, w += 7) {
 		if (!check_style(c, k, w[0], &slots))
 			return false;
-		struct tb_instr one = c->in;
+		struct tb_instr one;
+		one.op = c->in.op;
+		one.u.line = c->in.u.line;
 		line_fields(&one, w[0], w + 1);
 		if (!check_line(c, &one, (int)k))
 			return false;
@@ -161,15 +174,31 @@ static bool check_line(struct iop *c, struct tb_instr *in, int item)
 		return iop_fail(c, TB_ERR_COORD, "%s of %u pixels beyond "
 				"quadrant", LINE_WHO(), count);
 	/* a line leaving the quadrant is rejected before any of it is
-	 * drawn: the staircase is monotone in x and y, so in closed form
-	 * its first and last pixels bound it; otherwise it is walked */
+	 * drawn. Each staircase step moves the major axis one pixel and the
+	 * minor one at most one, so the square of count pixels from the
+	 * first one bounds the line: inside it, the line is, and a short
+	 * x-major line's rows are taken as the square's (a few rows more
+	 * damage at most) without the closed form's divide */
+	bool ym = (in->flags & TB_LINE_YMAJOR) != 0;
+	int64_t x0 = in->u.line.x, y0 = in->u.line.y;
+	if (count > 0 && (ym || count <= LINE_SQUARE_ROWS)) {
+		int64_t k = count - 1;
+		int64_t x1 = x0 + ((in->flags & TB_LINE_XNEG) ? -k : k);
+		int64_t y1 = y0 + ((in->flags & TB_LINE_YNEG) ? -k : k);
+		if (x0 >= 0 && y0 >= 0 && x0 < TB_QUAD_W && y0 < TB_QUAD_H &&
+		    x1 >= 0 && y1 >= 0 && x1 < TB_QUAD_W && y1 < TB_QUAD_H) {
+			in->u.line.ymin = (int)(y0 < y1 ? y0 : y1);
+			in->u.line.ymax = (int)(y0 < y1 ? y1 : y0);
+			return true;
+		}
+	}
+	/* the staircase is monotone in x and y, so in closed form its
+	 * first and last pixels bound it; otherwise it is walked */
 	struct stair_form sf;
 	if (count > 0 && scan_stair_closed(in, &sf)) {
-		bool ym = (in->flags & TB_LINE_YMAJOR) != 0;
 		int sx = (in->flags & TB_LINE_XNEG) ? -1 : 1;
 		int sy = (in->flags & TB_LINE_YNEG) ? -1 : 1;
 		int64_t k = count - 1, m = scan_stair_minor_steps(&sf, k);
-		int64_t x0 = in->u.line.x, y0 = in->u.line.y;
 		int64_t x1 = x0 + sx * (ym ? m : k), y1 = y0 + sy * (ym ? k : m);
 		if (x0 >= 0 && y0 >= 0 && x0 < TB_QUAD_W && y0 < TB_QUAD_H &&
 		    x1 >= 0 && y1 >= 0 && x1 < TB_QUAD_W && y1 < TB_QUAD_H) {

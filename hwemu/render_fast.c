@@ -222,15 +222,24 @@ static void line_walk_styled(struct tb_exec *e, enum line_mode mode,
 	}
 }
 
+/* When a line goes run by run (line_runs) rather than pixel by pixel */
+#define LINE_RUNS_MIN_PIXELS 24
+#define LINE_RUNS_MIN_RUN 4
+
 /* One line of the packet (e->in is that line). */
 static void fast_line_one(struct tb_exec *e, enum line_mode mode,
 			  uint32_t fg, struct pce_acc *acc)
 {
-	if (e->in->u.line.count == 0)
+	uint32_t count = e->in->u.line.count;
+	if (count == 0)
 		return;
+	/* runs pay a divide per line and a run's bookkeeping per run: worth
+	 * it for long lines of long runs (minor / major pixels a run) only;
+	 * short or steep ones are walked */
 	struct stair_form sf;
 	if ((mode == LINE_STORE || mode == LINE_PUT) &&
-	    scan_stair_closed(e->in, &sf)) {
+	    count >= LINE_RUNS_MIN_PIXELS && scan_stair_closed(e->in, &sf) &&
+	    sf.minor >= LINE_RUNS_MIN_RUN * sf.major) {
 		if (mode == LINE_STORE)
 			line_runs(e, &sf, true, fg, acc->scanned);
 		else
