@@ -8,6 +8,9 @@
 #define HWEMU_BOARD_PRIV_H
 
 #include <stdarg.h>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 #include "titan/board.h"
 #include "titan/cmdbuf.h"
@@ -105,6 +108,12 @@ struct tb_instr {
 	uint32_t index, offset; /* packet index and word offset */
 	union {
 		tb_rect rect; /* FILL_RECT, CLEAR */
+		struct {
+			tb_rect first; /* aliases rect: the list's first */
+			const uint32_t *list; /* n * (x, y, w, h) */
+			uint32_t n;
+			int ymin, ymax; /* rows touched (decode) */
+		} fill; /* FILL_RECT with TB_FILL_LIST */
 		struct {
 			const uint32_t *xyw;
 			uint32_t n;
@@ -311,6 +320,26 @@ struct tb_pl {
 	const uint32_t *zpeel;
 	bool over; /* composite the source OVER the destination first */
 };
+
+/* n words of v, 16 bytes a store (GCC left the plain loop scalar: a
+ * 100-pixel fill ran at a quarter of fb's rate). */
+static inline void pl_fill_words(uint32_t *dp, int n, uint32_t v)
+{
+	int k = 0;
+#ifdef __SSE2__
+	__m128i x = _mm_set1_epi32((int)v);
+	for (; k + 8 <= n; k += 8) {
+		_mm_storeu_si128((__m128i *)(dp + k), x);
+		_mm_storeu_si128((__m128i *)(dp + k + 4), x);
+	}
+	if (k + 4 <= n) {
+		_mm_storeu_si128((__m128i *)(dp + k), x);
+		k += 4;
+	}
+#endif
+	for (; k < n; k++)
+		dp[k] = v;
+}
 
 uint32_t pl_rop(unsigned rop, uint32_t s, uint32_t d);
 /* pl_pixel for a pixel logic with no per-pixel test (no clip mask, no
@@ -698,6 +727,9 @@ void video_damage_all(tb_board *b);
  * from its words; for a plain LINE, the packet itself). */
 void line_list_item(const struct tb_instr *in, uint32_t k,
 		    struct tb_instr *out);
+
+/* Rectangle k of a FILL_RECT list. */
+void fill_list_item(const struct tb_instr *in, uint32_t k, tb_rect *r);
 
 /* ---- the engine thread (engine_thread.c, §3 decoupling) ---- */
 

@@ -63,6 +63,7 @@ void tb_cmdbuf_reset(tb_cmdbuf *cb)
 	cb->ndata = 0;
 	cb->span_end = 0; /* no open SPANS packet (one has ncmd >= 2) */
 	cb->line_end = 0;
+	cb->fill_end = 0;
 }
 
 bool tb_cmdbuf_flush(tb_cmdbuf *cb, tb_board *board, tb_status *status)
@@ -151,6 +152,30 @@ void tb_emit_fill_rect(tb_cmdbuf *cb, int x, int y, int wd, int h)
 	uint32_t *w = words(cb, 5);
 	w[0] = TB_HDR(TB_OP_FILL_RECT, 0, 5);
 	emit_rect(w + 1, x, y, wd, h);
+}
+
+#define RECTS_PER_LIST ((0xffffu - 2) / 4)
+
+void tb_emit_fill_rect_join(tb_cmdbuf *cb, int x, int y, int wd, int h)
+{
+	uint32_t *w;
+	if (cb->fill_end != 0 && cb->fill_end == cb->ncmd &&
+	    cb->cmd[cb->fill_hdr + 1] < RECTS_PER_LIST) {
+		w = words(cb, 4);
+		uint32_t *hdr = cb->cmd + cb->fill_hdr;
+		hdr[1]++;
+		hdr[0] = TB_HDR(TB_OP_FILL_RECT, TB_FILL_LIST,
+				TB_FILL_LIST_WORDS(hdr[1]));
+	} else {
+		w = words(cb, 6);
+		w[0] = TB_HDR(TB_OP_FILL_RECT, TB_FILL_LIST,
+			      TB_FILL_LIST_WORDS(1));
+		w[1] = 1;
+		cb->fill_hdr = cb->ncmd - 6;
+		w += 2;
+	}
+	emit_rect(w, x, y, wd, h);
+	cb->fill_end = cb->ncmd;
 }
 
 /* The length field is 16 bits: longer lists go out as several packets. */

@@ -83,7 +83,15 @@ static void execute(struct iop *c, struct tb_exec *e)
 	case TB_OP_FENCE: b->fence = in->u.seq; break;
 	case TB_OP_VIDEO: iop_run_video(c, e); break;
 	case TB_OP_FILL_RECT:
-		impl->fill(e, &in->u.rect, b->reg[TB_REG_FG]);
+		if (in->flags & TB_FILL_LIST) {
+			for (uint32_t k = 0; k < in->u.fill.n; k++) {
+				tb_rect r;
+				fill_list_item(in, k, &r);
+				impl->fill(e, &r, b->reg[TB_REG_FG]);
+			}
+		} else {
+			impl->fill(e, &in->u.rect, b->reg[TB_REG_FG]);
+		}
 		break;
 	case TB_OP_CLEAR:
 		impl->fill(e, &in->u.rect, b->reg[TB_REG_BG]);

@@ -8,8 +8,53 @@
 
 #include "iop_priv.h"
 
+/* TB_FILL_LIST: every rectangle checked before any is drawn; the rows
+ * touched are the union of theirs. */
+static bool decode_fill_list(struct iop *c)
+{
+	if (c->len < 2)
+		return iop_check_len(c, 2);
+	uint32_t n = c->p[0];
+	if (n == 0 || (uint64_t)c->len != TB_FILL_LIST_WORDS((uint64_t)n))
+		return iop_fail(c, TB_ERR_LENGTH, "length %u, a FILL_RECT list "
+				"of %u rectangles takes %llu words (n >= 1)",
+				c->len, n, (unsigned long long)
+				TB_FILL_LIST_WORDS((uint64_t)n));
+	int ymin = TB_QUAD_H, ymax = -1;
+	for (uint32_t k = 0; k < n; k++) {
+		int32_t x = iop_sword(c, 1 + 4 * k), y = iop_sword(c, 2 + 4 * k);
+		int32_t w = iop_sword(c, 3 + 4 * k), h = iop_sword(c, 4 + 4 * k);
+		if (w < 0 || h < 0 || x < 0 || y < 0 ||
+		    (int64_t)x + w > TB_QUAD_W || (int64_t)y + h > TB_QUAD_H)
+			return iop_fail(c, TB_ERR_COORD, "list rectangle %u "
+					"%d,%d %dx%d beyond quadrant or of "
+					"negative size", k, x, y, w, h);
+		if (w == 0 || h == 0)
+			continue;
+		ymin = y < ymin ? y : ymin;
+		ymax = y + h - 1 > ymax ? y + h - 1 : ymax;
+	}
+	c->in.u.fill.list = c->p + 1;
+	c->in.u.fill.n = n;
+	c->in.u.fill.ymin = ymin;
+	c->in.u.fill.ymax = ymax;
+	return true;
+}
+
+/* Rectangle k of a FILL_RECT list (decoded: inside the quadrant). */
+void fill_list_item(const struct tb_instr *in, uint32_t k, tb_rect *r)
+{
+	const uint32_t *w = in->u.fill.list + 4 * (size_t)k;
+	r->x = (int)w[0];
+	r->y = (int)w[1];
+	r->w = (int)w[2];
+	r->h = (int)w[3];
+}
+
 bool iop_decode_fill(struct iop *c)
 {
+	if (c->in.flags == TB_FILL_LIST)
+		return decode_fill_list(c);
 	return iop_check_len(c, 5) && iop_check_flags(c, 0) &&
 	       iop_check_rect(c, "rectangle", iop_sword(c, 0),
 			      iop_sword(c, 1), iop_sword(c, 2),

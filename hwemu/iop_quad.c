@@ -234,7 +234,15 @@ static void written_rows(const struct tb_instr *in, int *y, int *h)
 	*y = 0;
 	*h = 0;
 	switch (in->op) {
-	case TB_OP_FILL_RECT: case TB_OP_CLEAR: r = &in->u.rect; break;
+	case TB_OP_FILL_RECT:
+		if (in->flags & TB_FILL_LIST) {
+			*y = in->u.fill.ymin;
+			*h = in->u.fill.ymax - in->u.fill.ymin + 1;
+			return;
+		}
+		r = &in->u.rect;
+		break;
+	case TB_OP_CLEAR: r = &in->u.rect; break;
 	case TB_OP_SPANS:
 		*y = in->u.spans.ymin;
 		*h = in->u.spans.ymax - in->u.spans.ymin + 1;

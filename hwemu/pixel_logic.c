@@ -10,9 +10,6 @@
  * arithmetic of the compute phases is in compositing.c and ipe_mac.c.
  */
 #include <string.h>
-#ifdef __SSE2__
-#include <emmintrin.h>
-#endif
 
 #include "board_priv.h"
 
@@ -104,26 +101,6 @@ bool pl_pixel(const struct tb_pl *pl, int x, int y, uint32_t s, uint8_t stag,
 	return true;
 }
 
-/* n words of v, 16 bytes a store (GCC left the plain loop scalar: a
- * 100-pixel fill ran at a quarter of fb's rate). */
-static inline void fill_words(uint32_t *dp, int n, uint32_t v)
-{
-	int k = 0;
-#ifdef __SSE2__
-	__m128i x = _mm_set1_epi32((int)v);
-	for (; k + 8 <= n; k += 8) {
-		_mm_storeu_si128((__m128i *)(dp + k), x);
-		_mm_storeu_si128((__m128i *)(dp + k + 4), x);
-	}
-	if (k + 4 <= n) {
-		_mm_storeu_si128((__m128i *)(dp + k), x);
-		k += 4;
-	}
-#endif
-	for (; k < n; k++)
-		dp[k] = v;
-}
-
 /* Data plane of a run with no per-pixel test: one loop per raster op,
  * a store loop for GXcopy (and the constant ops) under a full plane
  * mask. */
@@ -133,7 +110,7 @@ static void rop_run_const(uint32_t *dp, int n, unsigned rop, uint32_t s,
 	if (pm == 0xffffffffu && (rop == TB_ROP_COPY || rop == TB_ROP_CLEAR ||
 				  rop == TB_ROP_SET ||
 				  rop == TB_ROP_COPY_INVERTED)) {
-		fill_words(dp, n, rop == TB_ROP_COPY ? s
+		pl_fill_words(dp, n, rop == TB_ROP_COPY ? s
 				  : rop == TB_ROP_CLEAR ? 0u
 				  : rop == TB_ROP_SET ? 0xffffffffu : ~s);
 		return;

@@ -16,10 +16,41 @@
 
 #include "board_priv.h"
 
+/* The value a fill stores into every pixel when the pixel logic is a
+ * plain store into the data plane alone (GXcopy, clear, set or
+ * copyInverted under a full plane mask, no test): false otherwise. */
+static bool fill_store_value(const struct tb_pl *pl, uint32_t colour,
+			     uint32_t *v)
+{
+	if (!pl_simple(pl) || !pl->we_data || pl->we_tag || pl->we_z ||
+	    pl->pm != 0xffffffffu)
+		return false;
+	switch (pl->rop) {
+	case TB_ROP_COPY: *v = colour; return true;
+	case TB_ROP_CLEAR: *v = 0; return true;
+	case TB_ROP_SET: *v = 0xffffffffu; return true;
+	case TB_ROP_COPY_INVERTED: *v = ~colour; return true;
+	}
+	return false;
+}
+
 static void fast_fill(struct tb_exec *e, const tb_rect *r, uint32_t colour)
 {
 	const struct tb_pl *pl = &e->pl;
 	bool per_pixel = pl->clip_dst || pl->ztest;
+	uint32_t v;
+	if (r->w > 0 && fill_store_value(pl, colour, &v)) {
+		/* rows of stores: a small rectangle's rows cost no more than
+		 * fb's (pl_row's checks per row were most of a 10x10 fill) */
+		uint32_t *row = pl->dst + (size_t)r->y * TB_QUAD_W +
+				(size_t)r->x;
+		for (int y = 0, w = r->w, h = r->h; y < h;
+		     y++, row += TB_QUAD_W)
+			pl_fill_words(row, w, v);
+		pce_account_rows(e, r->x, r->y, r->w, r->h, true);
+		pce_account_rect_written(e, r->x, r->y, r->w, r->h);
+		return;
+	}
 	for (int y = r->y; y < r->y + r->h; y++) {
 		unsigned cnt[TB_IPE_COLS] = { 0 };
 		pl_row(pl, r->x, y, r->w, NULL, colour, NULL, NULL,

@@ -14,7 +14,7 @@
 
 #include <string.h>
 
-/* Solid rectangles up to this many rows go out as spans. */
+/* Solid rectangles up to this many rows and columns go out as spans. */
 #define XO_RECT_SPANS 4
 
 static int pmod(int a, int m)
@@ -200,10 +200,11 @@ void xo_fill_rect(xo_engine *eng, GCPtr gc, DrawablePtr d, int x, int y,
 	}
 	switch (gc->fillStyle) {
 	case FillSolid:
-		/* short rectangles as spans that join the buffer's last
-		 * SPANS packet: small fills cost the board no packet each */
-		if (h > XO_RECT_SPANS) {
-			tb_emit_fill_rect(&eng->cb, x, y, w, h);
+		/* rectangles join the buffer's last FILL_RECT list, tiny
+		 * ones its last SPANS packet (the board's narrow spans):
+		 * small fills cost the board no packet each */
+		if (h > XO_RECT_SPANS || w > XO_RECT_SPANS) {
+			tb_emit_fill_rect_join(&eng->cb, x, y, w, h);
 			break;
 		}
 		for (int r = 0; r < h; r++)

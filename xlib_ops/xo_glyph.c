@@ -194,8 +194,8 @@ void xo_ImageGlyphBlt(DrawablePtr d, GCPtr gc, int x, int y,
 			int x2 = min(xb + wb, b->x2), y2 = min(yb + hb, b->y2);
 
 			if (x1 < x2 && y1 < y2)
-				tb_emit_fill_rect(&eng->cb, x1, y1, x2 - x1,
-						  y2 - y1);
+				tb_emit_fill_rect_join(&eng->cb, x1, y1,
+						       x2 - x1, y2 - y1);
 		}
 		xo_load_fg(eng, (uint32_t)fp->fg);
 		opaque = FALSE;

@@ -152,8 +152,8 @@ static void fill_tag(xo_engine *eng, RegionPtr r, uint32_t tag)
 		return;
 	xo_reg(eng, TB_REG_TAG, tag);
 	for (; n--; b++)
-		tb_emit_fill_rect(&eng->cb, b->x1, b->y1, b->x2 - b->x1,
-				  b->y2 - b->y1);
+		tb_emit_fill_rect_join(&eng->cb, b->x1, b->y1, b->x2 - b->x1,
+				       b->y2 - b->y1);
 }
 
 /* What a window's Id covers: its clipList and, for a window without a

@@ -123,6 +123,55 @@ static void test_bad_coord(void **state)
 				 (uint32_t)-3, 1 };
 	check_bad(neg, 5, TB_ERR_COORD, "packet 2 (FILL_RECT) at offset 0x8: "
 		  "rectangle -3x1 has a negative size", 0);
+	/* a FILL_RECT list with one rectangle beyond: none of it drawn
+	 * (its first rectangle would cover the check's pixel 1,0) */
+	const uint32_t list[] = { TB_HDR(TB_OP_FILL_RECT, TB_FILL_LIST, 10), 2,
+				  1, 0, 4, 1, 1270, 0, 11, 1 };
+	check_bad(list, 10, TB_ERR_COORD, "packet 2 (FILL_RECT) at offset "
+		  "0x8: list rectangle 1 1270,0 11x1 beyond quadrant or of "
+		  "negative size", 0);
+}
+
+/* A FILL_RECT list draws what its rectangles as packets draw and counts
+ * as one instruction; malformed lists are refused by name. */
+static void test_fill_list(void **state)
+{
+	(void)state;
+	tu_env a, b;
+	tu_open(&a, TB_PATH_FAST, false);
+	tu_open(&b, TB_PATH_FAST, false);
+	const int r[][4] = { { 3, 4, 10, 2 }, { 0, 0, 0, 5 },
+			     { 1270, 1020, 10, 4 }, { 5, 5, 1, 1 } };
+	for (int k = 0; k < 4; k++) {
+		tb_emit_reg(&a.cb, TB_REG_FG, 0xff0000);
+		tb_emit_fill_rect(&a.cb, r[k][0], r[k][1], r[k][2], r[k][3]);
+	}
+	tb_emit_reg(&b.cb, TB_REG_FG, 0xff0000);
+	for (int k = 0; k < 4; k++)
+		tb_emit_fill_rect_join(&b.cb, r[k][0], r[k][1], r[k][2],
+				       r[k][3]);
+	assert_int_equal(b.cb.ncmd, 3 + TB_FILL_LIST_WORDS(4));
+	tu_run(&a);
+	tu_run(&b);
+	for (int y = 0; y < TB_QUAD_H; y++)
+		for (int x = 0; x < TB_QUAD_W; x++)
+			if (tu_px(&a, a.rgba, x, y) != tu_px(&b, b.rgba, x, y))
+				fail_msg("pixel %d,%d differs", x, y);
+	tb_stats sb;
+	tb_stats_get(b.b, &sb);
+	assert_int_equal(sb.instructions[TB_OP_FILL_RECT], 1);
+	tu_close(&a);
+	tu_close(&b);
+	/* a list of none, and a length that is not 2 + 4n */
+	const uint32_t none[] = { TB_HDR(TB_OP_FILL_RECT, TB_FILL_LIST, 2), 0 };
+	check_bad(none, 2, TB_ERR_LENGTH, "packet 2 (FILL_RECT) at offset "
+		  "0x8: length 2, a FILL_RECT list of 0 rectangles takes 2 "
+		  "words (n >= 1)", 0);
+	const uint32_t odd[] = { TB_HDR(TB_OP_FILL_RECT, TB_FILL_LIST, 5), 1,
+				 0, 0, 1 };
+	check_bad(odd, 5, TB_ERR_LENGTH, "packet 2 (FILL_RECT) at offset "
+		  "0x8: length 5, a FILL_RECT list of 1 rectangles takes 6 "
+		  "words (n >= 1)", 0);
 }
 
 static void test_bad_data_ref(void **state)
@@ -207,6 +256,7 @@ int main(void)
 		cmocka_unit_test(test_bad_opcode),
 		cmocka_unit_test(test_bad_length),
 		cmocka_unit_test(test_bad_coord),
+		cmocka_unit_test(test_fill_list),
 		cmocka_unit_test(test_bad_data_ref),
 		cmocka_unit_test(test_bad_register),
 		cmocka_unit_test(test_bad_quadrant),

@@ -296,6 +296,15 @@ static const char *rand_instr(tb_cmdbuf *cb, struct pair *p)
 				(uint32_t)rr(1, 32));
 		return "PATTERN";
 	case 0:
+		if (rr(0, 1)) {
+			/* a FILL_RECT list (TB_FILL_LIST) of 1..4 */
+			int n = rr(1, 4);
+			for (int k = 0; k < n; k++) {
+				rand_rect(&x, &y, &w, &h, 60, 40);
+				tb_emit_fill_rect_join(cb, x, y, w, h);
+			}
+			return "FILL_RECT list";
+		}
 		rand_rect(&x, &y, &w, &h, 60, 40);
 		tb_emit_fill_rect(cb, x, y, w, h);
 		return "FILL_RECT";

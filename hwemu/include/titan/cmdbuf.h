@@ -28,6 +28,7 @@ typedef struct tb_cmdbuf {
 	 * (ncmd == span_end) */
 	size_t span_hdr, span_end;
 	size_t line_hdr, line_end; /* the same for tb_emit_line_join */
+	size_t fill_hdr, fill_end; /* and for tb_emit_fill_rect_join */
 } tb_cmdbuf;
 
 void tb_cmdbuf_init(tb_cmdbuf *cb);
@@ -52,6 +53,10 @@ uint32_t tb_data_append(tb_cmdbuf *cb, const void *src, size_t n);
 void tb_emit_nop(tb_cmdbuf *cb, uint32_t len);
 void tb_emit_reg(tb_cmdbuf *cb, enum tb_reg reg, uint32_t value);
 void tb_emit_fill_rect(tb_cmdbuf *cb, int x, int y, int w, int h);
+/* The same rectangle added to the buffer's last packet when that is a
+ * FILL_RECT list (TB_FILL_LIST) with room, else as a new list of one:
+ * consecutive rectangles cost the board one instruction. */
+void tb_emit_fill_rect_join(tb_cmdbuf *cb, int x, int y, int w, int h);
 /* n spans of (x, y, w) triples */
 void tb_emit_spans(tb_cmdbuf *cb, const int32_t *xyw, uint32_t n);
 /* One span, added to the buffer's last packet when that is a SPANS packet

@@ -111,6 +111,16 @@ enum tb_clip_mode {
 #define TB_WE_TAG 0x2u  /* 4-bit tag written from TB_REG_TAG */
 #define TB_WE_Z 0x4u    /* depth written to the Z quadrant */
 
+/* TB_OP_FILL_RECT: x, y, w, h, the rectangle in FG. Flag LIST, a list of
+ * rectangles in one packet (the X server's PolyFillRectangle: one
+ * instruction's setup, register state and quadrant binding for many):
+ *   n             rectangles, >= 1
+ *   n * (x, y, w, h)
+ * 2 + 4n words; the same pixels as n FILL_RECT packets in order; one
+ * rectangle beyond the quadrant rejects the packet undrawn. */
+#define TB_FILL_LIST 0x01u
+#define TB_FILL_LIST_WORDS(n) (2u + 4u * (n))
+
 /* TB_OP_LINE: words after header:
  *   x, y          first pixel
  *   count         number of pixels (>= 0)
