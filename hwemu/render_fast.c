@@ -356,6 +356,8 @@ static void fast_spans(struct tb_exec *e)
 	const struct tb_pl *pl = &e->pl;
 	uint32_t fg = e->b->reg[TB_REG_FG];
 	bool simple = pl_simple(pl), put = simple && pl->any_write;
+	uint32_t v;
+	bool store = fill_store_value(pl, fg, &v);
 	/* narrow: pixels of the spans drawn pixel by pixel (all written
 	 * when put); the wide spans' counts go to acc directly */
 	unsigned narrow[TB_NUM_IPES] = { 0 };
@@ -371,7 +373,9 @@ static void fast_spans(struct tb_exec *e)
 			size_t i = (size_t)y * TB_QUAD_W + (size_t)x;
 			int col = x % TB_IPE_COLS;
 			for (int c = 0; c < w; c++) {
-				if (put)
+				if (store)
+					pl->dst[i + (size_t)c] = v;
+				else if (put)
 					pl_put(pl, i + (size_t)c, fg);
 				narrow[j + col]++;
 				if (++col == TB_IPE_COLS)

@@ -169,11 +169,15 @@ void xo_PolyArc(DrawablePtr d, GCPtr gc, int narcs, xArc *arcs)
 		miZeroPolyArc(d, gc, narcs, arcs);
 		return;
 	}
+	/* the inside arcs' pixels gather in one buffer of spans (one
+	 * SPANS packet for many small arcs), emptied before mi draws */
+	xo_span_init(&sb, eng);
 	for (; narcs--; arcs++) {
 		BoxRec box;
 		int x2, y2;
 
 		if (!miCanZeroArc(arcs)) {
+			xo_span_flush(&sb);
 			miPolyArc(d, gc, 1, arcs);
 			continue;
 		}
@@ -185,13 +189,14 @@ void xo_PolyArc(DrawablePtr d, GCPtr gc, int narcs, xArc *arcs)
 		box.y2 = y2;
 		if (x2 <= SHRT_MAX && y2 <= SHRT_MAX &&
 		    RegionContainsRect(clip, &box) == rgnIN) {
-			xo_load_gc(eng, gc);
-			xo_span_init(&sb, eng);
+			if (sb.n == 0)
+				xo_load_gc(eng, gc);
 			arc_pixels(&sb, arcs, d->x, d->y);
-			xo_span_flush(&sb);
 		} else {
+			xo_span_flush(&sb);
 			miZeroPolyArc(d, gc, 1, arcs);
 		}
 	}
+	xo_span_flush(&sb);
 	xo_maybe_flush(eng);
 }

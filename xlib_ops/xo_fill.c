@@ -37,16 +37,6 @@ void xo_span_flush(xo_spanbuf *sb)
 	sb->n = 0;
 }
 
-void xo_span_add(xo_spanbuf *sb, int x, int y, int w)
-{
-	if (sb->n == sizeof(sb->xyw) / sizeof(sb->xyw[0]) / 3)
-		xo_span_flush(sb);
-	sb->xyw[3 * sb->n] = x;
-	sb->xyw[3 * sb->n + 1] = y;
-	sb->xyw[3 * sb->n + 2] = w;
-	sb->n++;
-}
-
 /* A 32 bpp tile's rows in the data buffer once (xo_pattern_tile_data),
  * the rectangle one DMA_WRITE per piece of the tile it covers. */
 static void fill_tiled_pieces(xo_engine *eng, PixmapPtr tile, int ox, int oy,

@@ -170,11 +170,20 @@ void xo_fill_rect(xo_engine *eng, GCPtr gc, DrawablePtr d, int x, int y,
 typedef struct xo_spanbuf {
 	xo_engine *eng;
 	uint32_t n;
-	int32_t xyw[3 * 256];
+	int32_t xyw[3 * 1024];
 } xo_spanbuf;
 void xo_span_init(xo_spanbuf *sb, xo_engine *eng);
-void xo_span_add(xo_spanbuf *sb, int x, int y, int w);
 void xo_span_flush(xo_spanbuf *sb);
+/* inline: an arc adds every pixel as a span of one */
+static inline void xo_span_add(xo_spanbuf *sb, int x, int y, int w)
+{
+	if (sb->n == sizeof(sb->xyw) / sizeof(sb->xyw[0]) / 3)
+		xo_span_flush(sb);
+	int32_t *p = sb->xyw + 3 * sb->n++;
+	p[0] = x;
+	p[1] = y;
+	p[2] = w;
+}
 
 /* ---- pattern arrays (xo_pattern.c, §4.4) ---- */
 
