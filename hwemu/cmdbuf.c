@@ -64,6 +64,7 @@ void tb_cmdbuf_reset(tb_cmdbuf *cb)
 	cb->span_end = 0; /* no open SPANS packet (one has ncmd >= 2) */
 	cb->line_end = 0;
 	cb->fill_end = 0;
+	cb->reg_end = 0;
 }
 
 bool tb_cmdbuf_flush(tb_cmdbuf *cb, tb_board *board, tb_status *status)
@@ -137,6 +138,25 @@ void tb_emit_reg(tb_cmdbuf *cb, enum tb_reg reg, uint32_t value)
 	w[0] = TB_HDR(TB_OP_LOAD_REG, 0, 3);
 	w[1] = (uint32_t)reg;
 	w[2] = value;
+}
+
+/* LOAD_REG's length field is 16 bits */
+#define REGS_PER_PACKET ((0xffffu - 1) / 2)
+
+void tb_emit_reg_join(tb_cmdbuf *cb, enum tb_reg reg, uint32_t value)
+{
+	if (cb->reg_end != 0 && cb->reg_end == cb->ncmd &&
+	    (TB_HDR_LEN(cb->cmd[cb->reg_hdr]) - 1) / 2 < REGS_PER_PACKET) {
+		uint32_t *w = words(cb, 2);
+		uint32_t *h = cb->cmd + cb->reg_hdr;
+		h[0] = TB_HDR(TB_OP_LOAD_REG, 0, TB_HDR_LEN(h[0]) + 2);
+		w[0] = (uint32_t)reg;
+		w[1] = value;
+	} else {
+		tb_emit_reg(cb, reg, value);
+		cb->reg_hdr = cb->ncmd - 3;
+	}
+	cb->reg_end = cb->ncmd;
 }
 
 static void emit_rect(uint32_t *w, int x, int y, int wd, int h)

@@ -209,10 +209,10 @@ bool iop_run(tb_board *board, const uint32_t *cmd, size_t ncmd, void *data,
 		return false;
 	}
 	if (status) {
+		/* the count is packet_index; no message (formatting one was
+		 * a percent of a small synchronous RENDER request) */
 		status->packet_index = index;
 		status->offset = (uint32_t)off;
-		snprintf(status->message, sizeof(status->message),
-			 "%u packets run", index);
 	}
 	return true;
 }

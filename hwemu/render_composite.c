@@ -517,6 +517,74 @@ static void combine_run(const struct job *j, const uint32_t *d,
 				      j->has_mask, j->ca, d[k] | xa);
 }
 
+/* The source's rows in place for the whole rectangle (first row and
+ * words per row), when every row is one run of 32-bit pixels inside the
+ * image: the rows of row_of's in-place cases. */
+static const uint32_t *rows_in_place(const struct opnd *v, const tb_rect *r,
+				     size_t *stride)
+{
+	const struct tb_cmp_operand *o = v->o;
+	int64_t sx = o->ox, sy = o->oy;
+	if (o->repeat || sx < 0 || sy < 0 || sx + r->w > o->w ||
+	    sy + r->h > o->h ||
+	    (o->fmt != TB_CFMT_A8R8G8B8 && o->fmt != TB_CFMT_X8R8G8B8))
+		return NULL;
+	if (o->kind == TB_CMP_QUAD) {
+		*stride = v->pstride;
+		return v->px + (size_t)sy * v->pstride + (size_t)sx;
+	}
+	if (o->kind == TB_CMP_DATA && ((uintptr_t)v->data & 3) == 0 &&
+	    (o->a1 & 3) == 0) {
+		*stride = o->a1 / 4;
+		return (const uint32_t *)(const void *)(v->data +
+							(size_t)sy * o->a1) +
+		       sx;
+	}
+	return NULL;
+}
+
+/* SRC without a mask from 32-bit rows in place under a plain store: the
+ * rows copied (an X8R8G8B8 source's alpha set to 0xff on the way), the
+ * pixels counted once for the rectangle. The copies between windows and
+ * pixmaps that RENDER clients make; false when the case is not this. */
+static bool src_copy_rect(struct job *j, bool direct, struct pce_acc *acc)
+{
+	struct tb_exec *e = j->e;
+	const tb_rect *r = j->r;
+	size_t stride;
+	if (!direct || j->op != TB_RENDER_SRC || j->has_mask ||
+	    r->w <= 0 || r->h <= 0)
+		return false;
+	const uint32_t *s = rows_in_place(&j->src, r, &stride);
+	if (!s)
+		return false;
+	uint32_t sa = j->src_x8 ? 0xff000000u : 0;
+	uint32_t *d = e->pl.dst + (size_t)r->y * TB_QUAD_W + (size_t)r->x;
+	for (int y = 0; y < r->h; y++, d += TB_QUAD_W, s += stride) {
+		int i = 0;
+#if defined(__SSE2__)
+		__m128i av = _mm_set1_epi32((int)sa);
+		for (; i + 8 <= r->w; i += 8) {
+			__m128i a = _mm_loadu_si128((const __m128i *)(s + i));
+			__m128i b = _mm_loadu_si128(
+				(const __m128i *)(s + i + 4));
+			_mm_storeu_si128((__m128i *)(d + i),
+					 _mm_or_si128(a, av));
+			_mm_storeu_si128((__m128i *)(d + i + 4),
+					 _mm_or_si128(b, av));
+		}
+#endif
+		for (; i < r->w; i++)
+			d[i] = s[i] | sa;
+	}
+	struct pce_acc all;
+	memset(&all, 0, sizeof(all));
+	pce_acc_scan_rect(&all, r->x, r->y, r->w, r->h);
+	for (int k = 0; k < TB_NUM_IPES; k++)
+		acc->written[k] += all.scanned[k];
+	return true;
+}
+
 /* Fast path: a scan line at a time, in runs of ROW_MAX pixels; with no
  * per-pixel test in the pixel logic the results are stored in place. */
 static void run_fast(struct job *j)
@@ -529,6 +597,10 @@ static void run_fast(struct job *j)
 	pce_account_rows(e, r->x, r->y, r->w, r->h, true);
 	bool direct = pl_simple(&e->pl) && e->pl.we_data && !e->pl.we_tag &&
 		      !e->pl.we_z;
+	if (src_copy_rect(j, direct, &acc)) {
+		pce_acc_flush(e, &acc);
+		return;
+	}
 	uint32_t sc = j->src.o->a0;
 	/* a plain copy sets an x8 source's alpha as it stores */
 	bool raw_x8 = j->op == TB_RENDER_SRC && !j->has_mask;

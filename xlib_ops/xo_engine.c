@@ -31,7 +31,7 @@ void xo_reg(xo_engine *eng, enum tb_reg reg, uint32_t value)
 
 	if ((eng->xo_regs_valid & bit) && eng->xo_regs[reg] == value)
 		return;
-	tb_emit_reg(&eng->cb, reg, value);
+	tb_emit_reg_join(&eng->cb, reg, value);
 	eng->xo_regs[reg] = value;
 	eng->xo_regs_valid |= bit;
 }

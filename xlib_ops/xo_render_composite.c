@@ -273,11 +273,11 @@ static Bool submit_in_place(xo_engine *eng, const operand *o, tb_cmdbuf *cb)
 /* xo_begin's registers, into a command buffer of one's own */
 static void begin_regs(xo_engine *eng, tb_cmdbuf *cb)
 {
-	tb_emit_reg(cb, TB_REG_DST_QUAD, (uint32_t)eng->rgba_quad);
-	tb_emit_reg(cb, TB_REG_SRC_QUAD, (uint32_t)eng->rgba_quad);
-	tb_emit_reg(cb, TB_REG_WRITE_EN, TB_WE_DATA);
-	tb_emit_reg(cb, TB_REG_CLIP_MODE, TB_CLIP_NONE);
-	tb_emit_reg(cb, TB_REG_ZFUNC, TB_Z_ALWAYS);
+	tb_emit_reg_join(cb, TB_REG_DST_QUAD, (uint32_t)eng->rgba_quad);
+	tb_emit_reg_join(cb, TB_REG_SRC_QUAD, (uint32_t)eng->rgba_quad);
+	tb_emit_reg_join(cb, TB_REG_WRITE_EN, TB_WE_DATA);
+	tb_emit_reg_join(cb, TB_REG_CLIP_MODE, TB_CLIP_NONE);
+	tb_emit_reg_join(cb, TB_REG_ZFUNC, TB_Z_ALWAYS);
 }
 
 /* The composite of operands so (source) and mo (mask, kind NONE for

@@ -95,7 +95,8 @@ enum tb_error {
 
 typedef struct tb_status {
 	enum tb_error error;
-	uint32_t packet_index;  /* failing packet's index in the buffer */
+	uint32_t packet_index;  /* failing packet's index in the buffer (on
+				 * success: the packets run; message empty) */
 	uint32_t offset;        /* its offset in words */
 	uint32_t opcode;
 	char message[192];      /* "packet 17 (TRIANGLE) at offset 0x3c: ..." */

@@ -29,6 +29,7 @@ typedef struct tb_cmdbuf {
 	size_t span_hdr, span_end;
 	size_t line_hdr, line_end; /* the same for tb_emit_line_join */
 	size_t fill_hdr, fill_end; /* and for tb_emit_fill_rect_join */
+	size_t reg_hdr, reg_end;   /* and for tb_emit_reg_join */
 } tb_cmdbuf;
 
 void tb_cmdbuf_init(tb_cmdbuf *cb);
@@ -52,6 +53,10 @@ uint32_t tb_data_append(tb_cmdbuf *cb, const void *src, size_t n);
 /* A NOP of len words (1..65535, the IOPs skip it): padding. */
 void tb_emit_nop(tb_cmdbuf *cb, uint32_t len);
 void tb_emit_reg(tb_cmdbuf *cb, enum tb_reg reg, uint32_t value);
+/* The same pair added to the buffer's last packet when that is a LOAD_REG
+ * packet of tb_emit_reg_join's: a burst of register loads costs the board
+ * one packet. */
+void tb_emit_reg_join(tb_cmdbuf *cb, enum tb_reg reg, uint32_t value);
 void tb_emit_fill_rect(tb_cmdbuf *cb, int x, int y, int w, int h);
 /* The same rectangle added to the buffer's last packet when that is a
  * FILL_RECT list (TB_FILL_LIST) with room, else as a new list of one:
