@@ -416,25 +416,6 @@ static const uint8_t *a8_row(const struct opnd *v, const tb_rect *r, int x,
 	return v->data + (size_t)sy * o->a1 + (size_t)sx;
 }
 
-/* The A1 operand's n pixels for destination (x, y) on as bytes, 0 or
- * 0xff, into buf when they are one run inside the image, else NULL: a1
- * masks (aliased trapezoids and text) take the a8 mask's loops. */
-static const uint8_t *a1_row(const struct opnd *v, const tb_rect *r, int x,
-			     int y, int n, uint8_t *buf)
-{
-	const struct tb_cmp_operand *o = v->o;
-	int64_t sx = (int64_t)o->ox + (x - r->x), sy = (int64_t)o->oy +
-							(y - r->y);
-	if (o->repeat || sy < 0 || sy >= o->h || sx < 0 || sx + n > o->w)
-		return NULL;
-	const uint8_t *bits = v->data + (size_t)sy * o->a1;
-	for (int k = 0; k < n; k++) {
-		size_t b = (size_t)sx + (size_t)k;
-		buf[k] = (uint8_t)(((bits[b >> 3] >> (b & 7)) & 1) ? 0xff : 0);
-	}
-	return buf;
-}
-
 /* The run's results v[0..n) from destination d[], sources s[] (NULL:
  * the solid sc; sa ORed into them, an X8R8G8B8 source's alpha when
  * row_of read it raw) and masks m[] (NULL: none; for OVER without
@@ -628,10 +609,6 @@ static void run_fast(struct job *j)
 	bool a8_over = j->op == TB_RENDER_OVER && !j->ca &&
 		       j->mask.o->kind == TB_CMP_DATA &&
 		       j->mask.o->fmt == TB_CFMT_A8;
-	bool a1_over = j->op == TB_RENDER_OVER && !j->ca &&
-		       j->mask.o->kind == TB_CMP_DATA &&
-		       j->mask.o->fmt == TB_CFMT_A1;
-	uint8_t m1b[ROW_MAX];
 	for (int y = r->y; y < r->y + r->h; y++) {
 		uint32_t *drow = e->pl.dst + (size_t)y * TB_QUAD_W;
 		for (int x = r->x; x < r->x + r->w; x += ROW_MAX) {
@@ -642,9 +619,7 @@ static void run_fast(struct job *j)
 						   raw_x8);
 			const uint8_t *m8 = a8_over ? a8_row(&j->mask, r, x, y,
 							     n)
-					    : a1_over ? a1_row(&j->mask, r, x,
-							       y, n, m1b)
-						      : NULL;
+						    : NULL;
 			const uint32_t *m = j->has_mask && !m8
 					    ? row_of(&j->mask, r, x, y, n, mb,
 						     false)
