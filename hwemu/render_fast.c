@@ -385,6 +385,15 @@ static void fast_spans(struct tb_exec *e)
 		}
 		unsigned cx[TB_IPE_COLS], cnt[TB_IPE_COLS] = { 0 };
 		scan_counts_cols(x, w, cx);
+		if (store) { /* every pixel written */
+			pl_fill_words(pl->dst + (size_t)y * TB_QUAD_W +
+					      (size_t)x, w, v);
+			for (int i = 0; i < TB_IPE_COLS; i++) {
+				acc.scanned[j + i] += cx[i];
+				acc.written[j + i] += cx[i];
+			}
+			continue;
+		}
 		pl_row(pl, x, y, w, NULL, fg, NULL, NULL, cnt);
 		for (int i = 0; i < TB_IPE_COLS; i++) {
 			acc.scanned[j + i] += cx[i];

@@ -43,7 +43,7 @@ static void emit_line(xo_engine *eng, int sdx, int sdy, int axis, int x,
 		}
 		int y0 = sdy < 0 ? y - len + 1 : y;
 		if (len > XO_COLUMN_SPANS) {
-			tb_emit_fill_rect(&eng->cb, x, y0, 1, len);
+			tb_emit_fill_rect_join(&eng->cb, x, y0, 1, len);
 			return;
 		}
 		for (int k = 0; k < len; k++)
