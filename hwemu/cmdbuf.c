@@ -159,6 +159,32 @@ void tb_emit_reg_join(tb_cmdbuf *cb, enum tb_reg reg, uint32_t value)
 	cb->reg_end = cb->ncmd;
 }
 
+/* The words of one more item of a list packet (header, n, then n items
+ * of item words: SPANS, a LINE list, a FILL_RECT list): added to the
+ * buffer's last packet when that is the open list (*hdr its header's
+ * offset, valid while *end == ncmd) with room, else a new list of one. */
+static uint32_t *list_item(tb_cmdbuf *cb, size_t *hdr, size_t *end,
+			   uint32_t op, uint32_t flags, uint32_t item)
+{
+	/* the length field is 16 bits: longer lists are several packets */
+	uint32_t most = (0xffffu - 2) / item;
+	uint32_t *w;
+	if (*end != 0 && *end == cb->ncmd && cb->cmd[*hdr + 1] < most) {
+		w = words(cb, item);
+		uint32_t *h = cb->cmd + *hdr;
+		h[1]++;
+		h[0] = TB_HDR(op, flags, 2 + item * h[1]);
+	} else {
+		w = words(cb, 2 + item);
+		w[0] = TB_HDR(op, flags, 2 + item);
+		w[1] = 1;
+		*hdr = cb->ncmd - 2 - item;
+		w += 2;
+	}
+	*end = cb->ncmd;
+	return w;
+}
+
 static void emit_rect(uint32_t *w, int x, int y, int wd, int h)
 {
 	w[0] = (uint32_t)x;
@@ -174,28 +200,11 @@ void tb_emit_fill_rect(tb_cmdbuf *cb, int x, int y, int wd, int h)
 	emit_rect(w + 1, x, y, wd, h);
 }
 
-#define RECTS_PER_LIST ((0xffffu - 2) / 4)
-
 void tb_emit_fill_rect_join(tb_cmdbuf *cb, int x, int y, int wd, int h)
 {
-	uint32_t *w;
-	if (cb->fill_end != 0 && cb->fill_end == cb->ncmd &&
-	    cb->cmd[cb->fill_hdr + 1] < RECTS_PER_LIST) {
-		w = words(cb, 4);
-		uint32_t *hdr = cb->cmd + cb->fill_hdr;
-		hdr[1]++;
-		hdr[0] = TB_HDR(TB_OP_FILL_RECT, TB_FILL_LIST,
-				TB_FILL_LIST_WORDS(hdr[1]));
-	} else {
-		w = words(cb, 6);
-		w[0] = TB_HDR(TB_OP_FILL_RECT, TB_FILL_LIST,
-			      TB_FILL_LIST_WORDS(1));
-		w[1] = 1;
-		cb->fill_hdr = cb->ncmd - 6;
-		w += 2;
-	}
-	emit_rect(w, x, y, wd, h);
-	cb->fill_end = cb->ncmd;
+	emit_rect(list_item(cb, &cb->fill_hdr, &cb->fill_end, TB_OP_FILL_RECT,
+			    TB_FILL_LIST, 4),
+		  x, y, wd, h);
 }
 
 /* The length field is 16 bits: longer lists go out as several packets. */
@@ -203,27 +212,11 @@ void tb_emit_fill_rect_join(tb_cmdbuf *cb, int x, int y, int wd, int h)
 
 void tb_emit_span(tb_cmdbuf *cb, int x, int y, int wd)
 {
-	if (cb->span_end != 0 && cb->span_end == cb->ncmd &&
-	    cb->cmd[cb->span_hdr + 1] < SPANS_PER_PACKET) {
-		/* the open packet is still the last one: grow it */
-		uint32_t *w = words(cb, 3);
-		uint32_t *h = cb->cmd + cb->span_hdr;
-		h[1]++;
-		h[0] = TB_HDR(TB_OP_SPANS, 0, 2 + 3 * h[1]);
-		w[0] = (uint32_t)x;
-		w[1] = (uint32_t)y;
-		w[2] = (uint32_t)wd;
-		cb->span_end = cb->ncmd;
-		return;
-	}
-	uint32_t *w = words(cb, 5);
-	w[0] = TB_HDR(TB_OP_SPANS, 0, 5);
-	w[1] = 1;
-	w[2] = (uint32_t)x;
-	w[3] = (uint32_t)y;
-	w[4] = (uint32_t)wd;
-	cb->span_hdr = cb->ncmd - 5;
-	cb->span_end = cb->ncmd;
+	uint32_t *w = list_item(cb, &cb->span_hdr, &cb->span_end, TB_OP_SPANS,
+				0, 3);
+	w[0] = (uint32_t)x;
+	w[1] = (uint32_t)y;
+	w[2] = (uint32_t)wd;
 }
 
 void tb_emit_spans(tb_cmdbuf *cb, const int32_t *xyw, uint32_t n)
@@ -253,26 +246,11 @@ void tb_emit_line(tb_cmdbuf *cb, uint32_t flags, int x, int y, uint32_t count,
 	w[6] = (uint32_t)c;
 }
 
-#define LINES_PER_LIST ((0xffffu - 2) / 7)
-
 void tb_emit_line_join(tb_cmdbuf *cb, uint32_t flags, int x, int y,
 		       uint32_t count, int32_t a, int32_t b, int32_t c)
 {
-	uint32_t *w;
-	if (cb->line_end != 0 && cb->line_end == cb->ncmd &&
-	    cb->cmd[cb->line_hdr + 1] < LINES_PER_LIST) {
-		w = words(cb, 7);
-		uint32_t *h = cb->cmd + cb->line_hdr;
-		h[1]++;
-		h[0] = TB_HDR(TB_OP_LINE, TB_LINE_LIST,
-			      TB_LINE_LIST_WORDS(h[1]));
-	} else {
-		w = words(cb, 9);
-		w[0] = TB_HDR(TB_OP_LINE, TB_LINE_LIST, TB_LINE_LIST_WORDS(1));
-		w[1] = 1;
-		cb->line_hdr = cb->ncmd - 9;
-		w += 2;
-	}
+	uint32_t *w = list_item(cb, &cb->line_hdr, &cb->line_end, TB_OP_LINE,
+				TB_LINE_LIST, 7);
 	w[0] = flags;
 	w[1] = (uint32_t)x;
 	w[2] = (uint32_t)y;
@@ -280,7 +258,6 @@ void tb_emit_line_join(tb_cmdbuf *cb, uint32_t flags, int x, int y,
 	w[4] = (uint32_t)a;
 	w[5] = (uint32_t)b;
 	w[6] = (uint32_t)c;
-	cb->line_end = cb->ncmd;
 }
 
 static uint32_t *emit_linfn(uint32_t *w, const tb_linfn *f)
