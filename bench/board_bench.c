@@ -161,6 +161,32 @@ int main(int argc, char **argv)
 	run(&bn, "clear colour+depth 1M", "clears", n,
 	    (double)n * TB_QUAD_W * TB_QUAD_H, 150e6 / (TB_QUAD_W * TB_QUAD_H));
 
+	/* the full-screen clear of X (colour only) beside memset of the same
+	 * 5 MiB on this host (issue 10 asks for the two rates side by side) */
+	n = (int)(200 * scale) + 1;
+	for (int k = 0; k < n; k++)
+		tb_emit_clear(&bn.cb, TB_CLEAR_COLOR, 0, 0, TB_QUAD_W,
+			      TB_QUAD_H);
+	double t0 = now_s();
+	run(&bn, "clear colour 1M", "clears", n,
+	    (double)n * TB_QUAD_W * TB_QUAD_H, NAN);
+	double t_clear = now_s() - t0;
+	size_t bytes = (size_t)TB_QUAD_W * TB_QUAD_H * 4;
+	uint8_t *buf = malloc(bytes);
+	if (!buf)
+		return 1;
+	memset(buf, 1, bytes); /* its pages faulted in first */
+	t0 = now_s();
+	for (int k = 0; k < n; k++) {
+		memset(buf, k & 0xff, bytes);
+		__asm__ volatile("" : : "r"(buf) : "memory");
+	}
+	double t_memset = now_s() - t0;
+	free(buf);
+	printf("%-24s %7d %-7s host %9.3g/s (the clears: %.3g/s, %.2f of "
+	       "memset's)\n", "memset 5 MiB", n, "fills", n / t_memset,
+	       n / t_clear, t_memset / t_clear);
+
 	/* rectangle fill, GXcopy, 100x100 */
 	n = (int)(2000 * scale) + 1;
 	tb_emit_reg(&bn.cb, TB_REG_FG, 0x336699);

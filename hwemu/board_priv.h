@@ -8,6 +8,7 @@
 #define HWEMU_BOARD_PRIV_H
 
 #include <stdarg.h>
+#include <wchar.h>
 #ifdef __SSE2__
 #include <emmintrin.h>
 #endif
@@ -321,11 +322,20 @@ struct tb_pl {
 	bool over; /* composite the source OVER the destination first */
 };
 
+#define PL_FILL_WMEMSET_WORDS 256
 /* n words of v, 16 bytes a store (GCC left the plain loop scalar: a
- * 100-pixel fill ran at a quarter of fb's rate). */
-static inline void pl_fill_words(uint32_t *dp, int n, uint32_t v)
+ * 100-pixel fill ran at a quarter of fb's rate); long runs by the C
+ * library's wmemset (wchar_t is 32 bits here), whose wide and streaming
+ * stores a full-screen clear needs to keep up with memset. */
+static inline void pl_fill_words(uint32_t *dp, size_t n, uint32_t v)
 {
-	int k = 0;
+#if WCHAR_MAX == 0x7fffffff || WCHAR_MAX == 0xffffffffu
+	if (n >= PL_FILL_WMEMSET_WORDS) {
+		wmemset((wchar_t *)(void *)dp, (wchar_t)v, n);
+		return;
+	}
+#endif
+	size_t k = 0;
 #ifdef __SSE2__
 	__m128i x = _mm_set1_epi32((int)v);
 	for (; k + 8 <= n; k += 8) {

@@ -110,7 +110,7 @@ static void rop_run_const(uint32_t *dp, int n, unsigned rop, uint32_t s,
 	if (pm == 0xffffffffu && (rop == TB_ROP_COPY || rop == TB_ROP_CLEAR ||
 				  rop == TB_ROP_SET ||
 				  rop == TB_ROP_COPY_INVERTED)) {
-		pl_fill_words(dp, n, rop == TB_ROP_COPY ? s
+		pl_fill_words(dp, (size_t)n, rop == TB_ROP_COPY ? s
 				  : rop == TB_ROP_CLEAR ? 0u
 				  : rop == TB_ROP_SET ? 0xffffffffu : ~s);
 		return;
@@ -206,8 +206,7 @@ void pl_row(const struct tb_pl *pl, int x, int y, int n, const uint32_t *s,
 		if (z) {
 			memcpy(zp, z, (size_t)n * 4);
 		} else {
-			for (int k = 0; k < n; k++)
-				zp[k] = pl->zconst;
+			pl_fill_words(zp, (size_t)n, pl->zconst);
 		}
 	}
 	if (!cnt)

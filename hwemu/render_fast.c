@@ -44,9 +44,12 @@ static void fast_fill(struct tb_exec *e, const tb_rect *r, uint32_t colour)
 		 * fb's (pl_row's checks per row were most of a 10x10 fill) */
 		uint32_t *row = pl->dst + (size_t)r->y * TB_QUAD_W +
 				(size_t)r->x;
-		for (int y = 0, w = r->w, h = r->h; y < h;
-		     y++, row += TB_QUAD_W)
-			pl_fill_words(row, w, v);
+		if (r->w == TB_QUAD_W) /* whole rows: one run */
+			pl_fill_words(row, (size_t)r->w * (size_t)r->h, v);
+		else
+			for (int y = 0, w = r->w, h = r->h; y < h;
+			     y++, row += TB_QUAD_W)
+				pl_fill_words(row, (size_t)w, v);
 		pce_account_rows(e, r->x, r->y, r->w, r->h, true);
 		pce_account_rect_written(e, r->x, r->y, r->w, r->h);
 		return;
@@ -387,7 +390,7 @@ static void fast_spans(struct tb_exec *e)
 		scan_counts_cols(x, w, cx);
 		if (store) { /* every pixel written */
 			pl_fill_words(pl->dst + (size_t)y * TB_QUAD_W +
-					      (size_t)x, w, v);
+					      (size_t)x, (size_t)w, v);
 			for (int i = 0; i < TB_IPE_COLS; i++) {
 				acc.scanned[j + i] += cx[i];
 				acc.written[j + i] += cx[i];
