@@ -159,30 +159,37 @@ void tb_emit_reg_join(tb_cmdbuf *cb, enum tb_reg reg, uint32_t value)
 	cb->reg_end = cb->ncmd;
 }
 
-/* The words of one more item of a list packet (header, n, then n items
- * of item words: SPANS, a LINE list, a FILL_RECT list): added to the
- * buffer's last packet when that is the open list (*hdr its header's
- * offset, valid while *end == ncmd) with room, else a new list of one. */
-static uint32_t *list_item(tb_cmdbuf *cb, size_t *hdr, size_t *end,
-			   uint32_t op, uint32_t flags, uint32_t item)
+/* The words of n more items of a list packet (header, count, then the
+ * items of item words each: SPANS, a LINE list, a FILL_RECT list): added
+ * to the buffer's last packet when that is the open list (*hdr its
+ * header's offset, valid while *end == ncmd) with room, else a new list
+ * of n. n is at most (0xffff - 2) / item, the 16-bit length's room. */
+static uint32_t *list_items(tb_cmdbuf *cb, size_t *hdr, size_t *end,
+			    uint32_t op, uint32_t flags, uint32_t item,
+			    uint32_t n)
 {
-	/* the length field is 16 bits: longer lists are several packets */
 	uint32_t most = (0xffffu - 2) / item;
 	uint32_t *w;
-	if (*end != 0 && *end == cb->ncmd && cb->cmd[*hdr + 1] < most) {
-		w = words(cb, item);
+	if (*end != 0 && *end == cb->ncmd && cb->cmd[*hdr + 1] + n <= most) {
+		w = words(cb, (size_t)item * n);
 		uint32_t *h = cb->cmd + *hdr;
-		h[1]++;
+		h[1] += n;
 		h[0] = TB_HDR(op, flags, 2 + item * h[1]);
 	} else {
-		w = words(cb, 2 + item);
-		w[0] = TB_HDR(op, flags, 2 + item);
-		w[1] = 1;
-		*hdr = cb->ncmd - 2 - item;
+		w = words(cb, 2 + (size_t)item * n);
+		w[0] = TB_HDR(op, flags, 2 + item * n);
+		w[1] = n;
+		*hdr = cb->ncmd - 2 - (size_t)item * n;
 		w += 2;
 	}
 	*end = cb->ncmd;
 	return w;
+}
+
+static uint32_t *list_item(tb_cmdbuf *cb, size_t *hdr, size_t *end,
+			   uint32_t op, uint32_t flags, uint32_t item)
+{
+	return list_items(cb, hdr, end, op, flags, item, 1);
 }
 
 static void emit_rect(uint32_t *w, int x, int y, int wd, int h)
@@ -217,6 +224,22 @@ void tb_emit_span(tb_cmdbuf *cb, int x, int y, int wd)
 	w[0] = (uint32_t)x;
 	w[1] = (uint32_t)y;
 	w[2] = (uint32_t)wd;
+}
+
+void tb_emit_span_column(tb_cmdbuf *cb, int x, int y, int n)
+{
+	while (n > 0) {
+		uint32_t k = n < (int)SPANS_PER_PACKET ? (uint32_t)n
+						       : SPANS_PER_PACKET;
+		uint32_t *w = list_items(cb, &cb->span_hdr, &cb->span_end,
+					 TB_OP_SPANS, 0, 3, k);
+		for (uint32_t i = 0; i < k; i++, w += 3) {
+			w[0] = (uint32_t)x;
+			w[1] = (uint32_t)(y++);
+			w[2] = 1;
+		}
+		n -= (int)k;
+	}
 }
 
 void tb_emit_spans(tb_cmdbuf *cb, const int32_t *xyw, uint32_t n)

@@ -46,8 +46,7 @@ static void emit_line(xo_engine *eng, int sdx, int sdy, int axis, int x,
 			tb_emit_fill_rect_join(&eng->cb, x, y0, 1, len);
 			return;
 		}
-		for (int k = 0; k < len; k++)
-			tb_emit_span(&eng->cb, x, y0 + k, 1);
+		tb_emit_span_column(&eng->cb, x, y0, len);
 		return;
 	}
 	if (sdx < 0)

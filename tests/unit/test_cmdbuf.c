@@ -79,6 +79,42 @@ static void test_long_spans_split(void **state)
 	tu_close(&t);
 }
 
+/* The joining emitters: spans, columns of spans, register loads and
+ * rectangles each grow the buffer's last packet of their kind, word for
+ * word as the single-item packets would be listed. */
+static void test_joins(void **state)
+{
+	(void)state;
+	tb_cmdbuf a, b;
+	tb_cmdbuf_init(&a);
+	tb_cmdbuf_init(&b);
+	tb_emit_span(&a, 7, 1, 2);
+	for (int k = 0; k < 5; k++)
+		tb_emit_span(&a, 3, 10 + k, 1);
+	tb_emit_span(&b, 7, 1, 2);
+	tb_emit_span_column(&b, 3, 10, 5);
+	assert_int_equal(a.ncmd, 2 + 3 * 6);
+	assert_int_equal(b.ncmd, a.ncmd);
+	assert_memory_equal(a.cmd, b.cmd, a.ncmd * sizeof(uint32_t));
+	tb_emit_reg_join(&b, TB_REG_FG, 1);
+	tb_emit_reg_join(&b, TB_REG_ROP, 3);
+	tb_emit_fill_rect_join(&b, 1, 2, 3, 4);
+	tb_emit_fill_rect_join(&b, 5, 6, 7, 8);
+	const uint32_t want[] = {
+		TB_HDR(TB_OP_LOAD_REG, 0, 5), TB_REG_FG, 1, TB_REG_ROP, 3,
+		TB_HDR(TB_OP_FILL_RECT, TB_FILL_LIST, TB_FILL_LIST_WORDS(2)),
+		2, 1, 2, 3, 4, 5, 6, 7, 8,
+	};
+	assert_int_equal(b.ncmd, a.ncmd + sizeof(want) / sizeof(want[0]));
+	assert_memory_equal(b.cmd + a.ncmd, want, sizeof(want));
+	/* a column longer than a packet's room goes on in a new packet */
+	tb_cmdbuf_reset(&b);
+	tb_emit_span_column(&b, 0, 0, 30000);
+	assert_int_equal(b.cmd[1] + b.cmd[TB_HDR_LEN(b.cmd[0]) + 1], 30000);
+	tb_cmdbuf_fini(&a);
+	tb_cmdbuf_fini(&b);
+}
+
 static void test_setup_helpers(void **state)
 {
 	(void)state;
@@ -108,6 +144,7 @@ int main(void)
 		cmocka_unit_test(test_packet_words),
 		cmocka_unit_test(test_data_alignment),
 		cmocka_unit_test(test_long_spans_split),
+		cmocka_unit_test(test_joins),
 		cmocka_unit_test(test_setup_helpers),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);

@@ -68,6 +68,9 @@ void tb_emit_spans(tb_cmdbuf *cb, const int32_t *xyw, uint32_t n);
  * with room (so consecutive small fills cost the board one packet); the
  * same pixels as a FILL_RECT of height 1 in FG. */
 void tb_emit_span(tb_cmdbuf *cb, int x, int y, int w);
+/* n spans of one pixel from (x, y) down: a short vertical line, the same
+ * as n tb_emit_span calls in one reservation. */
+void tb_emit_span_column(tb_cmdbuf *cb, int x, int y, int n);
 void tb_emit_line(tb_cmdbuf *cb, uint32_t flags, int x, int y, uint32_t count,
 		  int32_t a, int32_t b, int32_t c);
 /* The same line added to the buffer's last packet when that is a LINE
