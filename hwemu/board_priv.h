@@ -110,7 +110,6 @@ struct tb_instr {
 	union {
 		tb_rect rect; /* FILL_RECT, CLEAR */
 		struct {
-			tb_rect first; /* aliases rect: the list's first */
 			const uint32_t *list; /* n * (x, y, w, h) */
 			uint32_t n;
 			int ymin, ymax; /* rows touched (decode) */

@@ -374,6 +374,28 @@ static uint32_t pixel(const struct job *j, int x, int y)
 
 #define ROW_MAX 256
 
+/* The 32-bit pixel (sx, sy) of a 32-bit image where it can be read in
+ * place, with *stride its words per row: a quadrant's, or the data
+ * buffer's when its rows are 32-bit aligned (offset and stride are:
+ * tb_data_alloc's offsets are); NULL for any other operand. */
+static const uint32_t *px_in_place(const struct opnd *v, int64_t sx,
+				   int64_t sy, size_t *stride)
+{
+	const struct tb_cmp_operand *o = v->o;
+	if (o->kind == TB_CMP_QUAD) {
+		*stride = v->pstride;
+		return v->px + (size_t)sy * v->pstride + (size_t)sx;
+	}
+	if (o->kind == TB_CMP_DATA && ((uintptr_t)v->data & 3) == 0 &&
+	    (o->a1 & 3) == 0) {
+		*stride = o->a1 / 4;
+		return (const uint32_t *)(const void *)(v->data +
+							(size_t)sy * o->a1) +
+		       (size_t)sx;
+	}
+	return NULL;
+}
+
 /* The operand's n pixels for destination (x, y) on, without a copy when
  * they are one run of 32-bit pixels inside the image (else fetched into
  * buf); NULL for a solid. raw_x8: an X8R8G8B8 run is returned in place
@@ -390,15 +412,11 @@ static const uint32_t *row_of(const struct opnd *v, const tb_rect *r, int x,
 		      sx + n <= o->w;
 	bool word = o->fmt == TB_CFMT_A8R8G8B8 ||
 		    (raw_x8 && o->fmt == TB_CFMT_X8R8G8B8);
-	if (o->kind == TB_CMP_QUAD && word && inside)
-		return v->px + (size_t)sy * v->pstride + (size_t)sx;
-	/* the data buffer's rows are 32-bit aligned when offset and stride
-	 * are (tb_data_alloc's offsets are): read them in place too */
-	if (o->kind == TB_CMP_DATA && word && inside &&
-	    ((uintptr_t)v->data & 3) == 0 && (o->a1 & 3) == 0)
-		return (const uint32_t *)(const void *)(v->data +
-							(size_t)sy * o->a1) +
-		       sx;
+	size_t stride;
+	const uint32_t *p = word && inside ? px_in_place(v, sx, sy, &stride)
+					   : NULL;
+	if (p)
+		return p;
 	fetch_row(v, r, x, y, n, buf);
 	return buf;
 }
@@ -519,7 +537,7 @@ static void combine_run(const struct job *j, const uint32_t *d,
 
 /* The source's rows in place for the whole rectangle (first row and
  * words per row), when every row is one run of 32-bit pixels inside the
- * image: the rows of row_of's in-place cases. */
+ * image. */
 static const uint32_t *rows_in_place(const struct opnd *v, const tb_rect *r,
 				     size_t *stride)
 {
@@ -529,24 +547,14 @@ static const uint32_t *rows_in_place(const struct opnd *v, const tb_rect *r,
 	    sy + r->h > o->h ||
 	    (o->fmt != TB_CFMT_A8R8G8B8 && o->fmt != TB_CFMT_X8R8G8B8))
 		return NULL;
-	if (o->kind == TB_CMP_QUAD) {
-		*stride = v->pstride;
-		return v->px + (size_t)sy * v->pstride + (size_t)sx;
-	}
-	if (o->kind == TB_CMP_DATA && ((uintptr_t)v->data & 3) == 0 &&
-	    (o->a1 & 3) == 0) {
-		*stride = o->a1 / 4;
-		return (const uint32_t *)(const void *)(v->data +
-							(size_t)sy * o->a1) +
-		       sx;
-	}
-	return NULL;
+	return px_in_place(v, sx, sy, stride);
 }
 
-/* SRC without a mask from 32-bit rows in place under a plain store: the
- * rows copied (an X8R8G8B8 source's alpha set to 0xff on the way), the
- * pixels counted once for the rectangle. The copies between windows and
- * pixmaps that RENDER clients make; false when the case is not this. */
+/* SRC without a mask from 32-bit rows in place under a plain store: each
+ * row copied in one combine_run (an X8R8G8B8 source's alpha set to 0xff
+ * on the way), with no operand fetch per 256-pixel run, and the pixels
+ * counted once for the rectangle. The copies between windows and pixmaps
+ * that RENDER clients make; false when the case is not this. */
 static bool src_copy_rect(struct job *j, bool direct, struct pce_acc *acc)
 {
 	struct tb_exec *e = j->e;
@@ -560,23 +568,8 @@ static bool src_copy_rect(struct job *j, bool direct, struct pce_acc *acc)
 		return false;
 	uint32_t sa = j->src_x8 ? 0xff000000u : 0;
 	uint32_t *d = e->pl.dst + (size_t)r->y * TB_QUAD_W + (size_t)r->x;
-	for (int y = 0; y < r->h; y++, d += TB_QUAD_W, s += stride) {
-		int i = 0;
-#if defined(__SSE2__)
-		__m128i av = _mm_set1_epi32((int)sa);
-		for (; i + 8 <= r->w; i += 8) {
-			__m128i a = _mm_loadu_si128((const __m128i *)(s + i));
-			__m128i b = _mm_loadu_si128(
-				(const __m128i *)(s + i + 4));
-			_mm_storeu_si128((__m128i *)(d + i),
-					 _mm_or_si128(a, av));
-			_mm_storeu_si128((__m128i *)(d + i + 4),
-					 _mm_or_si128(b, av));
-		}
-#endif
-		for (; i < r->w; i++)
-			d[i] = s[i] | sa;
-	}
+	for (int y = 0; y < r->h; y++, d += TB_QUAD_W, s += stride)
+		combine_run(j, d, s, 0, sa, NULL, NULL, r->w, d);
 	struct pce_acc all;
 	memset(&all, 0, sizeof(all));
 	pce_acc_scan_rect(&all, r->x, r->y, r->w, r->h);
