@@ -15,6 +15,7 @@
  * and charged once per packet. The rows' cache lines were prefetched
  * while the packet before ran (iop_prefetch.c).
  */
+#include <stdint.h>
 #include <string.h>
 
 #include "board_priv.h"
@@ -237,6 +238,34 @@ static void general_run(const struct tb_exec *e, int x0, int y, int n,
 	}
 }
 
+/* Whether f lies in [lo, hi] at the box's four corners, so (a linear
+ * function) at every pixel of the box. */
+static bool box_within(const tb_linfn *f, const tb_rect *bb, int64_t lo,
+		       int64_t hi)
+{
+	int x1 = bb->x + bb->w - 1, y1 = bb->y + bb->h - 1;
+	int64_t v[4] = { eval(f, bb->x, bb->y), eval(f, x1, bb->y),
+			 eval(f, bb->x, y1), eval(f, x1, y1) };
+	for (int k = 0; k < 4; k++)
+		if (v[k] < lo || v[k] > hi)
+			return false;
+	return true;
+}
+
+/* The host's vector loop for the whole packet (pl_span_avx2.c), when it
+ * has one for this state and the colours fit its 32-bit lanes. */
+static pl_poly_lin_fn poly_simd(const struct tb_instr *in,
+				const struct tb_pl *pl)
+{
+	const tb_rect *bb = &in->u.poly.bbox;
+	if (!box_within(&in->u.poly.r, bb, INT32_MIN, INT32_MAX) ||
+	    !box_within(&in->u.poly.g, bb, INT32_MIN, INT32_MAX) ||
+	    !box_within(&in->u.poly.b, bb, INT32_MIN, INT32_MAX))
+		return NULL;
+	return pl_poly_lin_simd(pl, !box_within(&in->u.poly.z, bb, 0,
+						((int64_t)1 << 48) - 1));
+}
+
 void fast_polygon(struct tb_exec *e)
 {
 	const struct tb_instr *in = e->in;
@@ -264,6 +293,25 @@ void fast_polygon(struct tb_exec *e)
 	int lo = bb->x, hi = bb->x + bb->w - 1;
 	const tb_linfn *attr[4] = { &in->u.poly.r, &in->u.poly.g,
 				    &in->u.poly.b, &in->u.poly.z };
+	pl_poly_lin_fn poly = lin ? poly_simd(in, pl) : NULL;
+	if (poly) {
+		/* the runs first, then all their pixels in one call */
+		struct pl_run runs[TB_QUAD_H];
+		int nr = 0;
+		for (int y = bb->y; y < bb->y + bb->h; y++) {
+			int x0, x1;
+			if (!rows_span(&pr, y, lo, hi, &x0, &x1))
+				continue;
+			run_count(&rc, y, x0, x1 - x0 + 1);
+			runs[nr++] = (struct pl_run){ y, x0, x1 - x0 + 1 };
+		}
+		const tb_linfn f[4] = { in->u.poly.r, in->u.poly.g,
+					in->u.poly.b, in->u.poly.z };
+		poly(pl, f, runs, nr, acc.written);
+		run_counts_add(&rc, acc.drawn);
+		pce_acc_flush(e, &acc);
+		return;
+	}
 	int64_t row[4];
 	for (int k = 0; k < 4; k++)
 		row[k] = attr[k]->b * bb->y + attr[k]->c;

@@ -12,6 +12,11 @@ foreach part : unit_parts
     dependencies : [hwemu_dep, cmocka_dep],
   )
   test(part, exe, suite : 'unit', timeout : 300)
+  if part == 'paths'
+    # the scalar pixel loops too, where the host has the SIMD ones
+    test(part + '_scalar', exe, suite : 'unit', timeout : 300,
+         env : ['TITAN_SIMD=0'])
+  endif
 endforeach
 
 # The cycle model against the paper's Table 1 (the rows of bench/table1.c).

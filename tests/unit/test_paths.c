@@ -667,6 +667,94 @@ static void test_table1_states_agree(void **state)
 	tb_board_destroy(p.b[1]);
 }
 
+/* The data, tags and z of quadrants A and Z in the box x, y, w, h. */
+static void compare_box(struct pair *p, int x0, int y0, int w, int h,
+			uint32_t n, const char *what)
+{
+	for (int q = 0; q < 2; q++) {
+		const uint32_t *d0 = tb_quadrant_data(p->b[0], p->quad[q]);
+		const uint32_t *d1 = tb_quadrant_data(p->b[1], p->quad[q]);
+		const uint8_t *t0 = tb_quadrant_tags(p->b[0], p->quad[q]);
+		const uint8_t *t1 = tb_quadrant_tags(p->b[1], p->quad[q]);
+		for (int y = y0; y < y0 + h; y++)
+			for (int x = x0; x < x0 + w; x++) {
+				size_t i = (size_t)y * TB_QUAD_W + x;
+				if (d0[i] != d1[i] || t0[i] != t1[i])
+					fail_msg("packet %u (%s): quadrant %d "
+						 "pixel %d,%d is %08x tag %u, "
+						 "reference %08x tag %u", n,
+						 what, q, x, y, d1[i], t1[i],
+						 d0[i], t0[i]);
+			}
+	}
+}
+
+/* Shaded, z-buffered polygons at the quadrant's four corners under the
+ * specialised states: the last pixels of the plane, where the eight-pixel
+ * loops (pl_span_avx2.c) stop reading whole chunks, and rows that start at
+ * x = 0 or end at x = 1279. */
+static void test_plane_corners_agree(void **state)
+{
+	(void)state;
+	struct pair p;
+	tb_cmdbuf cb;
+	rng_state = 0x13198a2e03707344ull;
+	pair_open(&p, &cb);
+	static const int corner[4][2] = { { 0, 0 }, { TB_QUAD_W - 1, 0 },
+		{ 0, TB_QUAD_H - 1 }, { TB_QUAD_W - 1, TB_QUAD_H - 1 } };
+	const int S = 48;
+	/* window Ids at the corners, the clip mask's test */
+	tb_emit_reg(&cb, TB_REG_WRITE_EN, TB_WE_TAG);
+	tb_emit_reg(&cb, TB_REG_CLIP_MODE, 0);
+	for (int c = 0; c < 4; c++)
+		for (int k = 0; k < 6; k++) {
+			int w = rr(1, S), h = rr(1, S);
+			int x = corner[c][0] ? TB_QUAD_W - w : 0;
+			int y = corner[c][1] ? TB_QUAD_H - h : 0;
+			tb_emit_reg(&cb, TB_REG_TAG, (uint32_t)rr(0, 3));
+			tb_emit_fill_rect(&cb, x, y, w, h);
+		}
+	submit_both(&p, &cb, 0, "corner Ids");
+	for (uint32_t n = 1; n <= 2000; n++) {
+		table1_regs(&cb);
+		int c = rr(0, 3), nv = rr(3, 4), v[4][2], rgb[3][3];
+		uint32_t z[3];
+		double a0 = rr(0, 359) * 3.14159265 / 180;
+		int r = rr(1, 40);
+		/* the centre within r of the corner: some vertices outside
+		 * the quadrant, clipped by the box */
+		int cx = corner[c][0] ? TB_QUAD_W - 1 - rr(0, r)
+				      : rr(0, r);
+		int cy = corner[c][1] ? TB_QUAD_H - 1 - rr(0, r)
+				      : rr(0, r);
+		for (int k = 0; k < nv; k++) {
+			double a = a0 + k * (6.2831853 / nv);
+			v[k][0] = cx + (int)(r * __builtin_cos(a));
+			v[k][1] = cy + (int)(r * __builtin_sin(a));
+			v[k][0] = v[k][0] < 0 ? 0 : v[k][0] > TB_QUAD_W - 1
+					    ? TB_QUAD_W - 1 : v[k][0];
+			v[k][1] = v[k][1] < 0 ? 0 : v[k][1] > TB_QUAD_H - 1
+					    ? TB_QUAD_H - 1 : v[k][1];
+		}
+		for (int k = 0; k < 3; k++) {
+			for (int ch = 0; ch < 3; ch++)
+				rgb[k][ch] = rr(0, 255);
+			z[k] = rnd();
+		}
+		tu_emit_poly(&cb, nv, (const int (*)[2])v,
+			     (uint32_t)rr(0, 15) & ((1u << nv) - 1),
+			     (const int (*)[3])rgb, z);
+		submit_both(&p, &cb, n, "corner polygon");
+		compare_box(&p, corner[c][0] ? TB_QUAD_W - 2 * S : 0,
+			    corner[c][1] ? TB_QUAD_H - 2 * S : 0, 2 * S, 2 * S,
+			    n, "corner polygon");
+	}
+	assert_true(checksum(p.b[0], p.quad, 4) == checksum(p.b[1], p.quad, 4));
+	tb_cmdbuf_fini(&cb);
+	tb_board_destroy(p.b[0]);
+	tb_board_destroy(p.b[1]);
+}
+
 static void test_random_packets_agree(void **state)
 {
 	(void)state;
@@ -725,6 +813,7 @@ int main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_random_packets_agree),
 		cmocka_unit_test(test_table1_states_agree),
+		cmocka_unit_test(test_plane_corners_agree),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,0 +1,282 @@
+/*
+ * The ISA 1 polygon's shaded, z-buffered pixels (§2.1, §3.3: the Table 1
+ * state) eight at a time with the host's AVX2, when the host has it: what
+ * the board's IPEs do side by side (§3.2: each of the twenty works on its
+ * own pixels at once), the host does in the lanes of one vector. One call
+ * draws all the runs of a packet (render_fast_poly.c finds them from the
+ * edge functions), so the per-row work is a few products and broadcasts.
+ * The same results as pl_span.c's scalar loops, word for word
+ * (tests/unit/test_paths.c runs both; TITAN_SIMD=0 selects the scalar ones):
+ *
+ * - colours in 32-bit lanes: the caller has checked that each colour
+ *   function lies in int32 at the box's corners, so at every pixel of the
+ *   box, and clamping the 16.16 value to [0, 2^24) is clamping its
+ *   integer part to [0, 255];
+ * - depth in 64-bit lanes, clamped as depth32 does unless the caller found
+ *   the function in [0, 2^48) at the corners;
+ * - a chunk of eight is read and written whole: lanes past the run, or
+ *   that fail a test, are written back with the value just read (the
+ *   engine owns pixel memory while it runs, engine_thread.c); at the end of
+ *   the plane the last pixels go through masked loads and stores.
+ */
+#include <pthread.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "board_priv.h"
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
+
+#define AVX2 __attribute__((target("avx2")))
+
+/* col_bits[c][m]: the pixels of an 8-bit write mask m whose first pixel is
+ * in IPE column c, as five 12-bit counters (column i at bits 12 i) */
+static uint64_t col_bits[TB_IPE_COLS][256];
+/* chunks added to a counter word before it is emptied: each adds at most
+ * 2 to a column, 4094 < 2^12 */
+#define COL_CHUNKS_MAX 2047
+
+static void col_bits_init(void)
+{
+	for (int c = 0; c < TB_IPE_COLS; c++)
+		for (int m = 0; m < 256; m++) {
+			uint64_t v = 0;
+			for (int j = 0; j < 8; j++)
+				if (m >> j & 1)
+					v += (uint64_t)1
+					     << (12 * ((c + j) % TB_IPE_COLS));
+			col_bits[c][m] = v;
+		}
+}
+
+static void col_flush(uint64_t acc[TB_IPE_ROWS], unsigned *written)
+{
+	for (int j = 0; j < TB_IPE_ROWS; j++) {
+		for (int i = 0; i < TB_IPE_COLS; i++)
+			written[j * TB_IPE_COLS + i] +=
+				(unsigned)(acc[j] >> (12 * i) & 0xfff);
+		acc[j] = 0;
+	}
+}
+
+enum zt { ZT_LESS, ZT_LEQUAL };
+
+/* f.a x + f.b y + f.c in 64 bits (the caller's box check bounds it) */
+static inline int64_t at(const tb_linfn *f, int x, int y)
+{
+	return f->a * x + f->b * y + f->c;
+}
+
+static inline AVX2 __m256i clamp24(__m256i v)
+{
+	return _mm256_min_epi32(_mm256_max_epi32(v, _mm256_setzero_si256()),
+				_mm256_set1_epi32(0xffffff));
+}
+
+/* depth32 of four 64-bit lanes, in their low halves */
+static inline AVX2 __m256i depth4(__m256i z, bool zclamp)
+{
+	if (zclamp) {
+		const __m256i top = _mm256_set1_epi64x(0xffffffffffffll);
+		z = _mm256_andnot_si256(
+			_mm256_cmpgt_epi64(_mm256_setzero_si256(), z), z);
+		z = _mm256_blendv_epi8(z, top, _mm256_cmpgt_epi64(z, top));
+	}
+	return _mm256_srli_epi64(z, TB_Z_FRAC);
+}
+
+static inline AVX2 void
+poly8_body(const struct tb_pl *pl, const tb_linfn f[4],
+	   const struct pl_run *runs, int nruns, bool zclamp,
+	   unsigned *written, bool clip, enum zt zt, bool we_z)
+{
+	const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+	/* lane k's offset from the run's first pixel, and the step to the
+	 * next chunk (32-bit sums are exact mod 2^32) */
+	__m256i off[3], step[3];
+	for (int c = 0; c < 3; c++) {
+		off[c] = _mm256_mullo_epi32(lane,
+					    _mm256_set1_epi32((int)f[c].a));
+		step[c] = _mm256_set1_epi32((int)((uint32_t)f[c].a * 8u));
+	}
+	/* depth: the even pixels in one vector, the odd in the other, so
+	 * that the halves interleave back into pixel order */
+	uint64_t za = (uint64_t)f[3].a;
+	const __m256i zoff_e = _mm256_setr_epi64x(0, (long long)(2 * za),
+						  (long long)(4 * za),
+						  (long long)(6 * za));
+	const __m256i zoff_o = _mm256_add_epi64(
+		zoff_e, _mm256_set1_epi64x((long long)za));
+	const __m256i zstep = _mm256_set1_epi64x((long long)(8 * za));
+	const __m256i rmask = _mm256_set1_epi32(0xff0000);
+	const __m256i gmask = _mm256_set1_epi32(0xff00);
+	const __m256i wid = _mm256_set1_epi32(pl->wid);
+	const size_t plane = (size_t)TB_QUAD_W * TB_QUAD_H;
+	uint64_t acc[TB_IPE_ROWS] = { 0 };
+	unsigned chunks = 0;
+	for (int i = 0; i < nruns; i++) {
+		int y = runs[i].y, x0 = runs[i].x0, n = runs[i].n;
+		size_t base = (size_t)y * TB_QUAD_W + (size_t)x0;
+		uint32_t *dp = pl->dst + base, *zp = pl->z + base;
+		const uint8_t *tp = pl->dtag + base;
+		__m256i r = _mm256_add_epi32(
+			_mm256_set1_epi32((int)at(&f[0], x0, y)), off[0]);
+		__m256i g = _mm256_add_epi32(
+			_mm256_set1_epi32((int)at(&f[1], x0, y)), off[1]);
+		__m256i b = _mm256_add_epi32(
+			_mm256_set1_epi32((int)at(&f[2], x0, y)), off[2]);
+		__m256i z0 = _mm256_set1_epi64x((long long)at(&f[3], x0, y));
+		__m256i ze = _mm256_add_epi64(z0, zoff_e);
+		__m256i zo = _mm256_add_epi64(z0, zoff_o);
+		int c = x0 % TB_IPE_COLS;
+		uint64_t *a = &acc[y & 3];
+		size_t room = plane - base;
+		for (int k = 0; k < n; k += 8) {
+			__m256i valid = _mm256_cmpgt_epi32(
+				_mm256_set1_epi32(n - k), lane);
+			bool whole = (size_t)k + 8 <= room;
+			__m256i sv = _mm256_or_si256(
+				_mm256_or_si256(
+					_mm256_and_si256(clamp24(r), rmask),
+					_mm256_and_si256(
+						_mm256_srli_epi32(clamp24(g), 8),
+						gmask)),
+				_mm256_srli_epi32(clamp24(b), 16));
+			__m256i zv = _mm256_blend_epi32(
+				depth4(ze, zclamp),
+				_mm256_slli_epi64(depth4(zo, zclamp), 32), 0xaa);
+			__m256i d, zold, ok = valid;
+			uint64_t t8 = 0;
+			if (whole) {
+				d = _mm256_loadu_si256((const __m256i *)(dp + k));
+				zold = _mm256_loadu_si256(
+					(const __m256i *)(zp + k));
+				if (clip)
+					memcpy(&t8, tp + k, 8);
+			} else {
+				d = _mm256_maskload_epi32((const int *)(dp + k),
+							  valid);
+				zold = _mm256_maskload_epi32(
+					(const int *)(zp + k), valid);
+				for (size_t j = 0; clip && j < room - (size_t)k;
+				     j++)
+					t8 |= (uint64_t)tp[k + j] << (8 * j);
+			}
+			if (clip) {
+				__m256i t = _mm256_cvtepu8_epi32(
+					_mm_cvtsi64_si128((long long)t8));
+				ok = _mm256_and_si256(ok,
+						      _mm256_cmpeq_epi32(t, wid));
+			}
+			/* unsigned compares: zv <= zold is max(zv, zold) ==
+			 * zold; zv < zold is not zold <= zv */
+			__m256i mx = _mm256_max_epu32(zv, zold);
+			if (zt == ZT_LEQUAL)
+				ok = _mm256_and_si256(
+					ok, _mm256_cmpeq_epi32(mx, zold));
+			else
+				ok = _mm256_andnot_si256(
+					_mm256_cmpeq_epi32(mx, zv), ok);
+			__m256i dn = _mm256_blendv_epi8(d, sv, ok);
+			__m256i zn = _mm256_blendv_epi8(zold, zv, ok);
+			if (whole) {
+				_mm256_storeu_si256((__m256i *)(dp + k), dn);
+				if (we_z)
+					_mm256_storeu_si256(
+						(__m256i *)(zp + k), zn);
+			} else {
+				_mm256_maskstore_epi32((int *)(dp + k), valid,
+						       dn);
+				if (we_z)
+					_mm256_maskstore_epi32(
+						(int *)(zp + k), valid, zn);
+			}
+			unsigned m = (unsigned)_mm256_movemask_ps(
+				_mm256_castsi256_ps(ok));
+			*a += col_bits[c][m];
+			c += 8 % TB_IPE_COLS; /* the next chunk's column */
+			c -= c >= TB_IPE_COLS ? TB_IPE_COLS : 0;
+			if (++chunks == COL_CHUNKS_MAX) {
+				col_flush(acc, written);
+				chunks = 0;
+			}
+			r = _mm256_add_epi32(r, step[0]);
+			g = _mm256_add_epi32(g, step[1]);
+			b = _mm256_add_epi32(b, step[2]);
+			ze = _mm256_add_epi64(ze, zstep);
+			zo = _mm256_add_epi64(zo, zstep);
+		}
+	}
+	col_flush(acc, written);
+}
+
+#define POLY8_FN(name, clip, zt, we_z, zclamp)                               \
+	static AVX2 void name(const struct tb_pl *pl, const tb_linfn f[4],   \
+			      const struct pl_run *runs, int nruns,          \
+			      unsigned *written)                             \
+	{                                                                    \
+		poly8_body(pl, f, runs, nruns, zclamp, written, clip, zt,    \
+			   we_z);                                            \
+	}
+#define POLY8_Z(c, zt, zn)                                                   \
+	POLY8_FN(poly8_##c##_##zn##_w0_c0, c, zt, false, false)              \
+	POLY8_FN(poly8_##c##_##zn##_w1_c0, c, zt, true, false)               \
+	POLY8_FN(poly8_##c##_##zn##_w0_c1, c, zt, false, true)               \
+	POLY8_FN(poly8_##c##_##zn##_w1_c1, c, zt, true, true)
+POLY8_Z(0, ZT_LESS, less)
+POLY8_Z(1, ZT_LESS, less)
+POLY8_Z(0, ZT_LEQUAL, lequal)
+POLY8_Z(1, ZT_LEQUAL, lequal)
+
+/* [clip][LEQUAL][we_z][zclamp] */
+static const pl_poly_lin_fn poly8[2][2][2][2] = {
+	{ { { poly8_0_less_w0_c0, poly8_0_less_w0_c1 },
+	    { poly8_0_less_w1_c0, poly8_0_less_w1_c1 } },
+	  { { poly8_0_lequal_w0_c0, poly8_0_lequal_w0_c1 },
+	    { poly8_0_lequal_w1_c0, poly8_0_lequal_w1_c1 } } },
+	{ { { poly8_1_less_w0_c0, poly8_1_less_w0_c1 },
+	    { poly8_1_less_w1_c0, poly8_1_less_w1_c1 } },
+	  { { poly8_1_lequal_w0_c0, poly8_1_lequal_w0_c1 },
+	    { poly8_1_lequal_w1_c0, poly8_1_lequal_w1_c1 } } },
+};
+
+static bool have_avx2(void)
+{
+	__builtin_cpu_init();
+	if (!__builtin_cpu_supports("avx2"))
+		return false;
+	/* TITAN_SIMD=0: the scalar loops, to compare the two */
+	const char *s = getenv("TITAN_SIMD");
+	return !(s && strcmp(s, "0") == 0);
+}
+
+static pthread_once_t once = PTHREAD_ONCE_INIT;
+static bool avx2;
+
+static void simd_init(void)
+{
+	avx2 = have_avx2();
+	if (avx2)
+		col_bits_init();
+}
+
+pl_poly_lin_fn pl_poly_lin_simd(const struct tb_pl *pl, bool zclamp)
+{
+	pthread_once(&once, simd_init);
+	if (!avx2 || !pl_span_lin_choose(pl))
+		return NULL; /* the states pl_span.c's linear loops take */
+	return poly8[pl->clip_dst][pl->zfunc != TB_Z_LESS][pl->we_z][zclamp];
+}
+
+#else /* not x86-64 with GCC or Clang: the scalar loops */
+
+pl_poly_lin_fn pl_poly_lin_simd(const struct tb_pl *pl, bool zclamp)
+{
+	(void)pl;
+	(void)zclamp;
+	return NULL;
+}
+
+#endif
