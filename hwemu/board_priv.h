@@ -392,6 +392,15 @@ typedef void (*pl_span_fn)(const struct tb_pl *pl, size_t base, int col,
 			   int n, const uint32_t *s, uint32_t sconst,
 			   const uint32_t *z, unsigned cnt[TB_IPE_COLS]);
 pl_span_fn pl_span_choose(const struct tb_pl *pl, bool s_arr, bool z_arr);
+/* The same states for pixels anywhere, in order (a polyline segment's
+ * drawn pixels, a few per row): pixel k at word idx[k] of the planes, of
+ * IPE ipe[k], colour s[k], depth z[k]; one call for many rows. NULL
+ * where pl_span_choose(pl, true, true) is. */
+typedef void (*pl_scatter_fn)(const struct tb_pl *pl, const uint32_t *idx,
+			      const uint8_t *ipe, int n, const uint32_t *s,
+			      const uint32_t *z,
+			      unsigned written[TB_NUM_IPES]);
+pl_scatter_fn pl_scatter_choose(const struct tb_pl *pl);
 /* The same for the visibility-tested states with linear sources: the
  * colour of pixel k is bits 16-23 of r, g, b + k * ra, ga, ba (each in
  * [0, 2^24) over the run), its depth z + k * za >> 16 (in [0, 2^48)). */

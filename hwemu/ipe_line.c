@@ -18,6 +18,7 @@
  * does not give its exact endpoint rule or index scales.
  */
 #include "board_priv.h"
+#include "line_shade.h"
 
 static int64_t rd64(const uint32_t *w)
 {
@@ -141,11 +142,6 @@ bool line_row_span(const struct tb_exec *e, const struct line_seg *s, int y,
 	return true;
 }
 
-static uint32_t scale(uint32_t c, uint32_t i)
-{
-	return (c * i + 127) / 255;
-}
-
 bool line_pixel(const struct tb_exec *e, const struct line_seg *s, int x,
 		int y, uint32_t *colour, uint32_t *z)
 {
@@ -161,65 +157,7 @@ bool line_pixel(const struct tb_exec *e, const struct line_seg *s, int x,
 bool line_shade(const struct tb_exec *e, const struct line_vals *v,
 		uint32_t *colour, uint32_t *z)
 {
-	uint32_t flags = e->in->flags;
-	int64_t d = v->d, p0 = v->p0, p1 = v->p1;
-	*z = interp_depth(v->z);
-	if (flags & TB_POLYLINE_STYLE) {
-		uint32_t st = e->in->u.polyline.style;
-		uint32_t along = p0 > 0 ? (uint32_t)(p0 >> 16) : 0;
-		uint32_t k = (along + (st >> 8 & 0xff)) % (st >> 16 & 0xff);
-		if (table_at(&e->tab[1], k) == 0)
-			return false;
-	}
-	uint32_t r = interp_color(v->r);
-	uint32_t g = interp_color(v->g);
-	uint32_t b = interp_color(v->b);
-	if (TB_POLYLINE_STYLE_PSEUDO_OF(e->in->u.polyline.style)) {
-		/* 12-bit pseudo colour (§4.2): the table entry at r >> 12 */
-		int64_t i = v->r < 0 ? 0 : v->r >> 12;
-		uint32_t px = table_at(&e->tab[2], i > 4095 ? 4095 : (uint32_t)i);
-		r = px >> 16 & 0xff;
-		g = px >> 8 & 0xff;
-		b = px & 0xff;
-	}
-	uint32_t alpha = 0;
-	if (flags & (TB_POLYLINE_AA | TB_POLYLINE_DEPTHCUE)) {
-		uint32_t hi = (flags & TB_POLYLINE_DEPTHCUE) ? *z >> 24 : 0;
-		uint32_t lo = 0;
-		if ((flags & TB_POLYLINE_AA) && (flags & TB_POLYLINE_OUTLINE)) {
-			/* Figure 11: the two edge functions of a corner */
-			int64_t q = p0 < p1 ? p0 : p1, dist;
-			if (d >= 0 && q >= 0)
-				dist = d < q ? d : q;
-			else if (d < 0 && q < 0)
-				dist = -d > -q ? -d : -q;
-			else if (d < 0)
-				dist = -d;
-			else
-				return false; /* the adjacent edge's pixel */
-			int64_t idx = dist >> 12;
-			lo = idx > 255 ? 255 : (uint32_t)idx;
-		} else if (flags & TB_POLYLINE_AA) {
-			int64_t dist = mag(d);
-			int64_t end = p0 < p1 ? p0 : p1;
-			if (end < 0) { /* endpoint region */
-				int64_t a = dist, c = -end;
-				int64_t mx = a > c ? a : c, mn = a > c ? c : a;
-				dist = mx + (mn >> 2) + (mn >> 3);
-			}
-			int64_t idx = dist >> 12;
-			lo = idx > 255 ? 255 : (uint32_t)idx;
-		}
-		uint32_t in = table_at(&e->tab[0], hi << 8 | lo) & 0xff;
-		if (in == 0 && (flags & TB_POLYLINE_AA))
-			return false; /* outside the filter */
-		r = scale(r, in);
-		g = scale(g, in);
-		b = scale(b, in);
-		alpha = in;
-	}
-	*colour = r << 16 | g << 8 | b;
-	if (flags & TB_POLYLINE_AA_ALPHA)
-		*colour |= alpha << 24;
-	return true;
+	return line_shade_k(e, v, colour, z, e->in->flags,
+			    TB_POLYLINE_STYLE_PSEUDO_OF(e->in->u.polyline.style)
+				    != 0);
 }

@@ -230,6 +230,70 @@ pl_span_fn pl_span_choose(const struct tb_pl *pl, bool s_arr, bool z_arr)
 	return s_arr ? span_clip_w1_s1_z0 : span_clip_w1_s0_z0;
 }
 
+/* Scattered pixels: the span loops' pixel logic, one pixel at a time. */
+static inline __attribute__((always_inline)) void
+scatter_body(const struct tb_pl *pl, const uint32_t *idx, const uint8_t *ipe,
+	     int n, const uint32_t *s, const uint32_t *z,
+	     unsigned written[TB_NUM_IPES], bool clip, enum zt zt, bool we_z)
+{
+	uint32_t *dst = pl->dst, *zpl = pl->z;
+	const uint8_t *tags = pl->dtag;
+	uint8_t wid = pl->wid;
+	for (int k = 0; k < n; k++) {
+		uint32_t i = idx[k];
+		bool ok;
+		if (zt == ZT_NONE) {
+			ok = !clip || tags[i] == wid;
+			if (ok) {
+				dst[i] = s[k];
+				if (we_z)
+					zpl[i] = z[k];
+			}
+		} else {
+			ok = pixel_z(dst + i, tags + i, zpl + i, wid, s[k], z[k],
+				     clip, zt, we_z);
+		}
+		written[ipe[k]] += ok;
+	}
+}
+
+#define SCATTER_FN(name, clip, zt, we_z)                                     \
+	static void name(const struct tb_pl *pl, const uint32_t *idx,        \
+			 const uint8_t *ipe, int n, const uint32_t *s,       \
+			 const uint32_t *z, unsigned written[TB_NUM_IPES])   \
+	{                                                                    \
+		scatter_body(pl, idx, ipe, n, s, z, written, clip, zt, we_z); \
+	}
+SCATTER_FN(scatter_0_less_w0, false, ZT_LESS, false)
+SCATTER_FN(scatter_0_less_w1, false, ZT_LESS, true)
+SCATTER_FN(scatter_1_less_w0, true, ZT_LESS, false)
+SCATTER_FN(scatter_1_less_w1, true, ZT_LESS, true)
+SCATTER_FN(scatter_0_lequal_w0, false, ZT_LEQUAL, false)
+SCATTER_FN(scatter_0_lequal_w1, false, ZT_LEQUAL, true)
+SCATTER_FN(scatter_1_lequal_w0, true, ZT_LEQUAL, false)
+SCATTER_FN(scatter_1_lequal_w1, true, ZT_LEQUAL, true)
+SCATTER_FN(scatter_clip_w0, true, ZT_NONE, false)
+SCATTER_FN(scatter_clip_w1, true, ZT_NONE, true)
+
+/* [clip][LEQUAL][we_z] */
+static const pl_scatter_fn scatter_z[2][2][2] = {
+	{ { scatter_0_less_w0, scatter_0_less_w1 },
+	  { scatter_0_lequal_w0, scatter_0_lequal_w1 } },
+	{ { scatter_1_less_w0, scatter_1_less_w1 },
+	  { scatter_1_lequal_w0, scatter_1_lequal_w1 } },
+};
+
+pl_scatter_fn pl_scatter_choose(const struct tb_pl *pl)
+{
+	if (!pl_span_choose(pl, true, true))
+		return NULL;
+	if (pl->ztest)
+		return scatter_z[pl->clip_dst][pl->zfunc != TB_Z_LESS]
+				[pl->we_z];
+	/* no visibility test: pl_span_choose took it for the clip mask */
+	return pl->we_z ? scatter_clip_w1 : scatter_clip_w0;
+}
+
 /* Linear sources (pl_lin_src): the ISA 1 polygon's colour and depth made
  * pixel by pixel inside the pixel-logic loop, with no arrays between
  * them: for the Table 1 state (shaded, z-buffered, clipped) the run's

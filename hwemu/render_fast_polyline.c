@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include "board_priv.h"
+#include "line_shade.h"
 
 static inline int64_t eval(const tb_linfn *f, int x, int y)
 {
@@ -132,13 +133,82 @@ static void flush_run(const struct tb_pl *pl, pl_span_fn span, int x0,
 		pl_row(pl, x, y, n, colour + k0, 0, NULL, depth + k0, cnt);
 }
 
-static void segment(struct tb_exec *e, const struct line_seg *s,
-		    pl_span_fn span, struct pce_acc *acc, struct run_counts *rc)
+/* A segment's drawn pixels gathered for one pixel-logic call (a row of a
+ * thin line is a pixel or two: a call per row was most of its cost). */
+#define GATHER_MAX 2048
+
+struct gathered {
+	uint32_t idx[GATHER_MAX], colour[GATHER_MAX], depth[GATHER_MAX];
+	uint8_t ipe[GATHER_MAX];
+	int n;
+};
+
+static inline __attribute__((always_inline)) void
+segment_gather(struct tb_exec *e, const struct line_seg *s,
+	       pl_scatter_fn scatter, struct pce_acc *acc,
+	       struct run_counts *rc, uint32_t flags, bool pseudo)
 {
 	const struct tb_pl *pl = &e->pl;
-	uint32_t colour[TB_QUAD_W], depth[TB_QUAD_W];
+	struct gathered g;
+	g.n = 0;
+	struct band_rows br;
+	band_start(e, s, s->bbox.y, &br);
+	int64_t bl = s->bbox.x, bh = s->bbox.x + s->bbox.w - 1;
+	for (int y = s->bbox.y; y < s->bbox.y + s->bbox.h; y++) {
+		int x0, x1;
+		if (!band_span(&br, y, bl, bh, &x0, &x1))
+			continue;
+		int n = x1 - x0 + 1, j = (y & 3) * TB_IPE_COLS;
+		if (g.n + n > GATHER_MAX) {
+			scatter(pl, g.idx, g.ipe, g.n, g.colour, g.depth,
+				acc->written);
+			g.n = 0;
+		}
+		run_count(rc, y, x0, n);
+		struct line_vals v = {
+			eval(&s->d, x0, y), eval(&s->p0, x0, y),
+			eval(&s->p1, x0, y), eval(&s->r, x0, y),
+			eval(&s->g, x0, y), eval(&s->b, x0, y),
+			eval(&s->z, x0, y)
+		};
+		uint32_t i = (uint32_t)y * TB_QUAD_W + (uint32_t)x0;
+		int col = x0 % TB_IPE_COLS;
+		for (int k = 0; k < n; k++, i++) {
+			if (line_shade_k(e, &v, &g.colour[g.n], &g.depth[g.n],
+					 flags, pseudo)) {
+				acc->drawn[j + col]++;
+				g.idx[g.n] = i;
+				g.ipe[g.n++] = (uint8_t)(j + col);
+			}
+			if (++col == TB_IPE_COLS)
+				col = 0;
+			v.d += s->d.a;
+			v.p0 += s->p0.a;
+			v.p1 += s->p1.a;
+			v.r += s->r.a;
+			v.g += s->g.a;
+			v.b += s->b.a;
+			v.z += s->z.a;
+		}
+	}
+	if (g.n)
+		scatter(pl, g.idx, g.ipe, g.n, g.colour, g.depth, acc->written);
+}
+
+static inline __attribute__((always_inline)) void
+segment_k(struct tb_exec *e, const struct line_seg *s, pl_span_fn span,
+	  struct pce_acc *acc, struct run_counts *rc, uint32_t flags,
+	  bool pseudo)
+{
+	const struct tb_pl *pl = &e->pl;
 	if (s->bbox.w <= 0 || s->bbox.h <= 0)
 		return;
+	pl_scatter_fn scatter = span ? pl_scatter_choose(pl) : NULL;
+	if (scatter) {
+		segment_gather(e, s, scatter, acc, rc, flags, pseudo);
+		return;
+	}
+	uint32_t colour[TB_QUAD_W], depth[TB_QUAD_W];
 	struct band_rows br;
 	band_start(e, s, s->bbox.y, &br);
 	int64_t bl = s->bbox.x, bh = s->bbox.x + s->bbox.w - 1;
@@ -157,7 +227,8 @@ static void segment(struct tb_exec *e, const struct line_seg *s,
 		};
 		int col = x0 % TB_IPE_COLS, k0 = -1;
 		for (int k = 0; k < n; k++) {
-			if (line_shade(e, &v, &colour[k], &depth[k])) {
+			if (line_shade_k(e, &v, &colour[k], &depth[k], flags,
+					 pseudo)) {
 				acc->drawn[j + col]++;
 				if (k0 < 0)
 					k0 = k;
@@ -181,6 +252,48 @@ static void segment(struct tb_exec *e, const struct line_seg *s,
 	}
 }
 
+/* The flags line_shade_k tests, and the sets compiled on their own: the
+ * depth-cued and the depth-cued anti-aliased polylines of Table 1, and
+ * plain and anti-aliased ones; any other set tests its flags per pixel. */
+#define SHADE_FLAGS                                                          \
+	(TB_POLYLINE_STYLE | TB_POLYLINE_AA | TB_POLYLINE_DEPTHCUE |          \
+	 TB_POLYLINE_OUTLINE | TB_POLYLINE_AA_ALPHA)
+typedef void (*segment_fn)(struct tb_exec *e, const struct line_seg *s,
+			   pl_span_fn span, struct pce_acc *acc,
+			   struct run_counts *rc);
+#define SEGMENT_FN(name, flags)                                              \
+	static void name(struct tb_exec *e, const struct line_seg *s,        \
+			 pl_span_fn span, struct pce_acc *acc,               \
+			 struct run_counts *rc)                              \
+	{                                                                    \
+		segment_k(e, s, span, acc, rc, flags, false);                \
+	}
+SEGMENT_FN(segment_plain, 0)
+SEGMENT_FN(segment_depthcue, TB_POLYLINE_DEPTHCUE)
+SEGMENT_FN(segment_aa, TB_POLYLINE_AA)
+SEGMENT_FN(segment_aa_depthcue, TB_POLYLINE_AA | TB_POLYLINE_DEPTHCUE)
+
+static void segment_any(struct tb_exec *e, const struct line_seg *s,
+			pl_span_fn span, struct pce_acc *acc,
+			struct run_counts *rc)
+{
+	segment_k(e, s, span, acc, rc, e->in->flags,
+		  TB_POLYLINE_STYLE_PSEUDO_OF(e->in->u.polyline.style) != 0);
+}
+
+static segment_fn segment_for(const struct tb_instr *in)
+{
+	if (TB_POLYLINE_STYLE_PSEUDO_OF(in->u.polyline.style))
+		return segment_any;
+	switch (in->flags & SHADE_FLAGS) {
+	case 0: return segment_plain;
+	case TB_POLYLINE_DEPTHCUE: return segment_depthcue;
+	case TB_POLYLINE_AA: return segment_aa;
+	case TB_POLYLINE_AA | TB_POLYLINE_DEPTHCUE: return segment_aa_depthcue;
+	}
+	return segment_any;
+}
+
 void fast_polyline(struct tb_exec *e)
 {
 	const struct tb_instr *in = e->in;
@@ -189,6 +302,7 @@ void fast_polyline(struct tb_exec *e)
 	memset(&acc, 0, sizeof(acc));
 	memset(&rc, 0, sizeof(rc));
 	pl_span_fn span = pl_span_choose(&e->pl, true, true);
+	segment_fn segment = segment_for(in);
 	for (uint32_t k = 0; k < in->u.polyline.n; k++) {
 		struct line_seg s;
 		line_seg_read(in->u.polyline.seg +
