@@ -206,6 +206,8 @@ static bool start_thread(tb_board *b)
 		en->inline_only = true;
 		return false;
 	}
+	/* named, so that top -H and perf tell the board from the server */
+	pthread_setname_np(en->thread, "titan-engine");
 	en->started = true;
 	return true;
 }

@@ -22,6 +22,10 @@
 #include <stdint.h>
 #include <string.h>
 
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
+
 #include "board_priv.h"
 
 /* Host time the timing generator catches up on in refresh events; a
@@ -125,16 +129,64 @@ uint64_t tb_video_frame_count(const tb_board *board)
 	return board->video.frames;
 }
 
+/* n bytes from s to d past the host's cache (the caller fences): the
+ * display buffer is read again only by the monitor's scan-out, and a
+ * full-frame post copy at every refresh through the cache evicted the
+ * pixels and depths the engine draws into next. */
+static void copy_streamed(void *d, const void *s, size_t n, bool stream)
+{
+#ifdef __SSE2__
+	uint8_t *dp = d;
+	const uint8_t *sp = s;
+	size_t k = 0;
+	if (!stream || ((uintptr_t)dp & 15)) {
+		memcpy(d, s, n);
+		return;
+	}
+	for (; k + 64 <= n; k += 64) {
+		__m128i a = _mm_loadu_si128((const __m128i *)(sp + k));
+		__m128i b = _mm_loadu_si128((const __m128i *)(sp + k + 16));
+		__m128i c = _mm_loadu_si128((const __m128i *)(sp + k + 32));
+		__m128i e = _mm_loadu_si128((const __m128i *)(sp + k + 48));
+		_mm_stream_si128((__m128i *)(dp + k), a);
+		_mm_stream_si128((__m128i *)(dp + k + 16), b);
+		_mm_stream_si128((__m128i *)(dp + k + 32), c);
+		_mm_stream_si128((__m128i *)(dp + k + 48), e);
+	}
+	memcpy(dp + k, sp + k, n - k);
+#else
+	memcpy(d, s, n);
+#endif
+}
+
 static void copy_rows(tb_board *b, const struct tb_plane *src, int sx, int sy,
 		      int dx, int dy, int w, int r0, int r1)
 {
 	struct tb_plane disp = pixmem_display(&b->pm);
-	for (int r = r0; r < r1; r++) {
-		size_t so = (size_t)(sy + r) * TB_QUAD_W + (size_t)sx;
-		size_t d = (size_t)(dy + r) * TB_QUAD_W + (size_t)dx;
-		memcpy(disp.data + d, src->data + so, (size_t)w * 4);
-		memcpy(disp.tags + d, src->tags + so, (size_t)w);
+	/* a window's few rows (a DBE swap's) stay in the cache */
+	bool stream = (uint64_t)w * (uint64_t)(r1 - r0) * 4 >= (64u << 10);
+	if (sx == 0 && dx == 0 && sy == dy && w == TB_QUAD_W) {
+		/* whole rows: one run of words in each plane */
+		size_t o = (size_t)(sy + r0) * TB_QUAD_W;
+		size_t n = (size_t)(r1 - r0) * TB_QUAD_W;
+		if (r1 > r0) {
+			copy_streamed(disp.data + o, src->data + o, n * 4, stream);
+			copy_streamed(disp.tags + o, src->tags + o, n, stream);
+		}
+	} else {
+		for (int r = r0; r < r1; r++) {
+			size_t so = (size_t)(sy + r) * TB_QUAD_W + (size_t)sx;
+			size_t d = (size_t)(dy + r) * TB_QUAD_W + (size_t)dx;
+			copy_streamed(disp.data + d, src->data + so,
+				      (size_t)w * 4, stream);
+			copy_streamed(disp.tags + d, src->tags + so,
+				      (size_t)w, stream);
+		}
 	}
+#ifdef __SSE2__
+	if (stream)
+		_mm_sfence(); /* the streamed stores before what reads them */
+#endif
 }
 
 static void charge_post_copy(tb_board *b, int dx, int dy, int w, int h,
