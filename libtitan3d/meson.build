@@ -2,12 +2,18 @@
 # §5 one stage per file. The stages without X (t3d_core) are a static
 # library the unit tests link; the shared library adds the protocol and
 # the API and needs libX11 and libXext.
+# -ffp-contract=off: every product and sum rounded on its own, as written,
+# whatever the target (no fused multiply-adds on an FMA machine), so the
+# packets' bits do not depend on the compiler's choices (the SSE2 paths of
+# t3d_pipe.h and t3d_setup.c give the scalar code's bits only so)
+t3d_c_args = cc.get_supported_arguments(['-ffp-contract=off'])
 t3d_core = static_library('t3d_core',
   't3d_matrix.c',
   't3d_light.c',
   't3d_clip.c',
   't3d_setup.c',
   't3d_pack.c',
+  c_args : t3d_c_args,
   dependencies : [hwemu_dep, m_dep],
   pic : true,
 )
@@ -41,6 +47,7 @@ if x11_t3d.found() and xext_t3d.found()
     't3d_csg.c',
     't3d_radiosity.c',
     link_whole : t3d_core,
+    c_args : t3d_c_args,
     include_directories : include_directories('../proto'),
     dependencies : [hwemu_dep, m_dep, x11_t3d, xext_t3d],
     link_args : ['-Wl,--version-script=' + t3d_map],

@@ -23,16 +23,6 @@ static double plane_dist(const double c[4], int k)
 	}
 }
 
-unsigned t3d_clip_code(const double c[4])
-{
-	unsigned code = 0;
-
-	for (int k = 0; k < 6; k++)
-		if (!(plane_dist(c, k) >= 0))
-			code |= 1u << k;
-	return code;
-}
-
 static void lerp(t3d_cvert *out, const t3d_cvert *a, const t3d_cvert *b,
 		 double t)
 {

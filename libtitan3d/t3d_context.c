@@ -222,7 +222,7 @@ int t3d_flush(t3d_context *ctx)
 	return ctx->err;
 }
 
-int t3d_maybe_flush(t3d_context *ctx)
+int t3d_flush_full(t3d_context *ctx)
 {
 	if (t3d_pack_bytes(&ctx->pk) < T3D_BATCH_BYTES)
 		return T3D_OK;

@@ -42,6 +42,7 @@ struct t3d_context {
 	t3d_light_model light;
 	t3d_surface mat;
 	bool lighting;
+	t3d_light_cache light_cache; /* directional lights' unit vectors */
 
 	/* current vertex attributes */
 	double color[3], normal[3];
@@ -146,7 +147,14 @@ void t3d_mp_copy(t3d_context *ctx, uint32_t src, uint32_t dst);
 int t3d_fail(t3d_context *ctx, int code, const char *fmt, ...)
 	__attribute__((format(printf, 3, 4)));
 /* sends the packed buffer when it has grown past T3D_BATCH_BYTES */
-int t3d_maybe_flush(t3d_context *ctx);
+int t3d_flush_full(t3d_context *ctx);
+/* inline: every vertex asks */
+static inline int t3d_maybe_flush(t3d_context *ctx)
+{
+	if (t3d_pack_bytes(&ctx->pk) < T3D_BATCH_BYTES)
+		return T3D_OK;
+	return t3d_flush_full(ctx);
+}
 /* loads the depth-cue/filter table if its parameters changed */
 int t3d_linetab_load(t3d_context *ctx);
 /* loads the 2D lookup table again if the x^2+y^2 table overwrote it */

@@ -159,16 +159,6 @@ bool t3d_mat_look_at(double m[16], const double eye[3],
 	return true;
 }
 
-void t3d_mat_apply(const double m[16], const double in[4], double out[4])
-{
-	double r[4];
-
-	for (int row = 0; row < 4; row++)
-		r[row] = m[row] * in[0] + m[4 + row] * in[1] +
-			 m[8 + row] * in[2] + m[12 + row] * in[3];
-	memcpy(out, r, sizeof(r));
-}
-
 bool t3d_mat_normal_matrix(const double m[16], double n[9])
 {
 	/* a[i][j] = m[j * 4 + i]; the inverse transpose is the cofactor
@@ -202,11 +192,6 @@ void t3d_mstack_init(t3d_mstack *s)
 {
 	s->top = 0;
 	t3d_mat_identity(s->m[0]);
-}
-
-double *t3d_mstack_top(t3d_mstack *s)
-{
-	return s->m[s->top];
 }
 
 bool t3d_mstack_push(t3d_mstack *s)

@@ -189,12 +189,6 @@ void t3d_pack_table(t3d_packer *p, enum tb_table_kind kind, uint32_t slot,
 	tb_emit_table_load(&p->cb, kind, slot, quad, x, y, off);
 }
 
-size_t t3d_pack_bytes(const t3d_packer *p)
-{
-	return p->cb.ncmd * 4 + p->cb.ndata +
-	       (size_t)p->nsegs * TB_POLYLINE_SEG_WORDS * 4;
-}
-
 int64_t t3d_linfn_eval(const tb_linfn *f, int x, int y, int frac)
 {
 	__extension__ typedef __int128 i128;

@@ -15,6 +15,14 @@
 #include "titan/cmdbuf.h"
 #include "titan/isa.h"
 
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
+
+/* before the short fixed loops of the per-vertex path (channels, rows,
+ * lights), which -O2 leaves rolled: their overhead was most of the work */
+#define T3D_UNROLL _Pragma("GCC unroll 8")
+
 /* ---- t3d_matrix.c: 4x4 matrices, column-major (m[col * 4 + row]) ---- */
 
 #define T3D_STACK_DEPTH 32
@@ -34,8 +42,37 @@ bool t3d_mat_ortho(double m[16], double l, double r, double b, double t,
 		   double n, double f);
 bool t3d_mat_look_at(double m[16], const double eye[3],
 		     const double center[3], const double up[3]);
-/* out = m * in for a homogeneous point */
-void t3d_mat_apply(const double m[16], const double in[4], double out[4]);
+/* out = m * in for a homogeneous point (out may alias in); inline, as
+ * every vertex goes through it twice */
+static inline void t3d_mat_apply(const double m[16], const double in[4],
+				 double out[4])
+{
+#ifdef __SSE2__
+	/* rows 0-1 and 2-3 two at a time: per row the same products summed
+	 * in the same order as the loop below, so the same bits */
+	__m128d x = _mm_set1_pd(in[0]), y = _mm_set1_pd(in[1]);
+	__m128d z = _mm_set1_pd(in[2]), w = _mm_set1_pd(in[3]);
+	__m128d r[2];
+	for (int h = 0; h < 2; h++)
+		r[h] = _mm_add_pd(_mm_add_pd(_mm_add_pd(
+			_mm_mul_pd(_mm_loadu_pd(m + 2 * h), x),
+			_mm_mul_pd(_mm_loadu_pd(m + 4 + 2 * h), y)),
+			_mm_mul_pd(_mm_loadu_pd(m + 8 + 2 * h), z)),
+			_mm_mul_pd(_mm_loadu_pd(m + 12 + 2 * h), w));
+	_mm_storeu_pd(out, r[0]);
+	_mm_storeu_pd(out + 2, r[1]);
+#else
+	double r[4];
+
+	T3D_UNROLL
+	for (int row = 0; row < 4; row++)
+		r[row] = m[row] * in[0] + m[4 + row] * in[1] +
+			 m[8 + row] * in[2] + m[12 + row] * in[3];
+	T3D_UNROLL
+	for (int row = 0; row < 4; row++)
+		out[row] = r[row];
+#endif
+}
 /* the inverse transpose of m's upper 3x3 (row-major n[row * 3 + col]),
  * which carries normals into eye space; false when m is singular */
 bool t3d_mat_normal_matrix(const double m[16], double n[9]);
@@ -46,7 +83,10 @@ typedef struct t3d_mstack {
 } t3d_mstack;
 
 void t3d_mstack_init(t3d_mstack *s);
-double *t3d_mstack_top(t3d_mstack *s);
+static inline double *t3d_mstack_top(t3d_mstack *s)
+{
+	return s->m[s->top];
+}
 bool t3d_mstack_push(t3d_mstack *s); /* false when full */
 bool t3d_mstack_pop(t3d_mstack *s);  /* false when at the bottom */
 
@@ -80,6 +120,21 @@ void t3d_lighting_init(t3d_light_model *l, t3d_surface *m);
 void t3d_light_vertex(const t3d_light_model *l, const t3d_surface *m,
 		      const double p[3], const double n[3], double rgb[3]);
 
+/* What t3d_light_vertex derives from a light alone, kept between vertices:
+ * a directional light's unit vector, remade when the bytes of its pos
+ * differ from the copy it was made from (so any writer of the lights
+ * keeps it right). Zeroed memory is an empty cache. */
+typedef struct t3d_light_cache {
+	double pos[T3D_MAX_LIGHTS][3]; /* the light's pos it was made from */
+	double dir[T3D_MAX_LIGHTS][3];
+	signed char state[T3D_MAX_LIGHTS]; /* 0 none, 1 made, -1 no length */
+} t3d_light_cache;
+
+/* t3d_light_vertex with the cache (NULL: none); the same colours */
+void t3d_light_vertex_cached(const t3d_light_model *l, const t3d_surface *m,
+			     t3d_light_cache *cache, const double p[3],
+			     const double n[3], double rgb[3]);
+
 /* ---- t3d_clip.c: the view volume -w <= x, y, z <= w ---- */
 
 typedef struct t3d_cvert {
@@ -92,8 +147,16 @@ typedef struct t3d_cvert {
 #define T3D_CLIP_MAX_VERTS 16 /* a quad clipped by six planes: 10 */
 
 /* bit k set when the point is outside plane k: -x, +x, -y, +y, -z (near),
- * +z (far) */
-unsigned t3d_clip_code(const double c[4]);
+ * +z (far); a NaN distance is outside */
+static inline unsigned t3d_clip_code(const double c[4])
+{
+	return (unsigned)!(c[3] + c[0] >= 0) |
+	       (unsigned)!(c[3] - c[0] >= 0) << 1 |
+	       (unsigned)!(c[3] + c[1] >= 0) << 2 |
+	       (unsigned)!(c[3] - c[1] >= 0) << 3 |
+	       (unsigned)!(c[3] + c[2] >= 0) << 4 |
+	       (unsigned)!(c[3] - c[2] >= 0) << 5;
+}
 /* Sutherland-Hodgman against the planes in codes; in has n <= 4 vertices,
  * out room for T3D_CLIP_MAX_VERTS; returns the output count (0: gone). */
 int t3d_clip_polygon(const t3d_cvert *in, int n, t3d_cvert *out);
@@ -236,8 +299,12 @@ void t3d_pack_copy_to_window(t3d_packer *p, uint32_t src, uint32_t window,
 void t3d_pack_table(t3d_packer *p, enum tb_table_kind kind, uint32_t slot,
 		    int quad, int x, int y, const uint32_t *entries,
 		    size_t n);
-/* bytes a submission of the buffer would carry */
-size_t t3d_pack_bytes(const t3d_packer *p);
+/* bytes a submission of the buffer would carry (inline: asked per vertex) */
+static inline size_t t3d_pack_bytes(const t3d_packer *p)
+{
+	return p->cb.ncmd * 4 + p->cb.ndata +
+	       (size_t)p->nsegs * TB_POLYLINE_SEG_WORDS * 4;
+}
 
 /* Evaluates a packed linear function at a pixel as the board does:
  * (a x + b y + c) >> frac (floor). For tests and read-back checks. */

@@ -141,10 +141,8 @@ static void z_offset(const t3d_context *ctx, t3d_poly_setup *s)
 				   ((int64_t)1 << (32 + TB_Z_FRAC)) - 1 - s->z.c };
 }
 
-static void triangle(t3d_context *ctx, const t3d_svert *a,
-		     const t3d_svert *b, const t3d_svert *c)
+static void triangle(t3d_context *ctx, const t3d_svert v[3])
 {
-	t3d_svert v[3] = { *a, *b, *c };
 	t3d_poly_setup s;
 
 	if (ctx->tex_slot == T3D_SUMMED_AREA && ctx->sa_pass == T3D_SA_UV) {
@@ -279,8 +277,13 @@ static void fill(t3d_context *ctx, const t3d_cvert *in, int n)
 		ctx->n_quad++;
 		return;
 	}
-	for (int i = 1; i + 1 < n; i++)
-		triangle(ctx, &s[0], &s[i], &s[i + 1]);
+	/* the fan s[0], s[i], s[i + 1]: s[i - 1] is done with, so the
+	 * first vertex goes there and the three are consecutive */
+	triangle(ctx, s);
+	for (int i = 2; i + 1 < n; i++) {
+		s[i - 1] = s[0];
+		triangle(ctx, &s[i - 1]);
+	}
 }
 
 /* Anti-aliased outlines (§4.2, Figure 11) of a polygon inside the view
@@ -416,15 +419,36 @@ static void shade(t3d_context *ctx, const double eye[4], double rgb[3])
 		ctx->normal_dirty = false;
 	}
 	const double *m = ctx->normal_m, *n = ctx->normal;
-	double ne[3], p[3];
+	double ne[3], p[3] = { eye[0], eye[1], eye[2] };
+	T3D_UNROLL
 	for (int i = 0; i < 3; i++)
 		ne[i] = m[i * 3] * n[0] + m[i * 3 + 1] * n[1] + m[i * 3 + 2] * n[2];
+	/* x / 1 is x: an affine model view leaves nothing to divide */
 	double w = eye[3] != 0 ? eye[3] : 1;
-	for (int i = 0; i < 3; i++)
-		p[i] = eye[i] / w;
-	t3d_light_vertex(&ctx->light, &ctx->mat, p, ne, rgb);
+	if (w != 1)
+		for (int i = 0; i < 3; i++)
+			p[i] = eye[i] / w;
+	t3d_light_vertex_cached(&ctx->light, &ctx->mat, &ctx->light_cache, p,
+				ne, rgb);
 }
 
+/* where t3d_vertex3f builds the vertex: the primitives that collect
+ * their vertices in ctx->v take it in place (no copy), the others from
+ * tmp */
+static t3d_cvert *vertex_slot(t3d_context *ctx, t3d_cvert *tmp)
+{
+	switch (ctx->prim) {
+	case T3D_TRIANGLES:
+	case T3D_QUADS:
+	case T3D_QUAD_STRIP:
+	case T3D_LINES:
+		return &ctx->v[ctx->nv];
+	default:
+		return tmp;
+	}
+}
+
+/* v is vertex_slot's */
 static void assemble(t3d_context *ctx, const t3d_cvert *v)
 {
 	long i = ctx->count++;
@@ -433,7 +457,7 @@ static void assemble(t3d_context *ctx, const t3d_cvert *v)
 	case T3D_TRIANGLES:
 	case T3D_QUADS: {
 		int need = ctx->prim == T3D_TRIANGLES ? 3 : 4;
-		ctx->v[ctx->nv++] = *v;
+		ctx->nv++;
 		if (ctx->nv == need) {
 			polygon(ctx, ctx->v, need);
 			ctx->nv = 0;
@@ -466,7 +490,7 @@ static void assemble(t3d_context *ctx, const t3d_cvert *v)
 		ctx->v[0] = *v;
 		break;
 	case T3D_QUAD_STRIP:
-		ctx->v[ctx->nv++] = *v;
+		ctx->nv++;
 		if (ctx->nv == 4) {
 			t3d_cvert q[4] = { ctx->v[0], ctx->v[1], ctx->v[3],
 					   ctx->v[2] };
@@ -477,7 +501,7 @@ static void assemble(t3d_context *ctx, const t3d_cvert *v)
 		}
 		break;
 	case T3D_LINES:
-		ctx->v[ctx->nv++] = *v;
+		ctx->nv++;
 		if (ctx->nv == 2) {
 			segment(ctx, ctx->v[0], ctx->v[1], 0, NULL);
 			ctx->nv = 0;
@@ -496,26 +520,27 @@ static void assemble(t3d_context *ctx, const t3d_cvert *v)
 void t3d_vertex3f(t3d_context *ctx, double x, double y, double z)
 {
 	double obj[4] = { x, y, z, 1 }, eye[4];
-	t3d_cvert v;
+	t3d_cvert tmp;
 
 	if (!ctx->in_begin) {
 		t3d_fail(ctx, T3D_ESTATE, "t3d_vertex3f outside t3d_begin");
 		return;
 	}
+	t3d_cvert *v = vertex_slot(ctx, &tmp);
 	t3d_mat_apply(t3d_mstack_top(&ctx->stack[T3D_MODELVIEW]), obj, eye);
-	shade(ctx, eye, v.rgb);
-	v.alpha = ctx->alpha;
+	shade(ctx, eye, v->rgb);
+	v->alpha = ctx->alpha;
 	double size = ctx->lookup2d ? 255 : ctx->tex_slot == 0 ? 256 : 64;
-	v.uv[0] = ctx->texcoord[0] * size;
-	v.uv[1] = ctx->texcoord[1] * size;
+	v->uv[0] = ctx->texcoord[0] * size;
+	v->uv[1] = ctx->texcoord[1] * size;
 	if (ctx->tex_slot == T3D_SUMMED_AREA && !ctx->lookup2d) {
-		v.uv[0] = ctx->texcoord[0] * ctx->sat_w;
-		v.uv[1] = ctx->texcoord[1] * ctx->sat_h;
+		v->uv[0] = ctx->texcoord[0] * ctx->sat_w;
+		v->uv[1] = ctx->texcoord[1] * ctx->sat_h;
 	}
 	if (ctx->pseudo && ctx->tex_slot < 0 && !ctx->lookup2d)
-		v.uv[0] = ctx->index; /* the pseudo-colour index (§4.2) */
-	t3d_mat_apply(t3d_mstack_top(&ctx->stack[T3D_PROJECTION]), eye, v.clip);
-	assemble(ctx, &v);
+		v->uv[0] = ctx->index; /* the pseudo-colour index (§4.2) */
+	t3d_mat_apply(t3d_mstack_top(&ctx->stack[T3D_PROJECTION]), eye, v->clip);
+	assemble(ctx, v);
 	t3d_maybe_flush(ctx);
 }
 

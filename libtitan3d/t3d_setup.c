@@ -17,9 +17,109 @@
 
 #define COEF_CAP 281474976710656.0 /* 2^48 */
 
+/* llround, inline for the values the pipeline meets: below 2^52 in
+ * magnitude the conversion toward zero is exact and so is the fraction
+ * v - i, and a fraction of one half or more rounds away from zero as
+ * llround does (no v + 0.5, whose own rounding is wrong just below a
+ * half). Larger values and NaN go to llround itself. */
+static inline int64_t round_away(double v)
+{
+	if (!(fabs(v) < 4503599627370496.0)) /* 2^52 */
+		return llround(v);
+	int64_t i = (int64_t)v;
+	double f = v - (double)i;
+	return i + (f >= 0.5) - (f <= -0.5);
+}
+
+#ifdef __SSE2__
+/* round_away of both lanes, when both are below 2^51 in magnitude (false
+ * otherwise, NaN too: the caller then rounds them one by one). Adding
+ * 1.5 * 2^52 rounds to the nearest integer, ties to even, exactly; v - r
+ * is exact, and a tie that went toward zero (v - r = +1/2 with v > 0,
+ * -1/2 with v < 0) moves one away from it. The sum's bits less the
+ * constant's are the integer (two's complement); *rd, if asked for, the
+ * same integer as a double. */
+static inline __attribute__((always_inline))
+bool round_away2(__m128d v, __m128i *ri, __m128d *rd)
+{
+	const __m128d big = _mm_set1_pd(6755399441055744.0); /* 1.5 * 2^52 */
+	const __m128d lim = _mm_set1_pd(2251799813685248.0); /* 2^51 */
+	const __m128d zero = _mm_setzero_pd();
+	__m128d av = _mm_andnot_pd(_mm_set1_pd(-0.0), v);
+
+	if (_mm_movemask_pd(_mm_cmplt_pd(av, lim)) != 3)
+		return false;
+	__m128d t = _mm_add_pd(v, big);
+	__m128d r = _mm_sub_pd(t, big);
+	__m128d d = _mm_sub_pd(v, r);
+	__m128d up = _mm_and_pd(_mm_cmpeq_pd(d, _mm_set1_pd(0.5)),
+				_mm_cmpgt_pd(v, zero));
+	__m128d dn = _mm_and_pd(_mm_cmpeq_pd(d, _mm_set1_pd(-0.5)),
+				_mm_cmplt_pd(v, zero));
+	__m128i i = _mm_sub_epi64(_mm_castpd_si128(t), _mm_castpd_si128(big));
+	/* a true mask is -1 */
+	*ri = _mm_add_epi64(_mm_sub_epi64(i, _mm_castpd_si128(up)),
+			    _mm_castpd_si128(dn));
+	if (rd) {
+		const __m128d one = _mm_set1_pd(1.0);
+		*rd = _mm_sub_pd(_mm_add_pd(r, _mm_and_pd(up, one)),
+				 _mm_and_pd(dn, one));
+	}
+	return true;
+}
+
+/* both lanes of v clamped to [lo, hi] as v < lo ? lo : v > hi ? hi : v
+ * does it: MAXPD and MINPD return their second operand for a NaN, and
+ * for equal zeros, so the operand order keeps the C expression's -0 and
+ * NaN */
+static inline __attribute__((always_inline))
+__m128d clamp2(__m128d v, double lo, double hi)
+{
+	return _mm_min_pd(_mm_set1_pd(hi), _mm_max_pd(_mm_set1_pd(lo), v));
+}
+#endif
+
 void t3d_project(const t3d_vport *vp, const t3d_cvert *c, t3d_svert *s)
 {
 	double w = c->clip[3] > 1e-300 ? c->clip[3] : 1e-300;
+#ifdef __SSE2__
+	{
+		/* x and y side by side, each lane the scalar code's
+		 * operations below in the same order: 1 - yn is 1 + -yn */
+		__m128d n = _mm_div_pd(_mm_loadu_pd(c->clip), _mm_set1_pd(w));
+		n = _mm_xor_pd(n, _mm_set_pd(-0.0, 0.0));
+		__m128d a = _mm_mul_pd(_mm_add_pd(_mm_set1_pd(1.0), n),
+				       _mm_loadu_pd(&vp->w));
+		a = _mm_mul_pd(a, _mm_set1_pd(0.5));
+		a = _mm_sub_pd(_mm_add_pd(_mm_loadu_pd(&vp->x), a),
+			       _mm_set1_pd(0.5));
+		a = _mm_mul_pd(clamp2(a, -(1 << 20), 1 << 20),
+			       _mm_set1_pd(T3D_SUBPIXEL));
+		__m128i xy;
+		if (round_away2(a, &xy, NULL)) {
+			s->x = (int32_t)_mm_cvtsi128_si32(xy);
+			s->y = (int32_t)_mm_cvtsi128_si32(
+				_mm_unpackhi_epi64(xy, xy));
+		} else {
+			double t[2];
+			_mm_storeu_pd(t, a);
+			s->x = (int32_t)round_away(t[0]);
+			s->y = (int32_t)round_away(t[1]);
+		}
+		double zw = (c->clip[2] / w + 1) / 2 * T3D_Z_MAX;
+		s->z = zw < 0 ? 0 : zw > T3D_Z_MAX ? T3D_Z_MAX : zw;
+		_mm_storeu_pd(s->rgb, _mm_mul_pd(_mm_set1_pd(255.0),
+				      clamp2(_mm_loadu_pd(c->rgb), 0, 1)));
+		double v = c->rgb[2];
+		s->rgb[2] = 255.0 * (v < 0 ? 0 : v > 1 ? 1 : v);
+		s->w = w;
+		s->uv[0] = c->uv[0];
+		s->uv[1] = c->uv[1];
+		s->alpha = 255.0 * (c->alpha < 0 ? 0 : c->alpha > 1 ? 1 :
+				    c->alpha);
+		return;
+	}
+#endif
 	double xn = c->clip[0] / w, yn = c->clip[1] / w, zn = c->clip[2] / w;
 	/* pixel i covers [i - 1/2, i + 1/2): its centre is the integer */
 	double xw = vp->x + (xn + 1) * vp->w / 2 - 0.5;
@@ -29,9 +129,10 @@ void t3d_project(const t3d_vport *vp, const t3d_cvert *c, t3d_svert *s)
 
 	xw = xw < -lim ? -lim : xw > lim ? lim : xw;
 	yw = yw < -lim ? -lim : yw > lim ? lim : yw;
-	s->x = (int32_t)lround(xw * T3D_SUBPIXEL);
-	s->y = (int32_t)lround(yw * T3D_SUBPIXEL);
+	s->x = (int32_t)round_away(xw * T3D_SUBPIXEL);
+	s->y = (int32_t)round_away(yw * T3D_SUBPIXEL);
 	s->z = zw < 0 ? 0 : zw > T3D_Z_MAX ? T3D_Z_MAX : zw;
+	T3D_UNROLL
 	for (int k = 0; k < 3; k++) {
 		double v = c->rgb[k];
 		s->rgb[k] = 255.0 * (v < 0 ? 0 : v > 1 ? 1 : v);
@@ -42,7 +143,8 @@ void t3d_project(const t3d_vport *vp, const t3d_cvert *c, t3d_svert *s)
 	s->alpha = 255.0 * (c->alpha < 0 ? 0 : c->alpha > 1 ? 1 : c->alpha);
 }
 
-tb_linfn t3d_edge_function(int32_t x0, int32_t y0, int32_t x1, int32_t y1)
+static inline tb_linfn edge_fn(int32_t x0, int32_t y0, int32_t x1,
+			       int32_t y1)
 {
 	/* f at pixel (x, y) = dy (S x - x0) - dx (S y - y0), S the subpixel
 	 * scale: tb_edge_through of the points scaled by S, times S */
@@ -52,34 +154,63 @@ tb_linfn t3d_edge_function(int32_t x0, int32_t y0, int32_t x1, int32_t y1)
 	return f;
 }
 
+tb_linfn t3d_edge_function(int32_t x0, int32_t y0, int32_t x1, int32_t y1)
+{
+	return edge_fn(x0, y0, x1, y1);
+}
+
 static int64_t cap(double v)
 {
 	if (v > COEF_CAP)
 		v = COEF_CAP;
 	if (v < -COEF_CAP)
 		v = -COEF_CAP;
-	return llround(v);
+	return round_away(v);
+}
+
+/* what the linear functions of one triangle share: its vertices in
+ * pixels relative to v0, and the determinant */
+typedef struct tri_frame {
+	double x0, y0, x10, y10, x20, y20, det;
+} tri_frame;
+
+static inline void frame(const t3d_svert *v0, const t3d_svert *v1,
+			 const t3d_svert *v2, tri_frame *t)
+{
+	const double s = 1.0 / T3D_SUBPIXEL;
+	t->x0 = v0->x * s;
+	t->y0 = v0->y * s;
+	t->x10 = (v1->x - v0->x) * s;
+	t->y10 = (v1->y - v0->y) * s;
+	t->x20 = (v2->x - v0->x) * s;
+	t->y20 = (v2->y - v0->y) * s;
+	t->det = t->x10 * t->y20 - t->x20 * t->y10;
+}
+
+static inline __attribute__((always_inline))
+tb_linfn fit(const tri_frame *t, double val0, double val1, double val2,
+	     double scale)
+{
+	double f0 = val0 * scale, f10 = (val1 - val0) * scale;
+	double f20 = (val2 - val0) * scale;
+	tb_linfn f;
+
+	if (t->det == 0)
+		return (tb_linfn){ 0, 0, round_away(f0) };
+	f.a = cap((f10 * t->y20 - f20 * t->y10) / t->det);
+	f.b = cap((t->x10 * f20 - t->x20 * f10) / t->det);
+	f.c = round_away(f0 - (double)f.a * t->x0 - (double)f.b * t->y0);
+	return f;
 }
 
 tb_linfn t3d_linear_function(const t3d_svert *v0, const t3d_svert *v1,
 			     const t3d_svert *v2, const double val[3],
 			     double scale)
 {
-	const double s = 1.0 / T3D_SUBPIXEL;
-	double x0 = v0->x * s, y0 = v0->y * s;
-	double x10 = (v1->x - v0->x) * s, y10 = (v1->y - v0->y) * s;
-	double x20 = (v2->x - v0->x) * s, y20 = (v2->y - v0->y) * s;
-	double f0 = val[0] * scale, f10 = (val[1] - val[0]) * scale;
-	double f20 = (val[2] - val[0]) * scale;
-	double det = x10 * y20 - x20 * y10;
-	tb_linfn f = { 0, 0, llround(f0) };
+	tri_frame t;
 
-	if (det == 0)
-		return f;
-	f.a = cap((f10 * y20 - f20 * y10) / det);
-	f.b = cap((x10 * f20 - x20 * f10) / det);
-	f.c = llround(f0 - (double)f.a * x0 - (double)f.b * y0);
-	return f;
+	frame(v0, v1, v2, &t);
+	return fit(&t, val[0], val[1], val[2], scale);
 }
 
 /* twice the signed area in subpixel units; > 0 when the points go
@@ -137,8 +268,8 @@ static void edges(const t3d_svert *v, int n, bool negate, t3d_poly_setup *out)
 	out->nedges = n;
 	out->flags = 0;
 	for (int k = 0; k < n; k++) {
-		const t3d_svert *a = &v[k], *b = &v[(k + 1) % n];
-		tb_linfn e = t3d_edge_function(a->x, a->y, b->x, b->y);
+		const t3d_svert *a = &v[k], *b = &v[k + 1 < n ? k + 1 : 0];
+		tb_linfn e = edge_fn(a->x, a->y, b->x, b->y);
 		if (negate) {
 			e.a = -e.a;
 			e.b = -e.b;
@@ -150,19 +281,74 @@ static void edges(const t3d_svert *v, int n, bool negate, t3d_poly_setup *out)
 	}
 }
 
+#ifdef __SSE2__
+/* fit's functions for two attributes at once (lane by lane the same
+ * operations in the same order) with scale 2^16; false when a value is
+ * out of round_away2's range (the caller fits them one by one) */
+static inline __attribute__((always_inline))
+bool fit2(const tri_frame *t, __m128d a0, __m128d a1, __m128d a2,
+	  tb_linfn *lo, tb_linfn *hi)
+{
+	const __m128d sc = _mm_set1_pd(1 << TB_COLOR_FRAC);
+	const __m128d det = _mm_set1_pd(t->det);
+	__m128d f0 = _mm_mul_pd(a0, sc);
+	__m128d f10 = _mm_mul_pd(_mm_sub_pd(a1, a0), sc);
+	__m128d f20 = _mm_mul_pd(_mm_sub_pd(a2, a0), sc);
+	__m128d a = _mm_div_pd(_mm_sub_pd(_mm_mul_pd(f10, _mm_set1_pd(t->y20)),
+					  _mm_mul_pd(f20, _mm_set1_pd(t->y10))),
+			       det);
+	__m128d b = _mm_div_pd(_mm_sub_pd(_mm_mul_pd(_mm_set1_pd(t->x10), f20),
+					  _mm_mul_pd(_mm_set1_pd(t->x20), f10)),
+			       det);
+	__m128i ia, ib, ic;
+	__m128d da, db;
+	if (!round_away2(clamp2(a, -COEF_CAP, COEF_CAP), &ia, &da) ||
+	    !round_away2(clamp2(b, -COEF_CAP, COEF_CAP), &ib, &db))
+		return false;
+	__m128d c = _mm_sub_pd(_mm_sub_pd(f0, _mm_mul_pd(da, _mm_set1_pd(t->x0))),
+			       _mm_mul_pd(db, _mm_set1_pd(t->y0)));
+	if (!round_away2(c, &ic, NULL))
+		return false;
+	int64_t A[2], B[2], C[2];
+	_mm_storeu_si128((__m128i *)A, ia);
+	_mm_storeu_si128((__m128i *)B, ib);
+	_mm_storeu_si128((__m128i *)C, ic);
+	*lo = (tb_linfn){ A[0], B[0], C[0] };
+	*hi = (tb_linfn){ A[1], B[1], C[1] };
+	return true;
+}
+#endif
+
+/* colour and depth through one frame (t3d_linear_function's values) */
 static void attributes(const t3d_svert *v0, const t3d_svert *v1,
 		       const t3d_svert *v2, t3d_poly_setup *out)
 {
 	tb_linfn *c[3] = { &out->r, &out->g, &out->b };
+	tri_frame t;
 
+	frame(v0, v1, v2, &t);
+	out->a = (tb_linfn){ 0, 0, 0 }; /* t3d_setup_alpha sets it */
+#ifdef __SSE2__
+	_Static_assert(TB_COLOR_FRAC == TB_Z_FRAC, "fit2's one scale");
+	/* (z, r) and (g, b) */
+	if (t.det != 0 &&
+	    fit2(&t, _mm_set_pd(v0->rgb[0], v0->z), _mm_set_pd(v1->rgb[0], v1->z),
+		 _mm_set_pd(v2->rgb[0], v2->z), &out->z, &out->r) &&
+	    fit2(&t, _mm_loadu_pd(v0->rgb + 1), _mm_loadu_pd(v1->rgb + 1),
+		 _mm_loadu_pd(v2->rgb + 1), &out->g, &out->b)) {
+		T3D_UNROLL
+		for (int k = 0; k < 3; k++)
+			c[k]->c += 1 << (TB_COLOR_FRAC - 1);
+		return;
+	}
+#endif
+	T3D_UNROLL
 	for (int k = 0; k < 3; k++) {
-		double val[3] = { v0->rgb[k], v1->rgb[k], v2->rgb[k] };
-		*c[k] = t3d_linear_function(v0, v1, v2, val, 1 << TB_COLOR_FRAC);
+		*c[k] = fit(&t, v0->rgb[k], v1->rgb[k], v2->rgb[k],
+			    1 << TB_COLOR_FRAC);
 		c[k]->c += 1 << (TB_COLOR_FRAC - 1); /* the board floors */
 	}
-	double z[3] = { v0->z, v1->z, v2->z };
-	out->z = t3d_linear_function(v0, v1, v2, z, 1 << TB_Z_FRAC);
-	out->a = (tb_linfn){ 0, 0, 0 }; /* t3d_setup_alpha sets it */
+	out->z = fit(&t, v0->z, v1->z, v2->z, 1 << TB_Z_FRAC);
 }
 
 bool t3d_setup_triangle(const t3d_vport *vp, const t3d_svert v[3],
@@ -204,26 +390,28 @@ bool t3d_setup_texture(const t3d_vport *vp, const t3d_svert v[3],
 		uq[i] = v[i].uv[0] * q[i];
 		vq[i] = v[i].uv[1] * q[i];
 	}
-	out->r = t3d_linear_function(&v[0], &v[1], &v[2], uq, 1);
-	out->g = t3d_linear_function(&v[0], &v[1], &v[2], vq, 1);
-	out->b = t3d_linear_function(&v[0], &v[1], &v[2], q, 1);
+	tri_frame t;
+	frame(&v[0], &v[1], &v[2], &t);
+	out->r = fit(&t, uq[0], uq[1], uq[2], 1);
+	out->g = fit(&t, vq[0], vq[1], vq[2], 1);
+	out->b = fit(&t, q[0], q[1], q[2], 1);
 	return true;
 }
 
 void t3d_setup_alpha(const t3d_svert v[3], t3d_poly_setup *out)
 {
-	double a[3] = { v[0].alpha, v[1].alpha, v[2].alpha };
 	tb_linfn *c[3] = { &out->r, &out->g, &out->b };
+	tri_frame t;
 
-	out->a = t3d_linear_function(&v[0], &v[1], &v[2], a, 1 << TB_COLOR_FRAC);
+	frame(&v[0], &v[1], &v[2], &t);
+	out->a = fit(&t, v[0].alpha, v[1].alpha, v[2].alpha, 1 << TB_COLOR_FRAC);
 	out->a.c += 1 << (TB_COLOR_FRAC - 1);
 	/* premultiplied colours: c * alpha / 255 at each vertex */
 	for (int k = 0; k < 3; k++) {
 		double val[3];
 		for (int i = 0; i < 3; i++)
 			val[i] = v[i].rgb[k] * v[i].alpha / 255.0;
-		*c[k] = t3d_linear_function(&v[0], &v[1], &v[2], val,
-					    1 << TB_COLOR_FRAC);
+		*c[k] = fit(&t, val[0], val[1], val[2], 1 << TB_COLOR_FRAC);
 		c[k]->c += 1 << (TB_COLOR_FRAC - 1);
 	}
 }
@@ -272,8 +460,8 @@ void t3d_setup_line(const t3d_vport *vp, const t3d_svert *a,
 		xy[i][0] = x < 0 ? 0 : x >= vp->win_w ? vp->win_w - 1 : x;
 		xy[i][1] = y < 0 ? 0 : y >= vp->win_h ? vp->win_h - 1 : y;
 		for (int k = 0; k < 3; k++)
-			rgb[i][k] = (int)lround(p[i]->rgb[k]);
-		z[i] = (uint32_t)llround(p[i]->z);
+			rgb[i][k] = (int)round_away(p[i]->rgb[k]);
+		z[i] = (uint32_t)round_away(p[i]->z);
 	}
 	tb_line_setup(out, xy[0][0], xy[0][1], xy[1][0], xy[1][1], grow,
 		      rgb[0], rgb[1], z[0], z[1]);
