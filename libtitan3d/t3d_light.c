@@ -61,22 +61,22 @@ static inline double clamp01(double v)
 	return v < 0 ? 0 : v > 1 ? 1 : v;
 }
 
-/* The sign of n . v, v = q / |q| as unit3 rounds it, when it is certainly
- * the sign of the unnormalised n . q: -1 or +1, else 0 (the caller then
- * normalises). With u = 2^-53 and S = sum |n_k q_k|, the rounded n . v
- * times |q| is the exact n . q within 4 u S, the rounded n . q within
- * 3 u S, plus a few 2^-1075 (times |q|) where a quotient or product is
- * subnormal; so |n . q| above 2^-48 S (32 u S, room for S's own rounding)
- * and above 2^-1000 max(1, |q|) fixes both signs. The range of q keeps
- * |q|^2 finite and normal (and unit3 from its zero-length case). */
+/* The sign of n . v, v = q / |q| as unit3 rounds it, for a unit n (the
+ * caller's, normalised), when it is certainly the sign of the
+ * unnormalised n . q: -1 or +1, else 0 (the caller then normalises).
+ * With u = 2^-53 and S = sum |n_k q_k| <= sqrt(3) |n| max |q_k| < 2 qa
+ * (qa = sum |q_k|), the rounded n . v times |q| is the exact n . q within
+ * 4 u S, the rounded n . q within 3 u S, plus a few 2^-1075 (times |q|)
+ * where a quotient or product is subnormal; so |n . q| above 2^-47 qa
+ * (more than 32 u S) and above 2^-1000 fixes both signs. The range of q
+ * keeps |q|^2 finite and normal (and unit3 from its zero-length case). */
 static int certain_sign(const double n[3], const double q[3])
 {
 	double qa = fabs(q[0]) + fabs(q[1]) + fabs(q[2]);
 	if (!(qa > 0x1p-400 && qa < 0x1p500))
 		return 0;
 	double r = dot3(n, q), ar = fabs(r);
-	double sum = fabs(n[0] * q[0]) + fabs(n[1] * q[1]) + fabs(n[2] * q[2]);
-	if (!(ar > 0x1p-48 * sum && ar > 0x1p-1000 && ar > 0x1p-1000 * qa))
+	if (!(ar > 0x1p-47 * qa && ar > 0x1p-1000))
 		return 0;
 	return r < 0 ? -1 : 1;
 }
