@@ -415,9 +415,10 @@ pl_span_lin_fn pl_span_lin_choose(const struct tb_pl *pl);
 /* pl_span_avx2.c: a polygon's runs (row y, first pixel x0, n pixels)
  * in the linear loops' states, eight pixels at a time, f[] the r, g, b, z
  * functions; the written pixels added to written[(y & 3) * 5 + x % 5].
- * NULL where the host has no AVX2 (or TITAN_SIMD=0) or the state is not
- * one of pl_span_lin_choose's. The caller guarantees that r, g, b lie in
- * int32 over every run, and z in [0, 2^48) unless zclamp. */
+ * NULL where the host has no AVX2 (or TITAN_SIMD=0). The caller
+ * guarantees that the state is one of pl_span_lin_choose's (it returned
+ * non-NULL for pl), that r, g, b lie in int32 over every run, and z in
+ * [0, 2^48) unless zclamp. */
 struct pl_run {
 	int32_t y, x0, n;
 };

@@ -265,8 +265,8 @@ static void simd_init(void)
 pl_poly_lin_fn pl_poly_lin_simd(const struct tb_pl *pl, bool zclamp)
 {
 	pthread_once(&once, simd_init);
-	if (!avx2 || !pl_span_lin_choose(pl))
-		return NULL; /* the states pl_span.c's linear loops take */
+	if (!avx2)
+		return NULL;
 	return poly8[pl->clip_dst][pl->zfunc != TB_Z_LESS][pl->we_z][zclamp];
 }
 
