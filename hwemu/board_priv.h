@@ -422,6 +422,15 @@ pl_span_lin_fn pl_span_lin_choose(const struct tb_pl *pl);
 struct pl_run {
 	int32_t y, x0, n;
 };
+/* host_simd.c: whether the host's AVX2 loops run, and their per-IPE
+ * counts: host_col_bits[c][m] is the eight-pixel mask m whose first pixel
+ * is in IPE column c as five 12-bit counters (column i at bits 12 i), at
+ * most 2 per column a mask, so a counter word takes HOST_COL_CHUNKS_MAX
+ * masks before host_col_flush adds it to cnt[row * 5 + column]. */
+bool host_avx2(void);
+extern uint64_t host_col_bits[TB_IPE_COLS][256];
+#define HOST_COL_CHUNKS_MAX 2047
+void host_col_flush(uint64_t acc[TB_IPE_ROWS], unsigned *cnt);
 typedef void (*pl_poly_lin_fn)(const struct tb_pl *pl, const tb_linfn f[4],
 			       const struct pl_run *runs, int nruns,
 			       unsigned *written);
@@ -710,6 +719,11 @@ struct tb_render_impl {
 /* The fast path's parts in files of their own (render_fast_*.c). */
 void fast_polygon(struct tb_exec *e);
 void fast_sphere(struct tb_exec *e);
+/* render_fast_sphere_avx2.c: a SPHERE packet's rows eight pixels at a
+ * time into acc's drawn and written counts, NULL where the host has no
+ * AVX2 or the state or tables are not the ones it takes */
+typedef void (*fast_sphere_fn)(struct tb_exec *e, struct pce_acc *acc);
+fast_sphere_fn fast_sphere_simd(const struct tb_exec *e);
 void fast_polyline(struct tb_exec *e);
 
 extern const struct tb_render_impl tb_render_fast;

@@ -6,7 +6,8 @@
  * draws all the runs of a packet (render_fast_poly.c finds them from the
  * edge functions), so the per-row work is a few products and broadcasts.
  * The same results as pl_span.c's scalar loops, word for word
- * (tests/unit/test_paths.c runs both; TITAN_SIMD=0 selects the scalar ones):
+ * (tests/unit/test_paths.c runs both; TITAN_SIMD=0 selects the scalar ones,
+ * host_simd.c):
  *
  * - colours in 32-bit lanes: the caller has checked that each colour
  *   function lies in int32 at the box's corners, so at every pixel of the
@@ -19,9 +20,7 @@
  *   engine owns pixel memory while it runs, engine_thread.c); at the end of
  *   the plane the last pixels go through masked loads and stores.
  */
-#include <pthread.h>
 #include <stdint.h>
-#include <stdlib.h>
 #include <string.h>
 
 #include "board_priv.h"
@@ -30,36 +29,6 @@
 #include <immintrin.h>
 
 #define AVX2 __attribute__((target("avx2")))
-
-/* col_bits[c][m]: the pixels of an 8-bit write mask m whose first pixel is
- * in IPE column c, as five 12-bit counters (column i at bits 12 i) */
-static uint64_t col_bits[TB_IPE_COLS][256];
-/* chunks added to a counter word before it is emptied: each adds at most
- * 2 to a column, 4094 < 2^12 */
-#define COL_CHUNKS_MAX 2047
-
-static void col_bits_init(void)
-{
-	for (int c = 0; c < TB_IPE_COLS; c++)
-		for (int m = 0; m < 256; m++) {
-			uint64_t v = 0;
-			for (int j = 0; j < 8; j++)
-				if (m >> j & 1)
-					v += (uint64_t)1
-					     << (12 * ((c + j) % TB_IPE_COLS));
-			col_bits[c][m] = v;
-		}
-}
-
-static void col_flush(uint64_t acc[TB_IPE_ROWS], unsigned *written)
-{
-	for (int j = 0; j < TB_IPE_ROWS; j++) {
-		for (int i = 0; i < TB_IPE_COLS; i++)
-			written[j * TB_IPE_COLS + i] +=
-				(unsigned)(acc[j] >> (12 * i) & 0xfff);
-		acc[j] = 0;
-	}
-}
 
 enum zt { ZT_LESS, ZT_LEQUAL };
 
@@ -195,11 +164,11 @@ poly8_body(const struct tb_pl *pl, const tb_linfn f[4],
 			}
 			unsigned m = (unsigned)_mm256_movemask_ps(
 				_mm256_castsi256_ps(ok));
-			*a += col_bits[c][m];
+			*a += host_col_bits[c][m];
 			c += 8 % TB_IPE_COLS; /* the next chunk's column */
 			c -= c >= TB_IPE_COLS ? TB_IPE_COLS : 0;
-			if (++chunks == COL_CHUNKS_MAX) {
-				col_flush(acc, written);
+			if (++chunks == HOST_COL_CHUNKS_MAX) {
+				host_col_flush(acc, written);
 				chunks = 0;
 			}
 			r = _mm256_add_epi32(r, step[0]);
@@ -209,7 +178,7 @@ poly8_body(const struct tb_pl *pl, const tb_linfn f[4],
 			zo = _mm256_add_epi64(zo, zstep);
 		}
 	}
-	col_flush(acc, written);
+	host_col_flush(acc, written);
 }
 
 #define POLY8_FN(name, clip, zt, we_z, zclamp)                               \
@@ -242,30 +211,9 @@ static const pl_poly_lin_fn poly8[2][2][2][2] = {
 	    { poly8_1_lequal_w1_c0, poly8_1_lequal_w1_c1 } } },
 };
 
-static bool have_avx2(void)
-{
-	__builtin_cpu_init();
-	if (!__builtin_cpu_supports("avx2"))
-		return false;
-	/* TITAN_SIMD=0: the scalar loops, to compare the two */
-	const char *s = getenv("TITAN_SIMD");
-	return !(s && strcmp(s, "0") == 0);
-}
-
-static pthread_once_t once = PTHREAD_ONCE_INIT;
-static bool avx2;
-
-static void simd_init(void)
-{
-	avx2 = have_avx2();
-	if (avx2)
-		col_bits_init();
-}
-
 pl_poly_lin_fn pl_poly_lin_simd(const struct tb_pl *pl, bool zclamp)
 {
-	pthread_once(&once, simd_init);
-	if (!avx2)
+	if (!host_avx2())
 		return NULL;
 	return poly8[pl->clip_dst][pl->zfunc != TB_Z_LESS][pl->we_z][zclamp];
 }

@@ -166,6 +166,12 @@ void fast_sphere(struct tb_exec *e)
 	if (r->w <= 0 || r->h <= 0)
 		return;
 	pce_acc_scan_rect(&acc, r->x, r->y, r->w, r->h);
+	fast_sphere_fn simd = fast_sphere_simd(e);
+	if (simd) {
+		simd(e, &acc);
+		pce_acc_flush(e, &acc);
+		return;
+	}
 	pl_span_fn span = pl_span_choose(pl, true, true);
 	bool inside[TB_QUAD_W];
 	uint32_t colour[TB_QUAD_W], depth[TB_QUAD_W];

@@ -689,10 +689,10 @@ static void compare_box(struct pair *p, int x0, int y0, int w, int h,
 	}
 }
 
-/* Shaded, z-buffered polygons at the quadrant's four corners under the
- * specialised states: the last pixels of the plane, where the eight-pixel
- * loops (pl_span_avx2.c) stop reading whole chunks, and rows that start at
- * x = 0 or end at x = 1279. */
+/* Shaded, z-buffered polygons and spheres at the quadrant's four corners
+ * under the specialised states: the last pixels of the plane, where the
+ * eight-pixel loops (pl_span_avx2.c, render_fast_sphere_avx2.c) stop
+ * reading whole chunks, and rows that start at x = 0 or end at x = 1279. */
 static void test_plane_corners_agree(void **state)
 {
 	(void)state;
@@ -741,13 +741,28 @@ static void test_plane_corners_agree(void **state)
 				rgb[k][ch] = rr(0, 255);
 			z[k] = rnd();
 		}
-		tu_emit_poly(&cb, nv, (const int (*)[2])v,
-			     (uint32_t)rr(0, 15) & ((1u << nv) - 1),
-			     (const int (*)[3])rgb, z);
-		submit_both(&p, &cb, n, "corner polygon");
+		const char *what = "corner polygon";
+		if (rr(0, 2)) {
+			tu_emit_poly(&cb, nv, (const int (*)[2])v,
+				     (uint32_t)rr(0, 15) & ((1u << nv) - 1),
+				     (const int (*)[3])rgb, z);
+		} else {
+			/* a sphere over the corner (the box clipped to the
+			 * quadrant), every shading mode */
+			tb_sphere sp;
+			double l[3] = { 0.2, -0.3, 0.93 };
+			double hv[3] = { -0.1, 0.1, 0.99 };
+			tb_sphere_setup(&sp, cx + rr(0, 15) / 16.0,
+					cy + rr(0, 15) / 16.0, rr(10, 300) / 10.0,
+					rnd() >> 1, rnd() >> 4, l, hv, rnd(),
+					rr(0, 15), rr(0, 15));
+			tb_emit_sphere(&cb, (uint32_t)rr(0, 3), &sp);
+			what = "corner sphere";
+		}
+		submit_both(&p, &cb, n, what);
 		compare_box(&p, corner[c][0] ? TB_QUAD_W - 2 * S : 0,
 			    corner[c][1] ? TB_QUAD_H - 2 * S : 0, 2 * S, 2 * S,
-			    n, "corner polygon");
+			    n, what);
 	}
 	assert_true(checksum(p.b[0], p.quad, 4) == checksum(p.b[1], p.quad, 4));
 	tb_cmdbuf_fini(&cb);
