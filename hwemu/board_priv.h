@@ -505,6 +505,8 @@ struct tb_exec {
 
 void pce_chain_for(const tb_board *b, const struct tb_instr *in,
 		   const struct tb_pl *pl, struct tb_pce_chain *out);
+/* The once-per-instruction cycles of one PCE. */
+uint32_t pce_setup_cycles(enum tb_pce pce);
 /* Runs the chain's per-instruction part: counts the PCE runs and charges
  * every IPE the setup cycles and one cycle per packet word parsed. */
 void pce_begin(struct tb_exec *e);
@@ -575,6 +577,10 @@ struct model_snap {
  * time to stats.model_ps. */
 void model_begin(const tb_board *b, struct model_snap *s);
 void model_end(tb_board *b, const struct model_snap *s, uint32_t words);
+/* One packet's time from its busiest IPE's cycles, busiest pixel bus's
+ * words and S_bus bytes (what model_end measures from the snapshot). */
+void model_charge(tb_board *b, uint64_t exec, uint64_t bus,
+		  uint64_t sbus_bytes, uint32_t words);
 
 /* ---- scanning and interpolation (ipe_scan.c, ipe_interp.c) ---- */
 

@@ -44,6 +44,13 @@ void model_end(tb_board *b, const struct model_snap *s, uint32_t words)
 	}
 	uint64_t sbus_bytes = (uint64_t)words * 4 +
 			      (st->dma_bytes_in + st->dma_bytes_out - s->dma);
+	model_charge(b, exec, bus, sbus_bytes, words);
+}
+
+void model_charge(tb_board *b, uint64_t exec, uint64_t bus,
+		  uint64_t sbus_bytes, uint32_t words)
+{
+	tb_stats *st = &b->stats;
 	/* ps: IPE cycles at 40 MHz; bus words of 4 bytes at 64 MB/s
 	 * (62500 ps); S_bus bytes at 128 MB/s (7812.5 ps) */
 	uint64_t t_exec = exec * PS_PER_IPE_CYCLE;

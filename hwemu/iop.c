@@ -125,11 +125,40 @@ static void execute(struct iop *c, struct tb_exec *e)
 	}
 }
 
+/* LOAD_REG and FENCE: the register PCE alone, no quadrant, table or
+ * damage, so run_packet's general steps come down to these counts, the
+ * same ones (tests/unit/test_model.c pins them): the packet's words on
+ * every IOP, the register PCE's set-up plus a cycle a word on every IPE,
+ * and the model's time from those. A small X request is mostly register
+ * loads, and the general steps were most of its cost. */
+static void run_register_packet(struct iop *c)
+{
+	tb_board *b = c->b;
+	tb_stats *st = &b->stats;
+	uint64_t exec = pce_setup_cycles(TB_PCE_REGISTER) + (uint64_t)c->len;
+	for (int j = 0; j < TB_NUM_IOPS; j++)
+		st->iop_cycles[j] += c->len;
+	st->pce_runs[TB_PCE_REGISTER]++;
+	for (int i = 0; i < TB_NUM_IPES; i++)
+		st->ipe_cycles[i] += exec;
+	if (c->in.op == TB_OP_LOAD_REG)
+		iop_apply_load_reg(c);
+	else
+		b->fence = c->in.u.seq;
+	model_charge(b, exec, c->len, (uint64_t)c->len * 4, c->len);
+	st->instructions[c->in.op]++;
+	st->packets++;
+}
+
 static bool run_packet(struct iop *c)
 {
 	tb_board *b = c->b;
 	if (!decode(c))
 		return false;
+	if (c->in.op == TB_OP_LOAD_REG || c->in.op == TB_OP_FENCE) {
+		run_register_packet(c);
+		return true;
+	}
 	struct tb_exec e = { .b = b, .in = &c->in, .data = c->data,
 			     .wdata = c->data, .ndata = c->ndata,
 			     .words = c->len };

@@ -70,6 +70,11 @@ static const struct {
 	[TB_PCE_ATTR_TABLE] = { "attr_table", STAGE_ATTR_SCAN, 4, 4, 0 },
 };
 
+uint32_t pce_setup_cycles(enum tb_pce pce)
+{
+	return pce_info[pce].setup;
+}
+
 const char *tb_pce_name(enum tb_pce pce)
 {
 	if ((int)pce < 0 || pce >= TB_PCE_COUNT)

@@ -72,6 +72,38 @@ static void test_three_bounds(void **state)
 	tu_close(&t);
 }
 
+/* Register packets (LOAD_REG, FENCE): the register PCE's 2 cycles plus a
+ * cycle a word on every IPE, the words on every IOP, and the largest of
+ * the three times; a short one is pixel-bus bound, as the long one above. */
+static void test_register_packets(void **state)
+{
+	(void)state;
+	tu_env t;
+	tu_open(&t, TB_PATH_FAST, false);
+	tb_emit_reg(&t.cb, TB_REG_FG, 7);
+	tb_emit_fence(&t.cb, 42);
+	tb_stats s = run(&t);
+	uint32_t w1 = 3, w2 = TB_FENCE_WORDS;
+	for (int i = 0; i < TB_NUM_IPES; i++)
+		assert_int_equal(s.ipe_cycles[i], (2 + w1) + (2 + w2));
+	for (int j = 0; j < TB_NUM_IOPS; j++)
+		assert_int_equal(s.iop_cycles[j], w1 + w2);
+	assert_int_equal(s.pce_runs[TB_PCE_REGISTER], 2);
+	assert_int_equal(s.instructions[TB_OP_LOAD_REG], 1);
+	assert_int_equal(s.instructions[TB_OP_FENCE], 1);
+	assert_int_equal(s.packets, 2);
+	assert_int_equal(s.cmd_words, w1 + w2);
+	/* per packet max(IPE 25 ns a cycle, bus 62.5 ns a word, S_bus
+	 * 7.8125 ns a byte) */
+	uint64_t t1 = (2 + w1) * 25000 > w1 * 62500 ? (2 + w1) * 25000
+						    : w1 * 62500;
+	uint64_t t2 = (2 + w2) * 25000 > w2 * 62500 ? (2 + w2) * 25000
+						    : w2 * 62500;
+	assert_int_equal(s.model_ps, t1 + t2);
+	assert_int_equal(tb_fence_value(t.b), 42);
+	tu_close(&t);
+}
+
 /* §4.11: a 128 x 128 hemi-cube face of packed Id pairs read back over
  * the S_bus: the paper's 64 MCells/s */
 static void test_item_buffer_readback(void **state)
@@ -111,6 +143,7 @@ int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_three_bounds),
+		cmocka_unit_test(test_register_packets),
 		cmocka_unit_test(test_item_buffer_readback),
 		cmocka_unit_test(test_table1_within_10_percent),
 	};
