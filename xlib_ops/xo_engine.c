@@ -114,17 +114,17 @@ void xo_load_fg(xo_engine *eng, uint32_t fg)
 Bool xo_read_rect(xo_engine *eng, int x, int y, int w, int h, void *dst,
 		  uint32_t stride)
 {
-	uint32_t cmd[2 * 3 + TB_DMA_WORDS];
+	uint32_t cmd[5 + TB_DMA_WORDS];
 	size_t n = 0;
 	tb_status st;
 
 	if (w <= 0 || h <= 0)
 		return TRUE;
 	xo_flush(eng);
-	cmd[n++] = TB_HDR(TB_OP_LOAD_REG, 0, 3);
+	/* both quadrant registers in one packet */
+	cmd[n++] = TB_HDR(TB_OP_LOAD_REG, 0, 5);
 	cmd[n++] = TB_REG_SRC_QUAD;
 	cmd[n++] = (uint32_t)eng->rgba_quad;
-	cmd[n++] = TB_HDR(TB_OP_LOAD_REG, 0, 3);
 	cmd[n++] = TB_REG_DST_QUAD;
 	cmd[n++] = (uint32_t)eng->rgba_quad;
 	cmd[n++] = TB_HDR(TB_OP_DMA_READ, TB_DMA_2D_UNPACKED, TB_DMA_WORDS);
