@@ -30,6 +30,10 @@ static const uint32_t spread[32] = {
 #undef S
 };
 
+/* cnt + rot[col + i]: the counter of the IPE column i pixels after
+ * column col */
+static const uint8_t rot[2 * TB_IPE_COLS - 1] = { 0, 1, 2, 3, 4, 0, 1, 2, 3 };
+
 /* Adds to cnt[] the set bits k of wr by the IPE column of pixel k,
  * (col + k) mod 5: five bits at a time into packed counters (at most 13
  * groups of five in 64 bits, so a 6-bit counter cannot overflow). */
@@ -38,11 +42,20 @@ static inline void count_cols(uint64_t wr, int col, unsigned cnt[TB_IPE_COLS])
 	uint32_t acc = 0;
 	for (; wr; wr >>= 5)
 		acc += spread[wr & 31];
-	for (int i = 0; i < TB_IPE_COLS; i++) {
-		cnt[col] += acc >> (6 * i) & 63;
-		if (++col == TB_IPE_COLS)
-			col = 0;
-	}
+	const uint8_t *r = rot + col;
+	cnt[r[0]] += acc & 63;
+	cnt[r[1]] += acc >> 6 & 63;
+	cnt[r[2]] += acc >> 12 & 63;
+	cnt[r[3]] += acc >> 18 & 63;
+	cnt[r[4]] += acc >> 24 & 63;
+}
+
+/* The same for m pixels in a row from column col, all written. */
+static inline void count_run(int m, int col, unsigned cnt[TB_IPE_COLS])
+{
+	const uint8_t *r = rot + col;
+	for (int i = 0; i < TB_IPE_COLS; i++)
+		cnt[r[i]] += (unsigned)(m + TB_IPE_COLS - 1 - i) / TB_IPE_COLS;
 }
 
 /* One pixel under the visibility test, branch-free: the depth test of
@@ -70,16 +83,20 @@ pixel_z(uint32_t *dp, const uint8_t *tp, uint32_t *zp, uint8_t wid,
 	return ok;
 }
 
-/* Whether the 64 tags from tp are all wid, eight at a time. */
-static inline bool all_inside(const uint8_t *tp, uint8_t wid)
+/* Whether the m (<= 64) tags from tp are all wid, eight at a time. */
+static inline bool all_inside(const uint8_t *tp, int m, uint8_t wid)
 {
 	uint64_t wid8 = wid * 0x0101010101010101ull;
-	for (int k = 0; k < 64; k += 8) {
+	int k = 0;
+	for (; k + 8 <= m; k += 8) {
 		uint64_t t8;
 		memcpy(&t8, tp + k, 8);
 		if (t8 != wid8)
 			return false;
 	}
+	for (; k < m; k++)
+		if (tp[k] != wid)
+			return false;
 	return true;
 }
 
@@ -118,23 +135,29 @@ span_body(const struct tb_pl *pl, size_t base, int col, int n,
 	for (int k0 = 0; k0 < n; k0 += 64) {
 		int m = n - k0 < 64 ? n - k0 : 64;
 		uint64_t wr = 0;
-		if (zt == ZT_NONE && clip && m == 64 && all_inside(tp + k0, wid)) {
+		if (zt == ZT_NONE && clip && all_inside(tp + k0, m, wid)) {
 			/* a chunk wholly inside the window (the usual case
-			 * for a clear or a copy): the stores alone, a fill
-			 * streamed past the cache */
-			if (!s_arr) {
+			 * for a clear or a copy, and for a short row of one):
+			 * the stores alone, a whole chunk's fill streamed past
+			 * the cache */
+			if (!s_arr && m == 64) {
 				streamed = true;
 				fill64(dp + k0, sconst);
+			} else if (!s_arr) {
+				pl_fill_words(dp + k0, (size_t)m, sconst);
 			} else {
-				memmove(dp + k0, s + k0, 64 * sizeof(*dp));
+				memmove(dp + k0, s + k0,
+					(size_t)m * sizeof(*dp));
 			}
-			if (we_z && !z_arr) {
+			if (we_z && !z_arr && m == 64) {
 				streamed = true;
 				fill64(zp + k0, zc);
+			} else if (we_z && !z_arr) {
+				pl_fill_words(zp + k0, (size_t)m, zc);
 			} else if (we_z) {
-				memcpy(zp + k0, z + k0, 64 * sizeof(*zp));
+				memcpy(zp + k0, z + k0, (size_t)m * sizeof(*zp));
 			}
-			count_cols(~(uint64_t)0, (col + k0) % TB_IPE_COLS, cnt);
+			count_run(m, (col + k0) % TB_IPE_COLS, cnt);
 			continue;
 		}
 		for (int k = k0; k < k0 + m; k++) {

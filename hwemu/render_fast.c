@@ -510,6 +510,8 @@ static void fast_copy(struct tb_exec *e)
 	uint32_t row[TB_QUAD_W];
 	uint8_t tags[TB_QUAD_W];
 	bool per_pixel = pl->clip_dst || pl->clip_src;
+	/* the clip mask's loop chosen once, not by pl_row per row */
+	pl_span_fn span = per_pixel ? pl_span_choose(pl, true, false) : NULL;
 	for (int k = 0; k < d->h; k++) {
 		int r = ydir > 0 ? k : d->h - 1 - k;
 		size_t so = (size_t)(in->u.copy.sy + r) * TB_QUAD_W +
@@ -523,8 +525,12 @@ static void fast_copy(struct tb_exec *e)
 			st = tags;
 		}
 		unsigned cnt[TB_IPE_COLS] = { 0 };
-		pl_row(pl, d->x, d->y + r, d->w, s, 0, st, NULL,
-		       per_pixel ? cnt : NULL);
+		if (span)
+			span(pl, (size_t)(d->y + r) * TB_QUAD_W + (size_t)d->x,
+			     d->x % TB_IPE_COLS, d->w, s, 0, NULL, cnt);
+		else
+			pl_row(pl, d->x, d->y + r, d->w, s, 0, st, NULL,
+			       per_pixel ? cnt : NULL);
 		if (per_pixel)
 			pce_account_written(e, d->y + r, cnt);
 	}
