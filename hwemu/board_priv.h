@@ -414,7 +414,8 @@ typedef void (*pl_span_lin_fn)(const struct tb_pl *pl, size_t base, int col,
 pl_span_lin_fn pl_span_lin_choose(const struct tb_pl *pl);
 /* pl_span_avx2.c: a polygon's runs (row y, first pixel x0, n pixels)
  * in the linear loops' states, eight pixels at a time, f[] the r, g, b, z
- * functions; the written pixels added to written[(y & 3) * 5 + x % 5].
+ * functions; the runs' pixels added to drawn[(y & 3) * 5 + x % 5], the
+ * written ones to written[].
  * NULL where the host has no AVX2 (or TITAN_SIMD=0). The caller
  * guarantees that the state is one of pl_span_lin_choose's (it returned
  * non-NULL for pl), that r, g, b lie in int32 over every run, and z in
@@ -433,7 +434,7 @@ extern uint64_t host_col_bits[TB_IPE_COLS][256];
 void host_col_flush(uint64_t acc[TB_IPE_ROWS], unsigned *cnt);
 typedef void (*pl_poly_lin_fn)(const struct tb_pl *pl, const tb_linfn f[4],
 			       const struct pl_run *runs, int nruns,
-			       unsigned *written);
+			       unsigned *drawn, unsigned *written);
 pl_poly_lin_fn pl_poly_lin_simd(const struct tb_pl *pl, bool zclamp);
 
 /* ---- PCE control and the cycle model (pce.c, §3.3 Figure 7) ---- */

@@ -59,7 +59,8 @@ static inline AVX2 __m256i depth4(__m256i z, bool zclamp)
 static inline AVX2 void
 poly8_body(const struct tb_pl *pl, const tb_linfn f[4],
 	   const struct pl_run *runs, int nruns, bool zclamp,
-	   unsigned *written, bool clip, enum zt zt, bool we_z)
+	   unsigned *drawn, unsigned *written, bool clip, enum zt zt,
+	   bool we_z)
 {
 	const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
 	/* lane k's offset from the run's first pixel, and the step to the
@@ -83,7 +84,7 @@ poly8_body(const struct tb_pl *pl, const tb_linfn f[4],
 	const __m256i gmask = _mm256_set1_epi32(0xff00);
 	const __m256i wid = _mm256_set1_epi32(pl->wid);
 	const size_t plane = (size_t)TB_QUAD_W * TB_QUAD_H;
-	uint64_t acc[TB_IPE_ROWS] = { 0 };
+	uint64_t acc[TB_IPE_ROWS] = { 0 }, dacc[TB_IPE_ROWS] = { 0 };
 	unsigned chunks = 0;
 	for (int i = 0; i < nruns; i++) {
 		int y = runs[i].y, x0 = runs[i].x0, n = runs[i].n;
@@ -100,7 +101,7 @@ poly8_body(const struct tb_pl *pl, const tb_linfn f[4],
 		__m256i ze = _mm256_add_epi64(z0, zoff_e);
 		__m256i zo = _mm256_add_epi64(z0, zoff_o);
 		int c = x0 % TB_IPE_COLS;
-		uint64_t *a = &acc[y & 3];
+		uint64_t *a = &acc[y & 3], *da = &dacc[y & 3];
 		size_t room = plane - base;
 		for (int k = 0; k < n; k += 8) {
 			__m256i valid = _mm256_cmpgt_epi32(
@@ -165,10 +166,15 @@ poly8_body(const struct tb_pl *pl, const tb_linfn f[4],
 			unsigned m = (unsigned)_mm256_movemask_ps(
 				_mm256_castsi256_ps(ok));
 			*a += host_col_bits[c][m];
+			/* every pixel of a run is drawn (the run is the
+			 * drawable part of its row) */
+			*da += host_col_bits[c][_mm256_movemask_ps(
+				_mm256_castsi256_ps(valid))];
 			c += 8 % TB_IPE_COLS; /* the next chunk's column */
 			c -= c >= TB_IPE_COLS ? TB_IPE_COLS : 0;
 			if (++chunks == HOST_COL_CHUNKS_MAX) {
 				host_col_flush(acc, written);
+				host_col_flush(dacc, drawn);
 				chunks = 0;
 			}
 			r = _mm256_add_epi32(r, step[0]);
@@ -179,15 +185,16 @@ poly8_body(const struct tb_pl *pl, const tb_linfn f[4],
 		}
 	}
 	host_col_flush(acc, written);
+	host_col_flush(dacc, drawn);
 }
 
 #define POLY8_FN(name, clip, zt, we_z, zclamp)                               \
 	static AVX2 void name(const struct tb_pl *pl, const tb_linfn f[4],   \
 			      const struct pl_run *runs, int nruns,          \
-			      unsigned *written)                             \
+			      unsigned *drawn, unsigned *written)            \
 	{                                                                    \
-		poly8_body(pl, f, runs, nruns, zclamp, written, clip, zt,    \
-			   we_z);                                            \
+		poly8_body(pl, f, runs, nruns, zclamp, drawn, written, clip, \
+			   zt, we_z);                                        \
 	}
 #define POLY8_Z(c, zt, zn)                                                   \
 	POLY8_FN(poly8_##c##_##zn##_w0_c0, c, zt, false, false)              \

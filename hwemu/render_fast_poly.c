@@ -302,13 +302,11 @@ void fast_polygon(struct tb_exec *e)
 			int x0, x1;
 			if (!rows_span(&pr, y, lo, hi, &x0, &x1))
 				continue;
-			run_count(&rc, y, x0, x1 - x0 + 1);
 			runs[nr++] = (struct pl_run){ y, x0, x1 - x0 + 1 };
 		}
 		const tb_linfn f[4] = { in->u.poly.r, in->u.poly.g,
 					in->u.poly.b, in->u.poly.z };
-		poly(pl, f, runs, nr, acc.written);
-		run_counts_add(&rc, acc.drawn);
+		poly(pl, f, runs, nr, acc.drawn, acc.written);
 		pce_acc_flush(e, &acc);
 		return;
 	}
