@@ -238,6 +238,62 @@ static void general_run(const struct tb_exec *e, int x0, int y, int n,
 	}
 }
 
+/* The drawable runs of the box's rows (rows_span's), nl lower and nh
+ * upper bounds and no row tests; compiled for a triangle's two shapes
+ * with the edges in registers (through pr, the steps were loads and
+ * stores of memory, a third of a triangle's row). */
+static inline __attribute__((always_inline)) int
+collect_k(const struct poly_rows *pr, const tb_rect *bb,
+	  struct pl_run *runs, int nl, int nh)
+{
+	struct edge_step l[3], h[3];
+	for (int k = 0; k < nl; k++)
+		l[k] = pr->lo[k];
+	for (int k = 0; k < nh; k++)
+		h[k] = pr->hi[k];
+	int nr = 0;
+	for (int y = bb->y; y < bb->y + bb->h; y++) {
+		int64_t x0 = bb->x, x1 = bb->x + bb->w - 1;
+		for (int k = 0; k < nl; k++) {
+			x0 = l[k].m > x0 ? l[k].m : x0;
+			edge_next(&l[k]);
+		}
+		for (int k = 0; k < nh; k++) {
+			x1 = -h[k].m < x1 ? -h[k].m : x1;
+			edge_next(&h[k]);
+		}
+		if (x0 <= x1)
+			runs[nr++] = (struct pl_run){ y, (int32_t)x0,
+						      (int32_t)(x1 - x0 + 1) };
+	}
+	return nr;
+}
+
+static int collect_1_2(const struct poly_rows *pr, const tb_rect *bb,
+		       struct pl_run *runs)
+{
+	return collect_k(pr, bb, runs, 1, 2);
+}
+
+static int collect_2_1(const struct poly_rows *pr, const tb_rect *bb,
+		       struct pl_run *runs)
+{
+	return collect_k(pr, bb, runs, 2, 1);
+}
+
+/* Any other set of edges (quads, row tests): rows_span itself. */
+static int collect_any(struct poly_rows *pr, const tb_rect *bb,
+		       struct pl_run *runs)
+{
+	int nr = 0;
+	for (int y = bb->y; y < bb->y + bb->h; y++) {
+		int x0, x1;
+		if (rows_span(pr, y, bb->x, bb->x + bb->w - 1, &x0, &x1))
+			runs[nr++] = (struct pl_run){ y, x0, x1 - x0 + 1 };
+	}
+	return nr;
+}
+
 /* Whether f lies in [lo, hi] at the box's four corners, so (a linear
  * function) at every pixel of the box. */
 static bool box_within(const tb_linfn *f, const tb_rect *bb, int64_t lo,
@@ -297,13 +353,13 @@ void fast_polygon(struct tb_exec *e)
 	if (poly) {
 		/* the runs first, then all their pixels in one call */
 		struct pl_run runs[TB_QUAD_H];
-		int nr = 0;
-		for (int y = bb->y; y < bb->y + bb->h; y++) {
-			int x0, x1;
-			if (!rows_span(&pr, y, lo, hi, &x0, &x1))
-				continue;
-			runs[nr++] = (struct pl_run){ y, x0, x1 - x0 + 1 };
-		}
+		int nr;
+		if (pr.nf == 0 && pr.nl == 1 && pr.nh == 2)
+			nr = collect_1_2(&pr, bb, runs);
+		else if (pr.nf == 0 && pr.nl == 2 && pr.nh == 1)
+			nr = collect_2_1(&pr, bb, runs);
+		else
+			nr = collect_any(&pr, bb, runs);
 		const tb_linfn f[4] = { in->u.poly.r, in->u.poly.g,
 					in->u.poly.b, in->u.poly.z };
 		poly(pl, f, runs, nr, acc.drawn, acc.written);
