@@ -15,10 +15,8 @@
  *   integer part to [0, 255];
  * - depth in 64-bit lanes, clamped as depth32 does unless the caller found
  *   the function in [0, 2^48) at the corners;
- * - a chunk of eight is read and written whole: lanes past the run, or
- *   that fail a test, are written back with the value just read (the
- *   engine owns pixel memory while it runs, engine_thread.c); at the end of
- *   the plane the last pixels go through masked loads and stores.
+ * - the pixel logic of a chunk of eight is pl_chunk_avx2.h's (read and
+ *   written whole inside the plane, masked at its end).
  */
 #include <stdint.h>
 #include <string.h>
@@ -26,9 +24,7 @@
 #include "board_priv.h"
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#include <immintrin.h>
-
-#define AVX2 __attribute__((target("avx2")))
+#include "pl_chunk_avx2.h"
 
 enum zt { ZT_LESS, ZT_LEQUAL };
 
@@ -82,7 +78,6 @@ poly8_body(const struct tb_pl *pl, const tb_linfn f[4],
 	const __m256i zstep = _mm256_set1_epi64x((long long)(8 * za));
 	const __m256i rmask = _mm256_set1_epi32(0xff0000);
 	const __m256i gmask = _mm256_set1_epi32(0xff00);
-	const __m256i wid = _mm256_set1_epi32(pl->wid);
 	const size_t plane = (size_t)TB_QUAD_W * TB_QUAD_H;
 	uint64_t acc[TB_IPE_ROWS] = { 0 }, dacc[TB_IPE_ROWS] = { 0 };
 	unsigned chunks = 0;
@@ -106,7 +101,6 @@ poly8_body(const struct tb_pl *pl, const tb_linfn f[4],
 		for (int k = 0; k < n; k += 8) {
 			__m256i valid = _mm256_cmpgt_epi32(
 				_mm256_set1_epi32(n - k), lane);
-			bool whole = (size_t)k + 8 <= room;
 			__m256i sv = _mm256_or_si256(
 				_mm256_or_si256(
 					_mm256_and_si256(clamp24(r), rmask),
@@ -117,61 +111,16 @@ poly8_body(const struct tb_pl *pl, const tb_linfn f[4],
 			__m256i zv = _mm256_blend_epi32(
 				depth4(ze, zclamp),
 				_mm256_slli_epi64(depth4(zo, zclamp), 32), 0xaa);
-			__m256i d, zold, ok = valid;
-			uint64_t t8 = 0;
-			if (whole) {
-				d = _mm256_loadu_si256((const __m256i *)(dp + k));
-				zold = _mm256_loadu_si256(
-					(const __m256i *)(zp + k));
-				if (clip)
-					memcpy(&t8, tp + k, 8);
-			} else {
-				d = _mm256_maskload_epi32((const int *)(dp + k),
-							  valid);
-				zold = _mm256_maskload_epi32(
-					(const int *)(zp + k), valid);
-				for (size_t j = 0; clip && j < room - (size_t)k;
-				     j++)
-					t8 |= (uint64_t)tp[k + j] << (8 * j);
-			}
-			if (clip) {
-				__m256i t = _mm256_cvtepu8_epi32(
-					_mm_cvtsi64_si128((long long)t8));
-				ok = _mm256_and_si256(ok,
-						      _mm256_cmpeq_epi32(t, wid));
-			}
-			/* unsigned compares: zv <= zold is max(zv, zold) ==
-			 * zold; zv < zold is not zold <= zv */
-			__m256i mx = _mm256_max_epu32(zv, zold);
-			if (zt == ZT_LEQUAL)
-				ok = _mm256_and_si256(
-					ok, _mm256_cmpeq_epi32(mx, zold));
-			else
-				ok = _mm256_andnot_si256(
-					_mm256_cmpeq_epi32(mx, zv), ok);
-			__m256i dn = _mm256_blendv_epi8(d, sv, ok);
-			__m256i zn = _mm256_blendv_epi8(zold, zv, ok);
-			if (whole) {
-				_mm256_storeu_si256((__m256i *)(dp + k), dn);
-				if (we_z)
-					_mm256_storeu_si256(
-						(__m256i *)(zp + k), zn);
-			} else {
-				_mm256_maskstore_epi32((int *)(dp + k), valid,
-						       dn);
-				if (we_z)
-					_mm256_maskstore_epi32(
-						(int *)(zp + k), valid, zn);
-			}
-			unsigned m = (unsigned)_mm256_movemask_ps(
-				_mm256_castsi256_ps(ok));
+			unsigned m = pl_chunk8(pl, dp + k, zp + k, tp + k,
+					       room - (size_t)k, valid, valid,
+					       sv, zv, clip, zt == ZT_LEQUAL,
+					       we_z);
 			*a += host_col_bits[c][m];
 			/* every pixel of a run is drawn (the run is the
 			 * drawable part of its row) */
 			*da += host_col_bits[c][_mm256_movemask_ps(
 				_mm256_castsi256_ps(valid))];
-			c += 8 % TB_IPE_COLS; /* the next chunk's column */
-			c -= c >= TB_IPE_COLS ? TB_IPE_COLS : 0;
+			c = pl_chunk8_next_col(c);
 			if (++chunks == HOST_COL_CHUNKS_MAX) {
 				host_col_flush(acc, written);
 				host_col_flush(dacc, drawn);

@@ -133,6 +133,27 @@ static void flush_run(const struct tb_pl *pl, pl_span_fn span, int x0,
 		pl_row(pl, x, y, n, colour + k0, 0, NULL, depth + k0, cnt);
 }
 
+/* The segment's seven functions at pixel (x0, y), and one pixel on. */
+static inline struct line_vals vals_at(const struct line_seg *s, int x0,
+				       int y)
+{
+	return (struct line_vals){ eval(&s->d, x0, y), eval(&s->p0, x0, y),
+				   eval(&s->p1, x0, y), eval(&s->r, x0, y),
+				   eval(&s->g, x0, y), eval(&s->b, x0, y),
+				   eval(&s->z, x0, y) };
+}
+
+static inline void vals_step(const struct line_seg *s, struct line_vals *v)
+{
+	v->d += s->d.a;
+	v->p0 += s->p0.a;
+	v->p1 += s->p1.a;
+	v->r += s->r.a;
+	v->g += s->g.a;
+	v->b += s->b.a;
+	v->z += s->z.a;
+}
+
 /* A segment's drawn pixels gathered for one pixel-logic call (a row of a
  * thin line is a pixel or two: a call per row was most of its cost). */
 #define GATHER_MAX 2048
@@ -165,12 +186,7 @@ segment_gather(struct tb_exec *e, const struct line_seg *s,
 			g.n = 0;
 		}
 		run_count(rc, y, x0, n);
-		struct line_vals v = {
-			eval(&s->d, x0, y), eval(&s->p0, x0, y),
-			eval(&s->p1, x0, y), eval(&s->r, x0, y),
-			eval(&s->g, x0, y), eval(&s->b, x0, y),
-			eval(&s->z, x0, y)
-		};
+		struct line_vals v = vals_at(s, x0, y);
 		uint32_t i = (uint32_t)y * TB_QUAD_W + (uint32_t)x0;
 		int col = x0 % TB_IPE_COLS;
 		for (int k = 0; k < n; k++, i++) {
@@ -182,13 +198,7 @@ segment_gather(struct tb_exec *e, const struct line_seg *s,
 			}
 			if (++col == TB_IPE_COLS)
 				col = 0;
-			v.d += s->d.a;
-			v.p0 += s->p0.a;
-			v.p1 += s->p1.a;
-			v.r += s->r.a;
-			v.g += s->g.a;
-			v.b += s->b.a;
-			v.z += s->z.a;
+			vals_step(s, &v);
 		}
 	}
 	if (g.n)
@@ -219,12 +229,7 @@ segment_k(struct tb_exec *e, const struct line_seg *s, pl_span_fn span,
 		int n = x1 - x0 + 1, j = (y & 3) * TB_IPE_COLS;
 		unsigned *cnt = acc->written + j;
 		run_count(rc, y, x0, n);
-		struct line_vals v = {
-			eval(&s->d, x0, y), eval(&s->p0, x0, y),
-			eval(&s->p1, x0, y), eval(&s->r, x0, y),
-			eval(&s->g, x0, y), eval(&s->b, x0, y),
-			eval(&s->z, x0, y)
-		};
+		struct line_vals v = vals_at(s, x0, y);
 		int col = x0 % TB_IPE_COLS, k0 = -1;
 		for (int k = 0; k < n; k++) {
 			if (line_shade_k(e, &v, &colour[k], &depth[k], flags,
@@ -239,13 +244,7 @@ segment_k(struct tb_exec *e, const struct line_seg *s, pl_span_fn span,
 			}
 			if (++col == TB_IPE_COLS)
 				col = 0;
-			v.d += s->d.a;
-			v.p0 += s->p0.a;
-			v.p1 += s->p1.a;
-			v.r += s->r.a;
-			v.g += s->g.a;
-			v.b += s->b.a;
-			v.z += s->z.a;
+			vals_step(s, &v);
 		}
 		if (k0 >= 0)
 			flush_run(pl, span, x0, y, k0, n, colour, depth, cnt);

@@ -16,8 +16,7 @@
  *   k < 2^41 (the decoder's bound) is split into 32-bit halves;
  * - table indices are clamped before the gathers for every lane, so a
  *   lane outside the sphere or the run never reads outside a table;
- * - a chunk is read and written whole up to the plane's end, where the
- *   loads and stores are masked (as pl_span_avx2.c).
+ * - the pixel logic of a chunk is pl_chunk_avx2.h's, as pl_span_avx2.c's.
  */
 #include <stdint.h>
 #include <string.h>
@@ -25,9 +24,7 @@
 #include "board_priv.h"
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#include <immintrin.h>
-
-#define AVX2 __attribute__((target("avx2")))
+#include "pl_chunk_avx2.h"
 
 enum shade8 { SH_FLAT, SH_DIFFUSE, SH_SPECULAR };
 
@@ -116,7 +113,6 @@ static inline AVX2 void sphere8_body(struct tb_exec *e, struct pce_acc *acc,
 	const __m256i nlz = _mm256_set1_epi64x(in->u.sphere.nlz);
 	const __m256i nhz = _mm256_set1_epi64x(in->u.sphere.nhz);
 	const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-	const __m256i wid = _mm256_set1_epi32(pl->wid);
 	const __m256i ffff = _mm256_set1_epi32(0xffff);
 	uint32_t c = in->u.sphere.colour;
 	const __m256i flat = _mm256_set1_epi32((int)c);
@@ -211,52 +207,10 @@ static inline AVX2 void sphere8_body(struct tb_exec *e, struct pce_acc *acc,
 							8)),
 					channel(id, hl, c & 0xff));
 			}
-			__m256i d, zold, ok = inside;
-			uint64_t t8 = 0;
-			if (whole) {
-				d = _mm256_loadu_si256((const __m256i *)(dp + kx));
-				zold = _mm256_loadu_si256(
-					(const __m256i *)(zp + kx));
-				if (clip)
-					memcpy(&t8, tp + kx, 8);
-			} else {
-				d = _mm256_maskload_epi32((const int *)(dp + kx),
-							  valid);
-				zold = _mm256_maskload_epi32(
-					(const int *)(zp + kx), valid);
-				for (size_t j = 0; clip && j < room - (size_t)kx;
-				     j++)
-					t8 |= (uint64_t)tp[kx + j] << (8 * j);
-			}
-			if (clip)
-				ok = _mm256_and_si256(
-					ok, _mm256_cmpeq_epi32(
-						    _mm256_cvtepu8_epi32(
-							    _mm_cvtsi64_si128(
-								    (long long)t8)),
-						    wid));
-			/* unsigned compares as pl_span_avx2.c */
-			__m256i mx = _mm256_max_epu32(zv, zold);
-			ok = lequal ? _mm256_and_si256(
-					      ok, _mm256_cmpeq_epi32(mx, zold))
-				    : _mm256_andnot_si256(
-					      _mm256_cmpeq_epi32(mx, zv), ok);
-			__m256i dn = _mm256_blendv_epi8(d, sv, ok);
-			__m256i zn = _mm256_blendv_epi8(zold, zv, ok);
-			if (whole) {
-				_mm256_storeu_si256((__m256i *)(dp + kx), dn);
-				if (we_z)
-					_mm256_storeu_si256(
-						(__m256i *)(zp + kx), zn);
-			} else {
-				_mm256_maskstore_epi32((int *)(dp + kx), valid,
-						       dn);
-				if (we_z)
-					_mm256_maskstore_epi32(
-						(int *)(zp + kx), valid, zn);
-			}
-			unsigned wm = (unsigned)_mm256_movemask_ps(
-				_mm256_castsi256_ps(ok));
+			unsigned wm = pl_chunk8(pl, dp + kx, zp + kx, tp + kx,
+						room - (size_t)kx, valid,
+						inside, sv, zv, clip, lequal,
+						we_z);
 			drawn[y & 3] += host_col_bits[col][im];
 			written[y & 3] += host_col_bits[col][wm];
 			if (++chunks == HOST_COL_CHUNKS_MAX) {
@@ -265,8 +219,7 @@ static inline AVX2 void sphere8_body(struct tb_exec *e, struct pce_acc *acc,
 				chunks = 0;
 			}
 			}
-			col += 8 % TB_IPE_COLS; /* the next chunk's column */
-			col -= col >= TB_IPE_COLS ? TB_IPE_COLS : 0;
+			col = pl_chunk8_next_col(col);
 			const __m256i s8 = _mm256_set1_epi64x(sa8);
 			se = _mm256_add_epi64(se, s8);
 			so = _mm256_add_epi64(so, s8);
