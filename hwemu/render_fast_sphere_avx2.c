@@ -50,6 +50,15 @@ static inline AVX2 void split32(__m256i v, __m256i *even, __m256i *odd)
 	*odd = _mm256_srli_epi64(v, 32);
 }
 
+/* k q mod 2^64 of four lanes, k = khi 2^32 + klo (the scalar code's
+ * unsigned 64-bit product) */
+static inline AVX2 __m256i kq(__m256i q, __m256i klo, __m256i khi)
+{
+	return _mm256_add_epi64(
+		_mm256_mul_epu32(q, klo),
+		_mm256_slli_epi64(_mm256_mul_epu32(q, khi), 32));
+}
+
 /* min(v, 4095) for v >= 0 (in 64-bit lanes) */
 static inline AVX2 __m256i min4095(__m256i v)
 {
@@ -96,6 +105,28 @@ static inline AVX2 __m256i channel(__m256i id, __m256i hl, uint32_t c)
 							     (int)c)), 16),
 		hl);
 	return _mm256_min_epu32(v, _mm256_set1_epi32(255));
+}
+
+/* A shading table's 16-bit entries at shade_index of the even and odd
+ * lanes. */
+static inline AVX2 __m256i table_at8(const uint32_t *base, __m256i ne,
+				     __m256i no, __m256i m, __m256i nze,
+				     __m256i nzo)
+{
+	__m256i i = pack_lo(shade_index(ne, m, nze), shade_index(no, m, nzo));
+	return _mm256_and_si256(tab64x8(base, i), _mm256_set1_epi32(0xffff));
+}
+
+/* sphere_shade's colour: each channel of c scaled by I_d, plus the
+ * highlight, at most 255 */
+static inline AVX2 __m256i shaded_colour(__m256i id, __m256i hl, uint32_t c)
+{
+	__m256i r = channel(id, hl, c >> 16 & 0xff);
+	__m256i g = channel(id, hl, c >> 8 & 0xff);
+	__m256i b = channel(id, hl, c & 0xff);
+	return _mm256_or_si256(_mm256_or_si256(_mm256_slli_epi32(r, 16),
+					       _mm256_slli_epi32(g, 8)),
+			       b);
 }
 
 static inline AVX2 void sphere8_body(struct tb_exec *e, struct pce_acc *acc,
@@ -149,16 +180,10 @@ static inline AVX2 void sphere8_body(struct tb_exec *e, struct pce_acc *acc,
 			__m256i qe, qo;
 			split32(q, &qe, &qo);
 			/* h^2 = s - (k Q mod 2^64 >> 16) */
-			__m256i kqe = _mm256_add_epi64(
-				_mm256_mul_epu32(qe, klo),
-				_mm256_slli_epi64(_mm256_mul_epu32(qe, khi), 32));
-			__m256i kqo = _mm256_add_epi64(
-				_mm256_mul_epu32(qo, klo),
-				_mm256_slli_epi64(_mm256_mul_epu32(qo, khi), 32));
 			__m256i he2 = _mm256_sub_epi64(
-				se, _mm256_srli_epi64(kqe, 16));
+				se, _mm256_srli_epi64(kq(qe, klo, khi), 16));
 			__m256i ho2 = _mm256_sub_epi64(
-				so, _mm256_srli_epi64(kqo, 16));
+				so, _mm256_srli_epi64(kq(qo, klo, khi), 16));
 			__m256i m1 = _mm256_set1_epi64x(-1);
 			__m256i inside = pack_lo(_mm256_cmpgt_epi64(he2, m1),
 						 _mm256_cmpgt_epi64(ho2, m1));
@@ -179,33 +204,19 @@ static inline AVX2 void sphere8_body(struct tb_exec *e, struct pce_acc *acc,
 					     depth4(zo, nzo, zr));
 			__m256i sv = flat;
 			if (sh != SH_FLAT) {
-				__m256i id = _mm256_and_si256(
-					tab64x8(dif, pack_lo(
-						shade_index(le, nlz, nze),
-						shade_index(lo, nlz, nzo))),
-					ffff);
+				__m256i id = table_at8(dif, le, lo, nlz, nze,
+						       nzo);
+				/* 255 I_s >> 16, the highlight */
 				__m256i hl = _mm256_setzero_si256();
-				if (sh == SH_SPECULAR) {
-					__m256i is = _mm256_and_si256(
-						tab64x8(spe, pack_lo(
-							shade_index(he, nhz, nze),
-							shade_index(ho, nhz,
-								    nzo))),
-						ffff);
+				if (sh == SH_SPECULAR)
 					hl = _mm256_srli_epi32(
 						_mm256_mullo_epi32(
-							is, _mm256_set1_epi32(255)),
+							table_at8(spe, he, ho,
+								  nhz, nze,
+								  nzo),
+							_mm256_set1_epi32(255)),
 						16);
-				}
-				sv = _mm256_or_si256(
-					_mm256_or_si256(
-						_mm256_slli_epi32(
-							channel(id, hl, c >> 16 & 0xff),
-							16),
-						_mm256_slli_epi32(
-							channel(id, hl, c >> 8 & 0xff),
-							8)),
-					channel(id, hl, c & 0xff));
+				sv = shaded_colour(id, hl, c);
 			}
 			unsigned wm = pl_chunk8(pl, dp + kx, zp + kx, tp + kx,
 						room - (size_t)kx, valid,

@@ -170,8 +170,10 @@ static void copy_rows(tb_board *b, const struct tb_plane *src, int sx, int sy,
 		size_t o = (size_t)(sy + r0) * TB_QUAD_W;
 		size_t n = (size_t)(r1 - r0) * TB_QUAD_W;
 		if (r1 > r0) {
-			copy_streamed(disp.data + o, src->data + o, n * 4, stream);
-			copy_streamed(disp.tags + o, src->tags + o, n, stream);
+			copy_streamed(disp.data + o, src->data + o, n * 4,
+				      stream);
+			copy_streamed(disp.tags + o, src->tags + o, n,
+				      stream);
 		}
 	} else {
 		for (int r = r0; r < r1; r++) {
