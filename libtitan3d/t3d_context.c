@@ -202,6 +202,20 @@ static int packet_error(t3d_context *ctx, const t3d_xerr *e)
 	return t3d_fail(ctx, T3D_EPACKET, "%s (offset 0x%lx)", head, e->value);
 }
 
+/* The error of an earlier buffer of this context that t3d_flush_full sent
+ * without waiting, once a round trip has brought it. */
+static int deferred_error(t3d_context *ctx)
+{
+	t3d_xerr e;
+	int rc = t3d_wire_take_deferred(&ctx->conn->w, ctx->xid, &e);
+
+	if (rc == T3D_EPACKET)
+		return packet_error(ctx, &e);
+	if (rc)
+		return t3d_fail(ctx, rc, "%s", ctx->conn->w.msg);
+	return T3D_OK;
+}
+
 int t3d_flush(t3d_context *ctx)
 {
 	t3d_packer *p = &ctx->pk;
@@ -210,11 +224,16 @@ int t3d_flush(t3d_context *ctx)
 	if (ctx->in_begin)
 		return t3d_fail(ctx, T3D_ESTATE, "t3d_flush inside t3d_begin");
 	t3d_pack_end_segments(p);
-	if (!p->cb.ncmd)
+	if (!p->cb.ncmd) {
+		t3d_wire_settle(&ctx->conn->w);
+		deferred_error(ctx);
 		return ctx->err;
+	}
 	int rc = t3d_wire_submit(&ctx->conn->w, ctx->xid, p->cb.cmd, p->cb.ncmd,
 				 p->cb.data, p->cb.ndata, &e);
 	t3d_pack_reset(p);
+	/* an earlier buffer's error first: it happened first */
+	deferred_error(ctx);
 	if (rc == T3D_EPACKET)
 		return packet_error(ctx, &e);
 	if (rc)
@@ -222,16 +241,23 @@ int t3d_flush(t3d_context *ctx)
 	return ctx->err;
 }
 
+/* The batches of a long drawing go without a round trip each (the
+ * application packs the next while the server runs this one); their
+ * errors come back from a later call, at the latest t3d_flush or
+ * t3d_finish, which wait. */
 int t3d_flush_full(t3d_context *ctx)
 {
 	if (t3d_pack_bytes(&ctx->pk) < T3D_BATCH_BYTES)
 		return T3D_OK;
 	t3d_pack_end_segments(&ctx->pk);
 	t3d_xerr e;
-	int rc = t3d_wire_submit(&ctx->conn->w, ctx->xid, ctx->pk.cb.cmd,
-				 ctx->pk.cb.ncmd, ctx->pk.cb.data,
-				 ctx->pk.cb.ndata, &e);
+	int rc = t3d_wire_submit_async(&ctx->conn->w, ctx->xid,
+				       ctx->pk.cb.cmd, ctx->pk.cb.ncmd,
+				       ctx->pk.cb.data, ctx->pk.cb.ndata, &e);
 	t3d_pack_reset(&ctx->pk);
+	int prev = deferred_error(ctx);
+	if (prev)
+		return prev;
 	if (rc == T3D_EPACKET)
 		return packet_error(ctx, &e);
 	if (rc)

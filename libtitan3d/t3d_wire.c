@@ -232,16 +232,74 @@ void t3d_wire_error_text(t3d_wire *w, const t3d_xerr *e, char *buf,
 /* The error the server sent for the request with this serial, once a
  * round trip made sure it arrived; the errors of other requests of the
  * library that are still listed are dropped (their calls returned). */
+static int check_sync(t3d_wire *w, unsigned long serial, t3d_xerr *out);
+
+static int error_rc(t3d_wire *w, const t3d_xerr *e)
+{
+	return e->code - w->codes->first_error == Titan3DBadPacket
+		       ? T3D_EPACKET : T3D_EXERROR;
+}
+
+/* After a round trip: the asynchronous Submit is done; its error (the
+ * first), if any, is kept for t3d_wire_take_deferred (a context's newer
+ * one after its older one; the oldest context's goes when all are
+ * taken). */
+static void settle_async(t3d_wire *w)
+{
+	if (!w->async_serial)
+		return;
+	for (int i = 0; i < w->nerr; i++) {
+		if (w->err[i].serial != w->async_serial)
+			continue;
+		if (w->ndeferred == T3D_WIRE_DEFERRED) {
+			memmove(w->deferred, w->deferred + 1,
+				sizeof(w->deferred[0]) * (T3D_WIRE_DEFERRED - 1));
+			w->ndeferred--;
+		}
+		struct t3d_deferred *d = &w->deferred[w->ndeferred++];
+		d->ctx = w->async_ctx;
+		d->err = w->err[i];
+		d->rc = error_rc(w, &w->err[i]);
+		t3d_wire_error_text(w, &w->err[i], d->msg, sizeof(d->msg));
+		break;
+	}
+	w->async_serial = 0;
+}
+
+int t3d_wire_take_deferred(t3d_wire *w, XID ctx, t3d_xerr *err)
+{
+	for (int i = 0; i < w->ndeferred; i++) {
+		if (w->deferred[i].ctx != ctx)
+			continue;
+		struct t3d_deferred d = w->deferred[i];
+		memmove(w->deferred + i, w->deferred + i + 1,
+			sizeof(d) * (size_t)(w->ndeferred - i - 1));
+		w->ndeferred--;
+		snprintf(w->msg, sizeof(w->msg), "%s", d.msg);
+		if (err)
+			*err = d.err;
+		return d.rc;
+	}
+	return T3D_OK;
+}
+
+void t3d_wire_settle(t3d_wire *w)
+{
+	if (!w->dpy || !w->async_serial)
+		return;
+	XSync(w->dpy, False);
+	check_sync(w, 0, NULL);
+}
+
 static int check_sync(t3d_wire *w, unsigned long serial, t3d_xerr *out)
 {
 	int rc = T3D_OK;
 
+	settle_async(w);
 	for (int i = 0; i < w->nerr; i++)
 		if (w->err[i].serial == serial && rc == T3D_OK) {
 			t3d_wire_error_text(w, &w->err[i], w->msg, sizeof(w->msg));
-			rc = w->err[i].code - w->codes->first_error ==
-					     Titan3DBadPacket
-				     ? T3D_EPACKET : T3D_EXERROR;
+			rc = error_rc(w, &w->err[i]);
 			if (out)
 				*out = w->err[i];
 		}
@@ -339,8 +397,9 @@ static unsigned long submit_shm(t3d_wire *w, XID ctx, const uint32_t *cmd,
 	xTitan3DSubmitShmReq *req;
 	size_t base = 0, cmd_bytes = nwords * 4;
 
-	/* every submission ends in a round trip, so the server is done with
-	 * the segment's previous contents */
+	/* every submission ends in a round trip, or the next one begins
+	 * with it (t3d_wire_submit_async), so the server is done with the
+	 * segment's previous contents */
 	memcpy(w->seg.shmaddr + base, cmd, cmd_bytes);
 	if (nbytes)
 		memcpy(w->seg.shmaddr + base + cmd_bytes, data, nbytes);
@@ -397,6 +456,7 @@ int t3d_wire_submit(t3d_wire *w, XID ctx, const uint32_t *cmd, size_t nwords,
 	if (!nwords)
 		return T3D_OK;
 	if (w->shm && nwords * 4 + nbytes <= w->seg_bytes) {
+		t3d_wire_settle(w); /* an asynchronous Submit's segment */
 		serial = submit_shm(w, ctx, cmd, nwords, data, nbytes);
 	} else if (bytes <= w->max_request) {
 		serial = submit_inline(w, ctx, cmd, nwords, data, nbytes);
@@ -411,6 +471,26 @@ int t3d_wire_submit(t3d_wire *w, XID ctx, const uint32_t *cmd, size_t nwords,
 	 * handler before control returns to the application */
 	XSync(w->dpy, False);
 	return check_sync(w, serial, err);
+}
+
+int t3d_wire_submit_async(t3d_wire *w, XID ctx, const uint32_t *cmd,
+			  size_t nwords, const uint8_t *data, size_t nbytes,
+			  t3d_xerr *err)
+{
+	if (!w->dpy)
+		return T3D_ENOEXT;
+	if (!nwords)
+		return T3D_OK;
+	/* buffers in the request (no segment, T3D_NO_SHM) keep the
+	 * round trip: the tests run both ways, so both paths are used */
+	bool shm = w->shm && nwords * 4 + nbytes <= w->seg_bytes;
+	if (!shm)
+		return t3d_wire_submit(w, ctx, cmd, nwords, data, nbytes, err);
+	t3d_wire_settle(w); /* the one before: done, the segment free */
+	w->async_ctx = ctx;
+	w->async_serial = submit_shm(w, ctx, cmd, nwords, data, nbytes);
+	XFlush(w->dpy); /* the server starts on it now */
+	return T3D_OK;
 }
 
 int t3d_wire_query_fence(t3d_wire *w, XID ctx, uint32_t *last)

@@ -23,6 +23,8 @@ typedef struct t3d_xerr {
 	unsigned long value;
 } t3d_xerr;
 
+#define T3D_WIRE_DEFERRED 8 /* contexts with an error waiting */
+
 typedef struct t3d_wire {
 	Display *dpy;
 	XExtCodes *codes;
@@ -41,6 +43,18 @@ typedef struct t3d_wire {
 	size_t seg_bytes;
 	size_t max_request;      /* bytes of one in-request Submit */
 	char msg[320];
+	/* the asynchronous Submit in flight (t3d_wire_submit_async): its
+	 * serial (0: none) and context; the first round trip after it
+	 * settles it, and its error, if any, waits in deferred */
+	unsigned long async_serial;
+	XID async_ctx;
+	struct t3d_deferred {
+		XID ctx;
+		int rc;
+		t3d_xerr err;
+		char msg[320];
+	} deferred[T3D_WIRE_DEFERRED]; /* by context, oldest first */
+	int ndeferred;
 } t3d_wire;
 
 /* QueryExtension, QueryVersion and the shared-memory segment; false with
@@ -49,8 +63,9 @@ bool t3d_wire_open(t3d_wire *w, Display *dpy);
 void t3d_wire_close(t3d_wire *w);
 
 /* Each returns T3D_OK or a T3D_E* code with msg set, and ends with a
- * round trip, so that no error of the library's requests can reach the
- * application's error handler after the call returns. */
+ * round trip (but t3d_wire_submit_async), so that each call reports its
+ * own requests' errors; the library's error hook takes them in any case,
+ * never the application's handler. */
 int t3d_wire_create_context(t3d_wire *w, Window win, uint32_t buffers,
 			    XID *out);
 void t3d_wire_destroy_context(t3d_wire *w, XID ctx);
@@ -61,6 +76,22 @@ int t3d_wire_pseudocolor_window(t3d_wire *w, XID ctx, bool on, int table);
  * server's error (its value: the refused packet's byte offset). */
 int t3d_wire_submit(t3d_wire *w, XID ctx, const uint32_t *cmd, size_t nwords,
 		    const uint8_t *data, size_t nbytes, t3d_xerr *err);
+/* The same without the round trip, so that the application builds the
+ * next buffer while the server runs this one: it first waits for the
+ * asynchronous Submit before it (the segment is then free), and the
+ * server's error for this one comes back from t3d_wire_take_deferred
+ * after a later call's round trip. The library's error handler takes it
+ * whenever it arrives, never the application's. Buffers too large for
+ * the segment go through t3d_wire_submit (*err set as there). */
+int t3d_wire_submit_async(t3d_wire *w, XID ctx, const uint32_t *cmd,
+			  size_t nwords, const uint8_t *data, size_t nbytes,
+			  t3d_xerr *err);
+/* The settled asynchronous Submits' error for context ctx: its code, with
+ * w->msg and *err set, or T3D_OK; each error is taken once. */
+int t3d_wire_take_deferred(t3d_wire *w, XID ctx, t3d_xerr *err);
+/* A round trip if an asynchronous Submit is in flight, so that its error
+ * is there for t3d_wire_take_deferred. */
+void t3d_wire_settle(t3d_wire *w);
 int t3d_wire_query_fence(t3d_wire *w, XID ctx, uint32_t *last);
 int t3d_wire_read_pixels(t3d_wire *w, XID ctx, int buffer, int x, int y,
 			 int wd, int ht, uint32_t *out);

@@ -295,6 +295,44 @@ static void check_pseudocolor(Display *dpy, t3d_conn *conn)
 	       "a pseudo-colour triangle in a window with the mode off is "
 	       "refused: %s", msg);
 	t3d_clear_error(a);
+	/* the same triangle inside a long drawing: its batch goes without
+	 * a round trip (the library's automatic flush past 1 MiB), the
+	 * application's own round trip brings the error, the library's
+	 * error hook takes it (the default handler would exit), and it
+	 * comes back from t3d_finish */
+	ortho_setup(a);
+	t3d_begin(a, T3D_TRIANGLES);
+	for (int k = 0; k < 3000; k++)
+		for (int i = 0; i < 3; i++)
+			t3d_vertex3f(a, tv[i][0] + 0.5, H - tv[i][1] - 0.5,
+				     -1);
+	t3d_end(a);
+	t3d_pseudocolor(a, true);
+	t3d_begin(a, T3D_TRIANGLES);
+	for (int i = 0; i < 3; i++) {
+		t3d_index1f(a, tindex[i]);
+		t3d_vertex3f(a, tv[i][0] + 0.5, H - tv[i][1] - 0.5, -1);
+	}
+	t3d_end(a);
+	t3d_pseudocolor(a, false);
+	t3d_begin(a, T3D_TRIANGLES);
+	for (int k = 0; k < 4000; k++) /* past 1 MiB: one batch sent */
+		for (int i = 0; i < 3; i++)
+			t3d_vertex3f(a, tv[i][0] + 0.5, H - tv[i][1] - 0.5,
+				     -1);
+	t3d_end(a);
+	XSync(dpy, False);
+	while (XPending(dpy)) {
+		XEvent ev;
+		XNextEvent(dpy, &ev);
+	}
+	int late = t3d_finish(a);
+	snprintf(msg, sizeof(msg), "%s", t3d_error_message(a));
+	result(late == T3D_EPACKET && strstr(msg, "pseudo colour off"),
+	       "the refused triangle's error comes back after a long "
+	       "drawing sent without waiting and the application's own "
+	       "round trip: %s", msg);
+	t3d_clear_error(a);
 	rc = t3d_pseudocolor_window(a, 12);
 	int unloaded = rc == T3D_OK ? draw_triangle(a) : rc;
 	snprintf(msg, sizeof(msg), "%s", t3d_error_message(a));
