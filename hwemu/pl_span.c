@@ -50,13 +50,6 @@ static inline void count_cols(uint64_t wr, int col, unsigned cnt[TB_IPE_COLS])
 	cnt[r[4]] += acc >> 24 & 63;
 }
 
-/* The same for m pixels in a row from column col, all written. */
-static inline void count_run(int m, int col, unsigned cnt[TB_IPE_COLS])
-{
-	const uint8_t *r = rot + col;
-	for (int i = 0; i < TB_IPE_COLS; i++)
-		cnt[r[i]] += (unsigned)(m + TB_IPE_COLS - 1 - i) / TB_IPE_COLS;
-}
 
 /* One pixel under the visibility test, branch-free: the depth test of
  * random geometry is a coin toss the host's branch predictor loses; the
@@ -157,7 +150,10 @@ span_body(const struct tb_pl *pl, size_t base, int col, int n,
 			} else if (we_z) {
 				memcpy(zp + k0, z + k0, (size_t)m * sizeof(*zp));
 			}
-			count_run(m, (col + k0) % TB_IPE_COLS, cnt);
+			unsigned cx[TB_IPE_COLS];
+			scan_counts_cols(col + k0, m, cx); /* all written */
+			for (int i = 0; i < TB_IPE_COLS; i++)
+				cnt[i] += cx[i];
 			continue;
 		}
 		for (int k = k0; k < k0 + m; k++) {

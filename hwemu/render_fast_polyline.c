@@ -121,16 +121,12 @@ static inline bool band_span(struct band_rows *br, int y, int64_t l,
 }
 
 /* Draws the pixels [k0, k) of the row held in colour / depth. */
-static void flush_run(const struct tb_pl *pl, pl_span_fn span, int x0,
-		      int y, int k0, int k, const uint32_t *colour,
-		      const uint32_t *depth, unsigned cnt[TB_IPE_COLS])
+static void flush_run(const struct tb_pl *pl, int x0, int y, int k0, int k,
+		      const uint32_t *colour, const uint32_t *depth,
+		      unsigned cnt[TB_IPE_COLS])
 {
-	int x = x0 + k0, n = k - k0;
-	if (span)
-		span(pl, (size_t)y * TB_QUAD_W + (size_t)x, x % TB_IPE_COLS,
-		     n, colour + k0, 0, depth + k0, cnt);
-	else
-		pl_row(pl, x, y, n, colour + k0, 0, NULL, depth + k0, cnt);
+	int x = x0 + k0;
+	pl_row(pl, x, y, k - k0, colour + k0, 0, NULL, depth + k0, cnt);
 }
 
 /* The segment's seven functions at pixel (x0, y), and one pixel on. */
@@ -206,14 +202,13 @@ segment_gather(struct tb_exec *e, const struct line_seg *s,
 }
 
 static inline __attribute__((always_inline)) void
-segment_k(struct tb_exec *e, const struct line_seg *s, pl_span_fn span,
+segment_k(struct tb_exec *e, const struct line_seg *s, pl_scatter_fn scatter,
 	  struct pce_acc *acc, struct run_counts *rc, uint32_t flags,
 	  bool pseudo)
 {
 	const struct tb_pl *pl = &e->pl;
 	if (s->bbox.w <= 0 || s->bbox.h <= 0)
 		return;
-	pl_scatter_fn scatter = span ? pl_scatter_choose(pl) : NULL;
 	if (scatter) {
 		segment_gather(e, s, scatter, acc, rc, flags, pseudo);
 		return;
@@ -238,8 +233,7 @@ segment_k(struct tb_exec *e, const struct line_seg *s, pl_span_fn span,
 				if (k0 < 0)
 					k0 = k;
 			} else if (k0 >= 0) {
-				flush_run(pl, span, x0, y, k0, k, colour, depth,
-					  cnt);
+				flush_run(pl, x0, y, k0, k, colour, depth, cnt);
 				k0 = -1;
 			}
 			if (++col == TB_IPE_COLS)
@@ -247,7 +241,7 @@ segment_k(struct tb_exec *e, const struct line_seg *s, pl_span_fn span,
 			vals_step(s, &v);
 		}
 		if (k0 >= 0)
-			flush_run(pl, span, x0, y, k0, n, colour, depth, cnt);
+			flush_run(pl, x0, y, k0, n, colour, depth, cnt);
 	}
 }
 
@@ -258,14 +252,14 @@ segment_k(struct tb_exec *e, const struct line_seg *s, pl_span_fn span,
 	(TB_POLYLINE_STYLE | TB_POLYLINE_AA | TB_POLYLINE_DEPTHCUE |          \
 	 TB_POLYLINE_OUTLINE | TB_POLYLINE_AA_ALPHA)
 typedef void (*segment_fn)(struct tb_exec *e, const struct line_seg *s,
-			   pl_span_fn span, struct pce_acc *acc,
+			   pl_scatter_fn scatter, struct pce_acc *acc,
 			   struct run_counts *rc);
 #define SEGMENT_FN(name, flags)                                              \
 	static void name(struct tb_exec *e, const struct line_seg *s,        \
-			 pl_span_fn span, struct pce_acc *acc,               \
+			 pl_scatter_fn scatter, struct pce_acc *acc,         \
 			 struct run_counts *rc)                              \
 	{                                                                    \
-		segment_k(e, s, span, acc, rc, flags, false);                \
+		segment_k(e, s, scatter, acc, rc, flags, false);             \
 	}
 SEGMENT_FN(segment_plain, 0)
 SEGMENT_FN(segment_depthcue, TB_POLYLINE_DEPTHCUE)
@@ -273,10 +267,10 @@ SEGMENT_FN(segment_aa, TB_POLYLINE_AA)
 SEGMENT_FN(segment_aa_depthcue, TB_POLYLINE_AA | TB_POLYLINE_DEPTHCUE)
 
 static void segment_any(struct tb_exec *e, const struct line_seg *s,
-			pl_span_fn span, struct pce_acc *acc,
+			pl_scatter_fn scatter, struct pce_acc *acc,
 			struct run_counts *rc)
 {
-	segment_k(e, s, span, acc, rc, e->in->flags,
+	segment_k(e, s, scatter, acc, rc, e->in->flags,
 		  TB_POLYLINE_STYLE_PSEUDO_OF(e->in->u.polyline.style) != 0);
 }
 
@@ -300,14 +294,16 @@ void fast_polyline(struct tb_exec *e)
 	struct run_counts rc;
 	memset(&acc, 0, sizeof(acc));
 	memset(&rc, 0, sizeof(rc));
-	pl_span_fn span = pl_span_choose(&e->pl, true, true);
+	/* the specialised states' pixel logic, chosen once; any other state
+	 * goes through pl_row a run at a time */
+	pl_scatter_fn scatter = pl_scatter_choose(&e->pl);
 	segment_fn segment = segment_for(in);
 	for (uint32_t k = 0; k < in->u.polyline.n; k++) {
 		struct line_seg s;
 		line_seg_read(in->u.polyline.seg +
 				      k * TB_POLYLINE_SEG_WORDS_OF(in->flags),
 			      in->flags, &s);
-		segment(e, &s, span, &acc, &rc);
+		segment(e, &s, scatter, &acc, &rc);
 	}
 	run_counts_add(&rc, acc.scanned);
 	pce_acc_flush(e, &acc);
