@@ -106,7 +106,9 @@ static void *engine_main(void *arg)
 			job_free(j);
 		memset(j, 0, sizeof(*j));
 		en->head = (en->head + 1) % ENGINE_DEPTH;
-		en->pending--;
+		/* atomic: tb_cmdbuf_offer reads it without the lock */
+		__atomic_store_n(&en->pending, en->pending - 1,
+				 __ATOMIC_RELAXED);
 		pthread_cond_broadcast(&en->idle);
 	}
 	pthread_mutex_unlock(&en->lock);
@@ -189,6 +191,17 @@ static void hand_over(struct tb_engine *en, tb_cmdbuf *cb,
 	tb_cmdbuf_reset(cb);
 }
 
+/* cb becomes the last queued job and the thread is told (lock held, a
+ * slot free) */
+static void queue_locked(struct tb_engine *en, tb_cmdbuf *cb)
+{
+	int slot = (en->head + en->pending) % ENGINE_DEPTH;
+	hand_over(en, cb, &en->ring[slot]);
+	__atomic_store_n(&en->pending, en->pending + 1, __ATOMIC_RELAXED);
+	en->queued++;
+	pthread_cond_signal(&en->work);
+}
+
 static bool start_thread(tb_board *b)
 {
 	struct tb_engine *en = b->engine;
@@ -253,13 +266,33 @@ bool tb_cmdbuf_queue(tb_cmdbuf *cb, tb_board *board)
 		en->host_waits++;
 	while (en->pending == ENGINE_DEPTH)
 		pthread_cond_wait(&en->idle, &en->lock);
-	int slot = (en->head + en->pending) % ENGINE_DEPTH;
-	hand_over(en, cb, &en->ring[slot]);
-	en->pending++;
-	en->queued++;
-	pthread_cond_signal(&en->work);
+	queue_locked(en, cb);
 	pthread_mutex_unlock(&en->lock);
 	return true;
+}
+
+bool tb_cmdbuf_offer(tb_cmdbuf *cb, tb_board *board)
+{
+	struct tb_engine *en = board->engine;
+	/* what tb_cmdbuf_queue would run inline stays to grow: waking the
+	 * thread for it costs more than the overlap buys */
+	if ((cb->ncmd < ENGINE_INLINE_WORDS &&
+	     cb->ndata < ENGINE_INLINE_BYTES) || en->inline_only)
+		return false;
+	/* a busy board is seen without the lock: the common case when the
+	 * host outruns it costs a load a request. Only an idle board takes
+	 * the buffer, so a busy one is not handed a small second job per
+	 * request but the host's whole next buffer when it is done. */
+	if (en->started && __atomic_load_n(&en->pending, __ATOMIC_RELAXED))
+		return false;
+	if (!en->started && !start_thread(board))
+		return false;
+	pthread_mutex_lock(&en->lock);
+	bool idle = en->pending == 0;
+	if (idle)
+		queue_locked(en, cb);
+	pthread_mutex_unlock(&en->lock);
+	return idle;
 }
 
 unsigned tb_queue_errors(tb_board *board, tb_status *first)

@@ -512,16 +512,29 @@ static void fast_copy(struct tb_exec *e)
 	bool per_pixel = pl->clip_dst || pl->clip_src;
 	/* the clip mask's loop chosen once, not by pl_row per row */
 	pl_span_fn span = per_pixel ? pl_span_choose(pl, true, false) : NULL;
+	/* A row copied onto itself is buffered first, unless the store is
+	 * memmove's (GXcopy, all planes: pl_row's plain store), which
+	 * handles the overlap; only the per-pixel loop of pl_row reads the
+	 * source tags. fb's copy is one memmove a row: two more copies of
+	 * each row were half of a 100x100 copy's time. */
+	bool plain = !per_pixel && pl->rop == TB_ROP_COPY &&
+		     pl->pm == 0xffffffffu;
+	int shift = in->u.copy.sx - d->x;
+	bool buffer = same && in->u.copy.sy == d->y && !plain &&
+		      (shift < 0 ? -shift : shift) < d->w;
+	bool buffer_tags = buffer && per_pixel && !span;
 	for (int k = 0; k < d->h; k++) {
 		int r = ydir > 0 ? k : d->h - 1 - k;
 		size_t so = (size_t)(in->u.copy.sy + r) * TB_QUAD_W +
 			    (size_t)in->u.copy.sx;
 		const uint32_t *s = pl->src + so;
 		const uint8_t *st = pl->stag + so;
-		if (same && in->u.copy.sy == d->y) {
+		if (buffer) {
 			memcpy(row, s, (size_t)d->w * 4);
-			memcpy(tags, st, (size_t)d->w);
 			s = row;
+		}
+		if (buffer_tags) {
+			memcpy(tags, st, (size_t)d->w);
 			st = tags;
 		}
 		unsigned cnt[TB_IPE_COLS] = { 0 };

@@ -36,15 +36,12 @@ void xo_reg(xo_engine *eng, enum tb_reg reg, uint32_t value)
 	eng->xo_regs_valid |= bit;
 }
 
-void xo_flush(xo_engine *eng)
+/* After the buffer went to the board: its errors, and the registers
+ * forgotten. */
+static void after_queue(xo_engine *eng)
 {
 	tb_status st;
 
-	xo_wid_sync(eng); /* the monitor shows tags: they must be current */
-	/* the board runs it on its engine thread while dix goes on (§3);
-	 * a buffer it refused is reported by a later flush */
-	if (eng->cb.ncmd != 0)
-		tb_cmdbuf_queue(&eng->cb, eng->board);
 	unsigned bad = tb_queue_errors(eng->board, &st);
 	if (bad) {
 		eng->submit_errors += bad;
@@ -59,11 +56,33 @@ void xo_flush(xo_engine *eng)
 	forget_regs(eng);
 }
 
+void xo_flush(xo_engine *eng)
+{
+	xo_wid_sync(eng); /* the monitor shows tags: they must be current */
+	/* the board runs it on its engine thread while dix goes on (§3);
+	 * a buffer it refused is reported by a later flush */
+	if (eng->cb.ncmd != 0)
+		tb_cmdbuf_queue(&eng->cb, eng->board);
+	after_queue(eng);
+}
+
 void xo_maybe_flush(xo_engine *eng)
 {
 	if (xo_flush_always || eng->cb.ncmd > XO_FLUSH_CMD_WORDS ||
-	    eng->cb.ndata > XO_FLUSH_DATA_BYTES)
+	    eng->cb.ndata > XO_FLUSH_DATA_BYTES) {
 		xo_flush(eng);
+		return;
+	}
+	/* the buffer goes to the board as soon as the board is idle and
+	 * the buffer is worth waking it for, so that the board runs beside
+	 * dix rather than after it: x11perf reads a pixel back (GetImage)
+	 * every few hundred requests, and each read-back waited for the
+	 * board to run the whole batch. Pending tag writes are left
+	 * for the next op or flush, which batch them. */
+	if (eng->xo_wids && eng->xo_wids->ndirty)
+		return;
+	if (tb_cmdbuf_offer(&eng->cb, eng->board))
+		after_queue(eng);
 }
 
 void xo_prepare_access(xo_engine *eng)

@@ -4,7 +4,8 @@
  * packets run by tb_submit; every host access (pixel reads, statistics,
  * fences, prepare_access, quadrant calls, scanout) waits for what was
  * queued before it; a malformed queued buffer is reported by
- * tb_queue_errors and does not stop later ones; buffers are recycled.
+ * tb_queue_errors and does not stop later ones; buffers are recycled;
+ * tb_cmdbuf_offer hands over only what is worth it, only to an idle board.
  * Run under ThreadSanitizer too (README).
  */
 #include <stdlib.h>
@@ -267,6 +268,93 @@ static void test_many_buffers(void **state)
 	tu_close(&t); /* destroys the board with buffers queued */
 }
 
+/* tb_cmdbuf_offer: a small buffer stays with the host; a big one goes to
+ * an idle board and is not run on the caller's thread; a busy board
+ * takes nothing; offered and queued buffers give the pixels and counts of
+ * one submission. */
+static void test_offer(void **state)
+{
+	(void)state;
+	tu_env o, s;
+	tu_open(&o, TB_PATH_FAST, false);
+	tu_open(&s, TB_PATH_FAST, false);
+	tb_cmdbuf sc;
+	tb_cmdbuf_init(&sc);
+	tb_emit_reg(&o.cb, TB_REG_FG, 0x12345678u);
+	tb_emit_fill_rect(&o.cb, 0, 0, 10, 10);
+	tb_emit_reg(&sc, TB_REG_FG, 0x12345678u);
+	tb_emit_fill_rect(&sc, 0, 0, 10, 10);
+	size_t small = o.cb.ncmd;
+	assert_false(tb_cmdbuf_offer(&o.cb, o.b)); /* small: left as it is */
+	assert_int_equal(o.cb.ncmd, small);
+	uint64_t queued = 0, inl = 0;
+	unsigned taken = 0, refused_busy = 0;
+	for (int batch = 0; batch < 12; batch++) {
+		uint64_t seed = 0x51ed27u * (uint64_t)(batch + 3);
+		rs = seed;
+		emit_batch(&o.cb, o.rgba);
+		rs = seed;
+		emit_batch(&sc, s.rgba);
+		/* a full-quadrant fill keeps the board busy a while */
+		tb_emit_fill_rect(&o.cb, 0, 0, TB_QUAD_W, TB_QUAD_H);
+		tb_emit_fill_rect(&sc, 0, 0, TB_QUAD_W, TB_QUAD_H);
+		pad_for_thread(&o.cb);
+		pad_for_thread(&sc);
+		size_t n = o.cb.ncmd;
+		if (tb_cmdbuf_offer(&o.cb, o.b)) {
+			assert_int_equal(o.cb.ncmd, 0);
+			taken++;
+			/* right after: the board is busy with it, or done */
+			rs = seed;
+			emit_batch(&o.cb, o.rgba);
+			rs = seed;
+			emit_batch(&sc, s.rgba);
+			pad_for_thread(&o.cb);
+			pad_for_thread(&sc);
+			size_t m = o.cb.ncmd;
+			if (!tb_cmdbuf_offer(&o.cb, o.b)) {
+				assert_int_equal(o.cb.ncmd, m);
+				refused_busy++;
+				tb_cmdbuf_queue(&o.cb, o.b);
+			}
+		} else {
+			assert_int_equal(o.cb.ncmd, n);
+			tb_cmdbuf_queue(&o.cb, o.b);
+		}
+	}
+	tb_cmdbuf_queue(&o.cb, o.b);
+	tb_status st;
+	if (!tb_cmdbuf_flush(&sc, s.b, &st))
+		fail_msg("%s", st.message);
+	assert_true(taken > 0);
+	/* a 1280x1024 fill takes far longer than emitting a batch */
+	assert_true(refused_busy > 0);
+	assert_int_equal(region_sum(o.b, o.rgba), region_sum(s.b, s.rgba));
+	tb_stats a, b;
+	tb_stats_get(o.b, &a);
+	tb_stats_get(s.b, &b);
+	assert_int_equal(a.packets, b.packets);
+	assert_memory_equal(a.ipe_pixels, b.ipe_pixels, sizeof(a.ipe_pixels));
+	tb_queue_stats(o.b, &queued, &inl, NULL);
+	assert_true(queued >= taken);
+	assert_int_equal(tb_queue_errors(o.b, NULL), 0);
+	tb_cmdbuf_fini(&sc);
+	tu_close(&o);
+	tu_close(&s);
+
+	/* without the thread nothing is offered: queue runs it inline */
+	setenv("TITAN_ENGINE_THREAD", "0", 1);
+	tu_env i;
+	tu_open(&i, TB_PATH_FAST, false);
+	unsetenv("TITAN_ENGINE_THREAD");
+	rs = 9;
+	emit_batch(&i.cb, i.rgba);
+	pad_for_thread(&i.cb);
+	assert_false(tb_cmdbuf_offer(&i.cb, i.b));
+	assert_true(i.cb.ncmd > 0);
+	tu_close(&i);
+}
+
 /* TITAN_ENGINE_THREAD=0: queued buffers run at once, the same result. */
 static void test_inline_switch(void **state)
 {
@@ -296,6 +384,7 @@ int main(void)
 		cmocka_unit_test(test_queue_errors),
 		cmocka_unit_test(test_many_buffers),
 		cmocka_unit_test(test_inline_switch),
+		cmocka_unit_test(test_offer),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

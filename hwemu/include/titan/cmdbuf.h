@@ -43,6 +43,13 @@ bool tb_cmdbuf_flush(tb_cmdbuf *cb, tb_board *board, tb_status *status);
  * into a queued data buffer are not seen by the caller. Every other
  * board call waits for the queued buffers first. */
 bool tb_cmdbuf_queue(tb_cmdbuf *cb, tb_board *board);
+/* tb_cmdbuf_queue when the board is idle and cb holds more than it would
+ * run on the caller's thread: cb goes to the engine thread (true, cb
+ * empty); otherwise nothing happens (false). Never waits. A host that
+ * offers its buffer as it goes (after each request, say) keeps the board
+ * running beside it instead of handing it everything at a read-back and
+ * waiting for all of it. */
+bool tb_cmdbuf_offer(tb_cmdbuf *cb, tb_board *board);
 
 /* Appends n bytes to the data buffer (4-byte aligned); returns the offset
  * and, in *ptr, where to write them (valid until the next append). */
