@@ -160,8 +160,13 @@ struct tb_instr {
 			tb_rect fp; /* footprint in the quadrant */
 		} table;
 		struct {
-			tb_rect rect;
+			tb_rect rect; /* a list's: rectangle k's, as run */
 			uint32_t slot, ox, oy, rx, ry;
+			/* TB_PATTERN_LIST: n rectangles of 4 words, and
+			 * the rows they touch */
+			const uint32_t *list;
+			uint32_t n;
+			int ymin, ymax;
 		} pattern;
 		struct {
 			tb_rect rect;
@@ -281,6 +286,10 @@ bool pattern_pixel(const struct tb_exec *e, int x, int y, uint32_t *colour);
 /* The pattern words of w pixels of row y from x of a PATTERN packet (the
  * attribute scan of one scan line), in p. */
 void pattern_row(const struct tb_exec *e, int x, int y, int w, uint32_t *p);
+/* The same from pattern column px and row py (already reduced by the
+ * repeat counts): the fast path steps py row by row, no divide a row. */
+void pattern_row_at(const struct tb_exec *e, uint32_t px, uint32_t py, int w,
+		    uint32_t *p);
 /* The statistics of the pattern arrays as a cache: a TABLE_LOAD of array
  * slot (before the directory records it), a use of it. */
 void pattern_note_load(tb_board *b, uint32_t slot);
@@ -689,6 +698,10 @@ void dma_store32(uint8_t *p, uint32_t v);
 /* Source pixel c of row r for 2D formats and 3D virtual (rgba, z). */
 void dma_fetch(const struct tb_exec *e, int r, int c, uint32_t *rgba,
 	       uint32_t *z);
+/* Row r of a 2D unpacked transfer as the data buffer holds it, when it is
+ * word-aligned there (the row needs no unpacking: the pixel logic reads
+ * it in place, one copy less), else NULL. */
+const uint32_t *dma_row_words(const struct tb_exec *e, int r);
 void dma_fetch_row(const struct tb_exec *e, int r, uint32_t *rgba,
 		   uint32_t *z);
 void dma_store_row(const struct tb_exec *e, int r, const uint32_t *rgba,

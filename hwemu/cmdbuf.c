@@ -65,6 +65,7 @@ void tb_cmdbuf_reset(tb_cmdbuf *cb)
 	cb->line_end = 0;
 	cb->fill_end = 0;
 	cb->reg_end = 0;
+	cb->pat_end = 0;
 }
 
 bool tb_cmdbuf_flush(tb_cmdbuf *cb, tb_board *board, tb_status *status)
@@ -406,6 +407,37 @@ void tb_emit_pattern(tb_cmdbuf *cb, enum tb_pattern_style style, int x,
 	w[5] = slot;
 	w[6] = ox | oy << 16;
 	w[7] = rx | ry << 16;
+}
+
+void tb_emit_pattern_join(tb_cmdbuf *cb, enum tb_pattern_style style, int x,
+			  int y, int wd, int h, uint32_t slot, uint32_t ox,
+			  uint32_t oy, uint32_t rx, uint32_t ry)
+{
+	uint32_t flags = (uint32_t)style | TB_PATTERN_LIST;
+	uint32_t org = ox | oy << 16, rep = rx | ry << 16;
+	const uint32_t *o = cb->pat_end != 0 && cb->pat_end == cb->ncmd
+				    ? cb->cmd + cb->pat_hdr
+				    : NULL;
+	if (o && TB_HDR_FLAGS(o[0]) == flags && o[2] == slot &&
+	    o[3] == org && o[4] == rep &&
+	    TB_PATTERN_LIST_WORDS(o[1] + 1) <= 0xffffu) {
+		uint32_t *w = words(cb, 4);
+		uint32_t *h0 = cb->cmd + cb->pat_hdr; /* words() may move it */
+		h0[1]++;
+		h0[0] = TB_HDR(TB_OP_PATTERN, flags,
+			       TB_PATTERN_LIST_WORDS(h0[1]));
+		emit_rect(w, x, y, wd, h);
+	} else {
+		uint32_t *w = words(cb, TB_PATTERN_LIST_WORDS(1));
+		w[0] = TB_HDR(TB_OP_PATTERN, flags, TB_PATTERN_LIST_WORDS(1));
+		w[1] = 1;
+		w[2] = slot;
+		w[3] = org;
+		w[4] = rep;
+		emit_rect(w + 5, x, y, wd, h);
+		cb->pat_hdr = cb->ncmd - TB_PATTERN_LIST_WORDS(1);
+	}
+	cb->pat_end = cb->ncmd;
 }
 
 void tb_emit_compute(tb_cmdbuf *cb, enum tb_compute_op op, int x, int y,

@@ -77,6 +77,15 @@ void dma_fetch(const struct tb_exec *e, int r, int c, uint32_t *rgba,
 	}
 }
 
+const uint32_t *dma_row_words(const struct tb_exec *e, int r)
+{
+	const uint8_t *row = row_ptr(e, r);
+	if (e->in->u.dma.format != TB_DMA_2D_UNPACKED ||
+	    ((uintptr_t)row & 3) != 0)
+		return NULL;
+	return (const uint32_t *)(const void *)row;
+}
+
 void dma_fetch_row(const struct tb_exec *e, int r, uint32_t *rgba,
 		   uint32_t *z)
 {

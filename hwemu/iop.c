@@ -71,6 +71,31 @@ static bool decode(struct iop *c)
 	return iop_fail(c, TB_ERR_OPCODE, "unknown opcode 0x%02x", c->in.op);
 }
 
+/* A PATTERN list: each rectangle as a PATTERN packet of the list's
+ * style, array, offset and repeat (only those fields copied: the whole
+ * instruction per rectangle would cost more than its pixels). */
+static void run_pattern_list(struct tb_exec *e)
+{
+	const struct tb_instr *in = e->in;
+	struct tb_instr one;
+	one.op = in->op;
+	one.flags = in->flags & ~TB_PATTERN_LIST;
+	one.index = in->index;
+	one.offset = in->offset;
+	one.u.pattern = in->u.pattern;
+	one.u.pattern.list = NULL;
+	one.u.pattern.n = 1;
+	e->in = &one;
+	for (uint32_t k = 0; k < in->u.pattern.n; k++) {
+		const uint32_t *w = in->u.pattern.list + 4 * (size_t)k;
+		one.u.pattern.rect = (tb_rect){ (int)w[0], (int)w[1],
+						(int)w[2], (int)w[3] };
+		if (one.u.pattern.rect.w > 0 && one.u.pattern.rect.h > 0)
+			e->b->impl->pattern(e);
+	}
+	e->in = in;
+}
+
 static void execute(struct iop *c, struct tb_exec *e)
 {
 	tb_board *b = c->b;
@@ -112,7 +137,10 @@ static void execute(struct iop *c, struct tb_exec *e)
 		break;
 	case TB_OP_PATTERN:
 		pattern_note_use(b, in->u.pattern.slot);
-		impl->pattern(e);
+		if (in->u.pattern.list)
+			run_pattern_list(e);
+		else
+			impl->pattern(e);
 		break;
 	case TB_OP_POLYLINE: impl->polyline(e); break;
 	case TB_OP_SPHERE: impl->sphere(e); break;

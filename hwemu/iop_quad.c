@@ -258,7 +258,14 @@ static void written_rows(const struct tb_instr *in, int *y, int *h)
 	case TB_OP_TRIANGLE: case TB_OP_QUAD: r = &in->u.poly.bbox; break;
 	case TB_OP_BITMAP: r = &in->u.bitmap.rect; break;
 	case TB_OP_COPY_AREA: r = &in->u.copy.dst; break;
-	case TB_OP_PATTERN: r = &in->u.pattern.rect; break;
+	case TB_OP_PATTERN:
+		if (in->u.pattern.list) {
+			*y = in->u.pattern.ymin;
+			*h = in->u.pattern.ymax - in->u.pattern.ymin + 1;
+			return;
+		}
+		r = &in->u.pattern.rect;
+		break;
 	case TB_OP_SPHERE: r = &in->u.sphere.bbox; break;
 	case TB_OP_COMPUTE: r = &in->u.compute.rect; break;
 	case TB_OP_COMPOSITE: r = &in->u.composite.rect; break;

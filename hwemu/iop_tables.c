@@ -63,20 +63,65 @@ bool iop_decode_table_load(struct iop *c)
 	return true;
 }
 
+/* TB_PATTERN_LIST: the count and length, then every rectangle checked
+ * before any is drawn; the rows touched are the union of theirs. */
+static bool decode_pattern_list(struct iop *c)
+{
+	if (c->len < 5)
+		return iop_check_len(c, 5);
+	uint32_t n = c->p[0];
+	if (n == 0 || (uint64_t)c->len != TB_PATTERN_LIST_WORDS((uint64_t)n))
+		return iop_fail(c, TB_ERR_LENGTH, "length %u, a PATTERN list "
+				"of %u rectangles takes %llu words (n >= 1)",
+				c->len, n, (unsigned long long)
+				TB_PATTERN_LIST_WORDS((uint64_t)n));
+	int ymin = TB_QUAD_H, ymax = -1;
+	for (uint32_t k = 0; k < n; k++) {
+		int32_t x = iop_sword(c, 4 + 4 * k), y = iop_sword(c, 5 + 4 * k);
+		int32_t w = iop_sword(c, 6 + 4 * k), h = iop_sword(c, 7 + 4 * k);
+		if (w < 0 || h < 0 || x < 0 || y < 0 ||
+		    (int64_t)x + w > TB_QUAD_W || (int64_t)y + h > TB_QUAD_H)
+			return iop_fail(c, TB_ERR_COORD, "list rectangle %u "
+					"%d,%d %dx%d beyond quadrant or of "
+					"negative size", k, x, y, w, h);
+		if (w == 0 || h == 0)
+			continue;
+		ymin = y < ymin ? y : ymin;
+		ymax = y + h - 1 > ymax ? y + h - 1 : ymax;
+	}
+	c->in.u.pattern.list = c->p + 4;
+	c->in.u.pattern.n = n;
+	c->in.u.pattern.ymin = ymin;
+	c->in.u.pattern.ymax = ymax;
+	return true;
+}
+
 bool iop_decode_pattern(struct iop *c)
 {
-	if (!iop_check_len(c, TB_PATTERN_WORDS))
-		return false;
-	if (c->in.flags >= TB_PATTERN_STYLE_COUNT)
+	bool list = (c->in.flags & TB_PATTERN_LIST) != 0;
+	uint32_t style = c->in.flags & ~TB_PATTERN_LIST;
+	if (style >= TB_PATTERN_STYLE_COUNT)
 		return iop_fail(c, TB_ERR_PARAM, "unknown pattern fill style "
-				"%u", c->in.flags);
-	if (!iop_check_rect(c, "rectangle", iop_sword(c, 0), iop_sword(c, 1),
-			    iop_sword(c, 2), iop_sword(c, 3),
-			    &c->in.u.pattern.rect))
+				"%u%s", style, list ? " in a list" : "");
+	/* the shared words: a list's after its count */
+	const uint32_t *p = c->p;
+	c->in.u.pattern.list = NULL;
+	c->in.u.pattern.n = 1;
+	if (list) {
+		if (!decode_pattern_list(c))
+			return false;
+		p = c->p + 1;
+	} else if (!iop_check_len(c, TB_PATTERN_WORDS) ||
+		   !iop_check_rect(c, "rectangle", iop_sword(c, 0),
+				   iop_sword(c, 1), iop_sword(c, 2),
+				   iop_sword(c, 3), &c->in.u.pattern.rect)) {
 		return false;
-	uint32_t slot = c->p[4];
-	uint32_t ox = c->p[5] & 0xffffu, oy = c->p[5] >> 16;
-	uint32_t rx = c->p[6] & 0xffffu, ry = c->p[6] >> 16;
+	} else {
+		p = c->p + 4;
+	}
+	uint32_t slot = p[0];
+	uint32_t ox = p[1] & 0xffffu, oy = p[1] >> 16;
+	uint32_t rx = p[2] & 0xffffu, ry = p[2] >> 16;
 	if (slot >= 8)
 		return iop_fail(c, TB_ERR_TABLE, "pattern array %u out of range "
 				"0..7", slot);

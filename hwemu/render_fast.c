@@ -575,9 +575,13 @@ static void fast_dma_write(struct tb_exec *e)
 	const struct tb_pl *pl = &e->pl;
 	bool per_pixel = pl->clip_dst || pl->ztest;
 	for (int row = 0; row < r->h; row++) {
-		dma_fetch_row(e, row, rgba, z);
+		const uint32_t *s = dma_row_words(e, row);
+		if (!s) {
+			dma_fetch_row(e, row, rgba, z);
+			s = rgba;
+		}
 		unsigned cnt[TB_IPE_COLS] = { 0 };
-		pl_row(pl, r->x, r->y + row, r->w, rgba, 0, NULL,
+		pl_row(pl, r->x, r->y + row, r->w, s, 0, NULL,
 		       virt ? z : NULL, per_pixel ? cnt : NULL);
 		if (per_pixel)
 			pce_account_written(e, r->y + row, cnt);
@@ -631,7 +635,7 @@ static void fast_table_load(struct tb_exec *e)
 	pce_account_rect_written(e, fp->x, fp->y, fp->w, fp->h);
 }
 
-/* PATTERN: each row's pattern words by pattern_row; tiled and opaque
+/* PATTERN: each row's pattern words by pattern_row_at; tiled and opaque
  * stippled rows are drawn whole through pl_row, a transparent stipple's
  * non-zero words pixel by pixel (as BITMAP's 1 bits), counted per IPE
  * and charged once per packet. */
@@ -646,6 +650,11 @@ static void fast_pattern(struct tb_exec *e)
 		     pl->rop == TB_ROP_COPY && pl->pm == 0xffffffffu;
 	uint32_t colour[TB_QUAD_W];
 	struct pce_acc acc;
+	/* the attribute scan's indices: reduced once, stepped a row */
+	uint32_t ry = e->in->u.pattern.ry;
+	uint32_t px0 = ((uint32_t)r->x + e->in->u.pattern.ox) %
+		       e->in->u.pattern.rx;
+	uint32_t py = ((uint32_t)r->y + e->in->u.pattern.oy) % ry;
 	pce_account_rows(e, r->x, r->y, r->w, r->h,
 			 flags != TB_PATTERN_STIPPLED);
 	if (store && flags != TB_PATTERN_STIPPLED) {
@@ -656,7 +665,9 @@ static void fast_pattern(struct tb_exec *e)
 		for (int y = r->y; y < r->y + r->h; y++) {
 			uint32_t *d = pl->dst + (size_t)y * TB_QUAD_W +
 				      (size_t)r->x;
-			pattern_row(e, r->x, y, per, d);
+			pattern_row_at(e, px0, py, per, d);
+			if (++py == ry)
+				py = 0;
 			if (flags == TB_PATTERN_OPAQUE_STIPPLED)
 				for (int k = 0; k < per; k++)
 					d[k] = d[k] ? fg : bg;
@@ -673,7 +684,9 @@ static void fast_pattern(struct tb_exec *e)
 	for (int y = r->y; y < r->y + r->h; y++) {
 		unsigned cnt[TB_IPE_COLS] = { 0 }, drawn[TB_IPE_COLS] = { 0 };
 		int j = (y & 3) * TB_IPE_COLS;
-		pattern_row(e, r->x, y, r->w, colour);
+		pattern_row_at(e, px0, py, r->w, colour);
+		if (++py == ry)
+			py = 0;
 		if (flags == TB_PATTERN_OPAQUE_STIPPLED)
 			for (int k = 0; k < r->w; k++)
 				colour[k] = colour[k] ? fg : bg;

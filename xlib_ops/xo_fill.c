@@ -144,18 +144,19 @@ static void fill_stippled(xo_engine *eng, PixmapPtr stip, int ox, int oy,
 	}
 }
 
-/* One PATTERN packet from array slot: the pixel at (x, y) reads the
+/* A PATTERN rectangle from array slot: the pixel at (x, y) reads the
  * pattern at ((x - ox) mod pw, (y - oy) mod ph), which is the array's
- * (x + (-ox mod pw)) mod pw. */
+ * (x + (-ox mod pw)) mod pw. Consecutive rectangles of one pattern join
+ * one PATTERN list (a PolyFillRect costs the board one instruction). */
 static void fill_pattern(xo_engine *eng, int slot, PixmapPtr pix,
 			 enum tb_pattern_style style, int ox, int oy, int x,
 			 int y, int w, int h)
 {
 	int pw = pix->drawable.width, ph = pix->drawable.height;
 
-	tb_emit_pattern(&eng->cb, style, x, y, w, h, (uint32_t)slot,
-			(uint32_t)pmod(-ox, pw), (uint32_t)pmod(-oy, ph),
-			(uint32_t)pw, (uint32_t)ph);
+	tb_emit_pattern_join(&eng->cb, style, x, y, w, h, (uint32_t)slot,
+			     (uint32_t)pmod(-ox, pw), (uint32_t)pmod(-oy, ph),
+			     (uint32_t)pw, (uint32_t)ph);
 }
 
 void xo_fill_rect(xo_engine *eng, GCPtr gc, DrawablePtr d, int x, int y,

@@ -288,13 +288,25 @@ static const char *rand_instr(tb_cmdbuf *cb, struct pair *p)
 	}
 	case 12:
 		return rand_table_load(cb, p);
-	case 13:
+	case 13: {
+		enum tb_pattern_style st = (enum tb_pattern_style)rr(0, 2);
+		uint32_t slot = (uint32_t)rr(0, 7), ox = (uint32_t)rr(0, 31),
+			 oy = (uint32_t)rr(0, 31), rx = (uint32_t)rr(1, 32),
+			 ry = (uint32_t)rr(1, 32);
+		if (rr(0, 1)) {
+			/* a PATTERN list (TB_PATTERN_LIST) of 1..4 */
+			int n = rr(1, 4);
+			for (int k = 0; k < n; k++) {
+				rand_rect(&x, &y, &w, &h, 60, 40);
+				tb_emit_pattern_join(cb, st, x, y, w, h, slot,
+						     ox, oy, rx, ry);
+			}
+			return "PATTERN list";
+		}
 		rand_rect(&x, &y, &w, &h, 60, 40);
-		tb_emit_pattern(cb, (enum tb_pattern_style)rr(0, 2), x, y, w, h,
-				(uint32_t)rr(0, 7), (uint32_t)rr(0, 31),
-				(uint32_t)rr(0, 31), (uint32_t)rr(1, 32),
-				(uint32_t)rr(1, 32));
+		tb_emit_pattern(cb, st, x, y, w, h, slot, ox, oy, rx, ry);
 		return "PATTERN";
+	}
 	case 0:
 		if (rr(0, 1)) {
 			/* a FILL_RECT list (TB_FILL_LIST) of 1..4 */

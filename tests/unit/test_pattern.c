@@ -124,6 +124,107 @@ static void test_line_style(void **state)
 	}
 }
 
+/* A PATTERN list (TB_PATTERN_LIST) draws the pixels, statistics and
+ * cycles of the same rectangles as single PATTERN packets, in order
+ * (overlapping rectangles under XOR apply twice), on both paths; rows
+ * outside its rectangles stay as they were. */
+static void test_pattern_list(void **state)
+{
+	(void)state;
+	static const int rc[][4] = { { 10, 10, 10, 10 }, { 15, 12, 40, 7 },
+				     { 300, 200, 1, 1 }, { 5, 400, 33, 0 },
+				     { 600, 90, 70, 31 } };
+	for (int path = 0; path < 2; path++) {
+		for (int style = 0; style < TB_PATTERN_STYLE_COUNT; style++) {
+			tu_env l, s;
+			char err[160];
+			tu_open(&l, (enum tb_path)path, false);
+			tu_open(&s, (enum tb_path)path, false);
+			int lq = tb_quadrant_alloc(l.b, TB_QUAD_TABLE, -1, err,
+						   sizeof(err));
+			int sq = tb_quadrant_alloc(s.b, TB_QUAD_TABLE, -1, err,
+						   sizeof(err));
+			load(&l, lq, 4, 11);
+			load(&s, sq, 4, 11);
+			tb_emit_reg(&l.cb, TB_REG_ROP, TB_ROP_XOR);
+			tb_emit_reg(&s.cb, TB_REG_ROP, TB_ROP_XOR);
+			tb_emit_reg(&l.cb, TB_REG_FG, 0x00ff00ffu);
+			tb_emit_reg(&s.cb, TB_REG_FG, 0x00ff00ffu);
+			for (size_t k = 0; k < sizeof(rc) / sizeof(rc[0]); k++) {
+				tb_emit_pattern_join(&l.cb,
+					(enum tb_pattern_style)style, rc[k][0],
+					rc[k][1], rc[k][2], rc[k][3], 4, 3, 29,
+					13, 9);
+				tb_emit_pattern(&s.cb,
+					(enum tb_pattern_style)style, rc[k][0],
+					rc[k][1], rc[k][2], rc[k][3], 4, 3, 29,
+					13, 9);
+			}
+			/* one list packet after the table load and registers */
+			const uint32_t *h = l.cb.cmd + l.cb.ncmd -
+					    TB_PATTERN_LIST_WORDS(5);
+			assert_int_equal(TB_HDR_OP(h[0]), TB_OP_PATTERN);
+			assert_int_equal(TB_HDR_FLAGS(h[0]),
+					 (uint32_t)style | TB_PATTERN_LIST);
+			assert_int_equal(h[1], 5);
+			tu_run(&l);
+			tu_run(&s);
+			for (int y = 0; y < 480; y++)
+				for (int x = 0; x < 700; x++)
+					assert_int_equal(
+						tu_px(&l, l.rgba, x, y),
+						tu_px(&s, s.rgba, x, y));
+			tb_stats a, b;
+			tb_stats_get(l.b, &a);
+			tb_stats_get(s.b, &b);
+			assert_memory_equal(a.ipe_pixels, b.ipe_pixels,
+					    sizeof(a.ipe_pixels));
+			assert_int_equal(a.pattern_loads, b.pattern_loads);
+			assert_int_equal(a.packets + 4, b.packets);
+			tu_close(&l);
+			tu_close(&s);
+		}
+	}
+}
+
+/* Malformed PATTERN lists are rejected by name, nothing drawn. */
+static void test_pattern_list_errors(void **state)
+{
+	(void)state;
+	tu_env t;
+	tb_status s;
+	tu_open(&t, TB_PATH_FAST, false);
+	const uint32_t empty[] = { TB_HDR(TB_OP_PATTERN, TB_PATTERN_LIST, 5),
+				   0, 0, 0, 0x10001u };
+	assert_false(tb_submit(t.b, empty, 5, NULL, 0, &s));
+	assert_int_equal(s.error, TB_ERR_LENGTH);
+	assert_non_null(strstr(s.message, "PATTERN list of 0"));
+	const uint32_t shortl[] = { TB_HDR(TB_OP_PATTERN, TB_PATTERN_LIST, 8),
+				    1, 0, 0, 0x10001u, 1, 1, 1 };
+	assert_false(tb_submit(t.b, shortl, 8, NULL, 0, &s));
+	assert_int_equal(s.error, TB_ERR_LENGTH);
+	const uint32_t far[] = { TB_HDR(TB_OP_PATTERN, TB_PATTERN_LIST, 13),
+				 2, 0, 0, 0x10001u, 1, 1, 1, 1,
+				 TB_QUAD_W - 2, 0, 3, 1 };
+	assert_false(tb_submit(t.b, far, 13, NULL, 0, &s));
+	assert_int_equal(s.error, TB_ERR_COORD);
+	assert_non_null(strstr(s.message, "list rectangle 1"));
+	const uint32_t style[] = { TB_HDR(TB_OP_PATTERN, TB_PATTERN_LIST | 3,
+					  9), 1, 0, 0, 0x10001u, 1, 1, 1, 1 };
+	assert_false(tb_submit(t.b, style, 9, NULL, 0, &s));
+	assert_int_equal(s.error, TB_ERR_PARAM);
+	assert_non_null(strstr(s.message, "style 3 in a list"));
+	const uint32_t rep[] = { TB_HDR(TB_OP_PATTERN, TB_PATTERN_LIST, 9), 1,
+				 0, 0, 0x10021u, 1, 1, 1, 1 };
+	assert_false(tb_submit(t.b, rep, 9, NULL, 0, &s));
+	assert_int_equal(s.error, TB_ERR_PARAM);
+	assert_non_null(strstr(s.message, "repeat count 33x1"));
+	tb_stats st;
+	tb_stats_get(t.b, &st);
+	assert_int_equal(st.ipe_pixels[0] + st.ipe_pixels[7], 0);
+	tu_close(&t);
+}
+
 /* A styled line naming an array not loaded, or a phase not below its
  * repeat count, rejects the packet by name. */
 static void test_line_style_errors(void **state)
@@ -153,6 +254,8 @@ int main(void)
 		cmocka_unit_test(test_cache_counts),
 		cmocka_unit_test(test_line_style),
 		cmocka_unit_test(test_line_style_errors),
+		cmocka_unit_test(test_pattern_list),
+		cmocka_unit_test(test_pattern_list_errors),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -30,6 +30,7 @@ typedef struct tb_cmdbuf {
 	size_t line_hdr, line_end; /* the same for tb_emit_line_join */
 	size_t fill_hdr, fill_end; /* and for tb_emit_fill_rect_join */
 	size_t reg_hdr, reg_end;   /* and for tb_emit_reg_join */
+	size_t pat_hdr, pat_end;   /* and for tb_emit_pattern_join */
 } tb_cmdbuf;
 
 void tb_cmdbuf_init(tb_cmdbuf *cb);
@@ -115,6 +116,12 @@ void tb_emit_table_load(tb_cmdbuf *cb, enum tb_table_kind kind,
 void tb_emit_pattern(tb_cmdbuf *cb, enum tb_pattern_style style, int x,
 		     int y, int w, int h, uint32_t slot, uint32_t ox,
 		     uint32_t oy, uint32_t rx, uint32_t ry);
+/* The same rectangle added to the buffer's last packet when that is a
+ * PATTERN list (TB_PATTERN_LIST) of the same style, array, offset and
+ * repeat count with room, else as a new list of one. */
+void tb_emit_pattern_join(tb_cmdbuf *cb, enum tb_pattern_style style, int x,
+			  int y, int w, int h, uint32_t slot, uint32_t ox,
+			  uint32_t oy, uint32_t rx, uint32_t ry);
 void tb_emit_ramdac_store(tb_cmdbuf *cb, int channel, int table, int index,
 			  uint32_t value);
 void tb_emit_wid_select(tb_cmdbuf *cb, int wid, int table);

@@ -376,6 +376,14 @@ enum tb_pattern_style {
 	TB_PATTERN_STYLE_COUNT = 3
 };
 #define TB_PATTERN_WORDS 8
+/* PATTERN list: flags = style | TB_PATTERN_LIST; words after header:
+ *   n                   rectangles, n >= 1
+ *   slot, ox | oy << 16, rx | ry << 16   as above, shared by all
+ *   n * (x, y, w, h)
+ * the same pixels as n PATTERN packets of that array, origin and repeat,
+ * for one instruction (the X server's tiled and stippled PolyFillRect). */
+#define TB_PATTERN_LIST 0x10u
+#define TB_PATTERN_LIST_WORDS(n) (5u + 4u * (n))
 #define TB_PATTERN_SLOTS 8 /* the eight 32 x 32 pattern arrays */
 #define TB_PATTERN_SIZE 32
 
