@@ -8,6 +8,28 @@
 
 #include "iop_priv.h"
 
+bool iop_check_rect_list(struct iop *c, uint32_t first, uint32_t n,
+			 int *ymin, int *ymax)
+{
+	*ymin = TB_QUAD_H;
+	*ymax = -1;
+	for (uint32_t k = 0; k < n; k++) {
+		uint32_t i = first + 4 * k;
+		int32_t x = iop_sword(c, i), y = iop_sword(c, i + 1);
+		int32_t w = iop_sword(c, i + 2), h = iop_sword(c, i + 3);
+		if (w < 0 || h < 0 || x < 0 || y < 0 ||
+		    (int64_t)x + w > TB_QUAD_W || (int64_t)y + h > TB_QUAD_H)
+			return iop_fail(c, TB_ERR_COORD, "list rectangle %u "
+					"%d,%d %dx%d beyond quadrant or of "
+					"negative size", k, x, y, w, h);
+		if (w == 0 || h == 0)
+			continue;
+		*ymin = y < *ymin ? y : *ymin;
+		*ymax = y + h - 1 > *ymax ? y + h - 1 : *ymax;
+	}
+	return true;
+}
+
 /* TB_FILL_LIST: every rectangle checked before any is drawn; the rows
  * touched are the union of theirs. */
 static bool decode_fill_list(struct iop *c)
@@ -20,20 +42,9 @@ static bool decode_fill_list(struct iop *c)
 				"of %u rectangles takes %llu words (n >= 1)",
 				c->len, n, (unsigned long long)
 				TB_FILL_LIST_WORDS((uint64_t)n));
-	int ymin = TB_QUAD_H, ymax = -1;
-	for (uint32_t k = 0; k < n; k++) {
-		int32_t x = iop_sword(c, 1 + 4 * k), y = iop_sword(c, 2 + 4 * k);
-		int32_t w = iop_sword(c, 3 + 4 * k), h = iop_sword(c, 4 + 4 * k);
-		if (w < 0 || h < 0 || x < 0 || y < 0 ||
-		    (int64_t)x + w > TB_QUAD_W || (int64_t)y + h > TB_QUAD_H)
-			return iop_fail(c, TB_ERR_COORD, "list rectangle %u "
-					"%d,%d %dx%d beyond quadrant or of "
-					"negative size", k, x, y, w, h);
-		if (w == 0 || h == 0)
-			continue;
-		ymin = y < ymin ? y : ymin;
-		ymax = y + h - 1 > ymax ? y + h - 1 : ymax;
-	}
+	int ymin, ymax;
+	if (!iop_check_rect_list(c, 1, n, &ymin, &ymax))
+		return false;
 	c->in.u.fill.list = c->p + 1;
 	c->in.u.fill.n = n;
 	c->in.u.fill.ymin = ymin;

@@ -33,6 +33,11 @@ static inline int32_t iop_sword(const struct iop *c, int k)
 }
 bool iop_check_len(struct iop *c, uint32_t want);
 bool iop_check_flags(struct iop *c, uint32_t allowed);
+/* n list rectangles of 4 words from packet word first, each inside the
+ * quadrant and of size >= 0 ("list rectangle k" otherwise); the rows of
+ * the non-empty ones in *ymin..*ymax (ymax < ymin when none). */
+bool iop_check_rect_list(struct iop *c, uint32_t first, uint32_t n,
+			 int *ymin, int *ymax);
 bool iop_check_rect(struct iop *c, const char *what, int32_t x, int32_t y,
 		    int32_t w, int32_t h, tb_rect *out);
 bool iop_check_data(struct iop *c, const char *what, uint64_t offset,

@@ -75,20 +75,9 @@ static bool decode_pattern_list(struct iop *c)
 				"of %u rectangles takes %llu words (n >= 1)",
 				c->len, n, (unsigned long long)
 				TB_PATTERN_LIST_WORDS((uint64_t)n));
-	int ymin = TB_QUAD_H, ymax = -1;
-	for (uint32_t k = 0; k < n; k++) {
-		int32_t x = iop_sword(c, 4 + 4 * k), y = iop_sword(c, 5 + 4 * k);
-		int32_t w = iop_sword(c, 6 + 4 * k), h = iop_sword(c, 7 + 4 * k);
-		if (w < 0 || h < 0 || x < 0 || y < 0 ||
-		    (int64_t)x + w > TB_QUAD_W || (int64_t)y + h > TB_QUAD_H)
-			return iop_fail(c, TB_ERR_COORD, "list rectangle %u "
-					"%d,%d %dx%d beyond quadrant or of "
-					"negative size", k, x, y, w, h);
-		if (w == 0 || h == 0)
-			continue;
-		ymin = y < ymin ? y : ymin;
-		ymax = y + h - 1 > ymax ? y + h - 1 : ymax;
-	}
+	int ymin, ymax;
+	if (!iop_check_rect_list(c, 4, n, &ymin, &ymax))
+		return false;
 	c->in.u.pattern.list = c->p + 4;
 	c->in.u.pattern.n = n;
 	c->in.u.pattern.ymin = ymin;
