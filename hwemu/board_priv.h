@@ -285,11 +285,11 @@ void sphere_shade(const struct tb_exec *e, int64_t h2, int64_t zc,
 bool pattern_pixel(const struct tb_exec *e, int x, int y, uint32_t *colour);
 /* The pattern words of w pixels of row y from x of a PATTERN packet (the
  * attribute scan of one scan line), in p. */
-void pattern_row(const struct tb_exec *e, int x, int y, int w, uint32_t *p);
-/* The same from pattern column px and row py (already reduced by the
- * repeat counts): the fast path steps py row by row, no divide a row. */
-void pattern_row_at(const struct tb_exec *e, uint32_t px, uint32_t py, int w,
-		    uint32_t *p);
+/* w pattern words of a row from pattern column px and row py (already
+ * reduced by the repeat counts: the fast path steps py row by row, no
+ * divide a row). */
+void pattern_row(const struct tb_exec *e, uint32_t px, uint32_t py, int w,
+		 uint32_t *p);
 /* The statistics of the pattern arrays as a cache: a TABLE_LOAD of array
  * slot (before the directory records it), a use of it. */
 void pattern_note_load(tb_board *b, uint32_t slot);

@@ -35,16 +35,8 @@ bool pattern_pixel(const struct tb_exec *e, int x, int y, uint32_t *colour)
 
 /* One period of the row copied, then the copy doubled: no divide per
  * pixel (the attribute scan steps its index and wraps it at rx). */
-void pattern_row(const struct tb_exec *e, int x, int y, int w, uint32_t *p)
-{
-	const struct tb_instr *in = e->in;
-	pattern_row_at(e, ((uint32_t)x + in->u.pattern.ox) % in->u.pattern.rx,
-		       ((uint32_t)y + in->u.pattern.oy) % in->u.pattern.ry, w,
-		       p);
-}
-
-void pattern_row_at(const struct tb_exec *e, uint32_t px, uint32_t py, int w,
-		    uint32_t *p)
+void pattern_row(const struct tb_exec *e, uint32_t px, uint32_t py, int w,
+		 uint32_t *p)
 {
 	uint32_t rx = e->in->u.pattern.rx;
 	const uint32_t *row = e->tab[0].base + (size_t)py * TB_QUAD_W;

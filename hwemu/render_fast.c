@@ -517,7 +517,7 @@ static void fast_copy(struct tb_exec *e)
 	 * handles the overlap; only the per-pixel loop of pl_row reads the
 	 * source tags. fb's copy is one memmove a row: two more copies of
 	 * each row were half of a 100x100 copy's time. */
-	bool plain = !per_pixel && pl->rop == TB_ROP_COPY &&
+	bool plain = pl_simple(pl) && pl->rop == TB_ROP_COPY &&
 		     pl->pm == 0xffffffffu;
 	int shift = in->u.copy.sx - d->x;
 	bool buffer = same && in->u.copy.sy == d->y && !plain &&
@@ -635,7 +635,7 @@ static void fast_table_load(struct tb_exec *e)
 	pce_account_rect_written(e, fp->x, fp->y, fp->w, fp->h);
 }
 
-/* PATTERN: each row's pattern words by pattern_row_at; tiled and opaque
+/* PATTERN: each row's pattern words by pattern_row; tiled and opaque
  * stippled rows are drawn whole through pl_row, a transparent stipple's
  * non-zero words pixel by pixel (as BITMAP's 1 bits), counted per IPE
  * and charged once per packet. */
@@ -665,7 +665,7 @@ static void fast_pattern(struct tb_exec *e)
 		for (int y = r->y; y < r->y + r->h; y++) {
 			uint32_t *d = pl->dst + (size_t)y * TB_QUAD_W +
 				      (size_t)r->x;
-			pattern_row_at(e, px0, py, per, d);
+			pattern_row(e, px0, py, per, d);
 			if (++py == ry)
 				py = 0;
 			if (flags == TB_PATTERN_OPAQUE_STIPPLED)
@@ -684,7 +684,7 @@ static void fast_pattern(struct tb_exec *e)
 	for (int y = r->y; y < r->y + r->h; y++) {
 		unsigned cnt[TB_IPE_COLS] = { 0 }, drawn[TB_IPE_COLS] = { 0 };
 		int j = (y & 3) * TB_IPE_COLS;
-		pattern_row_at(e, px0, py, r->w, colour);
+		pattern_row(e, px0, py, r->w, colour);
 		if (++py == ry)
 			py = 0;
 		if (flags == TB_PATTERN_OPAQUE_STIPPLED)
