@@ -295,39 +295,57 @@ static void test_offer(void **state)
 		emit_batch(&o.cb, o.rgba);
 		rs = seed;
 		emit_batch(&sc, s.rgba);
-		/* a full-quadrant fill keeps the board busy a while */
-		tb_emit_fill_rect(&o.cb, 0, 0, TB_QUAD_W, TB_QUAD_H);
-		tb_emit_fill_rect(&sc, 0, 0, TB_QUAD_W, TB_QUAD_H);
 		pad_for_thread(&o.cb);
 		pad_for_thread(&sc);
 		size_t n = o.cb.ncmd;
+		/* the board may or may not be done with the last batch */
 		if (tb_cmdbuf_offer(&o.cb, o.b)) {
 			assert_int_equal(o.cb.ncmd, 0);
 			taken++;
-			/* right after: the board is busy with it, or done */
-			rs = seed;
-			emit_batch(&o.cb, o.rgba);
-			rs = seed;
-			emit_batch(&sc, s.rgba);
-			pad_for_thread(&o.cb);
-			pad_for_thread(&sc);
-			size_t m = o.cb.ncmd;
-			if (!tb_cmdbuf_offer(&o.cb, o.b)) {
-				assert_int_equal(o.cb.ncmd, m);
-				refused_busy++;
-				tb_cmdbuf_queue(&o.cb, o.b);
-			}
 		} else {
 			assert_int_equal(o.cb.ncmd, n);
 			tb_cmdbuf_queue(&o.cb, o.b);
 		}
 	}
+	/* a busy board refuses. The next buffer is built before the board
+	 * is given 64 full-quadrant fills, so the offer follows the queue
+	 * at once; only a board that finished all of them in between may
+	 * take it (then it is tried again, with the same pixels) */
+	tb_cmdbuf next;
+	tb_cmdbuf_init(&next);
+	for (int attempt = 0; attempt < 8 && refused_busy == 0; attempt++) {
+		tb_wait(o.b);
+		for (int k = 0; k < 64; k++) {
+			uint32_t c = 0x10101u * (uint32_t)(attempt * 64 + k);
+			tb_emit_reg(&o.cb, TB_REG_FG, c);
+			tb_emit_fill_rect(&o.cb, 0, 0, TB_QUAD_W, TB_QUAD_H);
+			tb_emit_reg(&sc, TB_REG_FG, c);
+			tb_emit_fill_rect(&sc, 0, 0, TB_QUAD_W, TB_QUAD_H);
+		}
+		pad_for_thread(&o.cb);
+		pad_for_thread(&sc);
+		rs = 77u + (uint64_t)attempt;
+		emit_batch(&next, o.rgba);
+		rs = 77u + (uint64_t)attempt;
+		emit_batch(&sc, s.rgba);
+		pad_for_thread(&next);
+		pad_for_thread(&sc);
+		size_t m = next.ncmd;
+		assert_true(tb_cmdbuf_queue(&o.cb, o.b));
+		if (tb_cmdbuf_offer(&next, o.b)) {
+			taken++;
+			continue;
+		}
+		assert_int_equal(next.ncmd, m);
+		refused_busy++;
+		tb_cmdbuf_queue(&next, o.b);
+	}
+	tb_cmdbuf_fini(&next);
 	tb_cmdbuf_queue(&o.cb, o.b);
 	tb_status st;
 	if (!tb_cmdbuf_flush(&sc, s.b, &st))
 		fail_msg("%s", st.message);
 	assert_true(taken > 0);
-	/* a 1280x1024 fill takes far longer than emitting a batch */
 	assert_true(refused_busy > 0);
 	assert_int_equal(region_sum(o.b, o.rgba), region_sum(s.b, s.rgba));
 	tb_stats a, b;
