@@ -178,6 +178,24 @@ static bool decode_line_list(struct iop *c)
 	uint32_t slots = 0;
 	const uint32_t *w = c->p + 1;
 	for (uint32_t k = 0; k < n; k++, w += 7) {
+		/* an unstyled short line inside the quadrant: check_line's
+		 * square bound from the words (most lines of a list) */
+		uint32_t count = w[3];
+		if (!(w[0] & ~LINE_FLAGS) && count - 1 < LINE_SQUARE_ROWS) {
+			int64_t x0 = (int32_t)w[1], y0 = (int32_t)w[2];
+			int64_t d = count - 1;
+			int64_t x1 = x0 + ((w[0] & TB_LINE_XNEG) ? -d : d);
+			int64_t y1 = y0 + ((w[0] & TB_LINE_YNEG) ? -d : d);
+			if (x0 >= 0 && y0 >= 0 && x0 < TB_QUAD_W &&
+			    y0 < TB_QUAD_H && x1 >= 0 && y1 >= 0 &&
+			    x1 < TB_QUAD_W && y1 < TB_QUAD_H) {
+				int lo = (int)(y0 < y1 ? y0 : y1);
+				int hi = (int)(y0 < y1 ? y1 : y0);
+				ymin = lo < ymin ? lo : ymin;
+				ymax = hi > ymax ? hi : ymax;
+				continue;
+			}
+		}
 		if (!check_style(c, k, w[0], &slots))
 			return false;
 		struct tb_instr one;

@@ -77,22 +77,20 @@ enum line_mode { LINE_STORE, LINE_PUT, LINE_NONE, LINE_TEST };
  * charged once per packet. Always inlined with a constant mode so that
  * each mode gets its own loop. */
 static inline __attribute__((always_inline)) void
-line_walk(struct tb_exec *e, enum line_mode mode, uint32_t fg,
-	  unsigned scanned[TB_NUM_IPES], unsigned written[TB_NUM_IPES])
+line_walk(const struct tb_pl *pl, enum line_mode mode, uint32_t fg,
+	  uint32_t flags, int x, int y, uint32_t count, int64_t a, int64_t b,
+	  int64_t f, unsigned scanned[TB_NUM_IPES],
+	  unsigned written[TB_NUM_IPES])
 {
-	const struct tb_instr *in = e->in;
-	const struct tb_pl *pl = &e->pl;
-	struct scan_stair st;
-	scan_stair_init(&st, in);
-	int x = st.x, y = st.y, sx = st.sx, sy = st.sy;
+	int sx = (flags & TB_LINE_XNEG) ? -1 : 1;
+	int sy = (flags & TB_LINE_YNEG) ? -1 : 1;
 	int col = x % TB_IPE_COLS, row = y & 3;
 	ptrdiff_t i = (ptrdiff_t)y * TB_QUAD_W + x;
 	ptrdiff_t di_x = sx, di_y = (ptrdiff_t)sy * TB_QUAD_W;
-	int64_t f = st.f, a = st.a, b = st.b;
 	/* the minor axis steps when f > 0, or f >= 0 with STEP_ON_ZERO */
-	int64_t thr = st.on_zero ? -1 : 0;
-	bool ymajor = st.ymajor;
-	for (uint32_t k = in->u.line.count; k > 0; k--) {
+	int64_t thr = (flags & TB_LINE_STEP_ON_ZERO) ? -1 : 0;
+	bool ymajor = (flags & TB_LINE_YMAJOR) != 0;
+	for (uint32_t k = count; k > 0; k--) {
 		int ipe = row * TB_IPE_COLS + col;
 		scanned[ipe]++;
 		switch (mode) {
@@ -280,19 +278,58 @@ static void fast_line_one(struct tb_exec *e, enum line_mode mode,
 			line_runs(e, &sf, false, fg, acc->scanned);
 		return;
 	}
+	const struct tb_instr *in = e->in;
+#define WALK(m) line_walk(&e->pl, m, fg, in->flags, in->u.line.x, \
+			  in->u.line.y, count, in->u.line.a, in->u.line.b, \
+			  in->u.line.c, acc->scanned, acc->written)
 	switch (mode) {
 	case LINE_STORE:
-		line_walk(e, LINE_STORE, fg, acc->scanned, acc->written);
+		WALK(LINE_STORE);
 		break;
 	case LINE_PUT:
-		line_walk(e, LINE_PUT, fg, acc->scanned, acc->written);
+		WALK(LINE_PUT);
 		break;
 	case LINE_NONE:
-		line_walk(e, LINE_NONE, fg, acc->scanned, acc->written);
+		WALK(LINE_NONE);
 		break;
 	case LINE_TEST:
-		line_walk(e, LINE_TEST, fg, acc->scanned, acc->written);
+		WALK(LINE_TEST);
 		break;
+	}
+#undef WALK
+}
+
+/* The lines of a TB_LINE_LIST, walked from the list's words: an
+ * unstyled line short enough to be walked needs no instruction of its
+ * own (building one per line, and the calls, were a third of the board's
+ * time under x11perf -seg10). Always inlined with a constant mode. */
+static inline __attribute__((always_inline)) void
+line_list(struct tb_exec *e, enum line_mode mode, uint32_t fg,
+	  struct pce_acc *acc, struct pce_acc *sty)
+{
+	const struct tb_instr *packet = e->in;
+	const uint32_t *w = packet->u.line.list;
+	bool runs = mode == LINE_STORE || mode == LINE_PUT;
+	for (uint32_t k = 0; k < packet->u.line.n; k++, w += 7) {
+		uint32_t flags = w[0], count = w[3];
+		if (!(flags & TB_LINE_STYLE) &&
+		    (!runs || count < LINE_RUNS_MIN_PIXELS)) {
+			line_walk(&e->pl, mode, fg, flags, (int32_t)w[1],
+				  (int32_t)w[2], count, (int32_t)w[4],
+				  (int32_t)w[5], (int32_t)w[6], acc->scanned,
+				  acc->written);
+			continue;
+		}
+		struct tb_instr one;
+		line_list_item(packet, k, &one);
+		e->in = &one;
+		if (flags & TB_LINE_STYLE) {
+			if (count != 0)
+				line_walk_styled(e, mode, sty);
+		} else {
+			fast_line_one(e, mode, fg, acc);
+		}
+		e->in = packet;
 	}
 }
 
@@ -321,18 +358,20 @@ static void fast_line(struct tb_exec *e)
 	if (!(packet->flags & TB_LINE_LIST)) {
 		fast_line_one(e, mode, fg, &acc);
 	} else {
-		for (uint32_t k = 0; k < packet->u.line.n; k++) {
-			struct tb_instr one;
-			line_list_item(packet, k, &one);
-			e->in = &one;
-			if (one.flags & TB_LINE_STYLE) {
-				if (one.u.line.count != 0)
-					line_walk_styled(e, mode, &sty);
-			} else {
-				fast_line_one(e, mode, fg, &acc);
-			}
+		switch (mode) {
+		case LINE_STORE:
+			line_list(e, LINE_STORE, fg, &acc, &sty);
+			break;
+		case LINE_PUT:
+			line_list(e, LINE_PUT, fg, &acc, &sty);
+			break;
+		case LINE_NONE:
+			line_list(e, LINE_NONE, fg, &acc, &sty);
+			break;
+		case LINE_TEST:
+			line_list(e, LINE_TEST, fg, &acc, &sty);
+			break;
 		}
-		e->in = packet;
 	}
 	/* every unstyled pixel is drawn; without a per-pixel test every one
 	 * is written when any plane is */

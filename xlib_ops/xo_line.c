@@ -32,7 +32,12 @@ static void emit_line(xo_engine *eng, int sdx, int sdy, int axis, int x,
 
 	if (len <= 0)
 		return;
-	if (e1 == 0) {
+	/* a horizontal or vertical line joins an open LINE list as a line
+	 * (the same staircase, the same pixels): x11perf -seg10's every few
+	 * axis-parallel segments had cut its list into packets of a few
+	 * lines each, and the board pays per packet */
+	if (e1 == 0 && !(eng->cb.line_end != 0 &&
+			 eng->cb.line_end == eng->cb.ncmd)) {
 		/* a horizontal or vertical line: the minor axis never steps
 		 * (e stays below zero), so the same pixels are one span, or a
 		 * column of them (consecutive ones share a SPANS packet) */
@@ -214,10 +219,10 @@ static void bres_draw(xo_engine *eng, GCPtr gc, DrawablePtr d, int dashoff,
 }
 
 /* Bresenham parameters of x1,y1 -> x2,y2 as fbSegment sets them up. */
-static void bres_setup(ScreenPtr screen, int x1, int y1, int x2, int y2,
-		       bres *b, int *adx, int *ady, int *octant, int *len)
+static inline void bres_setup(unsigned int bias, int x1, int y1, int x2,
+			      int y2, bres *b, int *adx, int *ady, int *octant,
+			      int *len)
 {
-	unsigned int bias = miGetZeroLineBias(screen);
 	int e2;
 
 	CalcLineDeltas(x1, y1, x2, y2, *adx, *ady, b->sdx, b->sdy, 1, 1,
@@ -267,7 +272,7 @@ void xo_segment(xo_engine *eng, GCPtr gc, DrawablePtr d, int x1, int y1,
 	int adx, ady, octant, len, dashoff;
 	bres b;
 
-	bres_setup(d->pScreen, x1, y1, x2, y2, &b, &adx, &ady, &octant, &len);
+	bres_setup(bias, x1, y1, x2, y2, &b, &adx, &ady, &octant, &len);
 	if (draw_last)
 		len++;
 	dashoff = *dash_offset;
@@ -336,6 +341,7 @@ static void polyline_one_box(xo_engine *eng, GCPtr gc, DrawablePtr d,
 	int32_t lr = pack_pt(ext->x2 - xo - 1, ext->y2 - yo - 1);
 	int32_t first = pack_pt(pts[0].x, pts[0].y);
 	Bool cap_last = gc->capStyle != CapNotLast;
+	unsigned int bias = miGetZeroLineBias(d->pScreen);
 	int dashoff = 0;
 
 	for (int i = 1; i < npt; i++) {
@@ -351,8 +357,8 @@ static void polyline_one_box(xo_engine *eng, GCPtr gc, DrawablePtr d,
 			int adx, ady, octant, len;
 			bres b;
 
-			bres_setup(d->pScreen, x1 + xo, y1 + yo, x2 + xo,
-				   y2 + yo, &b, &adx, &ady, &octant, &len);
+			bres_setup(bias, x1 + xo, y1 + yo, x2 + xo, y2 + yo,
+				   &b, &adx, &ady, &octant, &len);
 			emit_line(eng, b.sdx, b.sdy, b.axis, b.x, b.y, b.e,
 				  b.e1, b.e3, len);
 			if (last && cap_last && p2 != first)
@@ -407,6 +413,40 @@ void xo_Polylines(DrawablePtr d, GCPtr gc, int mode, int npt,
 	xo_maybe_flush(eng);
 }
 
+/* PolySegment of solid lines under one clip rectangle: a segment with
+ * both ends inside goes straight to its LINE (fbSegment's clip would
+ * keep all of it), others through xo_segment. */
+static void segments_one_box(xo_engine *eng, GCPtr gc, DrawablePtr d,
+			     int nseg, const xSegment *seg)
+{
+	const BoxPtr box = RegionExtents(fbGetCompositeClip(gc));
+	unsigned int bias = miGetZeroLineBias(d->pScreen);
+	Bool draw_last = gc->capStyle != CapNotLast;
+	int xo = d->x, yo = d->y;
+	int bx1 = box->x1, by1 = box->y1, bx2 = box->x2, by2 = box->y2;
+
+	for (; nseg--; seg++) {
+		int x1 = seg->x1 + xo, y1 = seg->y1 + yo;
+		int x2 = seg->x2 + xo, y2 = seg->y2 + yo;
+
+		if (x1 < bx1 || x1 >= bx2 || y1 < by1 || y1 >= by2 ||
+		    x2 < bx1 || x2 >= bx2 || y2 < by1 || y2 >= by2) {
+			int dashoff = gc->dashOffset;
+
+			xo_segment(eng, gc, d, x1, y1, x2, y2, draw_last,
+				   &dashoff);
+			continue;
+		}
+		int adx, ady, octant, len;
+		bres b;
+
+		bres_setup(bias, x1, y1, x2, y2, &b, &adx, &ady, &octant,
+			   &len);
+		emit_line(eng, b.sdx, b.sdy, b.axis, b.x, b.y, b.e, b.e1,
+			  b.e3, len + (draw_last ? 1 : 0));
+	}
+}
+
 void xo_PolySegment(DrawablePtr d, GCPtr gc, int nseg, xSegment *seg)
 {
 	xo_engine *eng = xo_screen_engine(d->pScreen);
@@ -417,6 +457,12 @@ void xo_PolySegment(DrawablePtr d, GCPtr gc, int nseg, xSegment *seg)
 		return;
 	}
 	xo_load_gc(eng, gc);
+	if (gc->fillStyle == FillSolid && gc->lineStyle == LineSolid &&
+	    RegionNumRects(fbGetCompositeClip(gc)) == 1) {
+		segments_one_box(eng, gc, d, nseg, seg);
+		xo_maybe_flush(eng);
+		return;
+	}
 	for (; nseg--; seg++) {
 		int dashoff = gc->dashOffset;
 
