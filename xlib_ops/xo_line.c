@@ -19,9 +19,16 @@
 
 #include <stdlib.h>
 
-/* Vertical lines up to this long go out as one-pixel spans (a packet's
- * fixed cost on the board is worth about that many span pixels). */
+/* Vertical lines up to this long join an open SPANS list as one-pixel
+ * spans rather than end it (a packet's fixed cost on the board is worth
+ * about that many span pixels). */
 #define XO_COLUMN_SPANS 16
+
+/* Whether the buffer's last packet is the list *end tracks. */
+static Bool list_open(const tb_cmdbuf *cb, size_t end)
+{
+	return end != 0 && end == cb->ncmd;
+}
 
 /* One TB_OP_LINE: Bresenham state (e, e1, e3) maps onto f = C, and the
  * major / minor increments onto A / B as the axis says. */
@@ -32,27 +39,34 @@ static void emit_line(xo_engine *eng, int sdx, int sdy, int axis, int x,
 
 	if (len <= 0)
 		return;
-	/* a horizontal or vertical line joins an open LINE list as a line
-	 * (the same staircase, the same pixels): x11perf -seg10's every few
-	 * axis-parallel segments had cut its list into packets of a few
-	 * lines each, and the board pays per packet */
-	if (e1 == 0 && !(eng->cb.line_end != 0 &&
-			 eng->cb.line_end == eng->cb.ncmd)) {
-		/* a horizontal or vertical line: the minor axis never steps
-		 * (e stays below zero), so the same pixels are one span, or a
-		 * column of them (consecutive ones share a SPANS packet) */
-		if (axis == X_AXIS) {
+	/* a horizontal or vertical line: the minor axis never steps (e
+	 * stays below zero), so the same pixels are one span, or a column
+	 * of them. Which packet it goes in is chosen to keep the buffer's
+	 * open list going (the board pays per packet: x11perf -seg10's
+	 * every few axis-parallel segments had cut its LINE list into
+	 * packets of a few lines): a span when SPANS is open or no LINE
+	 * is, a column in an open SPANS or FILL list, else a LINE. */
+	if (e1 == 0) {
+		Bool lines = list_open(&eng->cb, eng->cb.line_end);
+
+		if (axis == X_AXIS && !lines) {
 			tb_emit_span(&eng->cb, sdx < 0 ? x - len + 1 : x, y,
 				     len);
 			return;
 		}
 		int y0 = sdy < 0 ? y - len + 1 : y;
-		if (len > XO_COLUMN_SPANS) {
+
+		if (axis == Y_AXIS && len <= XO_COLUMN_SPANS &&
+		    list_open(&eng->cb, eng->cb.span_end)) {
+			tb_emit_span_column(&eng->cb, x, y0, len);
+			return;
+		}
+		if (axis == Y_AXIS &&
+		    (list_open(&eng->cb, eng->cb.fill_end) ||
+		     (!lines && len > XO_COLUMN_SPANS))) {
 			tb_emit_fill_rect_join(&eng->cb, x, y0, 1, len);
 			return;
 		}
-		tb_emit_span_column(&eng->cb, x, y0, len);
-		return;
 	}
 	if (sdx < 0)
 		flags |= TB_LINE_XNEG;
