@@ -299,6 +299,51 @@ static void fast_line_one(struct tb_exec *e, enum line_mode mode,
 #undef WALK
 }
 
+/* A list line along an axis (the minor increment 0 and C at or below
+ * the threshold, so the minor axis never steps): a row stored as a span
+ * is, or a column, its pixels counted per IPE in closed form. False for
+ * any other line. */
+static inline __attribute__((always_inline)) bool
+line_axis(const struct tb_pl *pl, bool store, uint32_t fg, uint32_t flags,
+	  int x, int y, uint32_t count, int32_t a, int32_t b, int32_t c,
+	  unsigned scanned[TB_NUM_IPES])
+{
+	int32_t thr = (flags & TB_LINE_STEP_ON_ZERO) ? -1 : 0;
+	bool ym = (flags & TB_LINE_YMAJOR) != 0;
+	if (c > thr || (ym ? b : a) != 0 || count == 0)
+		return count == 0;
+	int n = (int)count;
+	if (!ym) {
+		int x0 = (flags & TB_LINE_XNEG) ? x - n + 1 : x;
+		size_t i = (size_t)y * TB_QUAD_W + (size_t)x0;
+		if (store)
+			pl_fill_words(pl->dst + i, (size_t)n, fg);
+		else
+			for (int t = 0; t < n; t++)
+				pl_put(pl, i + (size_t)t, fg);
+		unsigned cx[TB_IPE_COLS];
+		scan_counts_cols(x0, n, cx);
+		unsigned *row = scanned + (y & 3) * TB_IPE_COLS;
+		for (int k = 0; k < TB_IPE_COLS; k++)
+			row[k] += cx[k];
+		return true;
+	}
+	int y0 = (flags & TB_LINE_YNEG) ? y - n + 1 : y;
+	size_t i = (size_t)y0 * TB_QUAD_W + (size_t)x;
+	for (int t = 0; t < n; t++, i += TB_QUAD_W) {
+		if (store)
+			pl->dst[i] = fg;
+		else
+			pl_put(pl, i, fg);
+	}
+	unsigned cy[TB_IPE_ROWS];
+	scan_counts_rows(y0, n, cy);
+	int col = x % TB_IPE_COLS;
+	for (int k = 0; k < TB_IPE_ROWS; k++)
+		scanned[k * TB_IPE_COLS + col] += cy[k];
+	return true;
+}
+
 /* The lines of a TB_LINE_LIST, walked from the list's words: an
  * unstyled line short enough to be walked needs no instruction of its
  * own (building one per line, and the calls, were a third of the board's
@@ -312,6 +357,12 @@ line_list(struct tb_exec *e, enum line_mode mode, uint32_t fg,
 	bool runs = mode == LINE_STORE || mode == LINE_PUT;
 	for (uint32_t k = 0; k < packet->u.line.n; k++, w += 7) {
 		uint32_t flags = w[0], count = w[3];
+		if (runs && !(flags & TB_LINE_STYLE) &&
+		    line_axis(&e->pl, mode == LINE_STORE, fg, flags,
+			      (int32_t)w[1], (int32_t)w[2], count,
+			      (int32_t)w[4], (int32_t)w[5], (int32_t)w[6],
+			      acc->scanned))
+			continue;
 		if (!(flags & TB_LINE_STYLE) &&
 		    (!runs || count < LINE_RUNS_MIN_PIXELS)) {
 			line_walk(&e->pl, mode, fg, flags, (int32_t)w[1],

@@ -20,9 +20,8 @@
 #include <stdlib.h>
 
 /* Vertical lines up to this long join an open SPANS list as one-pixel
- * spans rather than end it (a packet's fixed cost on the board is worth
- * about that many span pixels). */
-#define XO_COLUMN_SPANS 16
+ * spans rather than end it (3 words a pixel against a LINE's 7 words). */
+#define XO_COLUMN_SPANS 2
 
 /* Whether the buffer's last packet is the list *end tracks. */
 static Bool list_open(const tb_cmdbuf *cb, size_t end)
@@ -40,30 +39,31 @@ static void emit_line(xo_engine *eng, int sdx, int sdy, int axis, int x,
 	if (len <= 0)
 		return;
 	/* a horizontal or vertical line: the minor axis never steps (e
-	 * stays below zero), so the same pixels are one span, or a column
-	 * of them. Which packet it goes in is chosen to keep the buffer's
-	 * open list going (the board pays per packet: x11perf -seg10's
-	 * every few axis-parallel segments had cut its LINE list into
-	 * packets of a few lines): a span when SPANS is open or no LINE
-	 * is, a column in an open SPANS or FILL list, else a LINE. */
+	 * stays below zero), so the same pixels are a span, a column of
+	 * spans, a rectangle or a LINE, which the board draws alike (a
+	 * LINE along an axis is a span or column to it). The packet is
+	 * chosen to keep the buffer's open list going, since the board
+	 * pays per packet (x11perf -seg10's every few axis-parallel
+	 * segments, and PolyRectangle's sides, had cut the LINE list into
+	 * packets of a line or two): a span in an open SPANS list or where
+	 * no LINE list is open, a short column in an open SPANS list, a
+	 * column in an open FILL list, else a LINE. */
 	if (e1 == 0) {
-		Bool lines = list_open(&eng->cb, eng->cb.line_end);
+		int y0 = sdy < 0 ? y - len + 1 : y;
 
-		if (axis == X_AXIS && !lines) {
+		Bool spans = list_open(&eng->cb, eng->cb.span_end);
+
+		if (axis == X_AXIS &&
+		    (spans || !list_open(&eng->cb, eng->cb.line_end))) {
 			tb_emit_span(&eng->cb, sdx < 0 ? x - len + 1 : x, y,
 				     len);
 			return;
 		}
-		int y0 = sdy < 0 ? y - len + 1 : y;
-
-		if (axis == Y_AXIS && len <= XO_COLUMN_SPANS &&
-		    list_open(&eng->cb, eng->cb.span_end)) {
+		if (axis == Y_AXIS && spans && len <= XO_COLUMN_SPANS) {
 			tb_emit_span_column(&eng->cb, x, y0, len);
 			return;
 		}
-		if (axis == Y_AXIS &&
-		    (list_open(&eng->cb, eng->cb.fill_end) ||
-		     (!lines && len > XO_COLUMN_SPANS))) {
+		if (axis == Y_AXIS && list_open(&eng->cb, eng->cb.fill_end)) {
 			tb_emit_fill_rect_join(&eng->cb, x, y0, 1, len);
 			return;
 		}

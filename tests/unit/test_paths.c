@@ -341,6 +341,17 @@ static const char *rand_instr(tb_cmdbuf *cb, struct pair *p)
 			for (int k = 0; k < n; k++) {
 				rand_point(&x, &y);
 				rand_point(&x1, &y1);
+				/* some along an axis, as the server sends
+				 * horizontal and vertical lines into an open
+				 * list (the board's closed-form case) */
+				switch (rr(0, 5)) {
+				case 0:
+					y1 = y;
+					break;
+				case 1:
+					x1 = x;
+					break;
+				}
 				/* some styled (§4.4), every array loaded */
 				uint32_t rep = (uint32_t)rr(1, 1024);
 				uint32_t st = rr(0, 2) ? 0 :
