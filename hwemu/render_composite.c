@@ -578,6 +578,39 @@ static bool src_copy_rect(struct job *j, bool direct, struct pce_acc *acc)
 	return true;
 }
 
+/* OVER of a solid through an A1 mask stored in place, n pixels from
+ * bit bx of row on: a set bit is full coverage (the solid OVER the
+ * pixel), a clear one leaves the pixel as it is, as combine_run does per
+ * pixel with the bits widened; whole bytes of clear or set bits at once.
+ * The 1-bit masks of non-anti-aliased trapezoids and text. */
+static void over_a1_solid(uint32_t *d, const uint8_t *row, int64_t bx, int n,
+			  uint32_t sc, uint32_t xa)
+{
+	uint32_t ia = 255 - (sc >> 24);
+	for (int k = 0; k < n;) {
+		int64_t b = bx + k;
+		uint8_t byte = row[b >> 3];
+		if ((b & 7) == 0 && k + 8 <= n && (byte == 0 || ia == 0)) {
+			if (byte == 0xff)
+				for (int i = 0; i < 8; i++)
+					d[k + i] = sc;
+			else if (byte != 0)
+				for (int i = 0; i < 8; i++)
+					if (byte >> i & 1)
+						d[k + i] = sc;
+			k += 8;
+			continue;
+		}
+		if (byte >> (b & 7) & 1) {
+			uint32_t dv = d[k] | xa;
+			d[k] = ia == 0 ? sc
+			       : ia == 255 ? add_sat(dv, sc)
+			       : add_sat(mul_1(dv, ia), sc);
+		}
+		k++;
+	}
+}
+
 /* Fast path: a scan line at a time, in runs of ROW_MAX pixels; with no
  * per-pixel test in the pixel logic the results are stored in place. */
 static void run_fast(struct job *j)
@@ -602,8 +635,26 @@ static void run_fast(struct job *j)
 	bool a8_over = j->op == TB_RENDER_OVER && !j->ca &&
 		       j->mask.o->kind == TB_CMP_DATA &&
 		       j->mask.o->fmt == TB_CFMT_A8;
+	bool a1_over = direct && j->op == TB_RENDER_OVER && !j->ca &&
+		       j->src.o->kind == TB_CMP_SOLID &&
+		       j->mask.o->kind == TB_CMP_DATA &&
+		       j->mask.o->fmt == TB_CFMT_A1 && !j->mask.o->repeat;
+	uint32_t xa = j->x8 ? 0xff000000u : 0;
 	for (int y = r->y; y < r->y + r->h; y++) {
 		uint32_t *drow = e->pl.dst + (size_t)y * TB_QUAD_W;
+		const struct tb_cmp_operand *mo = j->mask.o;
+		int64_t msx = (int64_t)mo->ox, msy = (int64_t)mo->oy + (y - r->y);
+		if (a1_over && msy >= 0 && msy < mo->h && msx >= 0 &&
+		    msx + r->w <= mo->w) {
+			over_a1_solid(drow + r->x,
+				      j->mask.data + (size_t)msy * mo->a1, msx,
+				      r->w, sc, xa);
+			unsigned cnt[TB_IPE_COLS];
+			scan_counts_cols(r->x, r->w, cnt);
+			for (int i = 0; i < TB_IPE_COLS; i++)
+				acc.written[(y & 3) * TB_IPE_COLS + i] += cnt[i];
+			continue;
+		}
 		for (int x = r->x; x < r->x + r->w; x += ROW_MAX) {
 			int n = r->x + r->w - x;
 			if (n > ROW_MAX)

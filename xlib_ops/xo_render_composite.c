@@ -127,6 +127,19 @@ static Bool operand_of(PicturePtr p, operand *o, const char **why)
 		*why = "pixmap depth";
 		return FALSE;
 	}
+	if (o->img.repeat && d->width == 1 && d->height == 1 && bpp != 1) {
+		/* a repeated 1x1 pixmap is one colour, as pixman takes it
+		 * (the usual source of text and trapezoids): a solid
+		 * operand, its pixel read once rather than per run */
+		const uint8_t *px = pix->devPrivate.ptr;
+		uint32_t v = bpp == 8 ? (uint32_t)px[0] << 24
+				      : *(const uint32_t *)(const void *)px;
+		o->img.kind = TB_CMP_SOLID;
+		o->img.fmt = TB_CFMT_A8R8G8B8;
+		o->img.repeat = FALSE;
+		o->img.a0 = fmt == TB_CFMT_X8R8G8B8 ? v | 0xff000000u : v;
+		return TRUE;
+	}
 	o->img.kind = TB_CMP_DATA;
 	o->bits = pix->devPrivate.ptr;
 	o->stride = (uint32_t)pix->devKind;

@@ -49,11 +49,29 @@ struct img {
 	pixman_image_t *pi;
 };
 
+static int min_i(int a, int b)
+{
+	return a < b ? a : b;
+}
+
+static void make_solid(uint32_t *s, struct img *im);
+static void make_data(uint32_t *s, struct img *im, bool mask, uint32_t fmt);
+
 /* A DATA operand of random size and contents, or a solid one. */
 static void make_operand(uint32_t *s, struct img *im, bool mask)
 {
 	memset(im, 0, sizeof(*im));
 	if (rnd(s) % 4 == 0) {
+		make_solid(s, im);
+		return;
+	}
+	make_data(s, im, mask, rnd(s) % TB_CFMT_COUNT);
+}
+
+/* A solid operand of a random pixel. */
+static void make_solid(uint32_t *s, struct img *im)
+{
+	{
 		uint32_t v = rnd_pixel(s);
 		pixman_color_t c = {
 			.red = (uint16_t)((v >> 16 & 0xff) * 257),
@@ -64,9 +82,12 @@ static void make_operand(uint32_t *s, struct img *im, bool mask)
 		im->o = (tb_cmp_image){ .kind = TB_CMP_SOLID,
 					.fmt = TB_CFMT_A8R8G8B8, .a0 = v };
 		im->pi = pixman_image_create_solid_fill(&c);
-		return;
 	}
-	uint32_t fmt = rnd(s) % TB_CFMT_COUNT;
+}
+
+/* A DATA operand of random size, contents and placement. */
+static void make_data(uint32_t *s, struct img *im, bool mask, uint32_t fmt)
+{
 	if (mask && rnd(s) % 3 == 0)
 		fmt = TB_CFMT_A8;
 	int w = 1 + (int)(rnd(s) % (rnd(s) % 3 ? 60 : 3));
@@ -126,15 +147,39 @@ static int one_case(tu_env *tp, enum tb_path path, uint32_t seed)
 		dst[i] = rnd_pixel(&s) | (dfmt ? rnd(&s) << 24 : 0);
 	memcpy(ref, dst, DW * DH * 4);
 	struct img src, mask;
-	make_operand(&s, &src, false);
-	bool has_mask = rnd(&s) % 3 != 0, ca = false;
-	if (has_mask) {
-		make_operand(&s, &mask, true);
-		ca = rnd(&s) % 3 == 0;
-		pixman_image_set_component_alpha(mask.pi, ca);
+	int x, y, w, h;
+	bool has_mask = true, ca = false;
+	if (seed % 6 == 3) {
+		/* what the X server sends for trapezoids and text: OVER of
+		 * a solid through an A1 or A8 mask that covers the rectangle
+		 * (the board's in-place mask paths) */
+		op = TB_RENDER_OVER;
+		memset(&src, 0, sizeof(src));
+		make_solid(&s, &src);
+		memset(&mask, 0, sizeof(mask));
+		make_data(&s, &mask, true, rnd(&s) % 2 ? TB_CFMT_A1 : TB_CFMT_A8);
+		mask.o.repeat = false;
+		mask.o.ox = (int32_t)(rnd(&s) % 4);
+		mask.o.oy = (int32_t)(rnd(&s) % 4);
+		pixman_image_set_repeat(mask.pi, PIXMAN_REPEAT_NONE);
+		x = (int)(rnd(&s) % 10);
+		y = (int)(rnd(&s) % 10);
+		int mw = mask.o.w - mask.o.ox, mh = mask.o.h - mask.o.oy;
+		w = mw <= 0 ? 1 : (int)(rnd(&s) % (uint32_t)min_i(mw, DW - x)) + 1;
+		h = mh <= 0 ? 1 : (int)(rnd(&s) % (uint32_t)min_i(mh, DH - y)) + 1;
+	} else {
+		make_operand(&s, &src, false);
+		has_mask = rnd(&s) % 3 != 0;
+		if (has_mask) {
+			make_operand(&s, &mask, true);
+			ca = rnd(&s) % 3 == 0;
+			pixman_image_set_component_alpha(mask.pi, ca);
+		}
+		x = (int)(rnd(&s) % 10);
+		y = (int)(rnd(&s) % 10);
+		w = (int)(rnd(&s) % (DW - x)) + 1;
+		h = (int)(rnd(&s) % (DH - y)) + 1;
 	}
-	int x = (int)(rnd(&s) % 10), y = (int)(rnd(&s) % 10);
-	int w = (int)(rnd(&s) % (DW - x)) + 1, h = (int)(rnd(&s) % (DH - y)) + 1;
 
 	/* the board: destination by DMA, operands in the data buffer */
 	tb_emit_dma(&t.cb, TB_OP_DMA_WRITE, TB_DMA_2D_UNPACKED, bx, by, DW, DH,
