@@ -50,7 +50,6 @@ static void emit_line(xo_engine *eng, int sdx, int sdy, int axis, int x,
 	 * column in an open FILL list, else a LINE. */
 	if (e1 == 0) {
 		int y0 = sdy < 0 ? y - len + 1 : y;
-
 		Bool spans = list_open(&eng->cb, eng->cb.span_end);
 
 		if (axis == X_AXIS &&
