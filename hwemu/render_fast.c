@@ -138,6 +138,27 @@ line_walk(const struct tb_pl *pl, enum line_mode mode, uint32_t fg,
 	}
 }
 
+/* n pixels of column x from row ya down, stored (or through pl_put) and
+ * counted per IPE in closed form: a y-major run of line_runs, or a
+ * vertical list line. */
+static inline __attribute__((always_inline)) void
+line_column(const struct tb_pl *pl, bool store, uint32_t fg, int x, int ya,
+	    int n, unsigned scanned[TB_NUM_IPES])
+{
+	size_t i = (size_t)ya * TB_QUAD_W + (size_t)x;
+	for (int t = 0; t < n; t++, i += TB_QUAD_W) {
+		if (store)
+			pl->dst[i] = fg;
+		else
+			pl_put(pl, i, fg);
+	}
+	unsigned cy[TB_IPE_ROWS];
+	scan_counts_rows(ya, n, cy);
+	int col = x % TB_IPE_COLS;
+	for (int k = 0; k < TB_IPE_ROWS; k++)
+		scanned[k * TB_IPE_COLS + col] += cy[k];
+}
+
 /* The staircase in closed form (scan_stair_closed): the pixels with the
  * same number of minor steps form a run along the major axis, so a line
  * is drawn run by run with no decision per pixel. Run j + 1 starts at the
@@ -183,20 +204,9 @@ line_runs(struct tb_exec *e, const struct stair_form *sf, bool store,
 			}
 			run_count(&rc, y, xa, n);
 		} else {
-			int x = x0 + sx * (int)j;
 			int ya = sy > 0 ? y0 + (int)k0 : y0 - (int)k1 + 1;
-			size_t i = (size_t)ya * TB_QUAD_W + (size_t)x;
-			for (int t = 0; t < n; t++, i += TB_QUAD_W) {
-				if (store)
-					pl->dst[i] = fg;
-				else
-					pl_put(pl, i, fg);
-			}
-			unsigned cy[TB_IPE_ROWS];
-			scan_counts_rows(ya, n, cy);
-			int col = x % TB_IPE_COLS;
-			for (int jj = 0; jj < TB_IPE_ROWS; jj++)
-				scanned[jj * TB_IPE_COLS + col] += cy[jj];
+			line_column(pl, store, fg, x0 + sx * (int)j, ya, n,
+				    scanned);
 		}
 		k0 = k1;
 		q += dq;
@@ -328,19 +338,8 @@ line_axis(const struct tb_pl *pl, bool store, uint32_t fg, uint32_t flags,
 			row[k] += cx[k];
 		return true;
 	}
-	int y0 = (flags & TB_LINE_YNEG) ? y - n + 1 : y;
-	size_t i = (size_t)y0 * TB_QUAD_W + (size_t)x;
-	for (int t = 0; t < n; t++, i += TB_QUAD_W) {
-		if (store)
-			pl->dst[i] = fg;
-		else
-			pl_put(pl, i, fg);
-	}
-	unsigned cy[TB_IPE_ROWS];
-	scan_counts_rows(y0, n, cy);
-	int col = x % TB_IPE_COLS;
-	for (int k = 0; k < TB_IPE_ROWS; k++)
-		scanned[k * TB_IPE_COLS + col] += cy[k];
+	line_column(pl, store, fg, x, (flags & TB_LINE_YNEG) ? y - n + 1 : y, n,
+		    scanned);
 	return true;
 }
 
