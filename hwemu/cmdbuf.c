@@ -160,28 +160,31 @@ void tb_emit_reg_join(tb_cmdbuf *cb, enum tb_reg reg, uint32_t value)
 	cb->reg_end = cb->ncmd;
 }
 
-/* The words of n more items of a list packet (header, count, then the
- * items of item words each: SPANS, a LINE list, a FILL_RECT list): added
- * to the buffer's last packet when that is the open list (*hdr its
- * header's offset, valid while *end == ncmd) with room, else a new list
- * of n. n is at most (0xffff - 2) / item, the 16-bit length's room. */
+/* The words of n more items of a list packet (header, count, shared
+ * words, then the items of item words each: SPANS, a LINE list, a
+ * FILL_RECT list; a PATTERN list's three shared words): added to the
+ * buffer's last packet when that is the open list (*hdr its header's
+ * offset, valid while *end == ncmd) with room, else a new list of n whose
+ * shared words the caller writes. n is at most (0xffff - 2 - shared) /
+ * item, the 16-bit length's room. */
 static uint32_t *list_items(tb_cmdbuf *cb, size_t *hdr, size_t *end,
 			    uint32_t op, uint32_t flags, uint32_t item,
-			    uint32_t n)
+			    uint32_t shared, uint32_t n)
 {
-	uint32_t most = (0xffffu - 2) / item;
+	uint32_t most = (0xffffu - 2 - shared) / item;
 	uint32_t *w;
 	if (*end != 0 && *end == cb->ncmd && cb->cmd[*hdr + 1] + n <= most) {
 		w = words(cb, (size_t)item * n);
 		uint32_t *h = cb->cmd + *hdr;
 		h[1] += n;
-		h[0] = TB_HDR(op, flags, 2 + item * h[1]);
+		h[0] = TB_HDR(op, flags, 2 + shared + item * h[1]);
 	} else {
-		w = words(cb, 2 + (size_t)item * n);
-		w[0] = TB_HDR(op, flags, 2 + item * n);
+		size_t len = 2 + shared + (size_t)item * n;
+		w = words(cb, len);
+		w[0] = TB_HDR(op, flags, (uint32_t)len);
 		w[1] = n;
-		*hdr = cb->ncmd - 2 - (size_t)item * n;
-		w += 2;
+		*hdr = cb->ncmd - len;
+		w += 2 + shared;
 	}
 	*end = cb->ncmd;
 	return w;
@@ -190,7 +193,7 @@ static uint32_t *list_items(tb_cmdbuf *cb, size_t *hdr, size_t *end,
 static uint32_t *list_item(tb_cmdbuf *cb, size_t *hdr, size_t *end,
 			   uint32_t op, uint32_t flags, uint32_t item)
 {
-	return list_items(cb, hdr, end, op, flags, item, 1);
+	return list_items(cb, hdr, end, op, flags, item, 0, 1);
 }
 
 static void emit_rect(uint32_t *w, int x, int y, int wd, int h)
@@ -233,7 +236,7 @@ void tb_emit_span_column(tb_cmdbuf *cb, int x, int y, int n)
 		uint32_t k = n < (int)SPANS_PER_PACKET ? (uint32_t)n
 						       : SPANS_PER_PACKET;
 		uint32_t *w = list_items(cb, &cb->span_hdr, &cb->span_end,
-					 TB_OP_SPANS, 0, 3, k);
+					 TB_OP_SPANS, 0, 3, 0, k);
 		for (uint32_t i = 0; i < k; i++, w += 3) {
 			w[0] = (uint32_t)x;
 			w[1] = (uint32_t)(y++);
@@ -418,26 +421,17 @@ void tb_emit_pattern_join(tb_cmdbuf *cb, enum tb_pattern_style style, int x,
 	const uint32_t *o = cb->pat_end != 0 && cb->pat_end == cb->ncmd
 				    ? cb->cmd + cb->pat_hdr
 				    : NULL;
-	if (o && TB_HDR_FLAGS(o[0]) == flags && o[2] == slot &&
-	    o[3] == org && o[4] == rep &&
-	    TB_PATTERN_LIST_WORDS(o[1] + 1) <= 0xffffu) {
-		uint32_t *w = words(cb, 4);
-		uint32_t *h0 = cb->cmd + cb->pat_hdr; /* words() may move it */
-		h0[1]++;
-		h0[0] = TB_HDR(TB_OP_PATTERN, flags,
-			       TB_PATTERN_LIST_WORDS(h0[1]));
-		emit_rect(w, x, y, wd, h);
-	} else {
-		uint32_t *w = words(cb, TB_PATTERN_LIST_WORDS(1));
-		w[0] = TB_HDR(TB_OP_PATTERN, flags, TB_PATTERN_LIST_WORDS(1));
-		w[1] = 1;
-		w[2] = slot;
-		w[3] = org;
-		w[4] = rep;
-		emit_rect(w + 5, x, y, wd, h);
-		cb->pat_hdr = cb->ncmd - TB_PATTERN_LIST_WORDS(1);
-	}
-	cb->pat_end = cb->ncmd;
+	/* only a list of the same style, array, offset and repeat grows */
+	if (!o || TB_HDR_FLAGS(o[0]) != flags || o[2] != slot ||
+	    o[3] != org || o[4] != rep)
+		cb->pat_end = 0;
+	uint32_t *w = list_items(cb, &cb->pat_hdr, &cb->pat_end,
+				 TB_OP_PATTERN, flags, 4, 3, 1);
+	uint32_t *hdr = cb->cmd + cb->pat_hdr;
+	hdr[2] = slot;
+	hdr[3] = org;
+	hdr[4] = rep;
+	emit_rect(w, x, y, wd, h);
 }
 
 void tb_emit_compute(tb_cmdbuf *cb, enum tb_compute_op op, int x, int y,

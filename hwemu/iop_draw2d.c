@@ -140,6 +140,24 @@ static bool check_line(struct iop *c, struct tb_instr *in, int item);
  * their length (check_line) */
 #define LINE_SQUARE_ROWS 32
 
+/* The square of count pixels from (x0, y0) in the line's directions: when
+ * both its corners are inside the quadrant, so is the line (each
+ * staircase step moves the major axis one pixel and the minor one at most
+ * one), and its rows lie in *lo..*hi. */
+static bool line_square_inside(uint32_t flags, int64_t x0, int64_t y0,
+			       uint32_t count, int *lo, int *hi)
+{
+	int64_t k = (int64_t)count - 1;
+	int64_t x1 = x0 + ((flags & TB_LINE_XNEG) ? -k : k);
+	int64_t y1 = y0 + ((flags & TB_LINE_YNEG) ? -k : k);
+	if (!(x0 >= 0 && y0 >= 0 && x0 < TB_QUAD_W && y0 < TB_QUAD_H &&
+	      x1 >= 0 && y1 >= 0 && x1 < TB_QUAD_W && y1 < TB_QUAD_H))
+		return false;
+	*lo = (int)(y0 < y1 ? y0 : y1);
+	*hi = (int)(y0 < y1 ? y1 : y0);
+	return true;
+}
+
 /* A list line's flags: the direction bits, and a line style (§4.4) with
  * its array, phase and repeat count; the arrays used gather in *slots. */
 static bool check_style(struct iop *c, uint32_t k, uint32_t f,
@@ -180,21 +198,13 @@ static bool decode_line_list(struct iop *c)
 	for (uint32_t k = 0; k < n; k++, w += 7) {
 		/* an unstyled short line inside the quadrant: check_line's
 		 * square bound from the words (most lines of a list) */
-		uint32_t count = w[3];
-		if (!(w[0] & ~LINE_FLAGS) && count - 1 < LINE_SQUARE_ROWS) {
-			int64_t x0 = (int32_t)w[1], y0 = (int32_t)w[2];
-			int64_t d = count - 1;
-			int64_t x1 = x0 + ((w[0] & TB_LINE_XNEG) ? -d : d);
-			int64_t y1 = y0 + ((w[0] & TB_LINE_YNEG) ? -d : d);
-			if (x0 >= 0 && y0 >= 0 && x0 < TB_QUAD_W &&
-			    y0 < TB_QUAD_H && x1 >= 0 && y1 >= 0 &&
-			    x1 < TB_QUAD_W && y1 < TB_QUAD_H) {
-				int lo = (int)(y0 < y1 ? y0 : y1);
-				int hi = (int)(y0 < y1 ? y1 : y0);
-				ymin = lo < ymin ? lo : ymin;
-				ymax = hi > ymax ? hi : ymax;
-				continue;
-			}
+		int lo, hi;
+		if (!(w[0] & ~LINE_FLAGS) && w[3] - 1 < LINE_SQUARE_ROWS &&
+		    line_square_inside(w[0], (int32_t)w[1], (int32_t)w[2], w[3],
+				       &lo, &hi)) {
+			ymin = lo < ymin ? lo : ymin;
+			ymax = hi > ymax ? hi : ymax;
+			continue;
 		}
 		if (!check_style(c, k, w[0], &slots))
 			return false;
@@ -255,17 +265,10 @@ static bool check_line(struct iop *c, struct tb_instr *in, int item)
 	 * damage at most) without the closed form's divide */
 	bool ym = (in->flags & TB_LINE_YMAJOR) != 0;
 	int64_t x0 = in->u.line.x, y0 = in->u.line.y;
-	if (count > 0 && (ym || count <= LINE_SQUARE_ROWS)) {
-		int64_t k = count - 1;
-		int64_t x1 = x0 + ((in->flags & TB_LINE_XNEG) ? -k : k);
-		int64_t y1 = y0 + ((in->flags & TB_LINE_YNEG) ? -k : k);
-		if (x0 >= 0 && y0 >= 0 && x0 < TB_QUAD_W && y0 < TB_QUAD_H &&
-		    x1 >= 0 && y1 >= 0 && x1 < TB_QUAD_W && y1 < TB_QUAD_H) {
-			in->u.line.ymin = (int)(y0 < y1 ? y0 : y1);
-			in->u.line.ymax = (int)(y0 < y1 ? y1 : y0);
-			return true;
-		}
-	}
+	if (count > 0 && (ym || count <= LINE_SQUARE_ROWS) &&
+	    line_square_inside(in->flags, x0, y0, count, &in->u.line.ymin,
+			       &in->u.line.ymax))
+		return true;
 	/* the staircase is monotone in x and y, so in closed form its
 	 * first and last pixels bound it; otherwise it is walked */
 	struct stair_form sf;
